@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(fourlegs VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Every executable lands in one folder, so the launcher finds its siblings.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+# Warnings apply to our own code only; generated IDL code is compiled without them.
+# Designated initialisers leave fields to their defaults on purpose, so that warning is off.
+set(FOURLEGS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers)
+
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(league)
+add_subdirectory(team_comms)
+add_subdirectory(runtime)
+add_subdirectory(world_sim)
+add_subdirectory(game_controller)
+add_subdirectory(robot_agent)
+add_subdirectory(deploy)
+add_subdirectory(tests)

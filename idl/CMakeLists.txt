@@ -1,0 +1,35 @@
+# The message contracts, compiled by fastddsgen at build time. Each generated file depends
+# on its IDL and on every IDL it includes, so an edited contract is never stale.
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(FOURLEGS_IDLS common game_state game_event team_message sensors actuator_command
+    world_state sim_control net_faults)
+set(FOURLEGS_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "IDL folder")
+set(FOURLEGS_IDL_FILES "" CACHE INTERNAL "")
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/fourlegs/idl)
+file(MAKE_DIRECTORY ${gen_dir})
+
+set(gen_sources "")
+set(idl_files "")
+foreach(name IN LISTS FOURLEGS_IDLS)
+  set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
+  list(APPEND idl_files ${idl})
+  set(outputs ${gen_dir}/${name}.h ${gen_dir}/${name}.cxx
+              ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
+    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/common.idl
+    WORKING_DIRECTORY ${gen_dir}
+    COMMENT "fastddsgen ${name}.idl"
+    VERBATIM)
+  list(APPEND gen_sources ${gen_dir}/${name}.cxx ${gen_dir}/${name}PubSubTypes.cxx)
+endforeach()
+set(FOURLEGS_IDL_FILES ${idl_files} CACHE INTERNAL "IDL files")
+
+add_library(fourlegs_idl STATIC ${gen_sources})
+# Generated headers include each other as "common.h"; users include <fourlegs/idl/game_state.h>.
+target_include_directories(fourlegs_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated
+                                               ${gen_dir})
+target_link_libraries(fourlegs_idl PUBLIC fastrtps fastcdr)
+set_target_properties(fourlegs_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

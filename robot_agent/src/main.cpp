@@ -1,0 +1,185 @@
+// robot_agent: one robot. For now a shell: it answers every sensor frame with a stand-still
+// command and shares a team message every 5 frames (reference-facts: the 2005 rate). The
+// onboard stack (perception, localisation, behaviour, actuation) fills it in (issues 5-7).
+
+#include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/league/frames.hpp>
+#include <fourlegs/runtime/logging.hpp>
+#include <fourlegs/runtime/shell.hpp>
+#include <fourlegs/runtime/shutdown.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+#include <map>
+
+namespace {
+
+using namespace fourlegs;
+using Clock = std::chrono::steady_clock;
+
+constexpr uint32_t kTeamMessageEveryFrames = 5;
+constexpr auto kWaitSlice = std::chrono::milliseconds(20);
+constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
+
+class RobotAgent {
+ public:
+  RobotAgent(const runtime::MatchConfig& config, league::Team team, int player, const std::string& status_file)
+      : config_(config),
+        team_(static_cast<uint8_t>(team)),
+        player_(static_cast<uint8_t>(player)),
+        name_(runtime::agent_name(std::string(league::team_name(team)), player)),
+        status_file_(status_file),
+        clock_(*comms::parse_clock_mode(config.clock)),
+        participant_({comms::resolve_domain_id(config.domain_id), name_}),
+        sensors_(participant_, {.clock = clock_, .team = team_, .player = player_}),
+        commands_(participant_, {.clock = clock_}),
+        game_state_(participant_),
+        team_inbox_(participant_, {.team = team_}),
+        team_outbox_(participant_, {.team = team_}),
+        faults_(participant_) {
+    participant_.on_peer_discovered([this](const std::string&) { status_dirty_ = true; });
+    participant_.on_peer_lost([this](const std::string& peer) {
+      spdlog::warn("lost peer {}", peer);
+      status_dirty_ = true;
+    });
+  }
+
+  void run() {
+    while (!runtime::shutdown_requested()) {
+      if (auto frame = sensors_.wait(kWaitSlice)) on_frame(*frame);
+      drain_inboxes();
+      if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
+    }
+    write_status();
+  }
+
+ private:
+  Header header(uint32_t frame) const {
+    Header h;
+    h.frame(frame);
+    h.sender().kind(PROCESS_ROBOT_AGENT);
+    h.sender().team(team_);
+    h.sender().player(player_);
+    return h;
+  }
+
+  void on_frame(const SensorFrame& frame) {
+    ++frames_;
+    last_frame_ = frame.header().frame();
+    ActuatorCommand command;
+    command.team(team_);
+    command.player(player_);
+    command.header(header(last_frame_));
+    command.answers_frame(last_frame_);
+    command.walk().cmd_type("ssd");  // thesis 3.2.3 default: stand still
+    commands_.write(command);
+    if (last_frame_ % kTeamMessageEveryFrames == 0) send_team_message();
+  }
+
+  void send_team_message() {
+    TeamMessage message;
+    message.team(team_);
+    message.player(player_);
+    message.header(header(last_frame_));
+    message.time_to_reach_ball_ms(32767);  // placeholder: no ball seen yet
+    message.has_lost_ball(true);
+    team_outbox_.write(message);
+  }
+
+  void drain_inboxes() {
+    for (const auto& state : game_state_.take_all()) {
+      ++game_states_;
+      last_game_state_ = static_cast<int>(state.state());
+    }
+    for (const auto& message : team_inbox_.take_all()) {
+      if (message.player() == player_) continue;  // our own message, looped back
+      ++teammates_heard_[std::to_string(message.player())];
+    }
+    faults_received_ += faults_.take_all().size();
+  }
+
+  void write_status() {
+    status_dirty_ = false;
+    last_status_ = Clock::now();
+    const auto command_counts = comms::snapshot(commands_.counters());
+    const auto sensor_counts = comms::snapshot(sensors_.counters());
+    const auto inbox_counts = comms::snapshot(team_inbox_.counters());
+    runtime::write_status_file(status_file_, {
+        {"process", name_},
+        {"team", league::team_name(static_cast<league::Team>(team_))},
+        {"player", player_},
+        {"frames", frames_},
+        {"last_frame", last_frame_},
+        {"game_states_received", game_states_},
+        {"last_game_state", last_game_state_},
+        {"teammates_heard", teammates_heard_},
+        {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
+        {"team_messages_rejected", inbox_counts.rejected},
+        {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
+        {"commands_sent", command_counts.sent},
+        {"faults_received", faults_received_},
+        {"peers_alive", participant_.alive_peers()},
+        {"peers_missing", participant_.missing_peers(expected_peers_)},
+        {"peers_lost", participant_.lost_peers()},
+    });
+  }
+
+  runtime::MatchConfig config_;
+  uint8_t team_;
+  uint8_t player_;
+  std::string name_;
+  std::string status_file_;
+  comms::ClockMode clock_;
+  std::atomic<bool> status_dirty_{true};  // set from DDS callbacks: outlives the participant
+  comms::Participant participant_;
+  comms::Reader<SensorFrame> sensors_;
+  comms::Writer<ActuatorCommand> commands_;
+  comms::Reader<GameState> game_state_;
+  comms::Reader<TeamMessage> team_inbox_;
+  comms::Writer<TeamMessage> team_outbox_;
+  comms::Reader<NetFaults> faults_;
+  std::vector<std::string> expected_peers_ = runtime::peers_of(config_, name_);
+  uint64_t frames_ = 0;
+  uint32_t last_frame_ = 0;
+  uint64_t game_states_ = 0;
+  int last_game_state_ = -1;
+  std::map<std::string, uint64_t> teammates_heard_;
+  uint64_t faults_received_ = 0;
+  Clock::time_point last_status_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"robot_agent: one fourlegs robot with its full onboard stack"};
+  runtime::ShellOptions options;
+  runtime::add_shell_options(app, options);
+  std::string team_text;
+  int player = 0;
+  app.add_option("--team", team_text, "blue or red")->required()->check(CLI::IsMember({"blue", "red"}));
+  app.add_option("--player", player, "player number 1-4 (1 is the goalie)")->required()->check(CLI::Range(1, 4));
+  CLI11_PARSE(app, argc, argv);
+  const league::Team team = *league::parse_team(team_text);
+  const std::string name = runtime::agent_name(team_text, player);
+  runtime::MatchConfig config;
+  try {
+    config = runtime::load_config(options);
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return 2;
+  }
+  runtime::install_shutdown_handlers();
+  runtime::exit_with_parent();
+  runtime::init_logging(name, config.log_level);
+  try {
+    RobotAgent agent(config, team, player, options.status_file);
+    spdlog::info("running on domain {}", comms::resolve_domain_id(config.domain_id));
+    agent.run();
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  spdlog::info("stopped");
+  return 0;
+}

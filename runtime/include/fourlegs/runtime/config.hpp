@@ -1,0 +1,59 @@
+#pragma once
+// The match config: one YAML file read by the launcher and by every process of a match.
+// Defaults live here in code; the file overrides what it names. Unknown keys are errors,
+// so a typo never silently falls back to a default.
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fourlegs::runtime {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TeamConfig {
+  std::string colour;              // "blue" or "red"
+  int robots = 4;                  // players 1..robots take part
+  std::string behaviour;           // "thesis" or "baseline"
+};
+
+struct MatchConfig {
+  std::optional<int> domain_id;    // none: the launcher picks a free one
+  std::string clock = "lockstep";  // lockstep | realtime
+  uint32_t seed = 1;
+  std::vector<TeamConfig> teams{{"blue", 4, "thesis"}, {"red", 4, "baseline"}};
+
+  // game controller
+  int half_duration_s = 600;
+  int halves = 2;
+  int initial_s = 1;               // time in INITIAL before READY
+  int ready_s = 2;                 // READY time limit
+  int set_s = 1;                   // SET before PLAYING
+
+  // simulator
+  int frame_timeout_ms = 250;      // lock-step: a robot silent this long is marked frozen
+  int startup_timeout_ms = 15000;  // lock-step: how long to wait for every robot to connect
+  double realtime_hz = 30.0;
+
+  // launcher
+  int discovery_timeout_ms = 15000;
+  int wall_timeout_s = 0;          // 0: derived from the game length
+
+  std::string log_level = "info";
+};
+
+// Throws ConfigError naming the file, the key and what is expected.
+MatchConfig load_match_config(const std::string& path);
+MatchConfig parse_match_config(const std::string& yaml_text, const std::string& source_name);
+// Checks cross-field rules (team colours, robot counts, clock); throws ConfigError.
+void check_match_config(const MatchConfig& config, const std::string& source_name);
+std::string to_yaml(const MatchConfig& config);
+
+const TeamConfig* find_team(const MatchConfig& config, const std::string& colour);
+
+}  // namespace fourlegs::runtime

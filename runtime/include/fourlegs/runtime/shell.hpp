@@ -1,0 +1,44 @@
+#pragma once
+// What every process shell shares: its command line, config overrides, the names of the
+// processes of a match, and the status file the launcher reads.
+
+#include <fourlegs/runtime/config.hpp>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fourlegs::runtime {
+
+struct ShellOptions {
+  std::string config_path;          // empty: defaults only
+  std::optional<int> domain_id;     // overrides match.domain_id and FOURLEGS_DOMAIN_ID
+  std::optional<std::string> clock;
+  std::optional<uint32_t> seed;
+  std::string status_file;          // empty: no status file
+};
+
+void add_shell_options(CLI::App& app, ShellOptions& options);
+// Loads the config file (if any) and applies the command-line overrides; throws ConfigError.
+MatchConfig load_config(const ShellOptions& options);
+
+// Participant names, which are also the identities in logs: "world_sim", "game_controller",
+// "robot_agent/blue/2".
+inline constexpr const char* kWorldSimName = "world_sim";
+inline constexpr const char* kGameControllerName = "game_controller";
+inline constexpr const char* kLauncherName = "fourlegs";
+std::string agent_name(const std::string& colour, int player);
+// File-system friendly form: "robot_agent_blue_2".
+std::string file_stem(const std::string& process_name);
+// Every process a match with this config runs, in start order.
+std::vector<std::string> match_processes(const MatchConfig& config);
+// The processes of the match other than `self`: whom `self` must discover.
+std::vector<std::string> peers_of(const MatchConfig& config, const std::string& self);
+
+// Written atomically (temp file + rename), so the launcher never reads half a file.
+void write_status_file(const std::string& path, const nlohmann::json& status);
+
+}  // namespace fourlegs::runtime

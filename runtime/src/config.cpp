@@ -1,0 +1,206 @@
+#include <fourlegs/runtime/config.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fourlegs::runtime {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
+  throw ConfigError(source + ": '" + key + "' " + what);
+}
+
+template <class T>
+T read_scalar(const YAML::Node& node, const std::string& source, const std::string& key,
+              const std::string& expected) {
+  if (!node.IsScalar()) fail(source, key, "must be " + expected);
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(source, key, "is '" + node.Scalar() + "', expected " + expected);
+  }
+}
+
+int read_int(const YAML::Node& node, const std::string& source, const std::string& key, int low, int high) {
+  const int value = read_scalar<int>(node, source, key, "an integer");
+  if (value < low || value > high) {
+    fail(source, key, "is " + std::to_string(value) + ", expected " + std::to_string(low) + " to " +
+                          std::to_string(high));
+  }
+  return value;
+}
+
+using Handler = std::function<void(const YAML::Node&, const std::string& key)>;
+
+// Walks a mapping, dispatching each key to its handler and rejecting unknown keys.
+void read_section(const YAML::Node& section, const std::string& source, const std::string& prefix,
+                  const std::map<std::string, Handler>& handlers) {
+  if (!section.IsMap()) fail(source, prefix, "must be a mapping of keys to values");
+  for (const auto& entry : section) {
+    const std::string name = entry.first.as<std::string>();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    auto it = handlers.find(name);
+    if (it == handlers.end()) {
+      std::string known;
+      for (const auto& [candidate, handler] : handlers) known += (known.empty() ? "" : ", ") + candidate;
+      fail(source, key, "is not a known setting (known here: " + known + ")");
+    }
+    it->second(entry.second, key);
+  }
+}
+
+std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& source) {
+  if (!node.IsMap()) fail(source, "teams", "must map a colour (blue, red) to its settings");
+  std::vector<TeamConfig> teams;
+  for (const auto& entry : node) {
+    TeamConfig team;
+    team.colour = entry.first.as<std::string>();
+    team.behaviour = team.colour == "blue" ? "thesis" : "baseline";
+    const std::string prefix = "teams." + team.colour;
+    read_section(entry.second, source, prefix,
+                 {{"robots", [&](const YAML::Node& n, const std::string& k) { team.robots = read_int(n, source, k, 1, 4); }},
+                  {"behaviour", [&](const YAML::Node& n, const std::string& k) {
+                     team.behaviour = read_scalar<std::string>(n, source, k, "thesis or baseline");
+                   }}});
+    teams.push_back(team);
+  }
+  return teams;
+}
+
+}  // namespace
+
+MatchConfig parse_match_config(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) +
+                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  MatchConfig config;
+  if (root.IsNull()) return config;
+  auto integer = [&](int& field, int low, int high) {
+    return [&field, low, high, &source](const YAML::Node& n, const std::string& k) {
+      field = read_int(n, source, k, low, high);
+    };
+  };
+  read_section(root, source, "",
+      {{"match", [&](const YAML::Node& section, const std::string& prefix) {
+          read_section(section, source, prefix,
+              {{"domain_id", [&](const YAML::Node& n, const std::string& k) { config.domain_id = read_int(n, source, k, 0, 232); }},
+               {"clock", [&](const YAML::Node& n, const std::string& k) {
+                  config.clock = read_scalar<std::string>(n, source, k, "lockstep or realtime");
+                }},
+               {"seed", [&](const YAML::Node& n, const std::string& k) {
+                  config.seed = read_scalar<uint32_t>(n, source, k, "a non-negative integer");
+                }},
+               {"log_level", [&](const YAML::Node& n, const std::string& k) {
+                  config.log_level = read_scalar<std::string>(n, source, k, "trace, debug, info, warn or error");
+                }},
+               {"discovery_timeout_ms", integer(config.discovery_timeout_ms, 100, 600000)},
+               {"wall_timeout_s", integer(config.wall_timeout_s, 0, 86400)}});
+        }},
+       {"teams", [&](const YAML::Node& section, const std::string&) { config.teams = read_teams(section, source); }},
+       {"game", [&](const YAML::Node& section, const std::string& prefix) {
+          read_section(section, source, prefix,
+              {{"half_duration_s", integer(config.half_duration_s, 1, 3600)},
+               {"halves", integer(config.halves, 1, 2)},
+               {"initial_s", integer(config.initial_s, 0, 600)},
+               {"ready_s", integer(config.ready_s, 0, 600)},
+               {"set_s", integer(config.set_s, 0, 600)}});
+        }},
+       {"sim", [&](const YAML::Node& section, const std::string& prefix) {
+          read_section(section, source, prefix,
+              {{"frame_timeout_ms", integer(config.frame_timeout_ms, 1, 60000)},
+               {"startup_timeout_ms", integer(config.startup_timeout_ms, 0, 600000)},
+               {"realtime_hz", [&](const YAML::Node& n, const std::string& k) {
+                  config.realtime_hz = read_scalar<double>(n, source, k, "a frame rate in Hz");
+                }}});
+        }}});
+  check_match_config(config, source);
+  return config;
+}
+
+void check_match_config(const MatchConfig& config, const std::string& source) {
+  if (config.clock != "lockstep" && config.clock != "realtime") {
+    fail(source, "match.clock", "is '" + config.clock + "', expected lockstep or realtime");
+  }
+  static const std::set<std::string> levels{"trace", "debug", "info", "warn", "error"};
+  if (!levels.contains(config.log_level)) {
+    fail(source, "match.log_level", "is '" + config.log_level + "', expected trace, debug, info, warn or error");
+  }
+  if (!(config.realtime_hz >= 1.0 && config.realtime_hz <= 1000.0)) {
+    fail(source, "sim.realtime_hz", "must be between 1 and 1000");
+  }
+  if (config.teams.empty()) fail(source, "teams", "must name at least one team");
+  std::set<std::string> seen;
+  for (const auto& team : config.teams) {
+    if (team.colour != "blue" && team.colour != "red") {
+      fail(source, "teams." + team.colour, "is not a team colour: use blue or red");
+    }
+    if (!seen.insert(team.colour).second) fail(source, "teams." + team.colour, "appears twice");
+    if (team.robots < 1 || team.robots > 4) fail(source, "teams." + team.colour + ".robots", "must be 1 to 4");
+    if (team.behaviour != "thesis" && team.behaviour != "baseline") {
+      fail(source, "teams." + team.colour + ".behaviour",
+           "is '" + team.behaviour + "', expected thesis or baseline");
+    }
+  }
+}
+
+MatchConfig load_match_config(const std::string& path) {
+  std::ifstream file(path);
+  if (!file) throw ConfigError(path + ": cannot open the match config (check the path)");
+  std::stringstream text;
+  text << file.rdbuf();
+  return parse_match_config(text.str(), path);
+}
+
+std::string to_yaml(const MatchConfig& config) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "match" << YAML::Value << YAML::BeginMap;
+  if (config.domain_id) out << YAML::Key << "domain_id" << YAML::Value << *config.domain_id;
+  out << YAML::Key << "clock" << YAML::Value << config.clock;
+  out << YAML::Key << "seed" << YAML::Value << config.seed;
+  out << YAML::Key << "log_level" << YAML::Value << config.log_level;
+  out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
+  out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;
+  out << YAML::EndMap;
+  out << YAML::Key << "teams" << YAML::Value << YAML::BeginMap;
+  for (const auto& team : config.teams) {
+    out << YAML::Key << team.colour << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "robots" << YAML::Value << team.robots;
+    out << YAML::Key << "behaviour" << YAML::Value << team.behaviour;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "game" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "half_duration_s" << YAML::Value << config.half_duration_s;
+  out << YAML::Key << "halves" << YAML::Value << config.halves;
+  out << YAML::Key << "initial_s" << YAML::Value << config.initial_s;
+  out << YAML::Key << "ready_s" << YAML::Value << config.ready_s;
+  out << YAML::Key << "set_s" << YAML::Value << config.set_s;
+  out << YAML::EndMap;
+  out << YAML::Key << "sim" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "frame_timeout_ms" << YAML::Value << config.frame_timeout_ms;
+  out << YAML::Key << "startup_timeout_ms" << YAML::Value << config.startup_timeout_ms;
+  out << YAML::Key << "realtime_hz" << YAML::Value << config.realtime_hz;
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+const TeamConfig* find_team(const MatchConfig& config, const std::string& colour) {
+  for (const auto& team : config.teams) {
+    if (team.colour == colour) return &team;
+  }
+  return nullptr;
+}
+
+}  // namespace fourlegs::runtime

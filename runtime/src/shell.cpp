@@ -1,0 +1,65 @@
+#include <fourlegs/runtime/shell.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fourlegs::runtime {
+
+void add_shell_options(CLI::App& app, ShellOptions& options) {
+  app.add_option("--config", options.config_path, "match config (YAML); defaults apply without it")
+      ->check(CLI::ExistingFile);
+  app.add_option("--domain", options.domain_id, "DDS domain id of the match (0-232)")->check(CLI::Range(0, 232));
+  app.add_option("--clock", options.clock, "lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--seed", options.seed, "random seed of the match");
+  app.add_option("--status-file", options.status_file, "write a JSON status here (for the launcher)");
+}
+
+MatchConfig load_config(const ShellOptions& options) {
+  MatchConfig config = options.config_path.empty() ? MatchConfig{} : load_match_config(options.config_path);
+  if (options.domain_id) config.domain_id = options.domain_id;
+  if (options.clock) config.clock = *options.clock;
+  if (options.seed) config.seed = *options.seed;
+  check_match_config(config, options.config_path.empty() ? "command line" : options.config_path);
+  return config;
+}
+
+std::string agent_name(const std::string& colour, int player) {
+  return "robot_agent/" + colour + "/" + std::to_string(player);
+}
+
+std::string file_stem(const std::string& process_name) {
+  std::string stem = process_name;
+  for (char& c : stem) {
+    if (c == '/') c = '_';
+  }
+  return stem;
+}
+
+std::vector<std::string> match_processes(const MatchConfig& config) {
+  std::vector<std::string> names{kWorldSimName, kGameControllerName};
+  for (const auto& team : config.teams) {
+    for (int player = 1; player <= team.robots; ++player) names.push_back(agent_name(team.colour, player));
+  }
+  return names;
+}
+
+std::vector<std::string> peers_of(const MatchConfig& config, const std::string& self) {
+  std::vector<std::string> peers;
+  for (auto& name : match_processes(config)) {
+    if (name != self) peers.push_back(std::move(name));
+  }
+  return peers;
+}
+
+void write_status_file(const std::string& path, const nlohmann::json& status) {
+  if (path.empty()) return;
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    out << status.dump(2) << "\n";
+  }
+  std::filesystem::rename(temp, path);
+}
+
+}  // namespace fourlegs::runtime

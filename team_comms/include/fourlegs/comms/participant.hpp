@@ -1,0 +1,94 @@
+#pragma once
+// RAII DDS participant bound to loopback by default, with peer discovery and loss
+// callbacks driven by the participant lease (a killed process is reported lost).
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/TransportDescriptorInterface.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace fourlegs::comms {
+
+// Fast DDS computes ports from the domain id: 7400 + 250 * domain must stay below 65535.
+inline constexpr int kMaxDomainId = 232;
+// Unicast discovery probes this many participant slots on every peer host. A match has
+// 11 participants (simulator, controller, 8 agents, launcher) plus tools and tests.
+inline constexpr uint32_t kMaxParticipantsPerHost = 32;
+
+// The seam for the fault layer: it receives the plain UDP transport and returns the
+// transport to use (for example a ChainingTransport that drops and delays packets).
+using TransportDecorator =
+    std::function<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>(
+        std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>)>;
+
+struct ParticipantOptions {
+  int domain_id = 0;
+  std::string name;                       // identity, e.g. "robot_agent/blue/2"
+  bool loopback_only = true;              // DESIGN.md: bound to 127.0.0.1 unless configured
+  std::vector<std::string> peer_hosts;    // unicast discovery peers when not loopback-only
+  std::chrono::milliseconds lease{1000};  // a silent peer is lost after this long
+  TransportDecorator transport_decorator;
+};
+
+// Domain id: explicit value if given, else FOURLEGS_DOMAIN_ID, else 0. Throws
+// std::invalid_argument naming the source when the value is not an integer in 0..232.
+int resolve_domain_id(std::optional<int> configured);
+
+class Participant {
+ public:
+  using PeerCallback = std::function<void(const std::string& peer_name)>;
+
+  explicit Participant(ParticipantOptions options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  const std::string& name() const { return options_.name; }
+  int domain_id() const { return options_.domain_id; }
+  eprosima::fastdds::dds::DomainParticipant* raw() const { return participant_; }
+
+  // Called from a DDS thread. Set them before peers can appear (right after construction).
+  void on_peer_discovered(PeerCallback callback);
+  void on_peer_lost(PeerCallback callback);
+
+  std::vector<std::string> alive_peers() const;
+  std::vector<std::string> lost_peers() const;
+  // The names in `expected` that are not alive now.
+  std::vector<std::string> missing_peers(const std::vector<std::string>& expected) const;
+  // Blocks until every name in `expected` is alive, or the timeout passes.
+  bool wait_for_peers(const std::vector<std::string>& expected,
+                      std::chrono::milliseconds timeout) const;
+
+  // One topic object per name, created on first use with its registered type.
+  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+
+ private:
+  class Listener;
+  void peer_event(const std::string& peer, bool alive);
+
+  ParticipantOptions options_;
+  std::unique_ptr<Listener> listener_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable peers_changed_;
+  std::multiset<std::string> alive_;
+  std::set<std::string> lost_;
+  PeerCallback discovered_callback_;
+  PeerCallback lost_callback_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace fourlegs::comms

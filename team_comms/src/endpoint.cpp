@@ -1,0 +1,41 @@
+#include <fourlegs/comms/endpoint.hpp>
+
+#include <spdlog/spdlog.h>
+
+namespace fourlegs::comms {
+
+namespace dds = eprosima::fastdds::dds;
+
+CounterSnapshot snapshot(const EndpointCounters& counters) {
+  return {counters.sent.load(), counters.received.load(), counters.rejected.load(),
+          counters.lost.load(), counters.overflowed.load()};
+}
+
+namespace detail {
+
+dds::PublisherQos publisher_qos(const std::vector<std::string>& partitions) {
+  dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+  for (const auto& name : partitions) qos.partition().push_back(name.c_str());
+  return qos;
+}
+
+dds::SubscriberQos subscriber_qos(const std::vector<std::string>& partitions) {
+  dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+  for (const auto& name : partitions) qos.partition().push_back(name.c_str());
+  return qos;
+}
+
+std::vector<std::string> partitions_for(TopicKind kind, const EndpointOptions& options) {
+  if (options.partitions) return *options.partitions;
+  return default_partitions(kind, options.team, options.player);
+}
+
+void report_rejected(std::string_view topic, const std::string& reason, uint64_t rejected_so_far) {
+  // The first ten, then every thousandth: enough to diagnose, never a flood.
+  if (rejected_so_far <= 10 || rejected_so_far % 1000 == 0) {
+    spdlog::warn("{}: dropped an invalid sample ({} so far): {}", topic, rejected_so_far, reason);
+  }
+}
+
+}  // namespace detail
+}  // namespace fourlegs::comms

@@ -1,0 +1,201 @@
+#include <fourlegs/comms/participant.hpp>
+#include <fourlegs/comms/qos.hpp>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include <algorithm>
+#include <charconv>
+#include <condition_variable>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace fourlegs::comms {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+constexpr const char* kLoopback = "127.0.0.1";
+
+int parse_domain(const std::string& text, const std::string& source) {
+  int value = -1;
+  const auto* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || value < 0 || value > kMaxDomainId) {
+    throw std::invalid_argument(source + " is '" + text + "': give a DDS domain id from 0 to " +
+                                std::to_string(kMaxDomainId));
+  }
+  return value;
+}
+
+rtps::Locator_t udp_locator(const std::string& address) {
+  rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  rtps::IPLocator::setIPv4(locator, address);
+  locator.port = 0;  // 0 = every participant slot of that host (maxInitialPeersRange)
+  return locator;
+}
+
+dds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name(options.name);
+
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->maxInitialPeersRange = kMaxParticipantsPerHost;
+  if (options.loopback_only) udp->interfaceWhiteList.emplace_back(kLoopback);
+  std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> transport = udp;
+  if (options.transport_decorator) transport = options.transport_decorator(transport);
+  // Builtin transports include shared memory; only UDP is used (see qos.cpp).
+  qos.transport().use_builtin_transports = false;
+  qos.transport().user_transports.push_back(transport);
+
+  auto& builtin = qos.wire_protocol().builtin;
+  builtin.discovery_config.leaseDuration = to_dds_duration(options.lease);
+  builtin.discovery_config.leaseDuration_announcementperiod = to_dds_duration(options.lease / 4);
+  builtin.discovery_config.initial_announcements.count = 10;
+  builtin.discovery_config.initial_announcements.period = to_dds_duration(std::chrono::milliseconds(50));
+  // Unicast discovery only: an explicit metatraffic unicast locator and no multicast, so
+  // nothing is ever sent to an address other than the configured peers.
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.initialPeersList.clear();
+  if (options.loopback_only) {
+    builtin.metatrafficUnicastLocatorList.push_back(udp_locator(kLoopback));
+    builtin.initialPeersList.push_back(udp_locator(kLoopback));
+    qos.wire_protocol().default_unicast_locator_list.push_back(udp_locator(kLoopback));
+  } else {
+    for (const auto& host : options.peer_hosts) builtin.initialPeersList.push_back(udp_locator(host));
+  }
+  return qos;
+}
+
+}  // namespace
+
+int resolve_domain_id(std::optional<int> configured) {
+  if (configured) return parse_domain(std::to_string(*configured), "the configured domain id");
+  if (const char* env = std::getenv("FOURLEGS_DOMAIN_ID"); env && *env) {
+    return parse_domain(env, "FOURLEGS_DOMAIN_ID");
+  }
+  return 0;
+}
+
+class Participant::Listener : public dds::DomainParticipantListener {
+ public:
+  explicit Listener(Participant& owner) : owner_(owner) {}
+  void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    const std::string peer = info.info.m_participantName.to_string();
+    switch (info.status) {
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
+        owner_.peer_event(peer, true);
+        break;
+      case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
+      case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
+        owner_.peer_event(peer, false);
+        break;
+      default:
+        break;
+    }
+  }
+
+ private:
+  Participant& owner_;
+};
+
+Participant::Participant(ParticipantOptions options)
+    : options_(std::move(options)), listener_(std::make_unique<Listener>(*this)) {
+  if (options_.domain_id < 0 || options_.domain_id > kMaxDomainId) {
+    throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) +
+                                " is out of range: use 0 to " + std::to_string(kMaxDomainId));
+  }
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // Only the discovery callbacks are ours; data callbacks belong to each reader.
+  dds::StatusMask mask = dds::StatusMask::none();
+  participant_ = factory->create_participant(options_.domain_id, participant_qos(options_),
+                                             listener_.get(), mask);
+  if (!participant_) {
+    throw std::runtime_error("could not create the DDS participant '" + options_.name +
+                             "' on domain " + std::to_string(options_.domain_id) +
+                             ": is the loopback interface up and the domain's port free?");
+  }
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->set_listener(nullptr);
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+void Participant::on_peer_discovered(PeerCallback callback) {
+  std::lock_guard lock(mutex_);
+  discovered_callback_ = std::move(callback);
+}
+
+void Participant::on_peer_lost(PeerCallback callback) {
+  std::lock_guard lock(mutex_);
+  lost_callback_ = std::move(callback);
+}
+
+void Participant::peer_event(const std::string& peer, bool alive) {
+  PeerCallback callback;
+  {
+    std::lock_guard lock(mutex_);
+    if (alive) {
+      alive_.insert(peer);
+      lost_.erase(peer);
+      callback = discovered_callback_;
+    } else {
+      if (auto it = alive_.find(peer); it != alive_.end()) alive_.erase(it);
+      if (!alive_.contains(peer)) lost_.insert(peer);
+      callback = lost_callback_;
+    }
+  }
+  peers_changed_.notify_all();
+  if (callback) callback(peer);
+}
+
+std::vector<std::string> Participant::alive_peers() const {
+  std::lock_guard lock(mutex_);
+  std::set<std::string> unique(alive_.begin(), alive_.end());
+  return {unique.begin(), unique.end()};
+}
+
+std::vector<std::string> Participant::lost_peers() const {
+  std::lock_guard lock(mutex_);
+  return {lost_.begin(), lost_.end()};
+}
+
+std::vector<std::string> Participant::missing_peers(const std::vector<std::string>& expected) const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> missing;
+  for (const auto& peer : expected) {
+    if (!alive_.contains(peer)) missing.push_back(peer);
+  }
+  return missing;
+}
+
+bool Participant::wait_for_peers(const std::vector<std::string>& expected,
+                                 std::chrono::milliseconds timeout) const {
+  std::unique_lock lock(mutex_);
+  return peers_changed_.wait_for(lock, timeout, [&] {
+    return std::all_of(expected.begin(), expected.end(),
+                       [&](const std::string& peer) { return alive_.contains(peer); });
+  });
+}
+
+dds::Topic* Participant::topic(const std::string& topic_name, dds::TypeSupport type) {
+  std::lock_guard lock(mutex_);
+  if (auto it = topics_.find(topic_name); it != topics_.end()) return it->second;
+  if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("could not register type " + type.get_type_name());
+  }
+  auto* created = participant_->create_topic(topic_name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (!created) throw std::runtime_error("could not create topic " + topic_name);
+  topics_.emplace(topic_name, created);
+  return created;
+}
+
+}  // namespace fourlegs::comms

@@ -1,0 +1,108 @@
+#include <fourlegs/comms/qos.hpp>
+
+namespace fourlegs::comms {
+
+namespace dds = eprosima::fastdds::dds;
+
+namespace {
+
+struct Profile {
+  dds::ReliabilityQosPolicyKind reliability;
+  dds::DurabilityQosPolicyKind durability;
+  int history_depth;
+};
+
+// DESIGN.md: gc/state reliable + transient-local + keep-last 1 (a restarted robot learns the
+// game at once); team/message best-effort keep-last 1 per key (2005 wireless may lose it);
+// sensors and commands reliable in lock-step, best-effort in real time; sim/world
+// best-effort every frame. Events, control and faults are decisions: reliable, never lost.
+Profile profile_of(TopicKind kind, ClockMode mode) {
+  const auto per_frame =
+      mode == ClockMode::Lockstep ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  switch (kind) {
+    case TopicKind::GameState:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+    case TopicKind::GameEvent:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 64};
+    case TopicKind::TeamMessage:
+      return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::Sensors:
+    case TopicKind::Command:
+      return {per_frame, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::World:
+      return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::SimControl:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
+    case TopicKind::NetFaults:
+      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+  }
+  return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+}
+
+template <class Qos>
+void apply(const Profile& profile, Qos& qos) {
+  qos.reliability().kind = profile.reliability;
+  qos.durability().kind = profile.durability;
+  qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = profile.history_depth;
+  qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
+  qos.liveliness().lease_duration = to_dds_duration(kLivelinessLease);
+  // Shared memory and data sharing stay off: every sample crosses the (loopback) UDP
+  // transport, where the fault layer can act on it, and no /dev/shm files are left behind.
+  qos.data_sharing().off();
+}
+
+}  // namespace
+
+eprosima::fastrtps::Duration_t to_dds_duration(std::chrono::milliseconds ms) {
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(ms.count() / 1000),
+                                        static_cast<uint32_t>((ms.count() % 1000) * 1000000));
+}
+
+std::optional<ClockMode> parse_clock_mode(std::string_view text) {
+  if (text == "lockstep") return ClockMode::Lockstep;
+  if (text == "realtime") return ClockMode::Realtime;
+  return std::nullopt;
+}
+
+std::string_view clock_mode_name(ClockMode mode) {
+  return mode == ClockMode::Lockstep ? "lockstep" : "realtime";
+}
+
+dds::DataWriterQos writer_qos(TopicKind kind, ClockMode mode) {
+  dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+  apply(profile_of(kind, mode), qos);
+  qos.liveliness().announcement_period = to_dds_duration(kLivelinessLease / 4);
+  // Camera frames are large; asynchronous publishing fragments them off the caller's thread.
+  if (kind == TopicKind::Sensors) {
+    qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+  }
+  return qos;
+}
+
+dds::DataReaderQos reader_qos(TopicKind kind, ClockMode mode) {
+  dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+  apply(profile_of(kind, mode), qos);
+  return qos;
+}
+
+std::string team_partition(int team_colour) {
+  return team_colour == 0 ? "team_blue" : "team_red";
+}
+
+std::string robot_partition(int team_colour, int player) {
+  return "robot_" + std::string(team_colour == 0 ? "blue" : "red") + "_" + std::to_string(player);
+}
+
+std::vector<std::string> default_partitions(TopicKind kind, std::optional<int> team_colour,
+                                            std::optional<int> player) {
+  if (kind == TopicKind::Sensors) {
+    if (team_colour && player) return {robot_partition(*team_colour, *player)};
+    return {"robot_*"};  // a monitor: every robot's frames
+  }
+  if (kind != TopicKind::TeamMessage) return {};
+  if (team_colour) return {team_partition(*team_colour)};
+  return {team_partition(0), team_partition(1)};
+}
+
+}  // namespace fourlegs::comms

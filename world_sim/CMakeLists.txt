@@ -1,0 +1,7 @@
+add_library(fourlegs_world_sim STATIC src/frame_barrier.cpp)
+target_include_directories(fourlegs_world_sim PUBLIC include)
+target_compile_options(fourlegs_world_sim PRIVATE ${FOURLEGS_WARNINGS})
+
+add_executable(world_sim src/main.cpp)
+target_link_libraries(world_sim PRIVATE fourlegs_world_sim fourlegs_comms fourlegs_league fourlegs_runtime)
+target_compile_options(world_sim PRIVATE ${FOURLEGS_WARNINGS})

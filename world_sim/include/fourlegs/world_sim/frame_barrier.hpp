@@ -1,0 +1,44 @@
+#pragma once
+// Lock-step clock (DESIGN.md "Clock modes"): the simulator publishes frame N and waits until
+// every active robot has answered frame N. A robot that misses the timeout is marked frozen
+// and no longer waited for, until it answers again.
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace fourlegs::world_sim {
+
+class FrameBarrier {
+ public:
+  // robot_count robots with slot indices 0..robot_count-1 (team * 4 + player - 1).
+  explicit FrameBarrier(int slot_count);
+
+  void set_active(int slot, bool active);
+  // Thread-safe; called when a command answering `frame` arrives.
+  void answered(int slot, uint32_t frame);
+  // Waits until every active, non-frozen robot answered `frame`, or the timeout. Robots that
+  // did not answer are frozen; their slots are returned.
+  std::vector<int> wait(uint32_t frame, std::chrono::milliseconds timeout);
+
+  bool frozen(int slot) const;
+  int frozen_count() const;
+
+ private:
+  bool all_answered(uint32_t frame) const;
+
+  struct Slot {
+    bool active = false;
+    bool frozen = false;
+    std::optional<uint32_t> last_answer;
+    uint32_t frozen_at = 0;
+  };
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Slot> slots_;
+};
+
+}  // namespace fourlegs::world_sim

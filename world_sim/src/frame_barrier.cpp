@@ -1,0 +1,58 @@
+#include <fourlegs/world_sim/frame_barrier.hpp>
+
+#include <algorithm>
+
+namespace fourlegs::world_sim {
+
+FrameBarrier::FrameBarrier(int slot_count) : slots_(static_cast<size_t>(slot_count)) {}
+
+void FrameBarrier::set_active(int slot, bool active) {
+  std::lock_guard lock(mutex_);
+  slots_.at(static_cast<size_t>(slot)).active = active;
+  changed_.notify_all();
+}
+
+void FrameBarrier::answered(int slot, uint32_t frame) {
+  if (slot < 0 || slot >= static_cast<int>(slots_.size())) return;
+  {
+    std::lock_guard lock(mutex_);
+    Slot& s = slots_[static_cast<size_t>(slot)];
+    if (!s.last_answer || frame > *s.last_answer) s.last_answer = frame;
+    // A frozen robot rejoins as soon as it answers a frame at or after the one it missed.
+    if (s.frozen && frame >= s.frozen_at) s.frozen = false;
+  }
+  changed_.notify_all();
+}
+
+bool FrameBarrier::all_answered(uint32_t frame) const {
+  return std::all_of(slots_.begin(), slots_.end(), [frame](const Slot& s) {
+    return !s.active || s.frozen || (s.last_answer && *s.last_answer >= frame);
+  });
+}
+
+std::vector<int> FrameBarrier::wait(uint32_t frame, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  if (changed_.wait_for(lock, timeout, [&] { return all_answered(frame); })) return {};
+  std::vector<int> newly_frozen;
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
+    if (s.active && !s.frozen && !(s.last_answer && *s.last_answer >= frame)) {
+      s.frozen = true;
+      s.frozen_at = frame;
+      newly_frozen.push_back(static_cast<int>(i));
+    }
+  }
+  return newly_frozen;
+}
+
+bool FrameBarrier::frozen(int slot) const {
+  std::lock_guard lock(mutex_);
+  return slots_.at(static_cast<size_t>(slot)).frozen;
+}
+
+int FrameBarrier::frozen_count() const {
+  std::lock_guard lock(mutex_);
+  return static_cast<int>(std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.frozen; }));
+}
+
+}  // namespace fourlegs::world_sim
