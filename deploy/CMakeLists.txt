@@ -1,1 +1,5 @@
-# filled in by its component
+add_executable(fourlegs launcher/main.cpp launcher/match.cpp launcher/process.cpp)
+target_link_libraries(fourlegs PRIVATE fourlegs_comms fourlegs_runtime)
+target_compile_options(fourlegs PRIVATE ${FOURLEGS_WARNINGS})
+# The launcher starts its siblings from its own folder: build them with it.
+add_dependencies(fourlegs world_sim game_controller robot_agent)

@@ -1,7 +1,10 @@
 include(GoogleTest)
-# Labels: "unit" runs in seconds with no other process; "multiprocess" starts real
-# processes over real DDS. `ctest -L unit` is the fast loop; CI runs everything.
+# Labels: "unit" runs in seconds within one process; "multiprocess" starts real processes
+# over real DDS. `ctest -L unit` is the fast loop; CI runs everything.
 add_subdirectory(league)
 add_subdirectory(team_comms)
+add_subdirectory(runtime)
+add_subdirectory(world_sim)
+add_subdirectory(game_controller)
 add_subdirectory(integration)
 add_subdirectory(interop)

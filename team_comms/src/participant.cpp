@@ -5,7 +5,13 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <random>
 #include <charconv>
 #include <condition_variable>
 #include <cstdlib>
@@ -82,6 +88,35 @@ int resolve_domain_id(std::optional<int> configured) {
   return 0;
 }
 
+namespace {
+
+// The RTPS well-known port of a participant slot's discovery traffic: 7400 + 250 d + 10 + 2 slot.
+int discovery_port(int domain, uint32_t slot) { return 7400 + 250 * domain + 10 + 2 * static_cast<int>(slot); }
+
+bool loopback_port_free(int port) {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  close(fd);
+  return free;
+}
+
+}  // namespace
+
+int pick_free_domain(uint32_t seed) {
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> domain(1, kMaxDomainId);
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    const int candidate = domain(random);
+    if (loopback_port_free(discovery_port(candidate, 0))) return candidate;
+  }
+  throw std::runtime_error("no free DDS domain found: are many matches running? Pass --domain explicitly");
+}
+
 class Participant::Listener : public dds::DomainParticipantListener {
  public:
   explicit Listener(Participant& owner) : owner_(owner) {}
@@ -112,13 +147,20 @@ Participant::Participant(ParticipantOptions options)
   }
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Only the discovery callbacks are ours; data callbacks belong to each reader.
-  dds::StatusMask mask = dds::StatusMask::none();
-  participant_ = factory->create_participant(options_.domain_id, participant_qos(options_),
-                                             listener_.get(), mask);
+  const dds::StatusMask mask = dds::StatusMask::none();
+  auto qos = participant_qos(options_);
+  // Fast DDS numbers participants per process and never reuses a number, while unicast
+  // discovery only probes slots 0..kMaxParticipantsPerHost-1. So take the lowest slot whose
+  // port is free on this host; if another process wins the race for it, try the next.
+  for (uint32_t slot = 0; slot < kMaxParticipantsPerHost && !participant_; ++slot) {
+    if (!loopback_port_free(discovery_port(options_.domain_id, slot))) continue;
+    qos.wire_protocol().participant_id = static_cast<int32_t>(slot);
+    participant_ = factory->create_participant(options_.domain_id, qos, listener_.get(), mask);
+  }
   if (!participant_) {
     throw std::runtime_error("could not create the DDS participant '" + options_.name +
                              "' on domain " + std::to_string(options_.domain_id) +
-                             ": is the loopback interface up and the domain's port free?");
+                             ": every participant slot is taken or the loopback interface is down");
   }
 }
 

@@ -1,1 +1,6 @@
-# filled in by its component
+add_executable(match_test match_test.cpp)
+target_link_libraries(match_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_options(match_test PRIVATE ${FOURLEGS_WARNINGS})
+target_compile_definitions(match_test PRIVATE FOURLEGS_BIN_DIR="$<TARGET_FILE_DIR:fourlegs>")
+add_dependencies(match_test fourlegs world_sim game_controller robot_agent)
+gtest_discover_tests(match_test TEST_PREFIX "integration." PROPERTIES LABELS multiprocess TIMEOUT 180)

@@ -44,6 +44,9 @@ struct ParticipantOptions {
 // Domain id: explicit value if given, else FOURLEGS_DOMAIN_ID, else 0. Throws
 // std::invalid_argument naming the source when the value is not an integer in 0..232.
 int resolve_domain_id(std::optional<int> configured);
+// A domain id in 1..232 whose first discovery port on loopback is free (no participant is
+// there), so parallel matches and tests never share a domain. Throws when none is found.
+int pick_free_domain(uint32_t seed);
 
 class Participant {
  public:

@@ -1,0 +1,83 @@
+// fourlegs: the match launcher. `fourlegs match [config.yaml]` plays a match with every robot,
+// the simulator and the game controller as separate processes.
+
+#include "match.hpp"
+
+#include <fourlegs/runtime/shell.hpp>
+#include <fourlegs/runtime/shutdown.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+namespace {
+
+using namespace fourlegs;
+
+std::filesystem::path own_bin_dir() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::current_path() : self.parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fourlegs: the 2005 four-legged-league team as a distributed system"};
+  app.require_subcommand(1);
+  auto* match = app.add_subcommand("match", "play a match: simulator, game controller and robots as processes");
+
+  std::string config_path;
+  std::string run_dir;
+  std::optional<int> domain;
+  std::optional<std::string> clock;
+  std::optional<uint32_t> seed;
+  std::optional<std::string> only_team;
+  std::optional<int> robots;
+  std::optional<int> half_secs;
+  std::optional<int> halves;
+  match->add_option("config", config_path, "match config (YAML); defaults to the built-in 4v4 match")
+      ->check(CLI::ExistingFile);
+  match->add_option("--run-dir", run_dir, "where to write logs and results (default runs/<time>-d<domain>)");
+  match->add_option("--domain", domain, "DDS domain id (0-232); default: a free one")->check(CLI::Range(0, 232));
+  match->add_option("--clock", clock, "lockstep or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
+  match->add_option("--seed", seed, "random seed of the match");
+  match->add_option("--team", only_team, "play one team only: blue or red")->check(CLI::IsMember({"blue", "red"}));
+  match->add_option("--robots", robots, "robots per team (1-4)")->check(CLI::Range(1, 4));
+  match->add_option("--half-secs", half_secs, "length of a half in seconds")->check(CLI::Range(1, 3600));
+  match->add_option("--halves", halves, "number of halves (1 or 2)")->check(CLI::Range(1, 2));
+  CLI11_PARSE(app, argc, argv);
+
+  launcher::MatchOptions options;
+  try {
+    options.config = config_path.empty() ? runtime::MatchConfig{} : runtime::load_match_config(config_path);
+    auto& config = options.config;
+    if (domain) config.domain_id = domain;
+    if (clock) config.clock = *clock;
+    if (seed) config.seed = *seed;
+    if (half_secs) config.half_duration_s = *half_secs;
+    if (halves) config.halves = *halves;
+    if (only_team) {
+      std::erase_if(config.teams, [&](const runtime::TeamConfig& team) { return team.colour != *only_team; });
+      if (config.teams.empty()) config.teams.push_back({*only_team, 4, *only_team == "blue" ? "thesis" : "baseline"});
+    }
+    if (robots) {
+      for (auto& team : config.teams) team.robots = *robots;
+    }
+    runtime::check_match_config(config, config_path.empty() ? "command line" : config_path);
+  } catch (const std::exception& e) {
+    std::cerr << "fourlegs match: " << e.what() << "\n";
+    return 2;
+  }
+  options.run_dir = run_dir;
+  options.bin_dir = own_bin_dir();
+
+  runtime::install_shutdown_handlers();
+  spdlog::set_level(spdlog::level::warn);
+  try {
+    return static_cast<int>(launcher::run_match(std::move(options)));
+  } catch (const std::exception& e) {
+    std::cerr << "fourlegs match: " << e.what() << "\n";
+    return 1;
+  }
+}

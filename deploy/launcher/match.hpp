@@ -1,0 +1,24 @@
+#pragma once
+// `fourlegs match`: starts the simulator, the controller and the agents of a match as separate
+// processes, waits until all have discovered each other, runs the game, stops everything and
+// writes the run folder (a log per process, the config used, results.json).
+
+#include <fourlegs/runtime/config.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace fourlegs::launcher {
+
+struct MatchOptions {
+  runtime::MatchConfig config;
+  std::filesystem::path run_dir;     // empty: runs/<time>-d<domain> under the working directory
+  std::filesystem::path bin_dir;     // where world_sim, game_controller and robot_agent live
+};
+
+enum class MatchOutcome { Finished = 0, Failed = 1, Interrupted = 130 };
+
+// Runs the whole match; progress goes to stdout, the details to the run folder.
+MatchOutcome run_match(MatchOptions options);
+
+}  // namespace fourlegs::launcher

@@ -1,0 +1,53 @@
+#pragma once
+// Child processes of a match: started with their output filed in the run folder, watched,
+// and stopped (SIGTERM, then SIGKILL after a grace period) so nothing is left behind.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fourlegs::launcher {
+
+struct ExitInfo {
+  int code = 0;     // exit code, when it exited
+  int signal = 0;   // the signal that ended it, or 0
+  std::string describe() const;
+  bool clean() const { return signal == 0 && code == 0; }
+};
+
+// Exit code of a child whose exec failed: the program could not be started at all.
+inline constexpr int kExecFailedCode = 127;
+
+class ChildProcess {
+ public:
+  ChildProcess(std::string name, std::vector<std::string> argv, std::string log_path);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  // Forks and execs; throws std::runtime_error if fork fails.
+  void start();
+  // Non-blocking: has it exited? Reaps it if so.
+  bool poll();
+  void signal(int sig) const;
+  // SIGTERM, wait up to `grace`, then SIGKILL. Returns true when it stopped within grace.
+  bool stop(std::chrono::milliseconds grace);
+
+  const std::string& name() const { return name_; }
+  const std::string& log_path() const { return log_path_; }
+  pid_t pid() const { return pid_; }
+  bool running() const { return pid_ > 0 && !exit_; }
+  const std::optional<ExitInfo>& exit_info() const { return exit_; }
+
+ private:
+  std::string name_;
+  std::vector<std::string> argv_;
+  std::string log_path_;
+  pid_t pid_ = -1;
+  std::optional<ExitInfo> exit_;
+};
+
+}  // namespace fourlegs::launcher

@@ -1,0 +1,268 @@
+// Multi-process tests: the launcher plays short matches with every process separate, over
+// real Fast DDS on loopback. Every check reads what the processes report (results.json and
+// their status files), never their log text.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+
+const fs::path kBin = FOURLEGS_BIN_DIR;
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "fourlegs-test-XXXXXX").string();
+    path_ = mkdtemp(pattern.data());
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct Spawned {
+  pid_t pid = -1;
+  // Waits up to `timeout`; returns the wait status, or kills it and fails the test.
+  int wait(std::chrono::seconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    int status = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (waitpid(pid, &status, WNOHANG) == pid) return status;
+      std::this_thread::sleep_for(10ms);
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    ADD_FAILURE() << "process " << pid << " did not finish within " << timeout.count() << " s";
+    return -1;
+  }
+};
+
+Spawned spawn(const std::vector<std::string>& argv, const fs::path& output) {
+  std::vector<std::string> copy = argv;
+  std::vector<char*> args;
+  for (auto& arg : copy) args.push_back(arg.data());
+  args.push_back(nullptr);
+  Spawned spawned;
+  spawned.pid = fork();
+  if (spawned.pid == 0) {
+    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  return spawned;
+}
+
+int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+
+json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return json::parse(in, nullptr, false);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The processes whose command line mentions `marker` (our temp folder): none may outlive a test.
+std::vector<pid_t> processes_mentioning(const std::string& marker) {
+  std::vector<pid_t> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_text(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(marker) != std::string::npos) found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+std::set<std::string> shm_files() {
+  std::set<std::string> files;
+  for (const auto& entry : fs::directory_iterator("/dev/shm")) files.insert(entry.path().filename());
+  return files;
+}
+
+fs::path write_config(const fs::path& dir, const std::string& yaml) {
+  const fs::path path = dir / "match.yaml";
+  std::ofstream(path) << yaml;
+  return path;
+}
+
+std::vector<std::string> match_command(const fs::path& config, const fs::path& run_dir) {
+  return {(kBin / "fourlegs").string(), "match", config.string(), "--run-dir", run_dir.string()};
+}
+
+TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
+  TempDir temp;
+  const auto shm_before = shm_files();
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 4}, red: {robots: 4}}\n"
+                                   "game: {half_duration_s: 4, halves: 2, initial_s: 1, ready_s: 1, set_s: 1}\n");
+  const fs::path run = temp.path() / "run";
+  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+
+  const json results = read_json(run / "results.json");
+  ASSERT_TRUE(results.is_object());
+  EXPECT_EQ(results["outcome"], "finished");
+  EXPECT_TRUE(results["failures"].empty()) << results["failures"].dump();
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  EXPECT_GT(results["discovery_s"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(run / "config.yaml"));
+  ASSERT_EQ(results["processes"].size(), 10u);
+
+  for (const std::string colour : {"blue", "red"}) {
+    for (int player = 1; player <= 4; ++player) {
+      const std::string name = "robot_agent/" + colour + "/" + std::to_string(player);
+      SCOPED_TRACE(name);
+      const json& process = results["processes"][name];
+      EXPECT_EQ(process["exit_code"], 0);
+      EXPECT_TRUE(fs::exists(process["log"].get<std::string>()));
+      const json& status = process["status"];
+      ASSERT_TRUE(status.is_object());
+      EXPECT_GT(status["game_states_received"].get<int>(), 0);
+      EXPECT_EQ(status["last_game_state"], 4) << "the agent saw the game finish";
+      EXPECT_GT(status["frames"].get<int>(), 0);
+      EXPECT_EQ(status["commands_sent"], status["frames"]) << "every frame answered";
+      for (int mate = 1; mate <= 4; ++mate) {
+        if (mate == player) continue;
+        EXPECT_GT(status["teammates_heard"].value(std::to_string(mate), 0), 0) << "teammate " << mate;
+      }
+      EXPECT_EQ(status["teammates_heard"].count(std::to_string(player)), 0u) << "its own messages are not counted";
+      EXPECT_EQ(status["team_messages_rejected"], 0);
+    }
+  }
+  const json& sim = results["processes"]["world_sim"]["status"];
+  EXPECT_GT(sim["frame"].get<int>(), 300);
+  EXPECT_EQ(sim["frozen_events"], 0);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+  EXPECT_EQ(shm_files(), shm_before) << "a process left shared-memory files behind";
+}
+
+TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(60s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["clock"], "realtime");
+  EXPECT_EQ(results["seed"], 5);
+  ASSERT_EQ(results["processes"].size(), 4u);
+  EXPECT_TRUE(results["processes"].contains("robot_agent/red/2"));
+  EXPECT_EQ(results["processes"]["robot_agent/red/1"]["status"]["teammates_heard"].value("2", 0) > 0, true);
+}
+
+TEST(Match, ACrashedAgentIsNamedAndTheLauncherFails) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "game: {half_duration_s: 60, halves: 1}\nteams: {blue: {robots: 2}, red: {robots: 2}}\n");
+  const fs::path run = temp.path() / "run";
+  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  // Wait until the agent is up, then kill it the hard way.
+  const std::string victim = "--team red --player 2 --config " + (run / "config.yaml").string();
+  std::vector<pid_t> pids;
+  for (int i = 0; i < 500 && pids.empty(); ++i) {
+    std::this_thread::sleep_for(20ms);
+    pids = processes_mentioning(victim);
+  }
+  ASSERT_EQ(pids.size(), 1u);
+  std::this_thread::sleep_for(1s);
+  kill(pids[0], SIGKILL);
+  EXPECT_EQ(exit_code(launcher.wait(30s)), 1);
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["outcome"], "failed");
+  ASSERT_FALSE(results["failures"].empty());
+  EXPECT_NE(results["failures"][0].get<std::string>().find("robot_agent/red/2 was killed by signal 9"),
+            std::string::npos)
+      << results["failures"].dump();
+  EXPECT_EQ(results["processes"]["robot_agent/red/2"]["signal"], 9);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+TEST(Match, InterruptStopsEverythingAndLeavesNothingBehind) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "game: {half_duration_s: 600, halves: 2}\n");
+  const fs::path run = temp.path() / "run";
+  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  for (int i = 0; i < 500 && !fs::exists(run / "world_sim.status.json"); ++i) std::this_thread::sleep_for(20ms);
+  std::this_thread::sleep_for(1s);
+  kill(launcher.pid, SIGINT);
+  EXPECT_EQ(exit_code(launcher.wait(15s)), 130);
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["outcome"], "interrupted");
+  for (const auto& [name, process] : results["processes"].items()) {
+    EXPECT_EQ(process["signal"], 0) << name << " had to be killed";
+  }
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+TEST(Match, BadConfigIsRejectedBeforeAnythingStarts) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "teams: {blue: {robots: 9}}\n");
+  auto launcher = spawn(match_command(config, temp.path() / "run"), temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
+  EXPECT_NE(read_text(temp.path() / "out.txt").find("teams.blue.robots"), std::string::npos);
+  EXPECT_FALSE(fs::exists(temp.path() / "run"));
+}
+
+TEST(ProcessShell, EachProcessExitsWithinASecondOfSigterm) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");
+  const std::vector<std::vector<std::string>> commands{
+      {(kBin / "world_sim").string()},
+      {(kBin / "game_controller").string()},
+      {(kBin / "robot_agent").string(), "--team", "blue", "--player", "3"}};
+  for (auto command : commands) {
+    SCOPED_TRACE(command[0]);
+    // A domain of its own, so this never joins another test's match.
+    const int domain = 150 + static_cast<int>(getpid() % 60);
+    command.insert(command.end(), {"--config", config.string(), "--domain", std::to_string(domain),
+                                   "--status-file", (temp.path() / "status.json").string()});
+    auto process = spawn(command, temp.path() / "out.txt");
+    for (int i = 0; i < 250 && !fs::exists(temp.path() / "status.json"); ++i) std::this_thread::sleep_for(20ms);
+    ASSERT_TRUE(fs::exists(temp.path() / "status.json")) << read_text(temp.path() / "out.txt");
+    const auto start = std::chrono::steady_clock::now();
+    kill(process.pid, SIGTERM);
+    EXPECT_EQ(exit_code(process.wait(5s)), 0);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
+    fs::remove(temp.path() / "status.json");
+  }
+}
+
+TEST(ProcessShell, BadArgumentsAndConfigGetAClearErrorAndExitCode) {
+  TempDir temp;
+  const auto bad = write_config(temp.path(), "sim: {frame_timeout: 5}\n");
+  auto process = spawn({(kBin / "world_sim").string(), "--config", bad.string()}, temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(process.wait(10s)), 2);
+  EXPECT_NE(read_text(temp.path() / "out.txt").find("sim.frame_timeout"), std::string::npos);
+
+  auto agent = spawn({(kBin / "robot_agent").string(), "--team", "green", "--player", "1"}, temp.path() / "out.txt");
+  EXPECT_NE(exit_code(agent.wait(10s)), 0);
+  EXPECT_NE(read_text(temp.path() / "out.txt").find("--team"), std::string::npos);
+}
+
+}  // namespace

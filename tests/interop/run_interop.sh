@@ -1,0 +1,113 @@
+#!/usr/bin/env bash
+# interop.cyclone_reads_match: the launcher runs a short match (Fast DDS) while the Cyclone DDS
+# reader listens in on gc/state and team/message and checks what it reads. Passes when both
+# the reader and the launcher exit 0.
+#
+# usage: run_interop.sh BIN_DIR INTEROP_READER
+#   BIN_DIR         folder of the built executables (the launcher `fourlegs` and its processes)
+#   INTEROP_READER  the fourlegs_interop_reader executable
+set -euo pipefail
+
+if [[ $# -ne 2 ]]; then
+  echo "usage: $0 BIN_DIR INTEROP_READER" >&2
+  exit 2
+fi
+bin_dir=$1
+reader=$2
+launcher=$bin_dir/fourlegs
+
+readonly half_secs=8
+readonly players=4              # 2 per team, as in the config below
+readonly reader_timeout_s=30
+readonly launcher_timeout_s=60  # after the reader is done; the test's TIMEOUT is 120
+
+for program in "$launcher" "$reader"; do
+  if [[ ! -x $program ]]; then
+    echo "interop: $program is missing or not executable: build it first" >&2
+    exit 1
+  fi
+done
+
+# A random domain per run, so parallel tests and matches never cross.
+domain=$((100 + RANDOM % 101))
+work_dir=$(mktemp -d "${TMPDIR:-/tmp}/fourlegs-interop.XXXXXX")
+launcher_pid=
+reader_pid=
+
+# Stops the reader, then the launcher's process group (it and whatever it started), and
+# removes the temp dir.
+cleanup() {
+  local status=$?
+  if [[ -n $reader_pid ]]; then
+    kill -TERM "$reader_pid" 2>/dev/null || true
+  fi
+  if [[ -n $launcher_pid ]]; then
+    kill -TERM -- "-$launcher_pid" 2>/dev/null || true
+    for _ in $(seq 50); do
+      kill -0 -- "-$launcher_pid" 2>/dev/null || break
+      sleep 0.1
+    done
+    kill -KILL -- "-$launcher_pid" 2>/dev/null || true
+  fi
+  if [[ -n $reader_pid ]]; then
+    wait "$reader_pid" 2>/dev/null || true
+  fi
+  rm -rf "$work_dir"
+  exit "$status"
+}
+trap cleanup EXIT
+trap 'exit 143' TERM
+trap 'exit 130' INT
+
+show_logs() {
+  echo "--- launcher output" >&2
+  tail -n 40 "$work_dir/launcher.log" >&2 || true
+  local log
+  while IFS= read -r -d '' log; do
+    echo "--- ${log#"$work_dir/"}" >&2
+    tail -n 20 "$log" >&2 || true
+  done < <(find "$work_dir/run" -type f -name '*.log' -print0 2>/dev/null)
+}
+
+cat >"$work_dir/match.yaml" <<EOF
+teams:
+  blue: {robots: 2}
+  red: {robots: 2}
+game: {half_duration_s: $half_secs, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}
+EOF
+
+echo "interop: domain $domain, work dir $work_dir"
+# The reader starts first: in lock-step the simulator runs many times faster than real time,
+# so the match may last only a few wall-clock seconds once every robot is connected. Its own
+# participant is up in milliseconds; it then discovers the match's participants as they appear.
+"$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
+  --half-secs "$half_secs" --expect-placeholder &
+reader_pid=$!
+
+# setsid: the launcher leads its own process group, so cleanup can stop all it started.
+setsid "$launcher" match "$work_dir/match.yaml" --domain "$domain" --run-dir "$work_dir/run" \
+  >"$work_dir/launcher.log" 2>&1 &
+launcher_pid=$!
+
+reader_status=0
+wait "$reader_pid" || reader_status=$?
+reader_pid=
+
+launcher_status=0
+for _ in $(seq $((launcher_timeout_s * 10))); do
+  kill -0 "$launcher_pid" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$launcher_pid" 2>/dev/null; then
+  echo "interop: the launcher did not finish the match within ${launcher_timeout_s} s" >&2
+  launcher_status=124
+else
+  wait "$launcher_pid" || launcher_status=$?
+fi
+
+if [[ $reader_status -ne 0 || $launcher_status -ne 0 ]]; then
+  echo "interop: FAILED: reader exit $reader_status, launcher exit $launcher_status" >&2
+  show_logs
+  exit 1
+fi
+echo "interop: passed: the Cyclone DDS reader read the match, the launcher finished it"

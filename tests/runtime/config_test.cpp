@@ -1,0 +1,87 @@
+// The match config: defaults, overrides, and errors that name the file, the key and the fix.
+
+#include <fourlegs/runtime/config.hpp>
+#include <fourlegs/runtime/shell.hpp>
+
+#include <gtest/gtest.h>
+
+namespace fourlegs::runtime {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_match_config(yaml, "match.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MatchConfig, EmptyFileGivesTheDefault4v4Match) {
+  const auto config = parse_match_config("", "match.yaml");
+  EXPECT_EQ(config.clock, "lockstep");
+  ASSERT_EQ(config.teams.size(), 2u);
+  EXPECT_EQ(config.teams[0].robots, 4);
+  EXPECT_EQ(config.half_duration_s, 600);
+  EXPECT_EQ(config.halves, 2);
+  EXPECT_FALSE(config.domain_id);
+}
+
+TEST(MatchConfig, FileOverridesWhatItNames) {
+  const auto config = parse_match_config(
+      "match: {domain_id: 12, clock: realtime, seed: 9}\n"
+      "teams:\n  red: {robots: 2}\n"
+      "game: {half_duration_s: 30, halves: 1}\n"
+      "sim: {frame_timeout_ms: 500}\n",
+      "match.yaml");
+  EXPECT_EQ(config.domain_id, 12);
+  EXPECT_EQ(config.clock, "realtime");
+  EXPECT_EQ(config.seed, 9u);
+  ASSERT_EQ(config.teams.size(), 1u);
+  EXPECT_EQ(config.teams[0].colour, "red");
+  EXPECT_EQ(config.teams[0].robots, 2);
+  EXPECT_EQ(config.teams[0].behaviour, "baseline");
+  EXPECT_EQ(config.half_duration_s, 30);
+  EXPECT_EQ(config.frame_timeout_ms, 500);
+}
+
+TEST(MatchConfig, UnknownKeyIsAnErrorNamingTheKnownOnes) {
+  const auto error = error_of("game: {half_duration: 30}\n");
+  EXPECT_NE(error.find("match.yaml"), std::string::npos) << error;
+  EXPECT_NE(error.find("game.half_duration"), std::string::npos) << error;
+  EXPECT_NE(error.find("half_duration_s"), std::string::npos) << error;
+}
+
+TEST(MatchConfig, BadValuesNameTheKeyAndTheRange) {
+  EXPECT_NE(error_of("teams: {blue: {robots: 7}}").find("teams.blue.robots"), std::string::npos);
+  EXPECT_NE(error_of("teams: {green: {robots: 2}}").find("blue or red"), std::string::npos);
+  EXPECT_NE(error_of("match: {clock: fast}").find("lockstep or realtime"), std::string::npos);
+  EXPECT_NE(error_of("match: {domain_id: 500}").find("0 to 232"), std::string::npos);
+  EXPECT_NE(error_of("game: {halves: many}").find("expected an integer"), std::string::npos);
+}
+
+TEST(MatchConfig, BrokenYamlReportsLineAndColumn) {
+  const auto error = error_of("game:\n  halves: [1,\n");
+  EXPECT_NE(error.find("line"), std::string::npos) << error;
+}
+
+TEST(MatchConfig, RoundTripsThroughYaml) {
+  auto config = parse_match_config("match: {domain_id: 3, seed: 4}\nteams: {blue: {robots: 3}}\n", "a.yaml");
+  const auto again = parse_match_config(to_yaml(config), "b.yaml");
+  EXPECT_EQ(again.domain_id, 3);
+  EXPECT_EQ(again.seed, 4u);
+  ASSERT_EQ(again.teams.size(), 1u);
+  EXPECT_EQ(again.teams[0].robots, 3);
+}
+
+TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {
+  auto config = parse_match_config("teams: {blue: {robots: 2}, red: {robots: 1}}", "m.yaml");
+  const std::vector<std::string> expected{"world_sim", "game_controller", "robot_agent/blue/1",
+                                          "robot_agent/blue/2", "robot_agent/red/1"};
+  EXPECT_EQ(match_processes(config), expected);
+  EXPECT_EQ(peers_of(config, "robot_agent/blue/2").size(), 4u);
+  EXPECT_EQ(file_stem("robot_agent/red/1"), "robot_agent_red_1");
+}
+
+}  // namespace
+}  // namespace fourlegs::runtime

@@ -1,0 +1,187 @@
+// team_comms over real Fast DDS on loopback: QoS in effect, partitions, validation drops and
+// counts, peer discovery and loss, domain id resolution.
+
+#include "dds_fixture.hpp"
+
+#include <fourlegs/comms/qos.hpp>
+
+#include <cstdlib>
+#include <limits>
+
+namespace fourlegs::comms {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::eventually;
+using testing::game_state;
+using testing::sensor_frame;
+using testing::team_message;
+using testing::test_domain;
+
+namespace dds = eprosima::fastdds::dds;
+
+ParticipantOptions options(const std::string& name) { return {.domain_id = test_domain(), .name = name}; }
+
+TEST(Qos, EveryTopicHasItsProfile) {
+  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).history().depth, 1);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(reader_qos(TopicKind::Command, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Lockstep).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).liveliness().kind, dds::AUTOMATIC_LIVELINESS_QOS);
+}
+
+TEST(Qos, TheWriterCarriesTheProfile) {
+  Participant participant(options("qos"));
+  Writer<GameState> writer(participant);
+  const auto qos = writer.raw()->get_qos();
+  EXPECT_EQ(qos.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(qos.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(qos.history().depth, 1);
+}
+
+// Transient-local keep-last 1: a robot that starts late learns the current game at once,
+// and only the current game.
+TEST(Qos, LateGameStateReaderGetsTheLastStateOnly) {
+  Participant controller(options("controller"));
+  Writer<GameState> writer(controller);
+  for (uint32_t revision = 1; revision <= 3; ++revision) ASSERT_TRUE(writer.write(game_state(revision)));
+
+  Participant robot(options("late robot"));
+  Reader<GameState> reader(robot);
+  const auto first = reader.wait(5000ms);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->revision(), 3u);
+  EXPECT_FALSE(reader.wait(300ms)) << "keep-last 1 must not replay older states";
+}
+
+TEST(Qos, TeamMessagesStayInTheirTeamsPartition) {
+  Participant blue_robot(options("blue"));
+  Participant red_robot(options("red"));
+  Participant referee(options("referee"));
+  Writer<TeamMessage> blue_out(blue_robot, {.team = 0});
+  Reader<TeamMessage> blue_in(blue_robot, {.team = 0});
+  Reader<TeamMessage> red_in(red_robot, {.team = 1});
+  Reader<TeamMessage> both(referee);  // no team: both partitions
+  // Best-effort: a sample sent before both ends have matched is simply lost, so wait for both.
+  ASSERT_TRUE(eventually([&] {
+    return blue_out.matched_readers() == 2 && blue_in.matched_writers() == 1 && both.matched_writers() == 1;
+  }));
+
+  ASSERT_TRUE(blue_out.write(team_message(0, 2)));
+  const auto heard = blue_in.wait(3000ms);
+  ASSERT_TRUE(heard);
+  EXPECT_EQ(heard->player(), 2);
+  EXPECT_TRUE(both.wait(3000ms));
+  EXPECT_FALSE(red_in.wait(300ms)) << "red must never hear blue's team messages";
+  EXPECT_EQ(red_in.matched_writers(), 0u);
+}
+
+TEST(Qos, EachRobotReceivesOnlyItsOwnSensorFrames) {
+  Participant sim(options("sim"));
+  Participant robot(options("blue 2"));
+  Writer<SensorFrame> to_blue_1(sim, {.team = 0, .player = 1});
+  Writer<SensorFrame> to_blue_2(sim, {.team = 0, .player = 2});
+  Reader<SensorFrame> blue_2(robot, {.team = 0, .player = 2});
+  ASSERT_TRUE(eventually([&] { return blue_2.matched_writers() == 1 && to_blue_2.matched_readers() == 1; }));
+  EXPECT_EQ(to_blue_1.matched_readers(), 0u);
+  ASSERT_TRUE(to_blue_2.write(sensor_frame(0, 2)));
+  const auto frame = blue_2.wait(3000ms);
+  ASSERT_TRUE(frame);
+  EXPECT_EQ(frame->player(), 2);
+  EXPECT_EQ(frame->image_yuv422().size(), CAMERA_IMAGE_BYTES);
+}
+
+TEST(Validation, ReaderDropsAndCountsInvalidSamples) {
+  Participant broken_peer(options("broken"));
+  Participant robot(options("robot"));
+  Writer<TeamMessage> out(broken_peer, {.team = 0});
+  out.set_validate_outgoing(false);  // act like a peer that sends garbage
+  Reader<TeamMessage> in(robot, {.team = 0});
+  ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
+
+  auto nan_pose = team_message(0, 2);
+  nan_pose.self().pose().heading_deg(std::numeric_limits<float>::quiet_NaN());
+  ASSERT_TRUE(out.write(nan_pose));
+  ASSERT_TRUE(eventually([&] { return in.counters().rejected.load() == 1; }));
+  // Keyed per player, so each bad sample is a separate instance and cannot replace another.
+  ASSERT_TRUE(out.write(team_message(0, 9)));
+  ASSERT_TRUE(eventually([&] { return in.counters().rejected.load() == 2; }));
+  EXPECT_FALSE(in.wait(200ms)) << "an invalid sample reached the process";
+
+  ASSERT_TRUE(out.write(team_message(0, 3)));
+  const auto valid = in.wait(3000ms);
+  ASSERT_TRUE(valid);
+  EXPECT_EQ(valid->player(), 3);
+  EXPECT_EQ(in.counters().received.load(), 1u);
+  EXPECT_EQ(in.counters().rejected.load(), 2u);
+}
+
+TEST(Validation, ReaderDropsWrongSizedImages) {
+  Participant sim(options("sim"));
+  Participant robot(options("robot"));
+  Writer<SensorFrame> out(sim, {.team = 1, .player = 4});
+  out.set_validate_outgoing(false);
+  Reader<SensorFrame> in(robot, {.team = 1, .player = 4});
+  ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
+  auto frame = sensor_frame(1, 4);
+  frame.image_yuv422().resize(1000);
+  ASSERT_TRUE(out.write(frame));
+  ASSERT_TRUE(eventually([&] { return in.counters().rejected.load() == 1; }));
+  EXPECT_EQ(in.counters().received.load(), 0u);
+}
+
+TEST(Validation, WriterRefusesToSendInvalidSamples) {
+  Participant participant(options("careful"));
+  Writer<TeamMessage> out(participant, {.team = 1});
+  EXPECT_FALSE(out.write(team_message(1, 0)));
+  EXPECT_EQ(out.counters().rejected.load(), 1u);
+  EXPECT_EQ(out.counters().sent.load(), 0u);
+  EXPECT_TRUE(out.write(team_message(1, 1)));
+  EXPECT_EQ(out.counters().sent.load(), 1u);
+}
+
+TEST(Peers, DiscoveryAndLossAreReportedByName) {
+  Participant watcher(options("watcher"));
+  std::atomic<int> lost_calls{0};
+  watcher.on_peer_lost([&](const std::string& peer) {
+    if (peer == "robot_agent/red/3") ++lost_calls;
+  });
+  {
+    Participant robot(options("robot_agent/red/3"));
+    ASSERT_TRUE(watcher.wait_for_peers({"robot_agent/red/3"}, 5000ms));
+    EXPECT_TRUE(watcher.missing_peers({"robot_agent/red/3", "world_sim"}) == std::vector<std::string>{"world_sim"});
+  }
+  ASSERT_TRUE(eventually([&] { return lost_calls.load() == 1; }, 3000ms));
+  EXPECT_EQ(watcher.lost_peers(), std::vector<std::string>{"robot_agent/red/3"});
+  EXPECT_TRUE(watcher.alive_peers().empty());
+}
+
+TEST(Domain, ResolvedFromConfigThenEnvironment) {
+  ::unsetenv("FOURLEGS_DOMAIN_ID");
+  EXPECT_EQ(resolve_domain_id(std::nullopt), 0);
+  EXPECT_EQ(resolve_domain_id(17), 17);
+  ::setenv("FOURLEGS_DOMAIN_ID", "42", 1);
+  EXPECT_EQ(resolve_domain_id(std::nullopt), 42);
+  EXPECT_EQ(resolve_domain_id(17), 17);
+  ::setenv("FOURLEGS_DOMAIN_ID", "forty", 1);
+  EXPECT_THROW(resolve_domain_id(std::nullopt), std::invalid_argument);
+  ::setenv("FOURLEGS_DOMAIN_ID", "233", 1);
+  EXPECT_THROW(resolve_domain_id(std::nullopt), std::invalid_argument);
+  ::unsetenv("FOURLEGS_DOMAIN_ID");
+  EXPECT_THROW(resolve_domain_id(-1), std::invalid_argument);
+}
+
+TEST(Domain, PickedDomainIsFreeAndInRange) {
+  const int domain = pick_free_domain(7);
+  EXPECT_GE(domain, 1);
+  EXPECT_LE(domain, kMaxDomainId);
+  Participant occupant({.domain_id = domain, .name = "occupant"});
+  // The same seed would pick the same domain first; it is now taken, so another comes back.
+  EXPECT_NE(pick_free_domain(7), domain);
+}
+
+}  // namespace
+}  // namespace fourlegs::comms

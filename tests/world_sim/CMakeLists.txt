@@ -1,0 +1,4 @@
+add_executable(world_sim_test frame_barrier_test.cpp)
+target_link_libraries(world_sim_test PRIVATE fourlegs_world_sim GTest::gtest_main)
+target_compile_options(world_sim_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(world_sim_test TEST_PREFIX "world_sim." PROPERTIES LABELS unit)

@@ -1,0 +1,70 @@
+// The lock-step barrier: waits for every active robot, freezes the silent, and takes a frozen
+// robot back when it answers again.
+
+#include <fourlegs/world_sim/frame_barrier.hpp>
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+namespace fourlegs::world_sim {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(FrameBarrier, ReturnsAtOnceWhenEveryActiveRobotAnswered) {
+  FrameBarrier barrier(8);
+  barrier.set_active(0, true);
+  barrier.set_active(5, true);
+  barrier.answered(0, 3);
+  barrier.answered(5, 3);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(barrier.wait(3, 2000ms).empty());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+}
+
+TEST(FrameBarrier, WaitsForALateAnswer) {
+  FrameBarrier barrier(2);
+  barrier.set_active(1, true);
+  std::thread robot([&] {
+    std::this_thread::sleep_for(50ms);
+    barrier.answered(1, 0);
+  });
+  EXPECT_TRUE(barrier.wait(0, 5000ms).empty());
+  robot.join();
+  EXPECT_FALSE(barrier.frozen(1));
+}
+
+TEST(FrameBarrier, FreezesTheSilentAndStopsWaitingForThem) {
+  FrameBarrier barrier(3);
+  barrier.set_active(0, true);
+  barrier.set_active(2, true);
+  barrier.answered(0, 10);
+  EXPECT_EQ(barrier.wait(10, 20ms), std::vector<int>{2});
+  EXPECT_TRUE(barrier.frozen(2));
+  EXPECT_EQ(barrier.frozen_count(), 1);
+  barrier.answered(0, 11);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(barrier.wait(11, 2000ms).empty()) << "a frozen robot is not waited for";
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+}
+
+TEST(FrameBarrier, AFrozenRobotRejoinsWhenItAnswers) {
+  FrameBarrier barrier(1);
+  barrier.set_active(0, true);
+  EXPECT_EQ(barrier.wait(4, 10ms).size(), 1u);
+  barrier.answered(0, 3);  // an answer to an older frame does not count
+  EXPECT_TRUE(barrier.frozen(0));
+  barrier.answered(0, 4);
+  EXPECT_FALSE(barrier.frozen(0));
+}
+
+TEST(FrameBarrier, InactiveRobotsAndBadSlotsAreIgnored) {
+  FrameBarrier barrier(2);
+  barrier.answered(7, 1);  // no such slot: ignored, not a crash
+  barrier.answered(-1, 1);
+  EXPECT_TRUE(barrier.wait(1, 10ms).empty());
+}
+
+}  // namespace
+}  // namespace fourlegs::world_sim
