@@ -121,6 +121,7 @@ class GameController {
         {"peers_alive", participant_.alive_peers()},
         {"peers_missing", participant_.missing_peers(expected_peers_)},
         {"peers_lost", participant_.lost_peers()},
+        {"memory", runtime::memory_usage()},
         {"team_messages_heard", heard_},
         {"team_messages_rejected", team_messages_.counters().rejected.load()},
     });

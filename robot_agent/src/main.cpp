@@ -122,6 +122,7 @@ class RobotAgent {
         {"peers_alive", participant_.alive_peers()},
         {"peers_missing", participant_.missing_peers(expected_peers_)},
         {"peers_lost", participant_.lost_peers()},
+        {"memory", runtime::memory_usage()},
     });
   }
 

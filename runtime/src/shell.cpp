@@ -52,6 +52,18 @@ std::vector<std::string> peers_of(const MatchConfig& config, const std::string& 
   return peers;
 }
 
+nlohmann::json memory_usage() {
+  std::ifstream status("/proc/self/status");
+  nlohmann::json usage = {{"rss_kb", 0}, {"peak_rss_kb", 0}};
+  std::string key;
+  long value = 0;
+  while (status >> key) {
+    if (key == "VmRSS:" && status >> value) usage["rss_kb"] = value;
+    else if (key == "VmHWM:" && status >> value) usage["peak_rss_kb"] = value;
+  }
+  return usage;
+}
+
 void write_status_file(const std::string& path, const nlohmann::json& status) {
   if (path.empty()) return;
   const std::string temp = path + ".tmp";

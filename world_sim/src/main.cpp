@@ -201,6 +201,7 @@ class WorldSim {
         {"peers_alive", participant_.alive_peers()},
         {"peers_missing", participant_.missing_peers(expected_peers_)},
         {"peers_lost", participant_.lost_peers()},
+        {"memory", runtime::memory_usage()},
         {"frozen_events", frozen_events_},
         {"frozen_now", barrier_.frozen_count()},
         {"sensors", {{"sent", sensors_sent}}},

@@ -38,6 +38,10 @@ std::vector<std::string> match_processes(const MatchConfig& config);
 // The processes of the match other than `self`: whom `self` must discover.
 std::vector<std::string> peers_of(const MatchConfig& config, const std::string& self);
 
+// Resident memory of this process (VmRSS and its peak VmHWM from /proc/self/status), in kB,
+// as a JSON object for status files.
+nlohmann::json memory_usage();
+
 // Written atomically (temp file + rename), so the launcher never reads half a file.
 void write_status_file(const std::string& path, const nlohmann::json& status);
 

@@ -1,0 +1,5 @@
+# Benchmarks print figures; they are run by hand (see README), not by ctest.
+add_executable(match_bench match_bench.cpp)
+target_link_libraries(match_bench PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(match_bench PRIVATE ${FOURLEGS_WARNINGS})
+add_dependencies(match_bench fourlegs)

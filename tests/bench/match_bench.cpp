@@ -1,0 +1,84 @@
+// match_bench: plays N short 4 v 4 matches through the launcher and prints the foundation's
+// figures: time from launch until every process has discovered the others (target < 2 s for
+// 10 processes), resident memory per agent, and lock-step frame rate.
+//
+//   build/bin/match_bench [matches=5] [half_secs=5]
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const auto index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
+  return values[index];
+}
+
+void print_row(const std::string& name, const std::vector<double>& values, const std::string& unit) {
+  std::printf("%-34s median %9.3f  p90 %9.3f  max %9.3f %s  (n=%zu)\n", name.c_str(), percentile(values, 0.5),
+              percentile(values, 0.9), percentile(values, 1.0), unit.c_str(), values.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int matches = argc > 1 ? std::atoi(argv[1]) : 5;
+  const int half_secs = argc > 2 ? std::atoi(argv[2]) : 5;
+  if (matches < 1 || half_secs < 1) {
+    std::cerr << "usage: match_bench [matches >= 1] [half_secs >= 1]\n";
+    return 2;
+  }
+  const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
+  const fs::path work = fs::temp_directory_path() / ("fourlegs-bench-" + std::to_string(getpid()));
+  fs::create_directories(work);
+
+  std::vector<double> discovery_s, wall_s, fps, agent_rss_mb, agent_peak_mb, sim_peak_mb;
+  for (int i = 0; i < matches; ++i) {
+    const fs::path run = work / ("run" + std::to_string(i));
+    const std::string command = (bin / "fourlegs").string() + " match " + " --half-secs " +
+                                std::to_string(half_secs) + " --halves 1 --seed " + std::to_string(i + 1) +
+                                " --run-dir " + run.string() + " > " + (work / "out.txt").string() + " 2>&1";
+    if (std::system(command.c_str()) != 0) {
+      std::cerr << "match " << i << " failed; see " << run << "\n";
+      return 1;
+    }
+    std::ifstream in(run / "results.json");
+    const auto results = nlohmann::json::parse(in);
+    discovery_s.push_back(results["discovery_s"].get<double>());
+    wall_s.push_back(results["wall_s"].get<double>());
+    for (const auto& [name, process] : results["processes"].items()) {
+      const auto& memory = process["status"]["memory"];
+      if (name.rfind("robot_agent/", 0) == 0) {
+        agent_rss_mb.push_back(memory["rss_kb"].get<double>() / 1024.0);
+        agent_peak_mb.push_back(memory["peak_rss_kb"].get<double>() / 1024.0);
+      } else if (name == "world_sim") {
+        sim_peak_mb.push_back(memory["peak_rss_kb"].get<double>() / 1024.0);
+        const double frames = process["status"]["frame"].get<double>();
+        fps.push_back(frames / results["wall_s"].get<double>());
+      }
+    }
+  }
+  fs::remove_all(work);
+
+  std::printf("fourlegs match_bench: %d matches of 4 v 4, one half of %d s, lock-step\n", matches, half_secs);
+  print_row("discovery, 10 processes", discovery_s, "s");
+  print_row("match wall time", wall_s, "s");
+  print_row("lock-step frames per wall second", fps, "fps");
+  print_row("agent resident memory at exit", agent_rss_mb, "MiB");
+  print_row("agent peak resident memory", agent_peak_mb, "MiB");
+  print_row("world_sim peak resident memory", sim_peak_mb, "MiB");
+  return 0;
+}
