@@ -71,7 +71,7 @@ class MatchRunner {
               << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
 
     // Our own participant follows the game; it is not one of the match's processes.
-    comms::Participant participant({*config.domain_id, runtime::kLauncherName});
+    comms::Participant participant(runtime::participant_options(config, runtime::kLauncherName));
     comms::Reader<GameState> game_state(participant);
 
     start_ = Clock::now();

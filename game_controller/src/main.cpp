@@ -29,7 +29,7 @@ class GameController {
   GameController(const runtime::MatchConfig& config, const std::string& status_file)
       : config_(config),
         status_file_(status_file),
-        participant_({comms::resolve_domain_id(config.domain_id), runtime::kGameControllerName}),
+        participant_(runtime::participant_options(config, runtime::kGameControllerName)),
         state_writer_(participant_),
         event_writer_(participant_),
         world_(participant_, {.clock = *comms::parse_clock_mode(config.clock)},

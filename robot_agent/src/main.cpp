@@ -31,7 +31,7 @@ class RobotAgent {
         name_(runtime::agent_name(std::string(league::team_name(team)), player)),
         status_file_(status_file),
         clock_(*comms::parse_clock_mode(config.clock)),
-        participant_({comms::resolve_domain_id(config.domain_id), name_}),
+        participant_(runtime::participant_options(config, name_)),
         sensors_(participant_, {.clock = clock_, .team = team_, .player = player_}),
         commands_(participant_, {.clock = clock_}),
         game_state_(participant_),

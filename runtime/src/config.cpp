@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -103,6 +104,14 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                {"log_level", [&](const YAML::Node& n, const std::string& k) {
                   config.log_level = read_scalar<std::string>(n, source, k, "trace, debug, info, warn or error");
                 }},
+               {"loopback_only", [&](const YAML::Node& n, const std::string& k) {
+                  config.loopback_only = read_scalar<bool>(n, source, k, "true or false");
+                }},
+               {"peer_hosts", [&](const YAML::Node& n, const std::string& k) {
+                  if (!n.IsSequence()) fail(source, k, "must be a list of host addresses, e.g. [192.0.2.7]");
+                  config.peer_hosts.clear();
+                  for (const auto& host : n) config.peer_hosts.push_back(read_scalar<std::string>(host, source, k, "an IPv4 address"));
+                }},
                {"discovery_timeout_ms", integer(config.discovery_timeout_ms, 100, 600000)},
                {"wall_timeout_s", integer(config.wall_timeout_s, 0, 86400)}});
         }},
@@ -139,6 +148,17 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     fail(source, "sim.realtime_hz", "must be between 1 and 1000");
   }
   if (config.teams.empty()) fail(source, "teams", "must name at least one team");
+  for (const auto& host : config.peer_hosts) {
+    int a = 0, b = 0, c = 0, d = 0;
+    char rest = 0;
+    if (std::sscanf(host.c_str(), "%d.%d.%d.%d%c", &a, &b, &c, &d, &rest) != 4 || a > 255 || b > 255 || c > 255 ||
+        d > 255 || a < 0 || b < 0 || c < 0 || d < 0) {
+      fail(source, "match.peer_hosts", "has '" + host + "', which is not an IPv4 address");
+    }
+  }
+  if (config.loopback_only && !config.peer_hosts.empty()) {
+    fail(source, "match.peer_hosts", "needs match.loopback_only: false (peers on other hosts are unreachable over loopback)");
+  }
   std::set<std::string> seen;
   for (const auto& team : config.teams) {
     if (team.colour != "blue" && team.colour != "red") {
@@ -169,6 +189,8 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "clock" << YAML::Value << config.clock;
   out << YAML::Key << "seed" << YAML::Value << config.seed;
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
+  out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
+  if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
   out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;
   out << YAML::EndMap;

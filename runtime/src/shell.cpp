@@ -52,6 +52,13 @@ std::vector<std::string> peers_of(const MatchConfig& config, const std::string& 
   return peers;
 }
 
+comms::ParticipantOptions participant_options(const MatchConfig& config, const std::string& name) {
+  return {.domain_id = comms::resolve_domain_id(config.domain_id),
+          .name = name,
+          .loopback_only = config.loopback_only,
+          .peer_hosts = config.peer_hosts};
+}
+
 nlohmann::json memory_usage() {
   std::ifstream status("/proc/self/status");
   nlohmann::json usage = {{"rss_kb", 0}, {"peak_rss_kb", 0}};

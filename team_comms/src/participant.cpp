@@ -73,6 +73,10 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
     builtin.initialPeersList.push_back(udp_locator(kLoopback));
     qos.wire_protocol().default_unicast_locator_list.push_back(udp_locator(kLoopback));
   } else {
+    // Across hosts: listen on every interface (0.0.0.0 expands to each address), still with
+    // no multicast, and discover by unicast the listed hosts and this one.
+    builtin.metatrafficUnicastLocatorList.push_back(udp_locator("0.0.0.0"));
+    builtin.initialPeersList.push_back(udp_locator(kLoopback));
     for (const auto& host : options.peer_hosts) builtin.initialPeersList.push_back(udp_locator(host));
   }
   return qos;

@@ -54,6 +54,7 @@ static const char CONFIG_HEAD[] =
     "<ParticipantIndex>auto</ParticipantIndex>"
     "<MaxAutoParticipantIndex>31</MaxAutoParticipantIndex>"
     "<Peers><Peer address=\"127.0.0.1\"/></Peers>"
+    "<SPDPInterval>250ms</SPDPInterval>"
     "</Discovery>";
 static const char CONFIG_TRACE_HEAD[] =
     "<Tracing><Verbosity>finest</Verbosity><OutputFile>";
@@ -487,6 +488,7 @@ static bool create_entities(const struct options *options, struct entities *dds,
   /* The fourlegs processes list their peers by participant name (PID_ENTITY_NAME). */
   dds_qos_t *participant_qos = dds_create_qos();
   dds_qset_entity_name(participant_qos, PROGRAM);
+  dds_qset_liveliness(participant_qos, DDS_LIVELINESS_AUTOMATIC, LIVELINESS_LEASE);
   dds->participant = dds_create_participant((dds_domainid_t)options->domain, participant_qos, NULL);
   dds_delete_qos(participant_qos);
   if (dds->participant < 0) {

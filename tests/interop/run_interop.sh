@@ -89,6 +89,20 @@ setsid "$launcher" match "$work_dir/match.yaml" --domain "$domain" --run-dir "$w
   >"$work_dir/launcher.log" 2>&1 &
 launcher_pid=$!
 
+# A launcher that ends (say, on a failed start) leaves nothing to read: the reader then gets
+# a short grace and is stopped, and reports what it was still missing.
+launcher_ended_at=
+while kill -0 "$reader_pid" 2>/dev/null; do
+  if [[ -z $launcher_ended_at ]] && ! kill -0 "$launcher_pid" 2>/dev/null; then
+    launcher_ended_at=$SECONDS
+  fi
+  if [[ -n $launcher_ended_at ]] && ((SECONDS - launcher_ended_at >= 3)); then
+    echo "interop: the launcher ended before the reader was done: stopping the reader" >&2
+    kill -TERM "$reader_pid" 2>/dev/null || true
+    break
+  fi
+  sleep 0.1
+done
 reader_status=0
 wait "$reader_pid" || reader_status=$?
 reader_pid=

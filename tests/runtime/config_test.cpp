@@ -85,3 +85,21 @@ TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {
 
 }  // namespace
 }  // namespace fourlegs::runtime
+
+namespace fourlegs::runtime {
+namespace {
+
+TEST(MatchConfig, PeerHostsNeedLoopbackOffAndValidAddresses) {
+  const auto config = parse_match_config("match: {loopback_only: false, peer_hosts: [192.0.2.7, 127.0.0.1]}", "m.yaml");
+  EXPECT_FALSE(config.loopback_only);
+  EXPECT_EQ(config.peer_hosts.size(), 2u);
+  EXPECT_NE(error_of("match: {peer_hosts: [192.0.2.7]}").find("loopback_only"), std::string::npos);
+  EXPECT_NE(error_of("match: {loopback_only: false, peer_hosts: [robot7]}").find("not an IPv4 address"),
+            std::string::npos);
+  EXPECT_NE(error_of("match: {loopback_only: false, peer_hosts: 192.0.2.7}").find("list"), std::string::npos);
+  const auto again = parse_match_config(to_yaml(config), "again.yaml");
+  EXPECT_EQ(again.peer_hosts, config.peer_hosts);
+}
+
+}  // namespace
+}  // namespace fourlegs::runtime

@@ -185,3 +185,19 @@ TEST(Domain, PickedDomainIsFreeAndInRange) {
 
 }  // namespace
 }  // namespace fourlegs::comms
+
+namespace fourlegs::comms {
+namespace {
+
+// The multi-host configuration (every interface, unicast peers) still finds a loopback-only
+// participant on this host: the code path a robot on another host takes.
+TEST(Peers, MultiHostParticipantDiscoversALoopbackOne) {
+  Participant local({.domain_id = testing::test_domain(), .name = "local"});
+  Participant remote_style({.domain_id = testing::test_domain(), .name = "remote", .loopback_only = false,
+                            .peer_hosts = {"127.0.0.1"}});
+  EXPECT_TRUE(remote_style.wait_for_peers({"local"}, 5000ms));
+  EXPECT_TRUE(local.wait_for_peers({"remote"}, 5000ms));
+}
+
+}  // namespace
+}  // namespace fourlegs::comms

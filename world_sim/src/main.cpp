@@ -59,7 +59,7 @@ class WorldSim {
       : config_(config),
         clock_(*comms::parse_clock_mode(config.clock)),
         status_file_(status_file),
-        participant_({comms::resolve_domain_id(config.domain_id), runtime::kWorldSimName}),
+        participant_(runtime::participant_options(config, runtime::kWorldSimName)),
         world_(participant_, {.clock = clock_}),
         commands_(participant_, {.clock = clock_},
                   [this](const ActuatorCommand& c) { barrier_.answered(slot_of(c.team(), c.player()), c.answers_frame()); }),

@@ -26,6 +26,10 @@ struct MatchConfig {
   std::optional<int> domain_id;    // none: the launcher picks a free one
   std::string clock = "lockstep";  // lockstep | realtime
   uint32_t seed = 1;
+  // DESIGN.md: loopback only by default. A robot on another host: loopback_only false and
+  // the other hosts' addresses in peer_hosts, on every host of the match.
+  bool loopback_only = true;
+  std::vector<std::string> peer_hosts;
   std::vector<TeamConfig> teams{{"blue", 4, "thesis"}, {"red", 4, "baseline"}};
 
   // game controller

@@ -2,6 +2,7 @@
 // What every process shell shares: its command line, config overrides, the names of the
 // processes of a match, and the status file the launcher reads.
 
+#include <fourlegs/comms/participant.hpp>
 #include <fourlegs/runtime/config.hpp>
 
 #include <CLI/CLI.hpp>
@@ -37,6 +38,9 @@ std::string file_stem(const std::string& process_name);
 std::vector<std::string> match_processes(const MatchConfig& config);
 // The processes of the match other than `self`: whom `self` must discover.
 std::vector<std::string> peers_of(const MatchConfig& config, const std::string& self);
+
+// The DDS participant of process `name` in this match: domain and network from the config.
+comms::ParticipantOptions participant_options(const MatchConfig& config, const std::string& name);
 
 // Resident memory of this process (VmRSS and its peak VmHWM from /proc/self/status), in kB,
 // as a JSON object for status files.
