@@ -28,9 +28,7 @@ constexpr auto kStopGrace = std::chrono::milliseconds(3000);
 
 const char* kStateNames[] = {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"};
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -123,8 +121,8 @@ class MatchRunner {
     bool all_running = true;
     for (auto& process : processes_) {
       if (process.child->exit_info() || !process.child->poll()) continue;
-      failures_.push_back(process.name + " " + process.child->exit_info()->describe() + " (log: " +
-                          process.child->log_path() + ")");
+      failures_.push_back(process.name + " " + process.child->exit_info()->describe() +
+                          " (log: " + process.child->log_path() + ")");
       std::cerr << "fourlegs match: " << failures_.back() << std::endl;
       all_running = false;
     }
@@ -153,11 +151,13 @@ class MatchRunner {
         std::string late;
         for (const auto& process : processes_) {
           const auto status = read_json(process.status_path);
-          if (!status.is_object()) late += " " + process.name + " (no status yet)";
-          else if (!status["peers_missing"].empty()) late += " " + process.name + " (misses " + status["peers_missing"].dump() + ")";
+          if (!status.is_object())
+            late += " " + process.name + " (no status yet)";
+          else if (!status["peers_missing"].empty())
+            late += " " + process.name + " (misses " + status["peers_missing"].dump() + ")";
         }
-        failures_.push_back("discovery did not complete within " + std::to_string(options_.config.discovery_timeout_ms) +
-                            " ms:" + late);
+        failures_.push_back("discovery did not complete within " +
+                            std::to_string(options_.config.discovery_timeout_ms) + " ms:" + late);
         std::cerr << "fourlegs match: " << failures_.back() << std::endl;
         return false;
       }
@@ -235,8 +235,9 @@ class MatchRunner {
       };
     }
     nlohmann::json result = {
-        {"outcome", outcome == MatchOutcome::Finished ? "finished"
-                    : outcome == MatchOutcome::Interrupted ? "interrupted" : "failed"},
+        {"outcome", outcome == MatchOutcome::Finished      ? "finished"
+                    : outcome == MatchOutcome::Interrupted ? "interrupted"
+                                                           : "failed"},
         {"ok", outcome == MatchOutcome::Finished},
         {"domain_id", *options_.config.domain_id},
         {"clock", options_.config.clock},
@@ -247,9 +248,10 @@ class MatchRunner {
         {"processes", processes},
     };
     if (last_state_) {
-      result["final_state"] = {{"state", kStateNames[static_cast<int>(last_state_->state())]},
-                               {"first_half", last_state_->first_half()},
-                               {"score", {{"blue", last_state_->teams()[0].score()}, {"red", last_state_->teams()[1].score()}}}};
+      result["final_state"] = {
+          {"state", kStateNames[static_cast<int>(last_state_->state())]},
+          {"first_half", last_state_->first_half()},
+          {"score", {{"blue", last_state_->teams()[0].score()}, {"red", last_state_->teams()[1].score()}}}};
     }
     runtime::write_status_file((options_.run_dir / "results.json").string(), result);
   }

@@ -12,8 +12,8 @@ namespace fourlegs::launcher {
 
 struct MatchOptions {
   runtime::MatchConfig config;
-  std::filesystem::path run_dir;     // empty: runs/<time>-d<domain> under the working directory
-  std::filesystem::path bin_dir;     // where world_sim, game_controller and robot_agent live
+  std::filesystem::path run_dir;  // empty: runs/<time>-d<domain> under the working directory
+  std::filesystem::path bin_dir;  // where world_sim, game_controller and robot_agent live
 };
 
 enum class MatchOutcome { Finished = 0, Failed = 1, Interrupted = 130 };

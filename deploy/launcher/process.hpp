@@ -12,8 +12,8 @@
 namespace fourlegs::launcher {
 
 struct ExitInfo {
-  int code = 0;     // exit code, when it exited
-  int signal = 0;   // the signal that ended it, or 0
+  int code = 0;    // exit code, when it exited
+  int signal = 0;  // the signal that ended it, or 0
   std::string describe() const;
   bool clean() const { return signal == 0 && code == 0; }
 };

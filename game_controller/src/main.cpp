@@ -112,19 +112,19 @@ class GameController {
     status_dirty_ = false;
     last_status_ = Clock::now();
     runtime::write_status_file(status_file_, {
-        {"process", runtime::kGameControllerName},
-        {"state", game_controller::phase_name(current_.phase)},
-        {"first_half", current_.first_half},
-        {"secs_remaining", current_.secs_remaining},
-        {"sim_time_ms", sim_time_ms_.load()},
-        {"states_published", states_published_},
-        {"peers_alive", participant_.alive_peers()},
-        {"peers_missing", participant_.missing_peers(expected_peers_)},
-        {"peers_lost", participant_.lost_peers()},
-        {"memory", runtime::memory_usage()},
-        {"team_messages_heard", heard_},
-        {"team_messages_rejected", team_messages_.counters().rejected.load()},
-    });
+                                                 {"process", runtime::kGameControllerName},
+                                                 {"state", game_controller::phase_name(current_.phase)},
+                                                 {"first_half", current_.first_half},
+                                                 {"secs_remaining", current_.secs_remaining},
+                                                 {"sim_time_ms", sim_time_ms_.load()},
+                                                 {"states_published", states_published_},
+                                                 {"peers_alive", participant_.alive_peers()},
+                                                 {"peers_missing", participant_.missing_peers(expected_peers_)},
+                                                 {"peers_lost", participant_.lost_peers()},
+                                                 {"memory", runtime::memory_usage()},
+                                                 {"team_messages_heard", heard_},
+                                                 {"team_messages_rejected", team_messages_.counters().rejected.load()},
+                                             });
   }
 
   runtime::MatchConfig config_;
@@ -136,7 +136,7 @@ class GameController {
   comms::Writer<GameState> state_writer_;
   comms::Writer<GameEvent> event_writer_;
   comms::Reader<WorldState> world_;
-  comms::Reader<TeamMessage> team_messages_;   // monitoring only, both partitions
+  comms::Reader<TeamMessage> team_messages_;  // monitoring only, both partitions
   comms::Writer<NetFaults> faults_writer_;
   comms::Writer<SimControl> control_writer_;
   game_controller::ScheduledState current_;

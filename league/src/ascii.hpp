@@ -8,9 +8,7 @@
 
 namespace fourlegs::league::detail {
 
-constexpr char to_lower_ascii(char c) {
-  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-}
+constexpr char to_lower_ascii(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
 constexpr bool equals_ignoring_case(std::string_view text, std::string_view lower_case_word) {
   if (text.size() != lower_case_word.size()) {

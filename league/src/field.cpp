@@ -20,17 +20,13 @@ Colour own_goal_colour(Team team) { return team == Team::Blue ? Colour::Blue : C
 Colour target_goal_colour(Team team) { return own_goal_colour(opponent(team)); }
 
 // The world frame is blue's, so the world's own end is blue's goal.
-Team defending_team(FieldEnd world_end) {
-  return world_end == FieldEnd::Own ? Team::Blue : Team::Red;
-}
+Team defending_team(FieldEnd world_end) { return world_end == FieldEnd::Own ? Team::Blue : Team::Red; }
 
 bool is_inside_field(Point p) { return kFieldRect.contains(p); }
 
 bool is_ball_out_of_field(Point ball_centre) {
-  return ball_centre.x_cm < -kBallWhollyOverLineCm ||
-         ball_centre.x_cm > kFieldWidthCm + kBallWhollyOverLineCm ||
-         ball_centre.y_cm < -kBallWhollyOverLineCm ||
-         ball_centre.y_cm > kFieldLengthCm + kBallWhollyOverLineCm;
+  return ball_centre.x_cm < -kBallWhollyOverLineCm || ball_centre.x_cm > kFieldWidthCm + kBallWhollyOverLineCm ||
+         ball_centre.y_cm < -kBallWhollyOverLineCm || ball_centre.y_cm > kFieldLengthCm + kBallWhollyOverLineCm;
 }
 
 std::optional<FieldEnd> ball_in_goal(Point ball_centre) {
@@ -40,8 +36,7 @@ std::optional<FieldEnd> ball_in_goal(Point ball_centre) {
   if (ball_centre.y_cm < -kBallWhollyOverLineCm && ball_centre.y_cm >= -kGoalDepthCm) {
     return FieldEnd::Own;
   }
-  if (ball_centre.y_cm > kFieldLengthCm + kBallWhollyOverLineCm &&
-      ball_centre.y_cm <= kFieldLengthCm + kGoalDepthCm) {
+  if (ball_centre.y_cm > kFieldLengthCm + kBallWhollyOverLineCm && ball_centre.y_cm <= kFieldLengthCm + kGoalDepthCm) {
     return FieldEnd::Target;
   }
   return std::nullopt;

@@ -10,9 +10,7 @@ namespace fourlegs::league {
 namespace {
 
 // The half-turn about the field centre that maps world to red's frame and back.
-Point rotate_half_turn_about_centre(Point p) {
-  return Point{kFieldWidthCm - p.x_cm, kFieldLengthCm - p.y_cm};
-}
+Point rotate_half_turn_about_centre(Point p) { return Point{kFieldWidthCm - p.x_cm, kFieldLengthCm - p.y_cm}; }
 
 }  // namespace
 
@@ -30,20 +28,15 @@ std::optional<Team> parse_team(std::string_view name) {
 
 std::optional<Team> team_from_code(std::uint8_t code) {
   switch (code) {
-    case static_cast<std::uint8_t>(Team::Blue):
-      return Team::Blue;
-    case static_cast<std::uint8_t>(Team::Red):
-      return Team::Red;
-    default:
-      return std::nullopt;
+    case static_cast<std::uint8_t>(Team::Blue): return Team::Blue;
+    case static_cast<std::uint8_t>(Team::Red): return Team::Red;
+    default: return std::nullopt;
   }
 }
 
 Team opponent(Team team) { return team == Team::Blue ? Team::Red : Team::Blue; }
 
-double distance_cm(Point from, Point to) {
-  return std::hypot(to.x_cm - from.x_cm, to.y_cm - from.y_cm);
-}
+double distance_cm(Point from, Point to) { return std::hypot(to.x_cm - from.x_cm, to.y_cm - from.y_cm); }
 
 Point world_to_team(Point world, Team team) {
   return team == Team::Blue ? world : rotate_half_turn_about_centre(world);
@@ -59,9 +52,7 @@ Pose world_to_team(const Pose& world, Team team) {
   return Pose{position.x_cm, position.y_cm, normaliseAngle_0_360(world.heading_deg + turn_deg)};
 }
 
-Pose team_to_world(const Pose& in_team_frame, Team team) {
-  return world_to_team(in_team_frame, team);
-}
+Pose team_to_world(const Pose& in_team_frame, Team team) { return world_to_team(in_team_frame, team); }
 
 // Local +y is the robot's heading, local +x is 90 degrees clockwise of it (to the right).
 Point global_to_local(const Pose& robot, Point global) {
@@ -86,8 +77,6 @@ double relative_heading_deg(const Pose& robot, Point global) {
 }
 
 // Straight ahead (+y) is 0 and the left (-x) is +90.
-double local_heading_deg(Point local) {
-  return normaliseAngle_180(rad_to_deg(std::atan2(-local.x_cm, local.y_cm)));
-}
+double local_heading_deg(Point local) { return normaliseAngle_180(rad_to_deg(std::atan2(-local.x_cm, local.y_cm))); }
 
 }  // namespace fourlegs::league

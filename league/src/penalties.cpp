@@ -6,26 +6,16 @@ namespace fourlegs::league {
 
 std::string_view penalty_name(Penalty penalty) {
   switch (penalty) {
-    case Penalty::None:
-      return "none";
-    case Penalty::BallHolding:
-      return "ball_holding";
-    case Penalty::GoaliePushing:
-      return "goalie_pushing";
-    case Penalty::PlayerPushing:
-      return "player_pushing";
-    case Penalty::IllegalDefender:
-      return "illegal_defender";
-    case Penalty::IllegalDefense:
-      return "illegal_defense";
-    case Penalty::Obstruction:
-      return "obstruction";
-    case Penalty::ReqForPickup:
-      return "req_for_pickup";
-    case Penalty::Leaving:
-      return "leaving";
-    case Penalty::Damage:
-      return "damage";
+    case Penalty::None: return "none";
+    case Penalty::BallHolding: return "ball_holding";
+    case Penalty::GoaliePushing: return "goalie_pushing";
+    case Penalty::PlayerPushing: return "player_pushing";
+    case Penalty::IllegalDefender: return "illegal_defender";
+    case Penalty::IllegalDefense: return "illegal_defense";
+    case Penalty::Obstruction: return "obstruction";
+    case Penalty::ReqForPickup: return "req_for_pickup";
+    case Penalty::Leaving: return "leaving";
+    case Penalty::Damage: return "damage";
   }
   return "unknown";  // only reachable for a value cast from outside the enum
 }

@@ -105,25 +105,26 @@ class RobotAgent {
     const auto command_counts = comms::snapshot(commands_.counters());
     const auto sensor_counts = comms::snapshot(sensors_.counters());
     const auto inbox_counts = comms::snapshot(team_inbox_.counters());
-    runtime::write_status_file(status_file_, {
-        {"process", name_},
-        {"team", league::team_name(static_cast<league::Team>(team_))},
-        {"player", player_},
-        {"frames", frames_},
-        {"last_frame", last_frame_},
-        {"game_states_received", game_states_},
-        {"last_game_state", last_game_state_},
-        {"teammates_heard", teammates_heard_},
-        {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
-        {"team_messages_rejected", inbox_counts.rejected},
-        {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
-        {"commands_sent", command_counts.sent},
-        {"faults_received", faults_received_},
-        {"peers_alive", participant_.alive_peers()},
-        {"peers_missing", participant_.missing_peers(expected_peers_)},
-        {"peers_lost", participant_.lost_peers()},
-        {"memory", runtime::memory_usage()},
-    });
+    runtime::write_status_file(
+        status_file_, {
+                          {"process", name_},
+                          {"team", league::team_name(static_cast<league::Team>(team_))},
+                          {"player", player_},
+                          {"frames", frames_},
+                          {"last_frame", last_frame_},
+                          {"game_states_received", game_states_},
+                          {"last_game_state", last_game_state_},
+                          {"teammates_heard", teammates_heard_},
+                          {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
+                          {"team_messages_rejected", inbox_counts.rejected},
+                          {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
+                          {"commands_sent", command_counts.sent},
+                          {"faults_received", faults_received_},
+                          {"peers_alive", participant_.alive_peers()},
+                          {"peers_missing", participant_.missing_peers(expected_peers_)},
+                          {"peers_lost", participant_.lost_peers()},
+                          {"memory", runtime::memory_usage()},
+                      });
   }
 
   runtime::MatchConfig config_;

@@ -18,8 +18,7 @@ namespace {
 }
 
 template <class T>
-T read_scalar(const YAML::Node& node, const std::string& source, const std::string& key,
-              const std::string& expected) {
+T read_scalar(const YAML::Node& node, const std::string& source, const std::string& key, const std::string& expected) {
   if (!node.IsScalar()) fail(source, key, "must be " + expected);
   try {
     return node.as<T>();
@@ -31,8 +30,8 @@ T read_scalar(const YAML::Node& node, const std::string& source, const std::stri
 int read_int(const YAML::Node& node, const std::string& source, const std::string& key, int low, int high) {
   const int value = read_scalar<int>(node, source, key, "an integer");
   if (value < low || value > high) {
-    fail(source, key, "is " + std::to_string(value) + ", expected " + std::to_string(low) + " to " +
-                          std::to_string(high));
+    fail(source, key,
+         "is " + std::to_string(value) + ", expected " + std::to_string(low) + " to " + std::to_string(high));
   }
   return value;
 }
@@ -64,11 +63,12 @@ std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& so
     team.colour = entry.first.as<std::string>();
     team.behaviour = team.colour == "blue" ? "thesis" : "baseline";
     const std::string prefix = "teams." + team.colour;
-    read_section(entry.second, source, prefix,
-                 {{"robots", [&](const YAML::Node& n, const std::string& k) { team.robots = read_int(n, source, k, 1, 4); }},
-                  {"behaviour", [&](const YAML::Node& n, const std::string& k) {
-                     team.behaviour = read_scalar<std::string>(n, source, k, "thesis or baseline");
-                   }}});
+    read_section(
+        entry.second, source, prefix,
+        {{"robots", [&](const YAML::Node& n, const std::string& k) { team.robots = read_int(n, source, k, 1, 4); }},
+         {"behaviour", [&](const YAML::Node& n, const std::string& k) {
+            team.behaviour = read_scalar<std::string>(n, source, k, "thesis or baseline");
+          }}});
     teams.push_back(team);
   }
   return teams;
@@ -81,8 +81,8 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) +
-                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw ConfigError(source + ": not valid YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   MatchConfig config;
   if (root.IsNull()) return config;
@@ -91,46 +91,57 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
       field = read_int(n, source, k, low, high);
     };
   };
-  read_section(root, source, "",
-      {{"match", [&](const YAML::Node& section, const std::string& prefix) {
-          read_section(section, source, prefix,
-              {{"domain_id", [&](const YAML::Node& n, const std::string& k) { config.domain_id = read_int(n, source, k, 0, 232); }},
-               {"clock", [&](const YAML::Node& n, const std::string& k) {
+  read_section(
+      root, source, "",
+      {{"match",
+        [&](const YAML::Node& section, const std::string& prefix) {
+          read_section(
+              section, source, prefix,
+              {{"domain_id",
+                [&](const YAML::Node& n, const std::string& k) { config.domain_id = read_int(n, source, k, 0, 232); }},
+               {"clock",
+                [&](const YAML::Node& n, const std::string& k) {
                   config.clock = read_scalar<std::string>(n, source, k, "lockstep or realtime");
                 }},
-               {"seed", [&](const YAML::Node& n, const std::string& k) {
+               {"seed",
+                [&](const YAML::Node& n, const std::string& k) {
                   config.seed = read_scalar<uint32_t>(n, source, k, "a non-negative integer");
                 }},
-               {"log_level", [&](const YAML::Node& n, const std::string& k) {
+               {"log_level",
+                [&](const YAML::Node& n, const std::string& k) {
                   config.log_level = read_scalar<std::string>(n, source, k, "trace, debug, info, warn or error");
                 }},
-               {"loopback_only", [&](const YAML::Node& n, const std::string& k) {
+               {"loopback_only",
+                [&](const YAML::Node& n, const std::string& k) {
                   config.loopback_only = read_scalar<bool>(n, source, k, "true or false");
                 }},
-               {"peer_hosts", [&](const YAML::Node& n, const std::string& k) {
+               {"peer_hosts",
+                [&](const YAML::Node& n, const std::string& k) {
                   if (!n.IsSequence()) fail(source, k, "must be a list of host addresses, e.g. [192.0.2.7]");
                   config.peer_hosts.clear();
-                  for (const auto& host : n) config.peer_hosts.push_back(read_scalar<std::string>(host, source, k, "an IPv4 address"));
+                  for (const auto& host : n)
+                    config.peer_hosts.push_back(read_scalar<std::string>(host, source, k, "an IPv4 address"));
                 }},
                {"discovery_timeout_ms", integer(config.discovery_timeout_ms, 100, 600000)},
                {"wall_timeout_s", integer(config.wall_timeout_s, 0, 86400)}});
         }},
        {"teams", [&](const YAML::Node& section, const std::string&) { config.teams = read_teams(section, source); }},
-       {"game", [&](const YAML::Node& section, const std::string& prefix) {
+       {"game",
+        [&](const YAML::Node& section, const std::string& prefix) {
           read_section(section, source, prefix,
-              {{"half_duration_s", integer(config.half_duration_s, 1, 3600)},
-               {"halves", integer(config.halves, 1, 2)},
-               {"initial_s", integer(config.initial_s, 0, 600)},
-               {"ready_s", integer(config.ready_s, 0, 600)},
-               {"set_s", integer(config.set_s, 0, 600)}});
+                       {{"half_duration_s", integer(config.half_duration_s, 1, 3600)},
+                        {"halves", integer(config.halves, 1, 2)},
+                        {"initial_s", integer(config.initial_s, 0, 600)},
+                        {"ready_s", integer(config.ready_s, 0, 600)},
+                        {"set_s", integer(config.set_s, 0, 600)}});
         }},
        {"sim", [&](const YAML::Node& section, const std::string& prefix) {
           read_section(section, source, prefix,
-              {{"frame_timeout_ms", integer(config.frame_timeout_ms, 1, 60000)},
-               {"startup_timeout_ms", integer(config.startup_timeout_ms, 0, 600000)},
-               {"realtime_hz", [&](const YAML::Node& n, const std::string& k) {
-                  config.realtime_hz = read_scalar<double>(n, source, k, "a frame rate in Hz");
-                }}});
+                       {{"frame_timeout_ms", integer(config.frame_timeout_ms, 1, 60000)},
+                        {"startup_timeout_ms", integer(config.startup_timeout_ms, 0, 600000)},
+                        {"realtime_hz", [&](const YAML::Node& n, const std::string& k) {
+                           config.realtime_hz = read_scalar<double>(n, source, k, "a frame rate in Hz");
+                         }}});
         }}});
   check_match_config(config, source);
   return config;
@@ -157,7 +168,8 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     }
   }
   if (config.loopback_only && !config.peer_hosts.empty()) {
-    fail(source, "match.peer_hosts", "needs match.loopback_only: false (peers on other hosts are unreachable over loopback)");
+    fail(source, "match.peer_hosts",
+         "needs match.loopback_only: false (peers on other hosts are unreachable over loopback)");
   }
   std::set<std::string> seen;
   for (const auto& team : config.teams) {
@@ -167,8 +179,7 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     if (!seen.insert(team.colour).second) fail(source, "teams." + team.colour, "appears twice");
     if (team.robots < 1 || team.robots > 4) fail(source, "teams." + team.colour + ".robots", "must be 1 to 4");
     if (team.behaviour != "thesis" && team.behaviour != "baseline") {
-      fail(source, "teams." + team.colour + ".behaviour",
-           "is '" + team.behaviour + "', expected thesis or baseline");
+      fail(source, "teams." + team.colour + ".behaviour", "is '" + team.behaviour + "', expected thesis or baseline");
     }
   }
 }

@@ -9,8 +9,7 @@ void add_shell_options(CLI::App& app, ShellOptions& options) {
   app.add_option("--config", options.config_path, "match config (YAML); defaults apply without it")
       ->check(CLI::ExistingFile);
   app.add_option("--domain", options.domain_id, "DDS domain id of the match (0-232)")->check(CLI::Range(0, 232));
-  app.add_option("--clock", options.clock, "lockstep or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--clock", options.clock, "lockstep or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--seed", options.seed, "random seed of the match");
   app.add_option("--status-file", options.status_file, "write a JSON status here (for the launcher)");
 }
@@ -65,8 +64,10 @@ nlohmann::json memory_usage() {
   std::string key;
   long value = 0;
   while (status >> key) {
-    if (key == "VmRSS:" && status >> value) usage["rss_kb"] = value;
-    else if (key == "VmHWM:" && status >> value) usage["peak_rss_kb"] = value;
+    if (key == "VmRSS:" && status >> value)
+      usage["rss_kb"] = value;
+    else if (key == "VmHWM:" && status >> value)
+      usage["peak_rss_kb"] = value;
   }
   return usage;
 }

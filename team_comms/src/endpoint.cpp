@@ -7,8 +7,8 @@ namespace fourlegs::comms {
 namespace dds = eprosima::fastdds::dds;
 
 CounterSnapshot snapshot(const EndpointCounters& counters) {
-  return {counters.sent.load(), counters.received.load(), counters.rejected.load(),
-          counters.lost.load(), counters.overflowed.load()};
+  return {counters.sent.load(), counters.received.load(), counters.rejected.load(), counters.lost.load(),
+          counters.overflowed.load()};
 }
 
 namespace detail {

@@ -1,9 +1,9 @@
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/comms/qos.hpp>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -11,10 +11,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <random>
 #include <charconv>
 #include <condition_variable>
 #include <cstdlib>
+#include <random>
 #include <stdexcept>
 
 namespace fourlegs::comms {
@@ -127,15 +127,10 @@ class Participant::Listener : public dds::DomainParticipantListener {
   void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     const std::string peer = info.info.m_participantName.to_string();
     switch (info.status) {
-      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
-        owner_.peer_event(peer, true);
-        break;
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT: owner_.peer_event(peer, true); break;
       case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
-      case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
-        owner_.peer_event(peer, false);
-        break;
-      default:
-        break;
+      case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT: owner_.peer_event(peer, false); break;
+      default: break;
     }
   }
 
@@ -146,8 +141,8 @@ class Participant::Listener : public dds::DomainParticipantListener {
 Participant::Participant(ParticipantOptions options)
     : options_(std::move(options)), listener_(std::make_unique<Listener>(*this)) {
   if (options_.domain_id < 0 || options_.domain_id > kMaxDomainId) {
-    throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) +
-                                " is out of range: use 0 to " + std::to_string(kMaxDomainId));
+    throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) + " is out of range: use 0 to " +
+                                std::to_string(kMaxDomainId));
   }
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Only the discovery callbacks are ours; data callbacks belong to each reader.
@@ -162,8 +157,8 @@ Participant::Participant(ParticipantOptions options)
     participant_ = factory->create_participant(options_.domain_id, qos, listener_.get(), mask);
   }
   if (!participant_) {
-    throw std::runtime_error("could not create the DDS participant '" + options_.name +
-                             "' on domain " + std::to_string(options_.domain_id) +
+    throw std::runtime_error("could not create the DDS participant '" + options_.name + "' on domain " +
+                             std::to_string(options_.domain_id) +
                              ": every participant slot is taken or the loopback interface is down");
   }
 }
@@ -223,8 +218,7 @@ std::vector<std::string> Participant::missing_peers(const std::vector<std::strin
   return missing;
 }
 
-bool Participant::wait_for_peers(const std::vector<std::string>& expected,
-                                 std::chrono::milliseconds timeout) const {
+bool Participant::wait_for_peers(const std::vector<std::string>& expected, std::chrono::milliseconds timeout) const {
   std::unique_lock lock(mutex_);
   return peers_changed_.wait_for(lock, timeout, [&] {
     return std::all_of(expected.begin(), expected.end(),

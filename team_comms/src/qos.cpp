@@ -17,24 +17,16 @@ struct Profile {
 // sensors and commands reliable in lock-step, best-effort in real time; sim/world
 // best-effort every frame. Events, control and faults are decisions: reliable, never lost.
 Profile profile_of(TopicKind kind, ClockMode mode) {
-  const auto per_frame =
-      mode == ClockMode::Lockstep ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  const auto per_frame = mode == ClockMode::Lockstep ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   switch (kind) {
-    case TopicKind::GameState:
-      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
-    case TopicKind::GameEvent:
-      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 64};
-    case TopicKind::TeamMessage:
-      return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::GameState: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+    case TopicKind::GameEvent: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 64};
+    case TopicKind::TeamMessage: return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
     case TopicKind::Sensors:
-    case TopicKind::Command:
-      return {per_frame, dds::VOLATILE_DURABILITY_QOS, 1};
-    case TopicKind::World:
-      return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
-    case TopicKind::SimControl:
-      return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
-    case TopicKind::NetFaults:
-      return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+    case TopicKind::Command: return {per_frame, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::World: return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::SimControl: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
+    case TopicKind::NetFaults: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
   }
   return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
 }
@@ -65,9 +57,7 @@ std::optional<ClockMode> parse_clock_mode(std::string_view text) {
   return std::nullopt;
 }
 
-std::string_view clock_mode_name(ClockMode mode) {
-  return mode == ClockMode::Lockstep ? "lockstep" : "realtime";
-}
+std::string_view clock_mode_name(ClockMode mode) { return mode == ClockMode::Lockstep ? "lockstep" : "realtime"; }
 
 dds::DataWriterQos writer_qos(TopicKind kind, ClockMode mode) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
@@ -86,16 +76,13 @@ dds::DataReaderQos reader_qos(TopicKind kind, ClockMode mode) {
   return qos;
 }
 
-std::string team_partition(int team_colour) {
-  return team_colour == 0 ? "team_blue" : "team_red";
-}
+std::string team_partition(int team_colour) { return team_colour == 0 ? "team_blue" : "team_red"; }
 
 std::string robot_partition(int team_colour, int player) {
   return "robot_" + std::string(team_colour == 0 ? "blue" : "red") + "_" + std::to_string(player);
 }
 
-std::vector<std::string> default_partitions(TopicKind kind, std::optional<int> team_colour,
-                                            std::optional<int> player) {
+std::vector<std::string> default_partitions(TopicKind kind, std::optional<int> team_colour, std::optional<int> player) {
   if (kind == TopicKind::Sensors) {
     if (team_colour && player) return {robot_partition(*team_colour, *player)};
     return {"robot_*"};  // a monitor: every robot's frames

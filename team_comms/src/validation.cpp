@@ -29,8 +29,8 @@ class Checker {
   }
   Checker& in_range(std::string_view field, double value, double low, double high) {
     if (!reason_ && !(value >= low && value <= high)) {
-      fail(field, "is " + std::to_string(value) + ", outside [" + std::to_string(low) + ", " +
-                      std::to_string(high) + "]");
+      fail(field,
+           "is " + std::to_string(value) + ", outside [" + std::to_string(low) + ", " + std::to_string(high) + "]");
     }
     return *this;
   }
@@ -54,9 +54,7 @@ class Checker {
   Invalid result() const { return reason_; }
 
  private:
-  void fail(std::string_view field, const std::string& what) {
-    reason_ = std::string(field) + " " + what;
-  }
+  void fail(std::string_view field, const std::string& what) { reason_ = std::string(field) + " " + what; }
   Invalid reason_;
 };
 
@@ -110,10 +108,8 @@ Invalid validate(const SensorFrame& msg) {
   Checker check;
   check.header(msg.header())
       .robot(msg.team(), msg.player())
-      .that(msg.image_width() == CAMERA_WIDTH && msg.image_height() == CAMERA_HEIGHT,
-            "image must be 208x160")
-      .that(msg.image_yuv422().size() == CAMERA_IMAGE_BYTES,
-            "image_yuv422 must hold 208*160*2 = 66560 bytes")
+      .that(msg.image_width() == CAMERA_WIDTH && msg.image_height() == CAMERA_HEIGHT, "image must be 208x160")
+      .that(msg.image_yuv422().size() == CAMERA_IMAGE_BYTES, "image_yuv422 must hold 208*160*2 = 66560 bytes")
       .finite("head.tilt_deg", msg.head().tilt_deg())
       .finite("head.pan_deg", msg.head().pan_deg())
       .finite("head.crane_deg", msg.head().crane_deg())
@@ -173,8 +169,8 @@ Invalid validate(const SimControl& msg) {
   check.header(msg.header())
       .in_range("command", static_cast<unsigned>(msg.command()), 0, static_cast<unsigned>(SIM_RESUME))
       .pose("place", msg.place());
-  const bool concerns_robot = msg.command() == SIM_PLACE_ROBOT || msg.command() == SIM_REMOVE_ROBOT ||
-                              msg.command() == SIM_RETURN_ROBOT;
+  const bool concerns_robot =
+      msg.command() == SIM_PLACE_ROBOT || msg.command() == SIM_REMOVE_ROBOT || msg.command() == SIM_RETURN_ROBOT;
   if (concerns_robot) check.robot(msg.team(), msg.player());
   return check.result();
 }

@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -48,9 +48,9 @@ int main(int argc, char** argv) {
   std::vector<double> discovery_s, wall_s, fps, agent_rss_mb, agent_peak_mb, sim_peak_mb;
   for (int i = 0; i < matches; ++i) {
     const fs::path run = work / ("run" + std::to_string(i));
-    const std::string command = (bin / "fourlegs").string() + " match " + " --half-secs " +
-                                std::to_string(half_secs) + " --halves 1 --seed " + std::to_string(i + 1) +
-                                " --run-dir " + run.string() + " > " + (work / "out.txt").string() + " 2>&1";
+    const std::string command = (bin / "fourlegs").string() + " match " + " --half-secs " + std::to_string(half_secs) +
+                                " --halves 1 --seed " + std::to_string(i + 1) + " --run-dir " + run.string() + " > " +
+                                (work / "out.txt").string() + " 2>&1";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "match " << i << " failed; see " << run << "\n";
       return 1;

@@ -163,7 +163,8 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
 
 TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {
   TempDir temp;
-  const auto config = write_config(temp.path(), "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto config =
+      write_config(temp.path(), "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const fs::path run = temp.path() / "run";
   auto command = match_command(config, run);
   command.insert(command.end(), {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"});
@@ -179,7 +180,8 @@ TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {
 
 TEST(Match, ACrashedAgentIsNamedAndTheLauncherFails) {
   TempDir temp;
-  const auto config = write_config(temp.path(), "game: {half_duration_s: 60, halves: 1}\nteams: {blue: {robots: 2}, red: {robots: 2}}\n");
+  const auto config = write_config(
+      temp.path(), "game: {half_duration_s: 60, halves: 1}\nteams: {blue: {robots: 2}, red: {robots: 2}}\n");
   const fs::path run = temp.path() / "run";
   auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
   // Wait until the agent is up, then kill it the hard way.
@@ -240,8 +242,8 @@ TEST(ProcessShell, EachProcessExitsWithinASecondOfSigterm) {
     SCOPED_TRACE(command[0]);
     // A domain of its own, so this never joins another test's match.
     const int domain = 150 + static_cast<int>(getpid() % 60);
-    command.insert(command.end(), {"--config", config.string(), "--domain", std::to_string(domain),
-                                   "--status-file", (temp.path() / "status.json").string()});
+    command.insert(command.end(), {"--config", config.string(), "--domain", std::to_string(domain), "--status-file",
+                                   (temp.path() / "status.json").string()});
     auto process = spawn(command, temp.path() / "out.txt");
     for (int i = 0; i < 250 && !fs::exists(temp.path() / "status.json"); ++i) std::this_thread::sleep_for(20ms);
     ASSERT_TRUE(fs::exists(temp.path() / "status.json")) << read_text(temp.path() / "out.txt");

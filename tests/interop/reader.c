@@ -30,7 +30,7 @@ enum { EXIT_PASSED = 0, EXIT_CHECK_FAILED = 1, EXIT_BAD_ARGUMENTS = 2 };
 #define MAX_PENALTY_CODE 9
 /* The team/message time to reach the ball is clipped to this (team_message.idl). */
 #define TIME_TO_REACH_BALL_CLIP_MS 32767
-/* Samples taken per dds_take call; more simply wait for the next round. */
+/* Samples taken per dds_take call; each drain takes until none are left. */
 #define TAKE_BATCH 32
 /* How often the wait loop looks at the clock and at signals. */
 #define WAIT_SLICE DDS_MSECS(200)
@@ -42,6 +42,14 @@ enum { EXIT_PASSED = 0, EXIT_CHECK_FAILED = 1, EXIT_BAD_ARGUMENTS = 2 };
  * multicast, and unicast discovery to 127.0.0.1 for participant indices 0..31
  * (kMaxParticipantsPerHost). This participant does the same, so it finds them by probing the
  * same ports (7400 + 250 * domain + 10 + 2 * index) and never sends to any other address.
+ *
+ * SPDPInterval: Cyclone answers a new participant's announcement once, at once, and by default
+ * announces itself again only after a second (to that peer) or eight (to all peers). A Fast DDS
+ * 2.9 participant that has just started drops what arrives before its receivers are registered
+ * (it announces itself first), so that one answer is sometimes lost; in lock-step a short match
+ * can be over before the next. Announcing every 250 ms, as the fourlegs participants do (a
+ * quarter of their 1 s lease), bounds the delay.
+ *
  * The configuration is set here, not taken from CYCLONEDDS_URI, so the test cannot pick up
  * a developer's environment. */
 static const char CONFIG_HEAD[] =
@@ -285,7 +293,7 @@ static bool drain_game_states(dds_entity_t reader, const struct options *options
     }
     if (n == 0) return true;
     bool ok = true;
-    for (dds_return_t i = 0; i < n && ok; ++i) {
+    for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const fourlegs_GameState *state = samples[i];
       char field[256];
@@ -317,7 +325,7 @@ static bool drain_team_messages(dds_entity_t reader, const struct options *optio
     }
     if (n == 0) return true;
     bool ok = true;
-    for (dds_return_t i = 0; i < n && ok; ++i) {
+    for (dds_return_t i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;
       const fourlegs_TeamMessage *message = samples[i];
       char field[256];
@@ -342,11 +350,11 @@ static bool finished(const struct options *options, const struct progress *progr
   return progress->have_state && progress->players_heard >= options->expect_players;
 }
 
-static void print_players(FILE *out, const struct progress *progress, bool heard, bool json) {
+static void print_players(FILE *out, const struct progress *progress, bool json) {
   bool first = true;
   for (unsigned team = 0; team < TEAMS; ++team) {
     for (unsigned p = 0; p < PLAYERS_PER_TEAM; ++p) {
-      if ((progress->messages_per_player[team][p] > 0) != heard) continue;
+      if (progress->messages_per_player[team][p] == 0) continue;
       fprintf(out, json ? "%s\"%s/%u\"" : "%s%s/%u", first ? "" : json ? "," : " ", team_name(team),
               p + 1);
       first = false;
@@ -361,7 +369,7 @@ static void print_summary(const struct options *options, const struct progress *
          "\"players\":[",
          options->domain, progress->states_read, progress->team_messages_read,
          progress->players_heard);
-  print_players(stdout, progress, true, true);
+  print_players(stdout, progress, true);
   printf("],\"last_state\":{\"state\":\"%s\",\"first_half\":%s,\"secs_remaining\":%lu,"
          "\"revision\":%lu,\"game_time_ms\":%lu,\"kick_off_team\":%u}}\n",
          phase_name(last->state), last->first_half ? "true" : "false",
@@ -403,9 +411,7 @@ static void report_missing(const struct options *options, const struct progress 
   if (progress->players_heard < options->expect_players) {
     fprintf(stderr, PROGRAM ":   team/message heard from %ld of %ld expected players (heard: ",
             progress->players_heard, options->expect_players);
-    print_players(stderr, progress, true, false);
-    fputs("; silent: ", stderr);
-    print_players(stderr, progress, false, false);
+    print_players(stderr, progress, false);
     fputs(")\n", stderr);
   }
   report_endpoint(dds->state_reader, "gc/state");
@@ -485,7 +491,8 @@ static bool create_entities(const struct options *options, struct entities *dds,
              dds_strretcode(dds->domain));
     return false;
   }
-  /* The fourlegs processes list their peers by participant name (PID_ENTITY_NAME). */
+  /* The fourlegs processes list their peers by participant name (PID_ENTITY_NAME), and lose
+   * a silent one after its lease, 1 s as their own. */
   dds_qos_t *participant_qos = dds_create_qos();
   dds_qset_entity_name(participant_qos, PROGRAM);
   dds_qset_liveliness(participant_qos, DDS_LIVELINESS_AUTOMATIC, LIVELINESS_LEASE);

@@ -69,7 +69,11 @@ show_logs() {
   done < <(find "$work_dir/run" -type f -name '*.log' -print0 2>/dev/null)
 }
 
+# Real time, not lock-step: lock-step runs the simulator as fast as the machine allows, so
+# this match would be over in well under a second of wall-clock time, and on a loaded CI
+# machine before the reader has discovered every writer. In real time it lasts ~11 s.
 cat >"$work_dir/match.yaml" <<EOF
+match: {clock: realtime}
 teams:
   blue: {robots: 2}
   red: {robots: 2}
@@ -77,9 +81,8 @@ game: {half_duration_s: $half_secs, halves: 1, initial_s: 1, ready_s: 1, set_s: 
 EOF
 
 echo "interop: domain $domain, work dir $work_dir"
-# The reader starts first: in lock-step the simulator runs many times faster than real time,
-# so the match may last only a few wall-clock seconds once every robot is connected. Its own
-# participant is up in milliseconds; it then discovers the match's participants as they appear.
+# The reader starts first, so it is listening from the match's first sample on: its own
+# participant is up in milliseconds and discovers the match's participants as they appear.
 "$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
   --half-secs "$half_secs" --expect-placeholder &
 reader_pid=$!

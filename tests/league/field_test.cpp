@@ -82,9 +82,7 @@ TEST(Beacons, WorldTableIsReferenceFacts) {
   EXPECT_EQ(kBeaconsWorld[3], (Beacon{{376.0, 406.0}, Colour::Yellow, Colour::Pink}));
 }
 
-TEST(Beacons, BlueSeesTheWorldTable) {
-  EXPECT_EQ(beacons_in_team_frame(Team::Blue), kBeaconsWorld);
-}
+TEST(Beacons, BlueSeesTheWorldTable) { EXPECT_EQ(beacons_in_team_frame(Team::Blue), kBeaconsWorld); }
 
 // Red's frame is the world turned half around: the beacon at red's near left is the world's
 // far right one, yellow over pink.

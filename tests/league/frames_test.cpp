@@ -141,9 +141,7 @@ TEST(RelativeHeading, OfALocalPoint) {
   EXPECT_NEAR(local_heading_deg(Point{0.0, -10.0}), 180.0, kTolDeg);
 }
 
-TEST(Distance, IsEuclidean) {
-  EXPECT_DOUBLE_EQ(distance_cm(Point{1.0, 2.0}, Point{4.0, 6.0}), 5.0);
-}
+TEST(Distance, IsEuclidean) { EXPECT_DOUBLE_EQ(distance_cm(Point{1.0, 2.0}, Point{4.0, 6.0}), 5.0); }
 
 }  // namespace
 }  // namespace fourlegs::league

@@ -15,20 +15,15 @@ void expect_point(Point actual, Point expected) {
 }
 
 TEST(ThrowInPoints, AreTheSixOfReferenceFacts) {
-  const std::array<Point, 6> expected{{{40.0, 100.0},
-                                       {40.0, 271.0},
-                                       {40.0, 442.0},
-                                       {323.0, 100.0},
-                                       {323.0, 271.0},
-                                       {323.0, 442.0}}};
+  const std::array<Point, 6> expected{
+      {{40.0, 100.0}, {40.0, 271.0}, {40.0, 442.0}, {323.0, 100.0}, {323.0, 271.0}, {323.0, 442.0}}};
   EXPECT_EQ(kThrowInPoints, expected);
 }
 
 TEST(ThrowInPoints, AreSymmetricUnderTheHalfTurn) {
   for (Point point : kThrowInPoints) {
     const Point turned = world_to_team(point, Team::Red);
-    EXPECT_TRUE(std::find(kThrowInPoints.begin(), kThrowInPoints.end(), turned) !=
-                kThrowInPoints.end());
+    EXPECT_TRUE(std::find(kThrowInPoints.begin(), kThrowInPoints.end(), turned) != kThrowInPoints.end());
   }
 }
 
@@ -55,10 +50,7 @@ const ThrowInCase kCases[] = {
     {"blue, over own goal line, right", {300.0, -5.0}, Team::Blue, {323.0, 100.0}},
     // Red, over the touch lines.
     {"red, world left touch line, red's defending half", {0.0, 400.0}, Team::Red, {40.0, 442.0}},
-    {"red, world right touch line, red's defending half",
-     {363.0, 400.0},
-     Team::Red,
-     {323.0, 442.0}},
+    {"red, world right touch line, red's defending half", {363.0, 400.0}, Team::Red, {323.0, 442.0}},
     {"red, world left touch line, red's attacking half", {0.0, 100.0}, Team::Red, {40.0, 271.0}},
     {"red, world right touch line, red's attacking half", {363.0, 50.0}, Team::Red, {323.0, 271.0}},
     // Red, over the goal lines (outside the goal).
@@ -112,11 +104,9 @@ TEST(ThrowInPoint, AlwaysLandsOnOneOfTheSixPoints) {
     for (double x_cm : {-10.0, 0.0, 90.0, 181.5, 250.0, 363.0, 370.0}) {
       for (double y_cm : {-6.0, 0.0, 135.5, 271.0, 400.0, 542.0, 548.0}) {
         const Point placed = throw_in_point({x_cm, y_cm}, kicker);
-        const bool on_a_point =
-            std::any_of(kThrowInPoints.begin(), kThrowInPoints.end(), [&](Point p) {
-              return std::abs(p.x_cm - placed.x_cm) < kTolCm &&
-                     std::abs(p.y_cm - placed.y_cm) < kTolCm;
-            });
+        const bool on_a_point = std::any_of(kThrowInPoints.begin(), kThrowInPoints.end(), [&](Point p) {
+          return std::abs(p.x_cm - placed.x_cm) < kTolCm && std::abs(p.y_cm - placed.y_cm) < kTolCm;
+        });
         EXPECT_TRUE(on_a_point) << x_cm << ", " << y_cm;
       }
     }

@@ -76,8 +76,8 @@ TEST(MatchConfig, RoundTripsThroughYaml) {
 
 TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {
   auto config = parse_match_config("teams: {blue: {robots: 2}, red: {robots: 1}}", "m.yaml");
-  const std::vector<std::string> expected{"world_sim", "game_controller", "robot_agent/blue/1",
-                                          "robot_agent/blue/2", "robot_agent/red/1"};
+  const std::vector<std::string> expected{"world_sim", "game_controller", "robot_agent/blue/1", "robot_agent/blue/2",
+                                          "robot_agent/red/1"};
   EXPECT_EQ(match_processes(config), expected);
   EXPECT_EQ(peers_of(config, "robot_agent/blue/2").size(), 4u);
   EXPECT_EQ(file_stem("robot_agent/red/1"), "robot_agent_red_1");

@@ -23,9 +23,11 @@ namespace dds = eprosima::fastdds::dds;
 ParticipantOptions options(const std::string& name) { return {.domain_id = test_domain(), .name = name}; }
 
 TEST(Qos, EveryTopicHasItsProfile) {
-  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).durability().kind,
+            dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).history().depth, 1);
-  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind,
+            dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(reader_qos(TopicKind::Command, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
@@ -193,8 +195,8 @@ namespace {
 // participant on this host: the code path a robot on another host takes.
 TEST(Peers, MultiHostParticipantDiscoversALoopbackOne) {
   Participant local({.domain_id = testing::test_domain(), .name = "local"});
-  Participant remote_style({.domain_id = testing::test_domain(), .name = "remote", .loopback_only = false,
-                            .peer_hosts = {"127.0.0.1"}});
+  Participant remote_style(
+      {.domain_id = testing::test_domain(), .name = "remote", .loopback_only = false, .peer_hosts = {"127.0.0.1"}});
   EXPECT_TRUE(remote_style.wait_for_peers({"local"}, 5000ms));
   EXPECT_TRUE(local.wait_for_peers({"remote"}, 5000ms));
 }

@@ -61,8 +61,9 @@ class WorldSim {
         status_file_(status_file),
         participant_(runtime::participant_options(config, runtime::kWorldSimName)),
         world_(participant_, {.clock = clock_}),
-        commands_(participant_, {.clock = clock_},
-                  [this](const ActuatorCommand& c) { barrier_.answered(slot_of(c.team(), c.player()), c.answers_frame()); }),
+        commands_(
+            participant_, {.clock = clock_},
+            [this](const ActuatorCommand& c) { barrier_.answered(slot_of(c.team(), c.player()), c.answers_frame()); }),
         control_(participant_, {.clock = clock_}) {
     for (const auto& team : config_.teams) {
       const int colour = team.colour == "blue" ? 0 : 1;
@@ -82,7 +83,8 @@ class WorldSim {
 
   void run() {
     if (clock_ == comms::ClockMode::Lockstep) wait_for_robots();
-    const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.realtime_hz));
+    const auto period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.realtime_hz));
     auto next_tick = Clock::now();
     last_status_ = Clock::now();
     while (!runtime::shutdown_requested()) {
@@ -193,20 +195,21 @@ class WorldSim {
     uint64_t sensors_sent = 0;
     for (const auto& writer : sensors_) sensors_sent += writer->counters().sent.load();
     const auto command_counts = comms::snapshot(commands_.counters());
-    runtime::write_status_file(status_file_, {
-        {"process", runtime::kWorldSimName},
-        {"clock", config_.clock},
-        {"frame", frame_},
-        {"sim_time_ms", sim_time_ms()},
-        {"peers_alive", participant_.alive_peers()},
-        {"peers_missing", participant_.missing_peers(expected_peers_)},
-        {"peers_lost", participant_.lost_peers()},
-        {"memory", runtime::memory_usage()},
-        {"frozen_events", frozen_events_},
-        {"frozen_now", barrier_.frozen_count()},
-        {"sensors", {{"sent", sensors_sent}}},
-        {"commands", {{"received", command_counts.received}, {"rejected", command_counts.rejected}}},
-    });
+    runtime::write_status_file(
+        status_file_, {
+                          {"process", runtime::kWorldSimName},
+                          {"clock", config_.clock},
+                          {"frame", frame_},
+                          {"sim_time_ms", sim_time_ms()},
+                          {"peers_alive", participant_.alive_peers()},
+                          {"peers_missing", participant_.missing_peers(expected_peers_)},
+                          {"peers_lost", participant_.lost_peers()},
+                          {"memory", runtime::memory_usage()},
+                          {"frozen_events", frozen_events_},
+                          {"frozen_now", barrier_.frozen_count()},
+                          {"sensors", {{"sent", sensors_sent}}},
+                          {"commands", {{"received", command_counts.received}, {"rejected", command_counts.rejected}}},
+                      });
   }
 
   runtime::MatchConfig config_;

@@ -15,8 +15,8 @@ enum class Phase : uint8_t { Initial = 0, Ready = 1, Set = 2, Playing = 3, Finis
 struct ScheduledState {
   Phase phase = Phase::Initial;
   bool first_half = true;
-  uint32_t secs_remaining = 0;   // of the current half
-  uint64_t playing_ms = 0;       // playing time elapsed over the whole match
+  uint32_t secs_remaining = 0;  // of the current half
+  uint64_t playing_ms = 0;      // playing time elapsed over the whole match
 };
 
 ScheduledState scheduled_state(const runtime::MatchConfig& config, uint64_t sim_time_ms);

@@ -95,15 +95,13 @@ inline constexpr GoalMouth kOwnGoalMouth{kLeftPostXCm, kRightPostXCm, 0.0};
 inline constexpr GoalMouth kTargetGoalMouth{kLeftPostXCm, kRightPostXCm, kFieldLengthCm};
 
 inline constexpr Rect kFieldRect{0.0, 0.0, kFieldWidthCm, kFieldLengthCm};
-inline constexpr Rect kCarpetRect{-kCarpetSideMarginCm, -kCarpetEndMarginCm,
-                                  kFieldWidthCm + kCarpetSideMarginCm,
+inline constexpr Rect kCarpetRect{-kCarpetSideMarginCm, -kCarpetEndMarginCm, kFieldWidthCm + kCarpetSideMarginCm,
                                   kFieldLengthCm + kCarpetEndMarginCm};
 inline constexpr Rect kOwnGoalInterior{kLeftPostXCm, -kGoalDepthCm, kRightPostXCm, 0.0};
-inline constexpr Rect kTargetGoalInterior{kLeftPostXCm, kFieldLengthCm, kRightPostXCm,
-                                          kFieldLengthCm + kGoalDepthCm};
+inline constexpr Rect kTargetGoalInterior{kLeftPostXCm, kFieldLengthCm, kRightPostXCm, kFieldLengthCm + kGoalDepthCm};
 inline constexpr Rect kOwnGoalBox{MIN_GOALBOX_EDGE_X, 0.0, MAX_GOALBOX_EDGE_X, kGoalBoxDepthCm};
-inline constexpr Rect kTargetGoalBox{MIN_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm,
-                                     MAX_GOALBOX_EDGE_X, kFieldLengthCm};
+inline constexpr Rect kTargetGoalBox{MIN_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm, MAX_GOALBOX_EDGE_X,
+                                     kFieldLengthCm};
 
 // The straight field lines: touch lines, goal lines, halfway line, and three lines per goal
 // box (its two sides and its front). The field is symmetric under the half turn, so the list
@@ -119,8 +117,7 @@ inline constexpr std::array<LineSegment, 11> kFieldLines{{
     {{MIN_GOALBOX_EDGE_X, kGoalBoxDepthCm}, {MAX_GOALBOX_EDGE_X, kGoalBoxDepthCm}},
     {{MIN_GOALBOX_EDGE_X, kFieldLengthCm}, {MIN_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm}},
     {{MAX_GOALBOX_EDGE_X, kFieldLengthCm}, {MAX_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm}},
-    {{MIN_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm},
-     {MAX_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm}},
+    {{MIN_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm}, {MAX_GOALBOX_EDGE_X, kFieldLengthCm - kGoalBoxDepthCm}},
 }};
 
 inline constexpr Circle kCentreCircle{kFieldCentre, kCentreCircleRadiusCm};

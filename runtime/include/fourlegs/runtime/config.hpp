@@ -17,9 +17,9 @@ class ConfigError : public std::runtime_error {
 };
 
 struct TeamConfig {
-  std::string colour;              // "blue" or "red"
-  int robots = 4;                  // players 1..robots take part
-  std::string behaviour;           // "thesis" or "baseline"
+  std::string colour;     // "blue" or "red"
+  int robots = 4;         // players 1..robots take part
+  std::string behaviour;  // "thesis" or "baseline"
 };
 
 struct MatchConfig {
@@ -35,9 +35,9 @@ struct MatchConfig {
   // game controller
   int half_duration_s = 600;
   int halves = 2;
-  int initial_s = 1;               // time in INITIAL before READY
-  int ready_s = 2;                 // READY time limit
-  int set_s = 1;                   // SET before PLAYING
+  int initial_s = 1;  // time in INITIAL before READY
+  int ready_s = 2;    // READY time limit
+  int set_s = 1;      // SET before PLAYING
 
   // simulator
   int frame_timeout_ms = 250;      // lock-step: a robot silent this long is marked frozen
@@ -46,7 +46,7 @@ struct MatchConfig {
 
   // launcher
   int discovery_timeout_ms = 15000;
-  int wall_timeout_s = 0;          // 0: derived from the game length
+  int wall_timeout_s = 0;  // 0: derived from the game length
 
   std::string log_level = "info";
 };

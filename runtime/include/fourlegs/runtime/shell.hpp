@@ -15,11 +15,11 @@
 namespace fourlegs::runtime {
 
 struct ShellOptions {
-  std::string config_path;          // empty: defaults only
-  std::optional<int> domain_id;     // overrides match.domain_id and FOURLEGS_DOMAIN_ID
+  std::string config_path;       // empty: defaults only
+  std::optional<int> domain_id;  // overrides match.domain_id and FOURLEGS_DOMAIN_ID
   std::optional<std::string> clock;
   std::optional<uint32_t> seed;
-  std::string status_file;          // empty: no status file
+  std::string status_file;  // empty: no status file
 };
 
 void add_shell_options(CLI::App& app, ShellOptions& options);

@@ -30,10 +30,10 @@ namespace fourlegs::comms {
 // Per-endpoint counters; readable from any thread while the endpoint runs.
 struct EndpointCounters {
   std::atomic<uint64_t> sent{0};
-  std::atomic<uint64_t> received{0};   // valid samples handed to the process
-  std::atomic<uint64_t> rejected{0};   // dropped by the validation hook (or refused on write)
-  std::atomic<uint64_t> lost{0};       // reported lost by DDS (best-effort gaps)
-  std::atomic<uint64_t> overflowed{0}; // dropped because the wait queue was full
+  std::atomic<uint64_t> received{0};    // valid samples handed to the process
+  std::atomic<uint64_t> rejected{0};    // dropped by the validation hook (or refused on write)
+  std::atomic<uint64_t> lost{0};        // reported lost by DDS (best-effort gaps)
+  std::atomic<uint64_t> overflowed{0};  // dropped because the wait queue was full
 };
 
 struct CounterSnapshot {
@@ -43,8 +43,8 @@ CounterSnapshot snapshot(const EndpointCounters& counters);
 
 struct EndpointOptions {
   ClockMode clock = ClockMode::Lockstep;
-  std::optional<int> team;                 // team/message: only this team's partition
-  std::optional<int> player;               // sim/sensors, with team: only this robot's partition
+  std::optional<int> team;                             // team/message: only this team's partition
+  std::optional<int> player;                           // sim/sensors, with team: only this robot's partition
   std::optional<std::vector<std::string>> partitions;  // overrides the default partitions
 };
 
@@ -118,8 +118,10 @@ class Reader {
   static constexpr size_t kQueueLimit = 256;
 
   Reader(Participant& participant, EndpointOptions options = {}, Callback callback = {})
-      : participant_(participant), type_(new typename TopicTraits<T>::PubSubType()),
-        callback_(std::move(callback)), listener_(*this) {
+      : participant_(participant),
+        type_(new typename TopicTraits<T>::PubSubType()),
+        callback_(std::move(callback)),
+        listener_(*this) {
     constexpr TopicKind kind = TopicTraits<T>::kind;
     auto* dp = participant_.raw();
     auto* topic = participant_.topic(std::string(topic_name(kind)), type_);

@@ -2,10 +2,10 @@
 // RAII DDS participant bound to loopback by default, with peer discovery and loss
 // callbacks driven by the participant lease (a killed process is reported lost).
 
+#include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -28,9 +28,8 @@ inline constexpr uint32_t kMaxParticipantsPerHost = 32;
 
 // The seam for the fault layer: it receives the plain UDP transport and returns the
 // transport to use (for example a ChainingTransport that drops and delays packets).
-using TransportDecorator =
-    std::function<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>(
-        std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>)>;
+using TransportDecorator = std::function<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>(
+    std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>)>;
 
 struct ParticipantOptions {
   int domain_id = 0;
@@ -70,12 +69,10 @@ class Participant {
   // The names in `expected` that are not alive now.
   std::vector<std::string> missing_peers(const std::vector<std::string>& expected) const;
   // Blocks until every name in `expected` is alive, or the timeout passes.
-  bool wait_for_peers(const std::vector<std::string>& expected,
-                      std::chrono::milliseconds timeout) const;
+  bool wait_for_peers(const std::vector<std::string>& expected, std::chrono::milliseconds timeout) const;
 
   // One topic object per name, created on first use with its registered type.
-  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name,
-                                       eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name, eprosima::fastdds::dds::TypeSupport type);
 
  private:
   class Listener;
