@@ -1,5 +1,6 @@
 add_library(fourlegs_world_sim STATIC src/frame_barrier.cpp)
 target_include_directories(fourlegs_world_sim PUBLIC include)
+target_link_libraries(fourlegs_world_sim PUBLIC fourlegs_league Eigen3::Eigen)
 target_compile_options(fourlegs_world_sim PRIVATE ${FOURLEGS_WARNINGS})
 
 add_executable(world_sim src/main.cpp)
