@@ -3,6 +3,11 @@ target_include_directories(fourlegs_world_sim PUBLIC include)
 target_link_libraries(fourlegs_world_sim PUBLIC fourlegs_league Eigen3::Eigen)
 target_compile_options(fourlegs_world_sim PRIVATE ${FOURLEGS_WARNINGS})
 
+# Each module of the simulator declares its sources in its own file.
+include(camera.cmake OPTIONAL)
+include(physics.cmake OPTIONAL)
+include(ball_handling.cmake OPTIONAL)
+
 add_executable(world_sim src/main.cpp)
 target_link_libraries(world_sim PRIVATE fourlegs_world_sim fourlegs_comms fourlegs_league fourlegs_runtime)
 target_compile_options(world_sim PRIVATE ${FOURLEGS_WARNINGS})

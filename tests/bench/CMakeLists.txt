@@ -3,3 +3,6 @@ add_executable(match_bench match_bench.cpp)
 target_link_libraries(match_bench PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(match_bench PRIVATE ${FOURLEGS_WARNINGS})
 add_dependencies(match_bench fourlegs)
+
+include(camera_bench.cmake OPTIONAL)
+include(physics_bench.cmake OPTIONAL)
