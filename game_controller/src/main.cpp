@@ -4,13 +4,11 @@
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/phase_schedule.hpp>
-#include <fourlegs/runtime/logging.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
 
-#include <iostream>
 #include <map>
 
 namespace {
@@ -37,11 +35,7 @@ class GameController {
         team_messages_(participant_),
         faults_writer_(participant_),
         control_writer_(participant_) {
-    participant_.on_peer_discovered([this](const std::string&) { status_dirty_ = true; });
-    participant_.on_peer_lost([this](const std::string& peer) {
-      spdlog::warn("lost peer {}", peer);
-      status_dirty_ = true;
-    });
+    runtime::watch_peers(participant_, status_dirty_);
   }
 
   void run() {
@@ -153,25 +147,7 @@ int main(int argc, char** argv) {
   CLI::App app{"game_controller: the 2005 referee of a fourlegs match"};
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
-  CLI11_PARSE(app, argc, argv);
-  runtime::MatchConfig config;
-  try {
-    config = runtime::load_config(options);
-  } catch (const std::exception& e) {
-    std::cerr << "game_controller: " << e.what() << "\n";
-    return 2;
-  }
-  runtime::install_shutdown_handlers();
-  runtime::exit_with_parent();
-  runtime::init_logging(runtime::kGameControllerName, config.log_level);
-  try {
-    GameController controller(config, options.status_file);
-    spdlog::info("running on domain {}", comms::resolve_domain_id(config.domain_id));
-    controller.run();
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  spdlog::info("stopped");
-  return 0;
+  return runtime::run_shell(
+      app, options, argc, argv, [] { return std::string(runtime::kGameControllerName); },
+      [&](const runtime::MatchConfig& config) { GameController(config, options.status_file).run(); });
 }

@@ -4,13 +4,11 @@
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/frames.hpp>
-#include <fourlegs/runtime/logging.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
 
-#include <iostream>
 #include <map>
 
 namespace {
@@ -38,11 +36,7 @@ class RobotAgent {
         team_inbox_(participant_, {.team = team_}),
         team_outbox_(participant_, {.team = team_}),
         faults_(participant_) {
-    participant_.on_peer_discovered([this](const std::string&) { status_dirty_ = true; });
-    participant_.on_peer_lost([this](const std::string& peer) {
-      spdlog::warn("lost peer {}", peer);
-      status_dirty_ = true;
-    });
+    runtime::watch_peers(participant_, status_dirty_);
   }
 
   void run() {
@@ -161,27 +155,9 @@ int main(int argc, char** argv) {
   int player = 0;
   app.add_option("--team", team_text, "blue or red")->required()->check(CLI::IsMember({"blue", "red"}));
   app.add_option("--player", player, "player number 1-4 (1 is the goalie)")->required()->check(CLI::Range(1, 4));
-  CLI11_PARSE(app, argc, argv);
-  const league::Team team = *league::parse_team(team_text);
-  const std::string name = runtime::agent_name(team_text, player);
-  runtime::MatchConfig config;
-  try {
-    config = runtime::load_config(options);
-  } catch (const std::exception& e) {
-    std::cerr << name << ": " << e.what() << "\n";
-    return 2;
-  }
-  runtime::install_shutdown_handlers();
-  runtime::exit_with_parent();
-  runtime::init_logging(name, config.log_level);
-  try {
-    RobotAgent agent(config, team, player, options.status_file);
-    spdlog::info("running on domain {}", comms::resolve_domain_id(config.domain_id));
-    agent.run();
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  spdlog::info("stopped");
-  return 0;
+  return runtime::run_shell(
+      app, options, argc, argv, [&] { return runtime::agent_name(team_text, player); },
+      [&](const runtime::MatchConfig& config) {
+        RobotAgent(config, *league::parse_team(team_text), player, options.status_file).run();
+      });
 }

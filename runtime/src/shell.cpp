@@ -1,5 +1,12 @@
 #include <fourlegs/runtime/shell.hpp>
 
+#include <fourlegs/runtime/logging.hpp>
+#include <fourlegs/runtime/shutdown.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
 #include <filesystem>
 #include <fstream>
 
@@ -56,6 +63,45 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .name = name,
           .loopback_only = config.loopback_only,
           .peer_hosts = config.peer_hosts};
+}
+
+int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv,
+              const std::function<std::string()>& identity, const std::function<void(const MatchConfig&)>& body) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; every bad argument exits 2, as a bad config does.
+    const int printed = app.exit(e);
+    return printed == 0 ? 0 : 2;
+  }
+  const std::string name = identity();
+  MatchConfig config;
+  try {
+    config = load_config(options);
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return 2;
+  }
+  install_shutdown_handlers();
+  exit_with_parent();
+  init_logging(name, config.log_level);
+  try {
+    spdlog::info("running on domain {} in {} mode", comms::resolve_domain_id(config.domain_id), config.clock);
+    body(config);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  spdlog::info("stopped");
+  return 0;
+}
+
+void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty) {
+  participant.on_peer_discovered([&status_dirty](const std::string&) { status_dirty = true; });
+  participant.on_peer_lost([&status_dirty](const std::string& peer) {
+    spdlog::warn("lost peer {}", peer);
+    status_dirty = true;
+  });
 }
 
 nlohmann::json memory_usage() {

@@ -5,7 +5,6 @@
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frames.hpp>
-#include <fourlegs/runtime/logging.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 #include <fourlegs/world_sim/frame_barrier.hpp>
@@ -13,7 +12,6 @@
 #include <spdlog/spdlog.h>
 
 #include <array>
-#include <iostream>
 #include <thread>
 
 namespace {
@@ -74,11 +72,7 @@ class WorldSim {
         barrier_.set_active(slot_of(colour, player), true);
       }
     }
-    participant_.on_peer_discovered([this](const std::string&) { status_dirty_ = true; });
-    participant_.on_peer_lost([this](const std::string& peer) {
-      spdlog::warn("lost peer {}", peer);
-      status_dirty_ = true;
-    });
+    runtime::watch_peers(participant_, status_dirty_);
   }
 
   void run() {
@@ -237,25 +231,7 @@ int main(int argc, char** argv) {
   CLI::App app{"world_sim: the fourlegs field, ball and robots; owns the match clock"};
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
-  CLI11_PARSE(app, argc, argv);
-  runtime::MatchConfig config;
-  try {
-    config = runtime::load_config(options);
-  } catch (const std::exception& e) {
-    std::cerr << "world_sim: " << e.what() << "\n";
-    return 2;
-  }
-  runtime::install_shutdown_handlers();
-  runtime::exit_with_parent();
-  runtime::init_logging(runtime::kWorldSimName, config.log_level);
-  try {
-    WorldSim sim(config, options.status_file);
-    spdlog::info("running on domain {} in {} mode", comms::resolve_domain_id(config.domain_id), config.clock);
-    sim.run();
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
-  spdlog::info("stopped");
-  return 0;
+  return runtime::run_shell(
+      app, options, argc, argv, [] { return std::string(runtime::kWorldSimName); },
+      [&](const runtime::MatchConfig& config) { WorldSim(config, options.status_file).run(); });
 }

@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +43,16 @@ std::vector<std::string> peers_of(const MatchConfig& config, const std::string& 
 
 // The DDS participant of process `name` in this match: domain and network from the config.
 comms::ParticipantOptions participant_options(const MatchConfig& config, const std::string& name);
+
+// Runs a process shell around `body`: parses the command line, loads the config (exit 2 with
+// a message naming the problem), installs the SIGINT/SIGTERM handlers, ties the process to
+// its parent, logs with `identity()` and runs `body`. An exception from `body` is logged and
+// gives exit code 1; a clean return gives 0.
+int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv,
+              const std::function<std::string()>& identity, const std::function<void(const MatchConfig&)>& body);
+
+// Logs lost peers and marks the process's status for rewriting on every discovery change.
+void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty);
 
 // Resident memory of this process (VmRSS and its peak VmHWM from /proc/self/status), in kB,
 // as a JSON object for status files.
