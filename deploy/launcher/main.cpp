@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   std::optional<int> robots;
   std::optional<int> half_secs;
   std::optional<int> halves;
+  bool no_video = false;
   match->add_option("config", config_path, "match config (YAML); defaults to the built-in 4v4 match")
       ->check(CLI::ExistingFile);
   match->add_option("--run-dir", run_dir, "where to write logs and results (default runs/<time>-d<domain>)");
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   match->add_option("--robots", robots, "robots per team (1-4)")->check(CLI::Range(1, 4));
   match->add_option("--half-secs", half_secs, "length of a half in seconds")->check(CLI::Range(1, 3600));
   match->add_option("--halves", halves, "number of halves (1 or 2)")->check(CLI::Range(1, 2));
+  match->add_flag("--no-video", no_video, "do not write match.avi (final.png is still written)");
   CLI11_PARSE(app, argc, argv);
 
   launcher::MatchOptions options;
@@ -71,6 +73,7 @@ int main(int argc, char** argv) {
   }
   options.run_dir = run_dir;
   options.bin_dir = own_bin_dir();
+  options.video = !no_video;
 
   runtime::install_shutdown_handlers();
   spdlog::set_level(spdlog::level::warn);

@@ -3,12 +3,16 @@
 #include "process.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/monitor/match_video.hpp>
+#include <fourlegs/monitor/top_down.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <csignal>
 #include <fstream>
@@ -27,6 +31,8 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
 
 const char* kStateNames[] = {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"};
+
+constexpr int kVideoFramesPerS = 10;  // of game time
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -71,6 +77,9 @@ class MatchRunner {
     // Our own participant follows the game; it is not one of the match's processes.
     comms::Participant participant(runtime::participant_options(config, runtime::kLauncherName));
     comms::Reader<GameState> game_state(participant);
+    comms::Reader<WorldState> world(participant);
+    world_ = &world;
+    if (options_.video) open_video();
 
     start_ = Clock::now();
     if (!start_all(config_path)) return finish(MatchOutcome::Failed);
@@ -141,6 +150,7 @@ class MatchRunner {
     const auto deadline = start_ + std::chrono::milliseconds(options_.config.discovery_timeout_ms);
     while (!runtime::shutdown_requested()) {
       if (!check_children()) return false;
+      record_world();
       if (everyone_discovered()) {
         discovery_s_ = seconds_since(start_);
         std::cout << "all " << processes_.size() << " processes discovered each other in " << discovery_s_ << " s"
@@ -179,6 +189,7 @@ class MatchRunner {
     bool last_half = true;
     while (!runtime::shutdown_requested()) {
       if (!check_children()) return false;
+      record_world();
       for (const auto& state : game_state.take_all()) {
         last_state_ = state;
         const int phase = static_cast<int>(state.state());
@@ -189,7 +200,10 @@ class MatchRunner {
           last_state = phase;
           last_half = state.first_half();
         }
-        if (state.state() == STATE_FINISHED) return true;
+        if (state.state() == STATE_FINISHED) {
+          record_world();
+          return true;
+        }
       }
       if (Clock::now() > deadline) {
         failures_.push_back("the game did not finish within " + std::to_string(wall_timeout_s()) + " s of wall time");
@@ -199,6 +213,72 @@ class MatchRunner {
       std::this_thread::sleep_for(kPollPeriod);
     }
     return false;
+  }
+
+  // The video encodes on a worker thread of idle priority (MatchVideo). OpenCV would also spread
+  // each frame over every core; one is enough at 10 frames per second of game time and leaves
+  // the others to the match.
+  void open_video() {
+    cv::setNumThreads(0);
+    video_ = std::make_unique<monitor::MatchVideo>(options_.run_dir / "match.avi",
+                                                   monitor::MatchVideoOptions{.frames_per_s = kVideoFramesPerS});
+    if (!video_->is_open()) std::cerr << "fourlegs match: warning: " << video_->warning() << std::endl;
+  }
+
+  // Ground truth, best-effort every frame: keeps the latest for the final picture and offers
+  // each sample to the video, which keeps one per frame period of sim time.
+  void record_world() {
+    if (!world_) return;
+    for (const auto& world : world_->take_all()) {
+      if (video_) video_->offer(world, last_state_ ? &*last_state_ : nullptr);
+      last_world_ = world;
+    }
+  }
+
+  void finish_pictures() {
+    if (video_) {
+      // The encoder may still hold queued frames; the time to finish them is the video's cost.
+      const auto closing = Clock::now();
+      video_->close();
+      const double close_s = seconds_since(closing);
+      const auto stats = video_->stats();
+      auto& video = pictures_["video"];
+      video["path"] = video_->path().string();
+      video["frames_written"] = stats.frames_written;
+      video["frames_dropped"] = stats.frames_dropped;
+      video["frames_per_s"] = kVideoFramesPerS;
+      video["codec"] = video_->codec();
+      video["encode_ms_mean"] = stats.encode_ms_mean;
+      video["close_s"] = close_s;
+      if (!video_->warning().empty()) {
+        video["path"] = nullptr;
+        video["warning"] = video_->warning();
+      } else if (stats.frames_dropped > 0) {
+        video["warning"] = "the encoder fell behind and dropped " + std::to_string(stats.frames_dropped) + " frames";
+      }
+    } else {
+      pictures_["video"] = {{"path", nullptr}, {"frames_written", 0}, {"disabled", true}};
+    }
+
+    const fs::path snapshot = options_.run_dir / "final.png";
+    pictures_["snapshot"] = {{"path", nullptr}};
+    if (!last_world_) {
+      pictures_["snapshot"]["warning"] = "no sim/world sample was heard, so there is no final picture";
+      return;
+    }
+    try {
+      const cv::Mat image = monitor::render_top_down(*last_world_, last_state_ ? &*last_state_ : nullptr);
+      if (cv::imwrite(snapshot.string(), image)) {
+        pictures_["snapshot"]["path"] = snapshot.string();
+      } else {
+        pictures_["snapshot"]["warning"] = "OpenCV could not write " + snapshot.string();
+      }
+    } catch (const cv::Exception& e) {
+      pictures_["snapshot"]["warning"] = "OpenCV could not write " + snapshot.string() + ": " + e.what();
+    }
+    if (pictures_["snapshot"].contains("warning")) {
+      std::cerr << "fourlegs match: warning: " << pictures_["snapshot"]["warning"].get<std::string>() << std::endl;
+    }
   }
 
   MatchOutcome finish(MatchOutcome outcome) {
@@ -211,6 +291,7 @@ class MatchRunner {
                             " ms of SIGTERM and was killed");
       }
     }
+    finish_pictures();
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
     write_results(outcome);
     if (last_state_) {
@@ -218,6 +299,14 @@ class MatchRunner {
                 << " red" << std::endl;
     }
     for (const auto& failure : failures_) std::cout << "FAILED: " << failure << std::endl;
+    const auto& video = pictures_["video"];
+    if (video["path"].is_string()) {
+      std::cout << "video: " << video["path"].get<std::string>() << " (" << video["frames_written"] << " frames)"
+                << std::endl;
+    }
+    if (pictures_["snapshot"]["path"].is_string()) {
+      std::cout << "final picture: " << pictures_["snapshot"]["path"].get<std::string>() << std::endl;
+    }
     std::cout << "results: " << (options_.run_dir / "results.json").string() << std::endl;
     return outcome;
   }
@@ -246,6 +335,8 @@ class MatchRunner {
         {"wall_s", seconds_since(start_)},
         {"failures", failures_},
         {"processes", processes},
+        {"video", pictures_.value("video", nlohmann::json())},
+        {"snapshot", pictures_.value("snapshot", nlohmann::json())},
     };
     if (last_state_) {
       result["final_state"] = {
@@ -260,6 +351,10 @@ class MatchRunner {
   std::vector<MatchProcess> processes_;
   std::vector<std::string> failures_;
   std::optional<GameState> last_state_;
+  comms::Reader<WorldState>* world_ = nullptr;  // lives in run()
+  std::optional<WorldState> last_world_;
+  std::unique_ptr<monitor::MatchVideo> video_;
+  nlohmann::json pictures_ = nlohmann::json::object();
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
 };

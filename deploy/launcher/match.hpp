@@ -1,7 +1,8 @@
 #pragma once
 // `fourlegs match`: starts the simulator, the controller and the agents of a match as separate
 // processes, waits until all have discovered each other, runs the game, stops everything and
-// writes the run folder (a log per process, the config used, results.json).
+// writes the run folder (a log per process, the config used, results.json, the match video and
+// a top-down picture of the end).
 
 #include <fourlegs/runtime/config.hpp>
 
@@ -14,6 +15,7 @@ struct MatchOptions {
   runtime::MatchConfig config;
   std::filesystem::path run_dir;  // empty: runs/<time>-d<domain> under the working directory
   std::filesystem::path bin_dir;  // where world_sim, game_controller and robot_agent live
+  bool video = true;              // match.avi; final.png is written either way
 };
 
 enum class MatchOutcome { Finished = 0, Failed = 1, Interrupted = 130 };

@@ -1,5 +1,5 @@
 add_executable(match_test match_test.cpp)
-target_link_libraries(match_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(match_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)
 target_compile_options(match_test PRIVATE ${FOURLEGS_WARNINGS})
 target_compile_definitions(match_test PRIVATE FOURLEGS_BIN_DIR="$<TARGET_FILE_DIR:fourlegs>")
 add_dependencies(match_test fourlegs world_sim game_controller robot_agent)

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -119,7 +121,10 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   const auto shm_before = shm_files();
   const auto config = write_config(temp.path(),
                                    "teams: {blue: {robots: 4}, red: {robots: 4}}\n"
-                                   "game: {half_duration_s: 4, halves: 2, initial_s: 1, ready_s: 1, set_s: 1}\n");
+                                   "game: {half_duration_s: 4, halves: 2, initial_s: 1, ready_s: 1, set_s: 1}\n"
+                                   // Generous, so a freeze means a robot that stopped answering,
+                                   // not a loaded machine.
+                                   "sim: {frame_timeout_ms: 2000}\n");
   const fs::path run = temp.path() / "run";
   auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
   ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
@@ -263,8 +268,50 @@ TEST(ProcessShell, BadArgumentsAndConfigGetAClearErrorAndExitCode) {
   EXPECT_NE(read_text(temp.path() / "out.txt").find("sim.frame_timeout"), std::string::npos);
 
   auto agent = spawn({(kBin / "robot_agent").string(), "--team", "green", "--player", "1"}, temp.path() / "out.txt");
-  EXPECT_NE(exit_code(agent.wait(10s)), 0);
+  EXPECT_EQ(exit_code(agent.wait(10s)), 2);
   EXPECT_NE(read_text(temp.path() / "out.txt").find("--team"), std::string::npos);
+}
+
+TEST(Match, WritesAMatchVideoInGameTimeAndAFinalPicture) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 2}, red: {robots: 2}}\n"
+                                   "game: {half_duration_s: 3, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
+  const fs::path run = temp.path() / "run";
+  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(60s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  ASSERT_TRUE(results.is_object());
+  const json& video = results["video"];
+  ASSERT_TRUE(video.is_object()) << results.dump();
+  ASSERT_EQ(video["path"], (run / "match.avi").string()) << video.dump();
+  ASSERT_GT(fs::file_size(run / "match.avi"), 0u);
+  cv::VideoCapture capture((run / "match.avi").string());
+  ASSERT_TRUE(capture.isOpened());
+  const double frames = capture.get(cv::CAP_PROP_FRAME_COUNT);
+  EXPECT_GT(frames, 0.0);
+  EXPECT_EQ(frames, video["frames_written"].get<double>());
+  // About 6 s of game time at 10 frames per second of it, whatever the wall time was.
+  EXPECT_GT(video["frames_written"].get<int>() + video["frames_dropped"].get<int>(), 40) << video.dump();
+  cv::Mat first;
+  ASSERT_TRUE(capture.read(first));
+
+  ASSERT_EQ(results["snapshot"]["path"], (run / "final.png").string()) << results["snapshot"].dump();
+  const cv::Mat picture = cv::imread((run / "final.png").string());
+  ASSERT_FALSE(picture.empty());
+  EXPECT_EQ(picture.size(), first.size());
+  EXPECT_EQ(picture.size(), cv::Size(448, 704));
+
+  // --no-video: no video, still the final picture.
+  const fs::path quiet = temp.path() / "quiet";
+  auto command = match_command(config, quiet);
+  command.insert(command.end(), {"--team", "blue", "--robots", "1", "--half-secs", "1", "--no-video"});
+  auto quiet_launcher = spawn(command, temp.path() / "quiet.txt");
+  ASSERT_EQ(exit_code(quiet_launcher.wait(60s)), 0) << read_text(temp.path() / "quiet.txt");
+  const json quiet_results = read_json(quiet / "results.json");
+  EXPECT_TRUE(quiet_results["video"]["path"].is_null()) << quiet_results["video"].dump();
+  EXPECT_FALSE(fs::exists(quiet / "match.avi"));
+  EXPECT_FALSE(cv::imread((quiet / "final.png").string()).empty());
 }
 
 }  // namespace
