@@ -6,3 +6,7 @@ add_dependencies(match_bench fourlegs)
 
 include(camera_bench.cmake OPTIONAL)
 include(physics_bench.cmake OPTIONAL)
+
+add_executable(simulation_bench simulation_bench.cpp)
+target_link_libraries(simulation_bench PRIVATE fourlegs_world_sim benchmark::benchmark)
+target_compile_options(simulation_bench PRIVATE ${FOURLEGS_WARNINGS})

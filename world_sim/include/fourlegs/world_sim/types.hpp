@@ -50,8 +50,8 @@ struct HeadJoints {
 enum class Kick : uint8_t {
   None = 0,
   PawKick = 1,        // while walking
-  UpennLeft = 2,      // UPenn side swipe to the left
-  UpennRight = 3,
+  UpennLeft = 2,      // UPenn side swipe with the left leg: the ball goes to the robot's right
+  UpennRight = 3,     // ... with the right leg: the ball goes left (thesis Algorithms 4.8, 5.2)
   HeadTap = 4,
   NubotForward = 5,
   SoftTap = 6,

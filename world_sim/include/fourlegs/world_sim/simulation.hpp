@@ -1,0 +1,70 @@
+#pragma once
+// The simulated world of one match, without DDS: ODE physics, each robot's ball handling
+// (grab and kicks) and camera. The world_sim process feeds it commands and referee requests
+// and publishes what it returns; tests drive it directly.
+
+#include <fourlegs/world_sim/ball_handling.hpp>
+#include <fourlegs/world_sim/camera.hpp>
+#include <fourlegs/world_sim/physics.hpp>
+#include <fourlegs/world_sim/types.hpp>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fourlegs::world_sim {
+
+// What one robot asks of its body for the next frame.
+struct RobotCommand {
+  WalkRequest walk;
+  HeadJoints head;
+  Kick kick = Kick::None;
+};
+
+// The referee's hands (sim/control), in the world frame.
+struct ControlRequest {
+  enum class Kind { PlaceBall, PlaceRobot, RemoveRobot, ReturnRobot, Pause, Resume, ResetKickoff };
+  Kind kind = Kind::PlaceBall;
+  int slot = -1;       // robot requests
+  league::Pose place;  // PlaceBall uses x, y; PlaceRobot the whole pose
+  league::Team kicking_off = league::Team::Blue;
+};
+
+class Simulation {
+ public:
+  // `slots`: the robots that take part in the match; the others stay off the field.
+  Simulation(uint32_t seed, const std::vector<int>& slots);
+
+  bool takes_part(int slot) const;
+  const std::vector<int>& slots() const { return slots_; }
+
+  // Kept until the next step; a robot that sends nothing keeps its last command.
+  void command(int slot, const RobotCommand& command);
+  // Carries out a referee request; returns why it was refused (unknown robot, bad place).
+  std::optional<std::string> control(const ControlRequest& request);
+  bool paused() const { return paused_; }
+
+  // One vision frame: ball handling for every robot in slot order, then physics.
+  void step();
+  void render_camera(int slot, std::vector<uint8_t>& yuyv_out);
+
+  RobotState robot(int slot) const { return physics_.robot(slot); }
+  const Physics& physics() const { return physics_; }
+  uint64_t kicks_rejected() const;
+
+ private:
+  void handle_ball();
+
+  Physics physics_;
+  std::vector<int> slots_;
+  std::array<bool, kRobotSlots> takes_part_{};
+  std::array<RobotCommand, kRobotSlots> commands_{};
+  std::array<std::unique_ptr<BallHandler>, kRobotSlots> ball_handlers_;
+  std::array<std::unique_ptr<CameraRenderer>, kRobotSlots> cameras_;
+  std::vector<RobotContact> last_contacts_;
+  bool paused_ = false;
+};
+
+}  // namespace fourlegs::world_sim
