@@ -315,3 +315,49 @@ TEST(Match, WritesAMatchVideoInGameTimeAndAFinalPicture) {
 }
 
 }  // namespace
+
+namespace {
+
+// DESIGN.md: in lock-step a robot that does not answer is frozen and the run goes on; a robot
+// process that dies never stops the simulator.
+TEST(WorldSim, ARobotThatDiesNeverStopsTheSimulator) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 2}}\n"
+                                   "sim: {frame_timeout_ms: 100}\n");
+  const int domain = 100 + static_cast<int>(getpid() % 50);
+  const auto common = std::vector<std::string>{"--config", config.string(), "--domain", std::to_string(domain)};
+  auto command_of = [&](std::vector<std::string> argv, const std::string& status) {
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), {"--status-file", (temp.path() / status).string()});
+    return argv;
+  };
+  auto sim = spawn(command_of({(kBin / "world_sim").string()}, "sim.json"), temp.path() / "sim.txt");
+  auto blue1 = spawn(command_of({(kBin / "robot_agent").string(), "--team", "blue", "--player", "1"}, "b1.json"),
+                     temp.path() / "b1.txt");
+  auto blue2 = spawn(command_of({(kBin / "robot_agent").string(), "--team", "blue", "--player", "2"}, "b2.json"),
+                     temp.path() / "b2.txt");
+  auto frame_of_sim = [&] {
+    const json status = read_json(temp.path() / "sim.json");
+    return status.is_object() ? status["frame"].get<int64_t>() : int64_t{-1};
+  };
+  for (int i = 0; i < 500 && frame_of_sim() < 30; ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_GE(frame_of_sim(), 30) << read_text(temp.path() / "sim.txt");
+
+  kill(blue2.pid, SIGKILL);
+  blue2.wait(5s);
+  std::this_thread::sleep_for(1500ms);
+  const int64_t after_kill = frame_of_sim();
+  std::this_thread::sleep_for(1500ms);
+  const json status = read_json(temp.path() / "sim.json");
+  EXPECT_GT(status["frame"].get<int64_t>(), after_kill + 5) << "the simulator stopped stepping";
+  EXPECT_GE(status["frozen_events"].get<int>(), 1);
+  EXPECT_EQ(status["frozen_now"], 1);
+
+  kill(blue1.pid, SIGTERM);
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(exit_code(blue1.wait(5s)), 0);
+  EXPECT_EQ(exit_code(sim.wait(5s)), 0);
+}
+
+}  // namespace
