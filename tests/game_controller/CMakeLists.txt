@@ -2,3 +2,8 @@ add_executable(game_controller_test phase_schedule_test.cpp)
 target_link_libraries(game_controller_test PRIVATE fourlegs_game_controller GTest::gtest_main)
 target_compile_options(game_controller_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(game_controller_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+
+# Each controller module's tests live in their own file.
+include(rules_tests.cmake OPTIONAL)
+include(script_tests.cmake OPTIONAL)
+include(journal_tests.cmake OPTIONAL)
