@@ -1,4 +1,4 @@
-add_library(fourlegs_game_controller STATIC src/phase_schedule.cpp)
+add_library(fourlegs_game_controller STATIC src/phase.cpp src/bridge.cpp)
 target_include_directories(fourlegs_game_controller PUBLIC include)
 target_link_libraries(fourlegs_game_controller PUBLIC fourlegs_runtime fourlegs_league)
 target_compile_options(fourlegs_game_controller PRIVATE ${FOURLEGS_WARNINGS})

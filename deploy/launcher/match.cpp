@@ -104,6 +104,9 @@ class MatchRunner {
       argv = {(options_.bin_dir / name).string()};
     }
     argv.insert(argv.end(), {"--config", config_path.string(), "--status-file", status_path.string()});
+    if (name == runtime::kGameControllerName) {
+      argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
+    }
     return argv;
   }
 

@@ -93,6 +93,7 @@ json to_json_state(const JournalState& s) {
           {"score", s.score},
           {"players", std::move(players)},
           {"formation", s.formation},
+          {"first_kick_off_team", s.first_kick_off_team},
           {"revision", s.revision}};
 }
 
@@ -157,6 +158,7 @@ JournalState from_json_state(const json& j) {
     }
   }
   s.revision = get_member<uint64_t>(j, "revision");
+  s.first_kick_off_team = get_member<uint32_t>(j, "first_kick_off_team");
   return s;
 }
 

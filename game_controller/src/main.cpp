@@ -1,40 +1,93 @@
-// game_controller: the referee. For now a shell: it steps INITIAL, READY, SET, PLAYING
-// through the halves on the simulator's clock and publishes gc/state (2 Hz and on every
-// change) and gc/event. The 2005 rules, scripts, console and journal fill it in (issue 4).
+// game_controller: the referee. It runs the 2005 rules of rules.hpp on the simulator's ground
+// truth, publishes gc/state (2 Hz and on every change) and gc/event (every decision), sends
+// the referee's hands to the simulator on sim/control, journals every change so that a
+// restarted controller goes on with the same game, and broadcasts the 2005 RGme packet on
+// UDP 127.0.0.1:3838. Scripts and the console come with the script executor.
 
 #include <fourlegs/comms/endpoint.hpp>
-#include <fourlegs/game_controller/phase_schedule.hpp>
+#include <fourlegs/game_controller/bridge.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <map>
+#include <mutex>
 
 namespace {
 
 using namespace fourlegs;
+using namespace fourlegs::game_controller;
 using Clock = std::chrono::steady_clock;
-using game_controller::Phase;
 
 constexpr auto kBroadcastPeriod = std::chrono::milliseconds(500);  // gc/state at 2 Hz
 constexpr auto kLoopPeriod = std::chrono::milliseconds(10);
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 constexpr uint8_t kNobody = 255;
+constexpr size_t kReasonLimit = 256;  // string<256> in game_event.idl
+
+RulesConfig rules_config(const runtime::MatchConfig& config) {
+  RulesConfig rules;
+  rules.half_duration_s = config.half_duration_s;
+  rules.halves = config.halves;
+  rules.initial_s = config.initial_s;
+  rules.ready_limit_s = config.ready_s;
+  rules.set_s = config.set_s;
+  rules.auto_advance = true;
+  return rules;
+}
+
+std::optional<int> slot_of(uint8_t team, uint8_t player) {
+  if (team > 1 || player < 1 || player > 4) return std::nullopt;
+  return team * 4 + player - 1;
+}
+
+WorldView to_world_view(const WorldState& world) {
+  WorldView view;
+  view.sim_time_ms = world.sim_time_ms();
+  view.ball_cm = {world.ball().x_cm(), world.ball().y_cm()};
+  view.ball_z_cm = world.ball().z_cm();
+  for (size_t slot = 0; slot < view.robots.size(); ++slot) {
+    const auto& truth = world.robots()[slot];
+    view.robots[slot].active = truth.active();
+    view.robots[slot].pose = {truth.pose().x_cm(), truth.pose().y_cm(), truth.pose().heading_deg()};
+  }
+  view.last_touch_slot = slot_of(world.last_touch_team(), world.last_touch_player());
+  view.holder_slot = slot_of(world.holder_team(), world.holder_player());
+  view.holding_ms = world.holding_ms();
+  return view;
+}
+
+GameEventKind event_kind(Decision::Kind kind) {
+  switch (kind) {
+    case Decision::StateChange: return EVENT_STATE_CHANGE;
+    case Decision::Goal: return EVENT_GOAL;
+    case Decision::BallOut: return EVENT_BALL_OUT;
+    case Decision::Penalty: return EVENT_PENALTY;
+    case Decision::Unpenalise: return EVENT_UNPENALISE;
+    case Decision::Formation: return EVENT_FORMATION;
+    case Decision::KickOff: return EVENT_KICK_OFF;
+    case Decision::BallPlaced: return EVENT_BALL_PLACED;
+  }
+  return EVENT_SCRIPT;
+}
 
 class GameController {
  public:
-  GameController(const runtime::MatchConfig& config, const std::string& status_file)
+  GameController(const runtime::MatchConfig& config, const std::string& status_file, const std::string& journal_path)
       : config_(config),
         status_file_(status_file),
+        referee_(rules_config(config)),
         participant_(runtime::participant_options(config, runtime::kGameControllerName)),
         state_writer_(participant_),
         event_writer_(participant_),
         world_(participant_, {.clock = *comms::parse_clock_mode(config.clock)},
-               [this](const WorldState& w) { sim_time_ms_ = w.sim_time_ms(); }),
+               [this](const WorldState& w) { on_world(w); }),
         team_messages_(participant_),
         faults_writer_(participant_),
         control_writer_(participant_) {
+    if (!journal_path.empty()) open_journal(journal_path);
     runtime::watch_peers(participant_, status_dirty_);
   }
 
@@ -45,73 +98,182 @@ class GameController {
       for (const auto& message : team_messages_.take_all()) {
         ++heard_[runtime::agent_name(message.team() == 0 ? "blue" : "red", message.player())];
       }
-      const auto scheduled = game_controller::scheduled_state(config_, sim_time_ms_.load());
-      const bool changed = scheduled.phase != current_.phase || scheduled.first_half != current_.first_half;
-      const bool second_changed = scheduled.secs_remaining != current_.secs_remaining;
-      if (changed) announce_change(current_, scheduled);
-      current_ = scheduled;
-      if (changed || second_changed || Clock::now() - last_broadcast >= kBroadcastPeriod) {
+      const uint32_t revision_before = referee_.status().revision;
+      const uint32_t secs_before = referee_.status().secs_remaining;
+      if (auto world = take_world()) {
+        for (const auto& decision : referee_.update(to_world_view(*world))) announce(decision);
+        send_sim_requests();
+      }
+      const auto& status = referee_.status();
+      const bool changed = status.revision != revision_before;
+      const bool second_passed = status.secs_remaining != secs_before;
+      // Every decision and every second of game time: a restart loses at most a second.
+      if (changed || second_passed) journal_state();
+      if (changed || second_passed || Clock::now() - last_broadcast >= kBroadcastPeriod) {
         publish_state();
         last_broadcast = Clock::now();
       }
       if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
     }
+    journal_state();
     write_status();
   }
 
  private:
+  // DDS thread: keep the newest ground truth; the main loop judges it.
+  void on_world(const WorldState& world) {
+    frame_ = world.header().frame();
+    std::lock_guard lock(world_mutex_);
+    latest_world_ = world;
+  }
+
+  std::optional<WorldState> take_world() {
+    std::lock_guard lock(world_mutex_);
+    std::optional<WorldState> world;
+    world.swap(latest_world_);
+    return world;
+  }
+
+  // A restarted controller replays its journal and goes on with the same game; a damaged
+  // tail is reported (log, gc/event, status) and moved aside by Journal::open.
+  void open_journal(const std::string& path) {
+    journal_.emplace(Journal::open(path));
+    const auto& replayed = journal_->replayed();
+    if (replayed.damage) {
+      journal_damage_ = *replayed.damage;
+      spdlog::error("journal {} is damaged ({} lines): {}; the damaged file was moved to {}", path,
+                    replayed.damaged_lines, *replayed.damage,
+                    journal_->moved_aside() ? journal_->moved_aside()->string() : std::string("(nowhere)"));
+    }
+    if (replayed.state) {
+      referee_.restore(to_referee_snapshot(*replayed.state, referee_.config()));
+      resumed_ = true;
+      const auto& status = referee_.status();
+      spdlog::info("resumed from journal {}: {} {} half, blue {} - {} red, {} s remaining", path,
+                   phase_name(status.phase), status.first_half ? "first" : "second", status.score[0], status.score[1],
+                   status.secs_remaining);
+    }
+    announce_journal();
+  }
+
+  void announce_journal() {
+    if (!resumed_ && journal_damage_.empty()) return;
+    GameEvent event;
+    event.header(header());
+    event.revision(referee_.status().revision);
+    event.game_time_ms(static_cast<uint32_t>(referee_.status().game_time_ms));
+    event.kind(EVENT_JOURNAL);
+    event.team(kNobody);
+    const std::string reason =
+        journal_damage_.empty() ? "resumed from the journal" : "journal damaged: " + journal_damage_;
+    event.reason(reason.substr(0, kReasonLimit));
+    event_writer_.write(event);
+  }
+
+  void journal_state() {
+    if (!journal_) return;
+    try {
+      journal_->append_state(to_journal_state(referee_.snapshot()), referee_.status().game_time_ms);
+    } catch (const std::exception& e) {
+      ++journal_failures_;
+      spdlog::error("journal: {}", e.what());
+    }
+  }
+
   Header header() const {
     Header h;
-    h.frame(static_cast<uint32_t>(sim_time_ms_.load() * 30 / 1000));
+    h.frame(frame_.load());
     h.sender().kind(PROCESS_GAME_CONTROLLER);
     return h;
   }
 
-  // Kick-off goes to blue in the first half and to red in the second (half time changes it).
-  uint8_t kick_off_team() const { return current_.first_half ? TEAM_BLUE : TEAM_RED; }
-
-  void announce_change(const game_controller::ScheduledState& from, const game_controller::ScheduledState& to) {
-    ++revision_;
-    spdlog::info("{} -> {} ({} half)", game_controller::phase_name(from.phase), game_controller::phase_name(to.phase),
-                 to.first_half ? "first" : "second");
+  void announce(const Decision& decision) {
+    spdlog::info("{}", decision.reason);
     GameEvent event;
     event.header(header());
-    event.revision(revision_);
-    event.game_time_ms(static_cast<uint32_t>(to.playing_ms));
-    event.kind(EVENT_STATE_CHANGE);
-    event.team(kNobody);
-    event.reason(std::string("state ") + game_controller::phase_name(to.phase) + " by schedule");
+    event.revision(decision.revision);
+    event.game_time_ms(static_cast<uint32_t>(decision.game_time_ms));
+    event.kind(event_kind(decision.kind));
+    event.team(decision.team < 0 ? kNobody : static_cast<uint8_t>(decision.team));
+    event.player(static_cast<uint8_t>(decision.player));
+    event.penalty(decision.penalty);
+    event.place().x_cm(static_cast<float>(decision.place.x_cm));
+    event.place().y_cm(static_cast<float>(decision.place.y_cm));
+    event.place().heading_deg(static_cast<float>(decision.place.heading_deg));
+    event.reason(decision.reason.substr(0, kReasonLimit));
     event_writer_.write(event);
+    ++decisions_;
+    if (journal_) {
+      try {
+        journal_->append_event(decision_kind_name(decision.kind), decision.reason, decision.game_time_ms);
+      } catch (const std::exception& e) {
+        ++journal_failures_;
+        spdlog::error("journal: {}", e.what());
+      }
+    }
+  }
+
+  void send_sim_requests() {
+    for (const auto& request : referee_.take_sim_requests()) {
+      SimControl control;
+      control.header(header());
+      control.revision(++control_revision_);
+      control.command(static_cast<SimCommandKind>(request.kind));
+      control.team(static_cast<uint8_t>(std::max(request.team, 0)));
+      control.player(static_cast<uint8_t>(request.player));
+      control.place().x_cm(static_cast<float>(request.place.x_cm));
+      control.place().y_cm(static_cast<float>(request.place.y_cm));
+      control.place().heading_deg(static_cast<float>(request.place.heading_deg));
+      control_writer_.write(control);
+    }
   }
 
   void publish_state() {
+    const auto& status = referee_.status();
     GameState state;
     state.header(header());
-    state.revision(revision_);
-    state.state(static_cast<GamePhase>(current_.phase));
-    state.first_half(current_.first_half);
-    state.kick_off_team(kick_off_team());
-    state.secs_remaining(current_.secs_remaining);
-    state.drop_in_team(kNobody);
-    state.game_time_ms(static_cast<uint32_t>(current_.playing_ms));
+    state.revision(status.revision);
+    state.state(static_cast<GamePhase>(status.phase));
+    state.first_half(status.first_half);
+    state.kick_off_team(status.kick_off_team);
+    state.secs_remaining(status.secs_remaining);
+    state.drop_in_team(status.drop_in_team);
+    state.drop_in_time(status.drop_in_time);
+    state.game_time_ms(static_cast<uint32_t>(status.game_time_ms));
     for (uint8_t colour = 0; colour < 2; ++colour) {
-      state.teams()[colour].team_colour(colour);
-      state.teams()[colour].team_number(colour + 1);
+      auto& team = state.teams()[colour];
+      team.team_colour(colour);
+      team.team_number(colour + 1);
+      team.score(status.score[colour]);
+      team.formation(status.formation[colour]);
+      for (size_t player = 0; player < 4; ++player) {
+        team.players()[player].penalty(static_cast<uint16_t>(status.players[colour][player].penalty));
+        team.players()[player].secs_till_unpenalised(status.players[colour][player].secs_till_unpenalised);
+      }
     }
     state_writer_.write(state);
     ++states_published_;
+    broadcaster_.send(to_gc_packet(status));
   }
 
   void write_status() {
     status_dirty_ = false;
     last_status_ = Clock::now();
+    const auto& status = referee_.status();
     runtime::write_status_file(status_file_, {
                                                  {"process", runtime::kGameControllerName},
-                                                 {"state", game_controller::phase_name(current_.phase)},
-                                                 {"first_half", current_.first_half},
-                                                 {"secs_remaining", current_.secs_remaining},
-                                                 {"sim_time_ms", sim_time_ms_.load()},
+                                                 {"state", phase_name(status.phase)},
+                                                 {"first_half", status.first_half},
+                                                 {"secs_remaining", status.secs_remaining},
+                                                 {"score", {{"blue", status.score[0]}, {"red", status.score[1]}}},
+                                                 {"revision", status.revision},
+                                                 {"decisions", decisions_},
+                                                 {"resumed_from_journal", resumed_},
+                                                 {"journal_damage", journal_damage_},
+                                                 {"journal_failures", journal_failures_},
+                                                 {"ignored_world_inputs", referee_.ignored_inputs()},
                                                  {"states_published", states_published_},
+                                                 {"rgme_packets_sent", broadcaster_.packets_sent()},
                                                  {"peers_alive", participant_.alive_peers()},
                                                  {"peers_missing", participant_.missing_peers(expected_peers_)},
                                                  {"peers_lost", participant_.lost_peers()},
@@ -123,8 +285,13 @@ class GameController {
 
   runtime::MatchConfig config_;
   std::string status_file_;
+  Referee referee_;
+  std::optional<Journal> journal_;
+  GcBroadcaster broadcaster_;
   // Declared before the DDS entities: their callbacks use these, so these must outlive them.
-  std::atomic<uint64_t> sim_time_ms_{0};
+  std::mutex world_mutex_;
+  std::optional<WorldState> latest_world_;
+  std::atomic<uint32_t> frame_{0};
   std::atomic<bool> status_dirty_{true};
   comms::Participant participant_;
   comms::Writer<GameState> state_writer_;
@@ -133,9 +300,12 @@ class GameController {
   comms::Reader<TeamMessage> team_messages_;  // monitoring only, both partitions
   comms::Writer<NetFaults> faults_writer_;
   comms::Writer<SimControl> control_writer_;
-  game_controller::ScheduledState current_;
-  uint32_t revision_ = 0;
+  bool resumed_ = false;
+  std::string journal_damage_;
+  uint64_t journal_failures_ = 0;
   uint64_t states_published_ = 0;
+  uint64_t decisions_ = 0;
+  uint32_t control_revision_ = 0;
   std::map<std::string, uint64_t> heard_;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kGameControllerName);
   Clock::time_point last_status_;
@@ -147,7 +317,10 @@ int main(int argc, char** argv) {
   CLI::App app{"game_controller: the 2005 referee of a fourlegs match"};
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
+  std::string journal_path;
+  app.add_option("--journal", journal_path,
+                 "append every change of the game here; on start, replay it and go on with that game");
   return runtime::run_shell(
       app, options, argc, argv, [] { return std::string(runtime::kGameControllerName); },
-      [&](const runtime::MatchConfig& config) { GameController(config, options.status_file).run(); });
+      [&](const runtime::MatchConfig& config) { GameController(config, options.status_file, journal_path).run(); });
 }

@@ -80,7 +80,7 @@ Invalid validate(const GameState& msg) {
 Invalid validate(const GameEvent& msg) {
   Checker check;
   check.header(msg.header())
-      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_SCRIPT))
+      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_JOURNAL))
       .in_range("penalty", msg.penalty(), 0, kMaxPenaltyCode)
       .pose("place", msg.place());
   if (msg.team() != kNobody) check.team("team", msg.team());

@@ -1,7 +1,7 @@
-add_executable(game_controller_test phase_schedule_test.cpp)
-target_link_libraries(game_controller_test PRIVATE fourlegs_game_controller GTest::gtest_main)
-target_compile_options(game_controller_test PRIVATE ${FOURLEGS_WARNINGS})
-gtest_discover_tests(game_controller_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+add_executable(bridge_test bridge_test.cpp)
+target_link_libraries(bridge_test PRIVATE fourlegs_game_controller GTest::gtest_main)
+target_compile_options(bridge_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(bridge_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
 
 # Each controller module's tests live in their own file.
 include(rules_tests.cmake OPTIONAL)

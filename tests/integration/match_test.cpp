@@ -361,3 +361,57 @@ TEST(WorldSim, ARobotThatDiesNeverStopsTheSimulator) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 4: kill -9 the controller mid-game, restart it, and the game goes on from the journal.
+TEST(GameController, AKilledControllerResumesTheGameFromItsJournal) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "match: {clock: realtime}\n"
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 60, halves: 2, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const int domain = 60 + static_cast<int>(getpid() % 30);
+  auto command_of = [&](std::vector<std::string> argv, const std::string& status) {
+    argv.insert(argv.end(), {"--config", config.string(), "--domain", std::to_string(domain), "--status-file",
+                             (temp.path() / status).string()});
+    return argv;
+  };
+  const std::string journal = (temp.path() / "gc.journal").string();
+  const auto controller_command = command_of({(kBin / "game_controller").string(), "--journal", journal}, "gc.json");
+  auto sim = spawn(command_of({(kBin / "world_sim").string()}, "sim.json"), temp.path() / "sim.txt");
+  auto controller = spawn(controller_command, temp.path() / "gc1.txt");
+  auto gc_status = [&] { return read_json(temp.path() / "gc.json"); };
+  auto playing_for = [&](int seconds_played) {
+    const json status = gc_status();
+    return status.is_object() && status["state"] == "PLAYING" &&
+           status["secs_remaining"].get<int>() <= 60 - seconds_played;
+  };
+  for (int i = 0; i < 500 && !playing_for(3); ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_TRUE(playing_for(3)) << read_text(temp.path() / "gc1.txt");
+
+  kill(controller.pid, SIGKILL);
+  controller.wait(5s);
+  const json before = gc_status();
+  fs::remove(temp.path() / "gc.json");
+  auto restarted = spawn(controller_command, temp.path() / "gc2.txt");
+  for (int i = 0; i < 250 && !gc_status().is_object(); ++i) std::this_thread::sleep_for(20ms);
+  const json after = gc_status();
+  ASSERT_TRUE(after.is_object()) << read_text(temp.path() / "gc2.txt");
+  EXPECT_EQ(after["resumed_from_journal"], true);
+  EXPECT_EQ(after["journal_damage"], "");
+  EXPECT_EQ(after["state"], "PLAYING");
+  EXPECT_EQ(after["first_half"], true);
+  EXPECT_EQ(after["score"], before["score"]);
+  // The game clock goes on from where it was, not from the start of the half.
+  EXPECT_LE(after["secs_remaining"].get<int>(), before["secs_remaining"].get<int>() + 1);
+  EXPECT_GE(after["secs_remaining"].get<int>(), before["secs_remaining"].get<int>() - 2);
+  EXPECT_GE(after["revision"].get<int>(), before["revision"].get<int>());
+
+  kill(restarted.pid, SIGTERM);
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(exit_code(restarted.wait(5s)), 0);
+  EXPECT_EQ(exit_code(sim.wait(5s)), 0);
+}
+
+}  // namespace

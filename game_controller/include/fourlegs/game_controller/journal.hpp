@@ -89,6 +89,7 @@ struct JournalState {
   std::array<std::array<JournalPlayer, 4>, 2> players = {};  // [team][player - 1]
   std::array<uint32_t, 2> formation = {0, 0};                // the formation signal per team
   uint64_t revision = 0;                                     // bumped by the controller on every change
+  uint32_t first_kick_off_team = 0;                          // kicked off the first half; the halves alternate from it
 
   bool operator==(const JournalState&) const = default;
 };

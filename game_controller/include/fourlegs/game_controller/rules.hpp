@@ -37,7 +37,7 @@
 //   checked to be finite.
 // - Inputs that are not finite (NaN, inf) or slots out of range are ignored and counted.
 
-#include <fourlegs/game_controller/phase_schedule.hpp>
+#include <fourlegs/game_controller/phase.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/penalties.hpp>

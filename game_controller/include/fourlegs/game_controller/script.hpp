@@ -43,7 +43,7 @@
 // Quantities (name, arguments, value type) are a table in script.cpp (kQuantities): adding
 // one is one row. Boolean quantities (lost_ball, wireless_down, alive) stand alone.
 
-#include <fourlegs/game_controller/phase_schedule.hpp>
+#include <fourlegs/game_controller/phase.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/penalties.hpp>
 
