@@ -7,6 +7,7 @@ target_compile_options(fourlegs_game_controller PRIVATE ${FOURLEGS_WARNINGS})
 include(rules.cmake OPTIONAL)
 include(script.cmake OPTIONAL)
 include(journal.cmake OPTIONAL)
+include(runner.cmake OPTIONAL)
 
 add_executable(game_controller src/main.cpp)
 target_link_libraries(game_controller PRIVATE fourlegs_game_controller fourlegs_comms fourlegs_runtime)

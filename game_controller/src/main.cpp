@@ -2,18 +2,25 @@
 // truth, publishes gc/state (2 Hz and on every change) and gc/event (every decision), sends
 // the referee's hands to the simulator on sim/control, journals every change so that a
 // restarted controller goes on with the same game, and broadcasts the 2005 RGme packet on
-// UDP 127.0.0.1:3838. Scripts and the console come with the script executor.
+// UDP 127.0.0.1:3838. With --script FILE it runs a script (script_runner.hpp): referee
+// commands on the referee, checks against the game state and the team messages; results and
+// the commands it cannot carry out itself (net faults, kill, restart, stall) go out as gc/event
+// EVENT_SCRIPT and into the status file.
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/bridge.hpp>
+#include <fourlegs/game_controller/script_runner.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 namespace {
 
@@ -73,9 +80,27 @@ GameEventKind event_kind(Decision::Kind kind) {
   return EVENT_SCRIPT;
 }
 
+// Reads and parses a script; on failure prints every error on stderr and returns nothing.
+std::optional<script::Script> load_script(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    std::cerr << "game_controller: cannot read script " << path << "\n";
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  auto parsed = script::parse_script(text.str(), path);
+  if (auto* errors = std::get_if<std::vector<script::ParseError>>(&parsed)) {
+    for (const auto& error : *errors) std::cerr << error.to_string() << "\n";
+    return std::nullopt;
+  }
+  return std::get<script::Script>(std::move(parsed));
+}
+
 class GameController {
  public:
-  GameController(const runtime::MatchConfig& config, const std::string& status_file, const std::string& journal_path)
+  GameController(const runtime::MatchConfig& config, const std::string& status_file, const std::string& journal_path,
+                 std::optional<script::Script> script = std::nullopt)
       : config_(config),
         status_file_(status_file),
         referee_(rules_config(config)),
@@ -88,6 +113,10 @@ class GameController {
         faults_writer_(participant_),
         control_writer_(participant_) {
     if (!journal_path.empty()) open_journal(journal_path);
+    if (script) {
+      spdlog::info("running script {} ({} commands)", script->file, script->commands.size());
+      runner_.emplace(std::move(*script));
+    }
     runtime::watch_peers(participant_, status_dirty_);
   }
 
@@ -97,13 +126,19 @@ class GameController {
     while (!runtime::wait_for_shutdown(kLoopPeriod)) {
       for (const auto& message : team_messages_.take_all()) {
         ++heard_[runtime::agent_name(message.team() == 0 ? "blue" : "red", message.player())];
+        if (auto slot = slot_of(message.team(), message.player())) {
+          newest_messages_[static_cast<size_t>(*slot)] =
+              HeardMessage{message.role(), message.has_lost_ball(), sim_time_ms_.value_or(0)};
+        }
       }
       const uint32_t revision_before = referee_.status().revision;
       const uint32_t secs_before = referee_.status().secs_remaining;
       if (auto world = take_world()) {
+        sim_time_ms_ = world->sim_time_ms();
         for (const auto& decision : referee_.update(to_world_view(*world))) announce(decision);
         send_sim_requests();
       }
+      step_script();
       const auto& status = referee_.status();
       const bool changed = status.revision != revision_before;
       const bool second_passed = status.secs_remaining != secs_before;
@@ -178,6 +213,57 @@ class GameController {
       ++journal_failures_;
       spdlog::error("journal: {}", e.what());
     }
+  }
+
+  // The script runs on simulator time, so it starts with the first world frame. A team
+  // message's age is simulator time since the frame it arrived with.
+  void step_script() {
+    if (!runner_ || !sim_time_ms_ || runner_->finished()) return;
+    ScriptObservation observation;
+    observation.status = &referee_.status();
+    for (size_t slot = 0; slot < newest_messages_.size(); ++slot) {
+      const auto& heard = newest_messages_[slot];
+      if (!heard) continue;
+      const uint64_t age = *sim_time_ms_ >= heard->arrival_sim_ms ? *sim_time_ms_ - heard->arrival_sim_ms : 0;
+      observation.team_messages[slot] = TeamMessageView{heard->role, heard->has_lost_ball, age};
+    }
+    runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observation);
+    for (const auto& decision : referee_.take_decisions()) announce(decision);
+    send_sim_requests();
+    bool reported = false;
+    for (const auto& action : runner_->take_outside_actions()) {
+      reported = true;
+      // Nobody carries these out yet: they are announced for the launcher and the logs.
+      spdlog::info("script line {}: {} (not carried out by the controller)", action.line, action.text);
+      announce_script(std::string(outside_action_kind_name(action.kind)) + ": " + action.text);
+    }
+    for (const auto& result : runner_->take_new_results()) {
+      reported = true;
+      if (result.rfind("FAIL", 0) == 0) {
+        spdlog::warn("script: {}", result);
+      } else {
+        spdlog::info("script: {}", result);
+      }
+      announce_script(result);
+    }
+    if (runner_->finished()) {  // not finished on entry: this is the step that ended it
+      reported = true;
+      const std::string summary = runner_->failed() ? "script finished: FAILED" : "script finished: passed";
+      spdlog::info("{}", summary);
+      announce_script(summary);
+    }
+    if (reported) status_dirty_ = true;
+  }
+
+  void announce_script(const std::string& reason) {
+    GameEvent event;
+    event.header(header());
+    event.revision(referee_.status().revision);
+    event.game_time_ms(static_cast<uint32_t>(referee_.status().game_time_ms));
+    event.kind(EVENT_SCRIPT);
+    event.team(kNobody);
+    event.reason(reason.substr(0, kReasonLimit));
+    event_writer_.write(event);
   }
 
   Header header() const {
@@ -260,27 +346,32 @@ class GameController {
     status_dirty_ = false;
     last_status_ = Clock::now();
     const auto& status = referee_.status();
-    runtime::write_status_file(status_file_, {
-                                                 {"process", runtime::kGameControllerName},
-                                                 {"state", phase_name(status.phase)},
-                                                 {"first_half", status.first_half},
-                                                 {"secs_remaining", status.secs_remaining},
-                                                 {"score", {{"blue", status.score[0]}, {"red", status.score[1]}}},
-                                                 {"revision", status.revision},
-                                                 {"decisions", decisions_},
-                                                 {"resumed_from_journal", resumed_},
-                                                 {"journal_damage", journal_damage_},
-                                                 {"journal_failures", journal_failures_},
-                                                 {"ignored_world_inputs", referee_.ignored_inputs()},
-                                                 {"states_published", states_published_},
-                                                 {"rgme_packets_sent", broadcaster_.packets_sent()},
-                                                 {"peers_alive", participant_.alive_peers()},
-                                                 {"peers_missing", participant_.missing_peers(expected_peers_)},
-                                                 {"peers_lost", participant_.lost_peers()},
-                                                 {"memory", runtime::memory_usage()},
-                                                 {"team_messages_heard", heard_},
-                                                 {"team_messages_rejected", team_messages_.counters().rejected.load()},
-                                             });
+    nlohmann::json fields = {
+        {"process", runtime::kGameControllerName},
+        {"state", phase_name(status.phase)},
+        {"first_half", status.first_half},
+        {"secs_remaining", status.secs_remaining},
+        {"score", {{"blue", status.score[0]}, {"red", status.score[1]}}},
+        {"revision", status.revision},
+        {"decisions", decisions_},
+        {"resumed_from_journal", resumed_},
+        {"journal_damage", journal_damage_},
+        {"journal_failures", journal_failures_},
+        {"ignored_world_inputs", referee_.ignored_inputs()},
+        {"states_published", states_published_},
+        {"rgme_packets_sent", broadcaster_.packets_sent()},
+        {"peers_alive", participant_.alive_peers()},
+        {"peers_missing", participant_.missing_peers(expected_peers_)},
+        {"peers_lost", participant_.lost_peers()},
+        {"memory", runtime::memory_usage()},
+        {"team_messages_heard", heard_},
+        {"team_messages_rejected", team_messages_.counters().rejected.load()},
+    };
+    if (runner_) {
+      fields["script"] = {
+          {"finished", runner_->finished()}, {"failed", runner_->failed()}, {"results", runner_->results()}};
+    }
+    runtime::write_status_file(status_file_, fields);
   }
 
   runtime::MatchConfig config_;
@@ -307,6 +398,14 @@ class GameController {
   uint64_t decisions_ = 0;
   uint32_t control_revision_ = 0;
   std::map<std::string, uint64_t> heard_;
+  struct HeardMessage {
+    uint8_t role = 0;
+    bool has_lost_ball = false;
+    uint64_t arrival_sim_ms = 0;
+  };
+  std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot
+  std::optional<uint64_t> sim_time_ms_;                                     // of the newest world frame
+  std::optional<ScriptRunner> runner_;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kGameControllerName);
   Clock::time_point last_status_;
 };
@@ -320,7 +419,22 @@ int main(int argc, char** argv) {
   std::string journal_path;
   app.add_option("--journal", journal_path,
                  "append every change of the game here; on start, replay it and go on with that game");
-  return runtime::run_shell(
+  std::string script_path;
+  app.add_option("--script", script_path,
+                 "run this script (docs/scripts.md); a script that does not parse is reported and nothing runs");
+  int script_exit = 0;
+  const int code = runtime::run_shell(
       app, options, argc, argv, [] { return std::string(runtime::kGameControllerName); },
-      [&](const runtime::MatchConfig& config) { GameController(config, options.status_file, journal_path).run(); });
+      [&](const runtime::MatchConfig& config) {
+        std::optional<script::Script> script;
+        if (!script_path.empty()) {
+          script = load_script(script_path);
+          if (!script) {
+            script_exit = 2;
+            return;
+          }
+        }
+        GameController(config, options.status_file, journal_path, std::move(script)).run();
+      });
+  return code != 0 ? code : script_exit;
 }

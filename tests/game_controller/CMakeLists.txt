@@ -7,3 +7,8 @@ gtest_discover_tests(bridge_test TEST_PREFIX "game_controller." PROPERTIES LABEL
 include(rules_tests.cmake OPTIONAL)
 include(script_tests.cmake OPTIONAL)
 include(journal_tests.cmake OPTIONAL)
+
+add_executable(script_runner_test script_runner_test.cpp)
+target_link_libraries(script_runner_test PRIVATE fourlegs_game_controller GTest::gtest_main)
+target_compile_options(script_runner_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(script_runner_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)

@@ -1,0 +1,108 @@
+#pragma once
+// The script executor (issue 4, items 6 and 7; issue 8 scenarios): runs a parsed script
+// (script.hpp) against the referee (rules.hpp). Pure logic: no DDS, no threads, no wall clock;
+// the process calls step() every loop iteration with the game time, the simulator time and
+// what it has observed. docs/scripts.md, section "Executor", describes the semantics.
+//
+// - Commands run one after another. `at T` waits until the game time (playing time) reaches T;
+//   `after D` waits until D of simulator time after the previous command was done; without a
+//   prefix a command runs as soon as the previous one is done. Several commands may run in
+//   one step.
+// - Referee commands (state, kickoff, goal, ball out, place ball, penalise, unpenalise,
+//   formation) run on the Referee; a refused command becomes a FAIL result naming the line.
+// - `net ...`, `kill`, `restart`, `stall` become OutsideAction records for the process or the
+//   launcher to carry out (take_outside_actions).
+// - `wait until`, `expect` and `measure` BLOCK the following commands: a wait until its
+//   condition holds (FAIL at its `within` deadline, if any), an expect until its condition
+//   holds (PASS) or its deadline passes (FAIL), a measure for its whole duration. Deadlines and
+//   durations are simulator time from the moment the command started. A failure does not stop
+//   the script: the next command runs.
+// - Conditions that name a quantity the executor cannot observe yet (wireless_down, alive,
+//   missing, state of a robot) FAIL at once with "not observable yet".
+
+#include <fourlegs/game_controller/rules.hpp>
+#include <fourlegs/game_controller/script.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fourlegs::game_controller {
+
+// The role codes a robot announces in its team messages.
+enum class RoleCode : uint8_t { None = 0, Attacker = 1, Supporter = 2, Striker = 3, Defender = 4, Goalie = 5 };
+
+// A team message older than this counts as unknown: comparisons on it are false.
+inline constexpr uint64_t kTeamMessageFreshMs = 1500;
+
+// The newest team message of one robot, as the executor needs it.
+struct TeamMessageView {
+  uint8_t role = 0;  // RoleCode
+  bool has_lost_ball = false;
+  uint64_t age_ms = 0;  // how long ago it arrived
+};
+
+struct ScriptObservation {
+  const GameStatus* status = nullptr;
+  // By slot (team * 4 + player - 1); nullopt = never heard.
+  std::array<std::optional<TeamMessageView>, kRobotSlots> team_messages{};
+};
+
+// A command the referee cannot carry out: for the process (net faults) or the launcher.
+struct OutsideAction {
+  enum class Kind : uint8_t { Net, Kill, Restart, Stall };
+  Kind kind = Kind::Net;
+  std::string text;  // the command, as script::to_string prints it
+  int line = 0;
+  friend bool operator==(const OutsideAction&, const OutsideAction&) = default;
+};
+
+const char* outside_action_kind_name(OutsideAction::Kind kind);  // "net", "kill", ...
+
+class ScriptRunner {
+ public:
+  explicit ScriptRunner(script::Script script);
+
+  // Runs what is due at this game time (ms of playing time) and simulator time (ms; for
+  // `after`, `within` and `measure`). Once finished, does nothing.
+  void step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& referee, const ScriptObservation& observation);
+
+  bool finished() const { return index_ >= script_.commands.size(); }
+  bool failed() const { return failed_; }
+  // One line per expect, measure and failure, in order:
+  // "PASS line 12 'one attacker' after 1.2 s",
+  // "FAIL line 12: attackers of blue == 1 not true within 5 s (was 2)".
+  std::vector<std::string> results() const { return results_; }
+  // The results added since the last call.
+  std::vector<std::string> take_new_results();
+  std::vector<OutsideAction> take_outside_actions();
+  // The line of the command being run or waited for; 0 when finished.
+  int current_line() const;
+
+ private:
+  bool gate_open(const script::TimedCommand& command, uint64_t game_time_ms, uint64_t sim_time_ms) const;
+  void start(const script::TimedCommand& command, uint64_t sim_time_ms, Referee& referee,
+             const ScriptObservation& observation);
+  // Whether the (blocking) current command is done.
+  bool advance(const script::TimedCommand& command, uint64_t sim_time_ms, const ScriptObservation& observation);
+  void pass(std::string line);
+  void fail(std::string line);
+
+  script::Script script_;
+  size_t index_ = 0;
+  bool started_ = false;
+  bool failed_ = false;
+  std::optional<uint64_t> previous_done_sim_ms_;  // the first step's time before any command
+  uint64_t start_sim_ms_ = 0;
+  // measure
+  uint64_t held_ms_ = 0;
+  uint64_t last_sample_sim_ms_ = 0;
+  bool last_value_ = false;
+  std::vector<std::string> results_;
+  size_t results_taken_ = 0;
+  std::vector<OutsideAction> outside_;
+};
+
+}  // namespace fourlegs::game_controller

@@ -1,0 +1,2 @@
+# The script executor: runs a parsed script on the referee (script_runner.hpp). Pure logic.
+target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/script_runner.cpp)

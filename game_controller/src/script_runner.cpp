@@ -1,0 +1,440 @@
+#include <fourlegs/game_controller/script_runner.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+namespace fourlegs::game_controller {
+
+namespace {
+
+using script::CompareOp;
+using script::Comparison;
+using script::Condition;
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+// "5 s", "1.2 s", "0.25 s".
+std::string seconds_text(uint64_t ms) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", static_cast<double>(ms) / 1000.0);
+  std::string text = buffer;
+  while (text.back() == '0') text.pop_back();
+  if (text.back() == '.') text.pop_back();
+  return text + " s";
+}
+
+std::string number_text(double value) {
+  char buffer[32];
+  if (value == std::floor(value) && std::fabs(value) < 1e15) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value);
+  } else {
+    std::snprintf(buffer, sizeof buffer, "%.3g", value);
+  }
+  return buffer;
+}
+
+const char* role_name(script::Role role) {
+  switch (role) {
+    case script::Role::Attacker: return "attacker";
+    case script::Role::Supporter: return "supporter";
+    case script::Role::Striker: return "striker";
+    case script::Role::Defender: return "defender";
+    case script::Role::Goalie: return "goalie";
+  }
+  return "?";
+}
+
+const char* state_name(Phase phase) {
+  switch (phase) {
+    case Phase::Initial: return "initial";
+    case Phase::Ready: return "ready";
+    case Phase::Set: return "set";
+    case Phase::Playing: return "playing";
+    case Phase::Finished: return "finished";
+  }
+  return "?";
+}
+
+// What a quantity is now: unknown (monostate), a truth value, or a script value.
+using Observed = std::variant<std::monostate, bool, double, script::Role, league::Penalty, Phase, script::Half,
+                              league::Team, script::ScoreLine>;
+
+std::string observed_text(const Observed& value) {
+  return std::visit(Overloaded{
+                        [](std::monostate) -> std::string { return "unknown"; },
+                        [](bool b) -> std::string { return b ? "true" : "false"; },
+                        [](double d) { return number_text(d); },
+                        [](script::Role r) -> std::string { return role_name(r); },
+                        [](league::Penalty p) { return std::string(league::penalty_name(p)); },
+                        [](Phase p) -> std::string { return state_name(p); },
+                        [](script::Half h) -> std::string { return h == script::Half::First ? "first" : "second"; },
+                        [](league::Team t) { return std::string(league::team_name(t)); },
+                        [](const script::ScoreLine& s) { return std::to_string(s.blue) + "-" + std::to_string(s.red); },
+                    },
+                    value);
+}
+
+// A quantity the executor cannot observe yet, or nullptr.
+const char* unobservable(const script::Quantity& quantity) {
+  if (quantity.name == "wireless_down" || quantity.name == "alive" || quantity.name == "missing") {
+    return quantity.name.c_str();
+  }
+  if (quantity.name == "state" && quantity.player) return "state of a robot";
+  return nullptr;
+}
+
+void collect_comparisons(const Condition& condition, std::vector<const Comparison*>& out) {
+  if (condition.kind == Condition::Kind::Compare) {
+    out.push_back(&condition.compare);
+    return;
+  }
+  for (const auto& operand : condition.operands) collect_comparisons(operand, out);
+}
+
+// The first quantity of the condition that cannot be observed, with its text.
+std::optional<std::string> find_unobservable(const Condition& condition) {
+  std::vector<const Comparison*> comparisons;
+  collect_comparisons(condition, comparisons);
+  for (const auto* comparison : comparisons) {
+    if (unobservable(comparison->quantity)) {
+      Condition single;
+      single.compare.quantity = comparison->quantity;
+      // Print just the quantity (a truthy comparison prints as the bare quantity).
+      return script::to_string(single);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<int> slot_of(const script::Quantity& quantity) {
+  if (!quantity.team || !quantity.player) return std::nullopt;
+  const int player = *quantity.player;
+  if (player < 1 || player > league::kPlayersPerTeam) return std::nullopt;
+  return static_cast<int>(*quantity.team) * league::kPlayersPerTeam + player - 1;
+}
+
+const TeamMessageView* fresh_message(const ScriptObservation& observation, int slot) {
+  const auto& message = observation.team_messages[static_cast<size_t>(slot)];
+  if (!message || message->age_ms > kTeamMessageFreshMs) return nullptr;
+  return &*message;
+}
+
+std::optional<script::Role> role_of_code(uint8_t code) {
+  if (code < 1 || code > 5) return std::nullopt;
+  return static_cast<script::Role>(code - 1);
+}
+
+Observed observe(const script::Quantity& quantity, const ScriptObservation& observation) {
+  const std::string& name = quantity.name;
+  if (name == "role" || name == "lost_ball") {
+    auto slot = slot_of(quantity);
+    if (!slot) return {};
+    const auto* message = fresh_message(observation, *slot);
+    if (!message) return {};
+    if (name == "lost_ball") return message->has_lost_ball;
+    if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
+    if (auto role = role_of_code(message->role)) return *role;
+    return {};
+  }
+  static constexpr std::pair<const char*, RoleCode> kCounts[] = {
+      {"attackers", RoleCode::Attacker}, {"supporters", RoleCode::Supporter}, {"strikers", RoleCode::Striker},
+      {"defenders", RoleCode::Defender}, {"goalies", RoleCode::Goalie},
+  };
+  for (const auto& [count_name, code] : kCounts) {
+    if (name != count_name) continue;
+    if (!quantity.team) return {};
+    int count = 0;
+    for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
+      const int slot = static_cast<int>(*quantity.team) * league::kPlayersPerTeam + player - 1;
+      const auto* message = fresh_message(observation, slot);
+      if (message && message->role == static_cast<uint8_t>(code)) ++count;
+    }
+    return static_cast<double>(count);
+  }
+  const GameStatus* status = observation.status;
+  if (!status) return {};
+  if (name == "score") {
+    if (quantity.team) return static_cast<double>(status->score[static_cast<size_t>(*quantity.team)]);
+    return script::ScoreLine{status->score[0], status->score[1]};
+  }
+  if (name == "penalty") {
+    if (!quantity.team || !quantity.player || *quantity.player < 1 || *quantity.player > league::kPlayersPerTeam) {
+      return {};
+    }
+    return status->players[static_cast<size_t>(*quantity.team)][static_cast<size_t>(*quantity.player - 1)].penalty;
+  }
+  if (name == "state") return status->phase;
+  if (name == "half") return status->first_half ? script::Half::First : script::Half::Second;
+  if (name == "seconds_remaining") return static_cast<double>(status->secs_remaining);
+  if (name == "kickoff") return status->kick_off_team == 0 ? league::Team::Blue : league::Team::Red;
+  return {};
+}
+
+// The right-hand side as an Observed, to compare with like alternatives.
+Observed expected_of(const script::Value& value) {
+  return std::visit(Overloaded{
+                        [](std::monostate) -> Observed { return {}; },
+                        [](const std::vector<script::RobotId>&) -> Observed { return {}; },
+                        [](const auto& v) -> Observed { return v; },
+                    },
+                    value);
+}
+
+bool compare(const Comparison& comparison, const ScriptObservation& observation) {
+  const Observed now = observe(comparison.quantity, observation);
+  if (std::holds_alternative<std::monostate>(now)) return false;  // unknown: every comparison is false
+  if (comparison.op == CompareOp::Truthy) {
+    const bool* b = std::get_if<bool>(&now);
+    return b && *b;
+  }
+  const Observed expected = expected_of(comparison.value);
+  if (const double* n = std::get_if<double>(&now)) {
+    const double* e = std::get_if<double>(&expected);
+    if (!e) return false;
+    switch (comparison.op) {
+      case CompareOp::Eq: return *n == *e;
+      case CompareOp::Ne: return *n != *e;
+      case CompareOp::Lt: return *n < *e;
+      case CompareOp::Le: return *n <= *e;
+      case CompareOp::Gt: return *n > *e;
+      case CompareOp::Ge: return *n >= *e;
+      case CompareOp::Truthy: return false;
+    }
+    return false;
+  }
+  if (now.index() != expected.index()) return false;
+  switch (comparison.op) {
+    case CompareOp::Eq: return now == expected;
+    case CompareOp::Ne: return now != expected;
+    default: return false;  // the parser allows order comparisons on numbers only
+  }
+}
+
+bool holds(const Condition& condition, const ScriptObservation& observation) {
+  switch (condition.kind) {
+    case Condition::Kind::Compare: return compare(condition.compare, observation);
+    case Condition::Kind::And:
+      return std::all_of(condition.operands.begin(), condition.operands.end(),
+                         [&](const Condition& c) { return holds(c, observation); });
+    case Condition::Kind::Or:
+      return std::any_of(condition.operands.begin(), condition.operands.end(),
+                         [&](const Condition& c) { return holds(c, observation); });
+    case Condition::Kind::Not: return condition.operands.empty() || !holds(condition.operands.front(), observation);
+  }
+  return false;
+}
+
+// "(was 2)" for one quantity, "(was attackers of blue 2, state playing)" for several.
+std::string was_text(const Condition& condition, const ScriptObservation& observation) {
+  std::vector<const Comparison*> comparisons;
+  collect_comparisons(condition, comparisons);
+  if (comparisons.size() == 1) return "(was " + observed_text(observe(comparisons[0]->quantity, observation)) + ")";
+  std::string text = "(was ";
+  for (size_t i = 0; i < comparisons.size(); ++i) {
+    Condition single;
+    single.compare.quantity = comparisons[i]->quantity;
+    if (i > 0) text += ", ";
+    text += script::to_string(single) + " " + observed_text(observe(comparisons[i]->quantity, observation));
+  }
+  return text + ")";
+}
+
+std::string label_text(const std::optional<std::string>& label, const Condition& condition) {
+  return "'" + (label ? *label : script::to_string(condition)) + "'";
+}
+
+}  // namespace
+
+const char* outside_action_kind_name(OutsideAction::Kind kind) {
+  switch (kind) {
+    case OutsideAction::Kind::Net: return "net";
+    case OutsideAction::Kind::Kill: return "kill";
+    case OutsideAction::Kind::Restart: return "restart";
+    case OutsideAction::Kind::Stall: return "stall";
+  }
+  return "?";
+}
+
+ScriptRunner::ScriptRunner(script::Script script) : script_(std::move(script)) {}
+
+std::vector<std::string> ScriptRunner::take_new_results() {
+  std::vector<std::string> fresh(results_.begin() + static_cast<std::ptrdiff_t>(results_taken_), results_.end());
+  results_taken_ = results_.size();
+  return fresh;
+}
+
+std::vector<OutsideAction> ScriptRunner::take_outside_actions() { return std::exchange(outside_, {}); }
+
+int ScriptRunner::current_line() const { return finished() ? 0 : script_.commands[index_].line; }
+
+void ScriptRunner::pass(std::string line) { results_.push_back(std::move(line)); }
+
+void ScriptRunner::fail(std::string line) {
+  failed_ = true;
+  results_.push_back(std::move(line));
+}
+
+bool ScriptRunner::gate_open(const script::TimedCommand& command, uint64_t game_time_ms, uint64_t sim_time_ms) const {
+  if (!command.at) return true;
+  const auto value = static_cast<uint64_t>(std::max<int64_t>(command.at->value.ms, 0));
+  if (command.at->kind == script::Time::Kind::At) return game_time_ms >= value;
+  return sim_time_ms >= previous_done_sim_ms_.value_or(sim_time_ms) + value;
+}
+
+void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms, Referee& referee,
+                         const ScriptObservation& observation) {
+  started_ = true;
+  start_sim_ms_ = sim_time_ms;
+  const int line = timed.line;
+  auto referee_result = [&](const CommandError& error) {
+    if (error) fail("FAIL line " + std::to_string(line) + ": " + script::to_string(timed.command) + ": " + *error);
+  };
+  auto outside = [&](OutsideAction::Kind kind) {
+    outside_.push_back(OutsideAction{kind, script::to_string(timed.command), line});
+  };
+  auto check_observable = [&](const Condition& condition) {
+    if (auto what = find_unobservable(condition)) {
+      fail("FAIL line " + std::to_string(line) + ": " + *what + " not observable yet");
+      return false;
+    }
+    return true;
+  };
+  std::visit(Overloaded{
+                 [&](const script::SetState& c) { referee_result(referee.set_phase(c.state)); },
+                 [&](const script::Kickoff& c) { referee_result(referee.set_kick_off(static_cast<int>(c.team))); },
+                 [&](const script::Goal& c) { referee_result(referee.goal(static_cast<int>(c.team))); },
+                 [&](const script::BallOut& c) { referee_result(referee.ball_out(static_cast<int>(c.by), c.exit)); },
+                 [&](const script::PlaceBall& c) { referee_result(referee.place_ball(c.position)); },
+                 [&](const script::Penalise& c) {
+                   referee_result(referee.penalise(static_cast<int>(c.robot.team), c.robot.player, c.penalty));
+                 },
+                 [&](const script::Unpenalise& c) {
+                   referee_result(referee.unpenalise(static_cast<int>(c.robot.team), c.robot.player));
+                 },
+                 [&](const script::Formation& c) {
+                   const int* number = std::get_if<int>(&c.formation);
+                   if (!number) {
+                     referee_result("formation names are not known to the executor yet; give the number");
+                   } else if (*number < 0 || *number > 255) {
+                     referee_result("formation number " + std::to_string(*number) + " does not fit the signal (0-255)");
+                   } else {
+                     referee_result(referee.set_formation(static_cast<int>(c.team), static_cast<uint8_t>(*number)));
+                   }
+                 },
+                 [&](const script::NetLoss&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::NetDuplicate&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::NetDelay&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::NetPartition&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::NetHeal&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::Kill&) { outside(OutsideAction::Kind::Kill); },
+                 [&](const script::Restart&) { outside(OutsideAction::Kind::Restart); },
+                 [&](const script::StallSim&) { outside(OutsideAction::Kind::Stall); },
+                 [&](const script::WaitUntil& c) {
+                   if (!check_observable(c.condition)) started_ = false;
+                 },
+                 [&](const script::Expect& c) {
+                   if (!check_observable(c.condition)) started_ = false;
+                 },
+                 [&](const script::Measure& c) {
+                   if (!check_observable(c.condition)) {
+                     started_ = false;
+                     return;
+                   }
+                   held_ms_ = 0;
+                   last_sample_sim_ms_ = sim_time_ms;
+                   last_value_ = holds(c.condition, observation);
+                 },
+             },
+             timed.command);
+}
+
+bool ScriptRunner::advance(const script::TimedCommand& timed, uint64_t sim_time_ms,
+                           const ScriptObservation& observation) {
+  const std::string at_line = "line " + std::to_string(timed.line);
+  const uint64_t elapsed = sim_time_ms >= start_sim_ms_ ? sim_time_ms - start_sim_ms_ : 0;
+  return std::visit(
+      Overloaded{
+          [&](const script::WaitUntil& c) {
+            if (holds(c.condition, observation)) return true;
+            if (c.within && elapsed >= static_cast<uint64_t>(c.within->ms)) {
+              fail("FAIL " + at_line + ": " + script::to_string(c.condition) + " not true within " +
+                   seconds_text(static_cast<uint64_t>(c.within->ms)) + " " + was_text(c.condition, observation));
+              return true;
+            }
+            return false;
+          },
+          [&](const script::Expect& c) {
+            if (holds(c.condition, observation)) {
+              pass("PASS " + at_line + " " + label_text(c.label, c.condition) + " after " + seconds_text(elapsed));
+              return true;
+            }
+            if (elapsed >= static_cast<uint64_t>(c.within.ms)) {
+              fail("FAIL " + at_line + (c.label ? " '" + *c.label + "'" : std::string()) + ": " +
+                   script::to_string(c.condition) + " not true within " +
+                   seconds_text(static_cast<uint64_t>(c.within.ms)) + " " + was_text(c.condition, observation));
+              return true;
+            }
+            return false;
+          },
+          [&](const script::Measure& c) {
+            const uint64_t duration = static_cast<uint64_t>(std::max<int64_t>(c.duration.ms, 0));
+            const uint64_t end = start_sim_ms_ + duration;
+            const uint64_t until = std::min(std::max(sim_time_ms, last_sample_sim_ms_), end);
+            if (last_value_ && until > last_sample_sim_ms_) held_ms_ += until - last_sample_sim_ms_;
+            last_sample_sim_ms_ = std::max(last_sample_sim_ms_, until);
+            last_value_ = holds(c.condition, observation);
+            if (sim_time_ms < end) return false;
+            const double fraction = duration == 0 ? (last_value_ ? 1.0 : 0.0)
+                                                  : static_cast<double>(held_ms_) / static_cast<double>(duration);
+            char figure[32];
+            std::snprintf(figure, sizeof figure, "%.3f", fraction);
+            std::string text = at_line + " '" + c.label + "' held " + figure + " of " + seconds_text(duration);
+            if (c.min_fraction) {
+              char min[32];
+              std::snprintf(min, sizeof min, "%.3f", *c.min_fraction);
+              if (fraction < *c.min_fraction) {
+                fail("FAIL " + text + " (min " + min + ")");
+              } else {
+                pass("PASS " + text + " (min " + min + ")");
+              }
+            } else {
+              pass("MEASURE " + text);
+            }
+            return true;
+          },
+          [](const auto&) { return true; },  // instantaneous commands
+      },
+      timed.command);
+}
+
+void ScriptRunner::step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& referee,
+                        const ScriptObservation& observation) {
+  if (!previous_done_sim_ms_) previous_done_sim_ms_ = sim_time_ms;
+  while (!finished()) {
+    const auto& timed = script_.commands[index_];
+    if (!started_) {
+      if (!gate_open(timed, game_time_ms, sim_time_ms)) return;
+      start(timed, sim_time_ms, referee, observation);
+      if (!started_) {  // failed at start (not observable)
+        previous_done_sim_ms_ = sim_time_ms;
+        ++index_;
+        continue;
+      }
+    }
+    if (!advance(timed, sim_time_ms, observation)) return;
+    started_ = false;
+    previous_done_sim_ms_ = sim_time_ms;
+    ++index_;
+  }
+}
+
+}  // namespace fourlegs::game_controller

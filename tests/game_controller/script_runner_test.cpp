@@ -1,0 +1,295 @@
+// The script executor (script_runner.hpp): timed commands on the referee, checks, outside
+// actions.
+
+#include <fourlegs/game_controller/script_runner.hpp>
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+namespace fourlegs::game_controller {
+namespace {
+
+script::Script parse(const std::string& text) {
+  auto parsed = script::parse_script(text, "test.gcs");
+  if (auto* errors = std::get_if<std::vector<script::ParseError>>(&parsed)) {
+    std::string all;
+    for (const auto& error : *errors) all += error.to_string() + "\n";
+    ADD_FAILURE() << all;
+    return {};
+  }
+  return std::get<script::Script>(std::move(parsed));
+}
+
+RulesConfig manual_config() {
+  RulesConfig config;
+  config.auto_advance = false;
+  config.ready_limit_s = 0;
+  return config;
+}
+
+// A referee, a runner and an observation that follows the referee.
+struct Harness {
+  explicit Harness(const std::string& text) : runner(parse(text)) { observation.status = &referee.status(); }
+
+  void step(uint64_t game_ms, uint64_t sim_ms) {
+    observation.status = &referee.status();
+    runner.step(game_ms, sim_ms, referee, observation);
+    referee.take_decisions();
+  }
+
+  void message(league::Team team, int player, RoleCode role, bool lost_ball = false, uint64_t age_ms = 0) {
+    observation.team_messages[static_cast<size_t>(team) * 4 + static_cast<size_t>(player) - 1] =
+        TeamMessageView{static_cast<uint8_t>(role), lost_ball, age_ms};
+  }
+
+  Referee referee{manual_config()};
+  ScriptRunner runner;
+  ScriptObservation observation;
+};
+
+TEST(ScriptRunner, TimedCommandsRunAtTheirTime) {
+  Harness h("at 0 ready\nafter 2s set\nat 0:10 play\n");
+  h.step(0, 1000);
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  h.step(0, 2999);
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  h.step(0, 3000);
+  EXPECT_EQ(h.referee.status().phase, Phase::Set);
+  h.step(9999, 20000);
+  EXPECT_EQ(h.referee.status().phase, Phase::Set);
+  EXPECT_FALSE(h.runner.finished());
+  h.step(10000, 20010);
+  EXPECT_EQ(h.referee.status().phase, Phase::Playing);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+  EXPECT_TRUE(h.runner.results().empty());
+}
+
+TEST(ScriptRunner, CommandsWithoutPrefixRunInOneStep) {
+  Harness h("ready\nset\nplay\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().phase, Phase::Playing);
+  EXPECT_TRUE(h.runner.finished());
+}
+
+TEST(ScriptRunner, GoalChangesTheScore) {
+  Harness h("play\ngoal blue\nexpect score is 1-0 and score blue == 1 within 1s\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().score[0], 1);
+  EXPECT_EQ(h.referee.status().score[1], 0);
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 3 'score is 1-0 and score blue == 1' after 0 s");
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+}
+
+TEST(ScriptRunner, PenaliseAndUnpenalise) {
+  Harness h(
+      "play\npenalise blue 3 ball_holding\nexpect penalty of blue 3 is ball_holding within 1s\n"
+      "after 1s unpenalise blue 3\nexpect penalty of blue 3 is none within 1s\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().players[0][2].penalty, league::Penalty::BallHolding);
+  h.step(1000, 1000);
+  EXPECT_EQ(h.referee.status().players[0][2].penalty, league::Penalty::None);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+  EXPECT_EQ(h.runner.results().size(), 2u);
+}
+
+TEST(ScriptRunner, ExpectPassesWhenTheConditionBecomesTrueInTime) {
+  Harness h("expect \"one attacker\" attackers of blue == 1 within 5s\nready\n");
+  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.step(0, 100);
+  h.step(0, 1000);
+  EXPECT_FALSE(h.runner.finished());
+  EXPECT_EQ(h.referee.status().phase, Phase::Initial);  // blocked behind the expect
+  h.message(league::Team::Blue, 3, RoleCode::Supporter);
+  h.step(0, 1300);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'one attacker' after 1.2 s");
+  EXPECT_FALSE(h.runner.failed());
+}
+
+TEST(ScriptRunner, ExpectFailsAtTheDeadlineWithTheValue) {
+  Harness h("expect attackers of blue == 1 within 5s\nready\n");
+  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.step(0, 0);
+  h.step(0, 4999);
+  EXPECT_FALSE(h.runner.finished());
+  h.step(0, 5000);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_TRUE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: attackers of blue == 1 not true within 5 s (was 2)");
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);  // a failure does not stop the script
+}
+
+TEST(ScriptRunner, OldOrMissingMessagesAreUnknown) {
+  Harness h(
+      "expect role of blue 3 is attacker within 1s\nexpect not lost_ball of blue 4 within 1s\n"
+      "expect role of blue 2 is not attacker within 1s\n");
+  h.message(league::Team::Blue, 3, RoleCode::Attacker, false, 1501);  // too old
+  h.message(league::Team::Blue, 4, RoleCode::Defender, true, 0);
+  h.step(0, 0);
+  h.step(0, 1000);
+  h.step(0, 2000);
+  h.step(0, 3000);
+  ASSERT_EQ(h.runner.results().size(), 3u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: role of blue 3 is attacker not true within 1 s (was unknown)");
+  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: not lost_ball of blue 4 not true within 1 s (was true)");
+  // blue 2 never sent a message: unknown, so even `is not` is false.
+  EXPECT_EQ(h.runner.results()[2], "FAIL line 3: role of blue 2 is not attacker not true within 1 s (was unknown)");
+}
+
+TEST(ScriptRunner, RolesOfFreshMessages) {
+  Harness h("expect role of blue 1 is goalie and defenders of red == 1 and lost_ball of red 2 within 1s\n");
+  h.message(league::Team::Blue, 1, RoleCode::Goalie, false, 1500);
+  h.message(league::Team::Red, 2, RoleCode::Defender, true);
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+}
+
+TEST(ScriptRunner, WaitUntilBlocks) {
+  Harness h("play\nwait until seconds remaining <= 590\ngoal red\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().score[1], 0);
+  WorldView view;
+  for (uint64_t t = 0; t <= 11000; t += 500) {
+    view.sim_time_ms = t;
+    h.referee.update(view);
+    h.step(h.referee.status().game_time_ms, t);
+    if (h.referee.status().secs_remaining > 590) {
+      EXPECT_EQ(h.referee.status().score[1], 0) << t;
+    }
+  }
+  EXPECT_EQ(h.referee.status().score[1], 1);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+  EXPECT_TRUE(h.runner.results().empty());
+}
+
+TEST(ScriptRunner, WaitUntilFailsAtItsDeadline) {
+  Harness h("wait until state is playing within 2s\nready\n");
+  h.step(0, 0);
+  h.step(0, 1999);
+  EXPECT_EQ(h.referee.status().phase, Phase::Initial);
+  h.step(0, 2000);
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  EXPECT_TRUE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: state is playing not true within 2 s (was initial)");
+}
+
+TEST(ScriptRunner, RefereeErrorBecomesAFail) {
+  Harness h("# comment\nunpenalise blue 3\nready\n");
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.failed());
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 2: unpenalise blue 3: blue 3 is not penalised");
+}
+
+TEST(ScriptRunner, FormationKickoffBallOutAndPlacement) {
+  Harness h(
+      "play\nformation red 2\nkickoff red\nball out by blue at 270 -95\nplace ball 0 0\n"
+      "expect kickoff is red within 1s\nformation blue supporter_defender\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().formation[1], 2);
+  EXPECT_EQ(h.referee.status().kick_off_team, 1);
+  EXPECT_TRUE(h.runner.finished());
+  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 6 'kickoff is red' after 0 s");
+  EXPECT_EQ(h.runner.results()[1].rfind("FAIL line 7: formation blue supporter_defender: ", 0), 0u)
+      << h.runner.results()[1];
+}
+
+TEST(ScriptRunner, AtFollowsTheGameTimeNotTheSimulatorTime) {
+  Harness h("at 0:30 goal blue\n");
+  h.step(29999, 100000);
+  EXPECT_EQ(h.referee.status().score[0], 0);
+  h.step(30000, 100010);
+  EXPECT_EQ(h.referee.status().score[0], 1);
+}
+
+TEST(ScriptRunner, OutsideActionsAreReported) {
+  Harness h("net loss 0.3 team blue\nkill blue 2\nafter 1s restart blue 2\nstall sim 1s\nnet heal\n");
+  h.step(0, 0);
+  auto actions = h.runner.take_outside_actions();
+  ASSERT_EQ(actions.size(), 2u);
+  EXPECT_EQ(actions[0].kind, OutsideAction::Kind::Net);
+  EXPECT_EQ(actions[0].line, 1);
+  EXPECT_EQ(actions[0].text,
+            script::to_string(
+                std::get<script::Script>(script::parse_script("net loss 0.3 team blue", "")).commands[0].command));
+  EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Kill);
+  EXPECT_EQ(actions[1].text, "kill blue 2");
+  EXPECT_TRUE(h.runner.take_outside_actions().empty());
+  h.step(0, 1000);
+  actions = h.runner.take_outside_actions();
+  ASSERT_EQ(actions.size(), 3u);
+  EXPECT_EQ(actions[0].kind, OutsideAction::Kind::Restart);
+  EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Stall);
+  EXPECT_EQ(actions[2].kind, OutsideAction::Kind::Net);
+  EXPECT_EQ(actions[2].text, "net heal");
+  EXPECT_STREQ(outside_action_kind_name(actions[1].kind), "stall");
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+}
+
+TEST(ScriptRunner, MeasureComputesTheFraction) {
+  Harness h(
+      "measure \"one attacker\" attackers of blue == 1 for 10s min 0.5\n"
+      "measure \"low\" attackers of blue == 1 for 10s min 0.9\n"
+      "measure \"plain\" attackers of blue == 1 for 1s\n");
+  // Held for 0-3 s and 6-10 s: 7 of 10 s.
+  for (uint64_t t = 0; t <= 10000; t += 100) {
+    const bool one = t < 3000 || t >= 6000;
+    h.message(league::Team::Blue, 2, one ? RoleCode::Attacker : RoleCode::Supporter);
+    h.step(0, t);
+  }
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'one attacker' held 0.700 of 10 s (min 0.500)");
+  // The second measure: held all the time but the first 2 s.
+  for (uint64_t t = 10000; t <= 20000; t += 100) {
+    h.message(league::Team::Blue, 2, t < 12000 ? RoleCode::Supporter : RoleCode::Attacker);
+    h.step(0, t);
+  }
+  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[1], "FAIL line 2 'low' held 0.800 of 10 s (min 0.900)");
+  EXPECT_TRUE(h.runner.failed());
+  h.step(0, 20500);
+  h.step(0, 21000);
+  ASSERT_EQ(h.runner.results().size(), 3u);
+  EXPECT_EQ(h.runner.results()[2], "MEASURE line 3 'plain' held 1.000 of 1 s");
+  EXPECT_TRUE(h.runner.finished());
+}
+
+TEST(ScriptRunner, UnobservableQuantitiesFail) {
+  Harness h("expect \"down\" wireless_down of blue 2 within 2s\nwait until alive of red 1\nready\n");
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_TRUE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: wireless_down of blue 2 not observable yet");
+  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: alive of red 1 not observable yet");
+  EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+}
+
+TEST(ScriptRunner, TakeNewResultsHandsOutEachOnce) {
+  Harness h("expect state is initial within 1s\nready\nexpect state is ready within 1s\n");
+  h.step(0, 0);
+  EXPECT_EQ(h.runner.take_new_results().size(), 2u);
+  EXPECT_TRUE(h.runner.take_new_results().empty());
+  EXPECT_EQ(h.runner.results().size(), 2u);
+}
+
+}  // namespace
+}  // namespace fourlegs::game_controller
