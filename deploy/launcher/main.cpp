@@ -3,11 +3,13 @@
 
 #include "match.hpp"
 
+#include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
 
+#include <fstream>
 #include <iostream>
 
 namespace {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   std::optional<int> half_secs;
   std::optional<int> halves;
   bool no_video = false;
+  std::string script_path;
   match->add_option("config", config_path, "match config (YAML); defaults to the built-in 4v4 match")
       ->check(CLI::ExistingFile);
   match->add_option("--run-dir", run_dir, "where to write logs and results (default runs/<time>-d<domain>)");
@@ -48,6 +51,10 @@ int main(int argc, char** argv) {
   match->add_option("--half-secs", half_secs, "length of a half in seconds")->check(CLI::Range(1, 3600));
   match->add_option("--halves", halves, "number of halves (1 or 2)")->check(CLI::Range(1, 2));
   match->add_flag("--no-video", no_video, "do not write match.avi (final.png is still written)");
+  match
+      ->add_option("--script", script_path,
+                   "run this controller script (docs/scripts.md); a failed expect fails the match")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   launcher::MatchOptions options;
@@ -74,6 +81,17 @@ int main(int argc, char** argv) {
   options.run_dir = run_dir;
   options.bin_dir = own_bin_dir();
   options.video = !no_video;
+  if (!script_path.empty()) {
+    // Nothing runs from a script that does not parse: check it before starting any process.
+    std::ifstream file(script_path);
+    const std::string text{std::istreambuf_iterator<char>(file), {}};
+    const auto parsed = game_controller::script::parse_script(text, script_path);
+    if (const auto* errors = std::get_if<std::vector<game_controller::script::ParseError>>(&parsed)) {
+      for (const auto& error : *errors) std::cerr << error.to_string() << "\n";
+      return 2;
+    }
+    options.script = script_path;
+  }
 
   runtime::install_shutdown_handlers();
   spdlog::set_level(spdlog::level::warn);

@@ -69,6 +69,8 @@ class MatchRunner {
     if (options_.run_dir.empty()) options_.run_dir = default_run_dir(*config.domain_id);
     fs::create_directories(options_.run_dir);
     const fs::path config_path = options_.run_dir / "config.yaml";
+    if (!options_.script.empty())
+      fs::copy_file(options_.script, options_.run_dir / "script.gcs", fs::copy_options::overwrite_existing);
     std::ofstream(config_path) << runtime::to_yaml(config);
 
     std::cout << "fourlegs match: domain " << *config.domain_id << ", " << config.clock << " clock, seed "
@@ -106,6 +108,7 @@ class MatchRunner {
     argv.insert(argv.end(), {"--config", config_path.string(), "--status-file", status_path.string()});
     if (name == runtime::kGameControllerName) {
       argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
+      if (!options_.script.empty()) argv.insert(argv.end(), {"--script", (options_.run_dir / "script.gcs").string()});
     }
     return argv;
   }
@@ -284,6 +287,23 @@ class MatchRunner {
     }
   }
 
+  // A script's expects are a test: the controller reports them in its status; any FAIL, or a
+  // script still running when the match ended, fails the match.
+  void check_script() {
+    if (options_.script.empty()) return;
+    const auto status = read_json(options_.run_dir / "game_controller.status.json");
+    if (!status.is_object() || !status.contains("script")) {
+      failures_.push_back("the controller reported no script results (see game_controller.log)");
+      return;
+    }
+    script_ = status["script"];
+    for (const auto& line : script_.value("results", nlohmann::json::array())) {
+      std::cout << "script: " << line.get<std::string>() << std::endl;
+    }
+    if (script_.value("failed", true)) failures_.push_back("the script failed: see the FAIL lines above");
+    if (!script_.value("finished", false)) failures_.push_back("the script had not finished when the match ended");
+  }
+
   MatchOutcome finish(MatchOutcome outcome) {
     if (outcome == MatchOutcome::Interrupted) std::cout << "fourlegs match: interrupted, stopping" << std::endl;
     for (auto& process : processes_) process.child->signal(SIGTERM);
@@ -295,6 +315,7 @@ class MatchRunner {
       }
     }
     finish_pictures();
+    check_script();
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
     write_results(outcome);
     if (last_state_) {
@@ -337,6 +358,7 @@ class MatchRunner {
         {"discovery_s", discovery_s_},
         {"wall_s", seconds_since(start_)},
         {"failures", failures_},
+        {"script", script_},
         {"processes", processes},
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
@@ -353,6 +375,7 @@ class MatchRunner {
   MatchOptions options_;
   std::vector<MatchProcess> processes_;
   std::vector<std::string> failures_;
+  nlohmann::json script_;
   std::optional<GameState> last_state_;
   comms::Reader<WorldState>* world_ = nullptr;  // lives in run()
   std::optional<WorldState> last_world_;

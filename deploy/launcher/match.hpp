@@ -16,6 +16,7 @@ struct MatchOptions {
   std::filesystem::path run_dir;  // empty: runs/<time>-d<domain> under the working directory
   std::filesystem::path bin_dir;  // where world_sim, game_controller and robot_agent live
   bool video = true;              // match.avi; final.png is written either way
+  std::filesystem::path script;   // a controller script (docs/scripts.md); its expects decide the outcome
 };
 
 enum class MatchOutcome { Finished = 0, Failed = 1, Interrupted = 130 };

@@ -415,3 +415,65 @@ TEST(GameController, AKilledControllerResumesTheGameFromItsJournal) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 4: a scripted game end to end through the launcher; its expects decide the outcome.
+TEST(ScriptedMatch, ExpectsThatHoldPassAndTheMatchSucceeds) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 2}, red: {robots: 2}}\n"
+                                   "game: {half_duration_s: 20, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path script = temp.path() / "game.gcs";
+  std::ofstream(script) << "# a short scripted game\n"
+                           "at 0:02 goal blue\n"
+                           "expect \"blue leads\" score is 1-0 within 3s\n"
+                           "penalise red 2 ball_holding\n"
+                           "expect penalty of red 2 is ball_holding within 2s\n"
+                           "after 1s unpenalise red 2\n"
+                           "expect penalty of red 2 is none within 2s\n";
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["finished"], true);
+  EXPECT_EQ(results["script"]["failed"], false);
+  ASSERT_EQ(results["script"]["results"].size(), 3u) << results["script"].dump();
+  EXPECT_EQ(results["final_state"]["score"]["blue"], 1);
+  EXPECT_TRUE(fs::exists(run / "script.gcs"));
+}
+
+TEST(ScriptedMatch, AFailedExpectFailsTheMatchAndSaysWhy) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 10, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path script = temp.path() / "game.gcs";
+  std::ofstream(script) << "at 0:01 goal red\nexpect score red == 5 within 2s\n";
+  auto command = match_command(config, temp.path() / "run");
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(launcher.wait(120s)), 1);
+  const std::string out = read_text(temp.path() / "out.txt");
+  EXPECT_NE(out.find("FAIL line 2"), std::string::npos) << out;
+  const json results = read_json(temp.path() / "run" / "results.json");
+  EXPECT_EQ(results["script"]["failed"], true);
+}
+
+TEST(ScriptedMatch, AScriptThatDoesNotParseRunsNothing) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "teams: {blue: {robots: 1}}\n");
+  const fs::path script = temp.path() / "bad.gcs";
+  std::ofstream(script) << "goal green\n";
+  auto command = match_command(config, temp.path() / "run");
+  command.insert(command.end(), {"--script", script.string()});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(launcher.wait(20s)), 2);
+  EXPECT_NE(read_text(temp.path() / "out.txt").find("bad.gcs:1:6"), std::string::npos)
+      << read_text(temp.path() / "out.txt");
+  EXPECT_FALSE(fs::exists(temp.path() / "run"));
+}
+
+}  // namespace
