@@ -304,16 +304,23 @@ class MatchRunner {
     if (!script_.value("finished", false)) failures_.push_back("the script had not finished when the match ended");
   }
 
+  void stop_process(MatchProcess& process) {
+    const bool was_running = process.child->running();
+    if (!process.child->stop(kStopGrace) && was_running) {
+      failures_.push_back(process.name + " did not stop within " + std::to_string(kStopGrace.count()) +
+                          " ms of SIGTERM and was killed");
+    }
+  }
+
   MatchOutcome finish(MatchOutcome outcome) {
     if (outcome == MatchOutcome::Interrupted) std::cout << "fourlegs match: interrupted, stopping" << std::endl;
-    for (auto& process : processes_) process.child->signal(SIGTERM);
+    // The simulator is the clock: stopped first, it sends no frame that a stopping robot
+    // could fail to answer. Then everyone else at once.
     for (auto& process : processes_) {
-      const bool was_running = process.child->running();
-      if (!process.child->stop(kStopGrace) && was_running) {
-        failures_.push_back(process.name + " did not stop within " + std::to_string(kStopGrace.count()) +
-                            " ms of SIGTERM and was killed");
-      }
+      if (process.name == runtime::kWorldSimName) stop_process(process);
     }
+    for (auto& process : processes_) process.child->signal(SIGTERM);
+    for (auto& process : processes_) stop_process(process);
     finish_pictures();
     check_script();
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;

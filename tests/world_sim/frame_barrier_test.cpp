@@ -68,3 +68,24 @@ TEST(FrameBarrier, InactiveRobotsAndBadSlotsAreIgnored) {
 
 }  // namespace
 }  // namespace fourlegs::world_sim
+
+namespace fourlegs::world_sim {
+namespace {
+
+TEST(FrameBarrier, AStopRequestEndsTheWaitAtOnceAndFreezesNobody) {
+  FrameBarrier barrier(1);
+  barrier.set_active(0, true);
+  std::atomic<bool> stop{false};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(30ms);
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(barrier.wait(0, 5000ms, [&] { return stop.load(); }).empty());
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1000ms);
+  EXPECT_FALSE(barrier.frozen(0));
+  stopper.join();
+}
+
+}  // namespace
+}  // namespace fourlegs::world_sim

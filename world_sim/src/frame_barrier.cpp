@@ -30,9 +30,18 @@ bool FrameBarrier::all_answered(uint32_t frame) const {
   });
 }
 
-std::vector<int> FrameBarrier::wait(uint32_t frame, std::chrono::milliseconds timeout) {
+std::vector<int> FrameBarrier::wait(uint32_t frame, std::chrono::milliseconds timeout,
+                                    const std::function<bool()>& stop) {
+  constexpr auto kStopPollPeriod = std::chrono::milliseconds(10);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   std::unique_lock lock(mutex_);
-  if (changed_.wait_for(lock, timeout, [&] { return all_answered(frame); })) return {};
+  while (!all_answered(frame)) {
+    if (stop()) return {};
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) break;
+    changed_.wait_for(lock, std::min<std::chrono::steady_clock::duration>(kStopPollPeriod, deadline - now));
+  }
+  if (all_answered(frame)) return {};
   std::vector<int> newly_frozen;
   for (size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];

@@ -110,7 +110,8 @@ class WorldSim {
       }
       publish_frame();
       if (clock_ == comms::ClockMode::Lockstep) {
-        for (int slot : barrier_.wait(frame_, std::chrono::milliseconds(config_.frame_timeout_ms))) {
+        for (int slot : barrier_.wait(frame_, std::chrono::milliseconds(config_.frame_timeout_ms),
+                                      [] { return runtime::shutdown_requested(); })) {
           spdlog::warn("robot slot {} did not answer frame {} within {} ms: marked frozen", slot, frame_,
                        config_.frame_timeout_ms);
           ++frozen_events_;

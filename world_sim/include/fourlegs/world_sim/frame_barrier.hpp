@@ -6,6 +6,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <vector>
@@ -22,7 +23,10 @@ class FrameBarrier {
   void answered(int slot, uint32_t frame);
   // Waits until every active, non-frozen robot answered `frame`, or the timeout. Robots that
   // did not answer are frozen; their slots are returned.
-  std::vector<int> wait(uint32_t frame, std::chrono::milliseconds timeout);
+  // `stop` is polled every few milliseconds: when it returns true the wait ends at once and
+  // nobody is frozen (the simulator is shutting down).
+  std::vector<int> wait(
+      uint32_t frame, std::chrono::milliseconds timeout, const std::function<bool()>& stop = [] { return false; });
 
   bool frozen(int slot) const;
   int frozen_count() const;
