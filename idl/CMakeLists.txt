@@ -8,6 +8,9 @@ set(FOURLEGS_IDL_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "IDL folder")
 set(FOURLEGS_IDL_FILES "" CACHE INTERNAL "")
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/fourlegs/idl)
 file(MAKE_DIRECTORY ${gen_dir})
+# fastddsgen preprocesses into a temp folder; keep it in the build tree, not in /tmp.
+set(gen_temp_dir ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen-tmp)
+file(MAKE_DIRECTORY ${gen_temp_dir})
 
 set(gen_sources "")
 set(idl_files "")
@@ -18,7 +21,7 @@ foreach(name IN LISTS FOURLEGS_IDLS)
               ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${FASTDDSGEN} -cs -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
+    COMMAND ${FASTDDSGEN} -cs -replace -t ${gen_temp_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
     DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/common.idl
     WORKING_DIRECTORY ${gen_dir}
     COMMENT "fastddsgen ${name}.idl"
