@@ -1,6 +1,8 @@
 // The referee's game through the journal (a restarted controller goes on with the same
 // game) and into the 2005 RGme packet.
 
+#include "../support/temp_dir.hpp"
+
 #include <fourlegs/game_controller/bridge.hpp>
 
 #include <gtest/gtest.h>
@@ -39,18 +41,7 @@ WorldView calm_world() {
   return view;
 }
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "fourlegs-bridge-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using fourlegs::testing::TempDir;
 
 // A game in its second half with a goal, a penalty running and a formation signal.
 Referee game_in_progress(WorldView& view) {

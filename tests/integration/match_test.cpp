@@ -2,6 +2,8 @@
 // real Fast DDS on loopback. Every check reads what the processes report (results.json and
 // their status files), never their log text.
 
+#include "../support/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -28,18 +30,7 @@ using json = nlohmann::json;
 
 const fs::path kBin = FOURLEGS_BIN_DIR;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "fourlegs-test-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using fourlegs::testing::TempDir;
 
 struct Spawned {
   pid_t pid = -1;

@@ -2,6 +2,8 @@
 // an overlay that follows the game, the same picture for the same input, and a video in game
 // time that OpenCV reads back.
 
+#include "../support/temp_dir.hpp"
+
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
@@ -24,18 +26,7 @@ namespace fs = std::filesystem;
 using namespace fourlegs;
 using monitor::TopDownRenderer;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "fourlegs-monitor-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using fourlegs::testing::TempDir;
 
 // An empty world: every robot absent, the ball in a corner of the carpet, nobody holds it.
 WorldState empty_world() {
