@@ -33,6 +33,7 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(league)
+add_subdirectory(ers7)
 add_subdirectory(team_comms)
 add_subdirectory(runtime)
 add_subdirectory(world_sim)

@@ -1,6 +1,6 @@
 add_library(fourlegs_world_sim STATIC src/frame_barrier.cpp src/simulation.cpp)
 target_include_directories(fourlegs_world_sim PUBLIC include)
-target_link_libraries(fourlegs_world_sim PUBLIC fourlegs_league Eigen3::Eigen)
+target_link_libraries(fourlegs_world_sim PUBLIC fourlegs_league fourlegs_ers7 Eigen3::Eigen)
 target_compile_options(fourlegs_world_sim PRIVATE ${FOURLEGS_WARNINGS})
 
 # Each module of the simulator declares its sources in its own file.

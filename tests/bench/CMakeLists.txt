@@ -10,3 +10,6 @@ include(physics_bench.cmake OPTIONAL)
 add_executable(simulation_bench simulation_bench.cpp)
 target_link_libraries(simulation_bench PRIVATE fourlegs_world_sim benchmark::benchmark)
 target_compile_options(simulation_bench PRIVATE ${FOURLEGS_WARNINGS})
+
+include(perception_bench.cmake OPTIONAL)
+include(localisation_bench.cmake OPTIONAL)

@@ -9,23 +9,6 @@
 
 namespace fourlegs::world_sim {
 
-CameraIntrinsics ers7_intrinsics() {
-  CameraIntrinsics k;
-  k.fx_px = (kImageWidth / 2.0) / std::tan(league::deg_to_rad(kHorizontalFovDeg) / 2.0);
-  k.fy_px = (kImageHeight / 2.0) / std::tan(league::deg_to_rad(kVerticalFovDeg) / 2.0);
-  k.cx_px = (kImageWidth - 1) / 2.0;
-  k.cy_px = (kImageHeight - 1) / 2.0;
-  return k;
-}
-
-std::optional<Eigen::Vector2d> project(const CameraIntrinsics& intrinsics, const CameraPose& camera,
-                                       const Eigen::Vector3d& world_point_cm) {
-  const Eigen::Vector3d p_cm = camera.world_from_camera.transpose() * (world_point_cm - camera.position_cm);
-  if (p_cm.z() <= kCameraNearPlaneCm) return std::nullopt;
-  return Eigen::Vector2d(intrinsics.fx_px * p_cm.x() / p_cm.z() + intrinsics.cx_px,
-                         intrinsics.fy_px * p_cm.y() / p_cm.z() + intrinsics.cy_px);
-}
-
 CameraPose camera_pose_from(const league::Pose& body_world, double camera_height_cm, double pan_deg, double tilt_deg) {
   const double heading_rad = league::deg_to_rad(body_world.heading_deg + pan_deg);
   const double tilt_rad = league::deg_to_rad(tilt_deg);

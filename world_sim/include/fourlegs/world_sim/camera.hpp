@@ -23,10 +23,11 @@
 
 namespace fourlegs::world_sim {
 
-inline constexpr std::size_t kYuyvImageBytes = static_cast<std::size_t>(kImageWidth) * kImageHeight * 2;
-
-// Points nearer than this in front of the camera are clipped away; project() rejects them.
-inline constexpr double kCameraNearPlaneCm = 1.0;
+using ers7::CameraIntrinsics;
+using ers7::ers7_intrinsics;
+using ers7::kCameraNearPlaneCm;
+using ers7::kYuyvImageBytes;
+using ers7::project;
 
 // ERS-7 body as the renderer draws other robots: a box on the ground about the pose.
 inline constexpr double kRobotBodyLengthCm = 30.0;  // along the heading
@@ -36,22 +37,6 @@ inline constexpr double kRobotBodyHeightCm = 25.0;
 // Beacons (reference-facts: radius 5, height 30, "two coloured bands on a white base"): the
 // lower third is the white base, then the bottom band, then the top band, 10 cm each.
 inline constexpr double kBeaconBandHeightCm = league::kBeaconHeightCm / 3.0;
-
-struct CameraIntrinsics {
-  double fx_px = 0.0;  // focal length in pixels, horizontal
-  double fy_px = 0.0;
-  double cx_px = 0.0;  // principal point, OpenCV convention (pixel centres at integers)
-  double cy_px = 0.0;
-};
-
-// From the fields of view: fx = (width / 2) / tan(hfov / 2), likewise fy; principal point at
-// the image centre.
-CameraIntrinsics ers7_intrinsics();
-
-// The image point of a world point, or nullopt when it lies behind the camera (camera depth
-// at or below kCameraNearPlaneCm). The result may lie outside the image.
-std::optional<Eigen::Vector2d> project(const CameraIntrinsics& intrinsics, const CameraPose& camera,
-                                       const Eigen::Vector3d& world_point_cm);
 
 // The simple camera pose of a robot: the camera over the body centre at camera_height_cm,
 // looking along the body heading turned by pan_deg (positive left) and tilted by tilt_deg

@@ -3,6 +3,7 @@
 // camera pose from the body pose and the ACTUAL joint angles. A sudden head command takes
 // several frames to complete, which is the head lag of thesis 2.2.6. Pure logic, no ODE.
 
+#include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/world_sim/types.hpp>
 #include <fourlegs/world_sim/walk_model.hpp>
@@ -11,17 +12,11 @@
 
 namespace fourlegs::world_sim {
 
-struct JointRange {
-  double min_deg = 0;
-  double max_deg = 0;
-};
-
-// Joint limits (reference-facts, "Head"). The mouth is 0 closed, larger = open; the ERS-7
-// jaw opens about 55 degrees.
-inline constexpr JointRange kTiltRangeDeg{-80.0, 3.0};
-inline constexpr JointRange kPanRangeDeg{-93.0, 93.0};
-inline constexpr JointRange kCraneRangeDeg{-20.0, 50.0};
-inline constexpr JointRange kMouthRangeDeg{0.0, 55.0};
+using ers7::JointRange;
+using ers7::kCraneRangeDeg;
+using ers7::kMouthRangeDeg;
+using ers7::kPanRangeDeg;
+using ers7::kTiltRangeDeg;
 
 // Joint speed limits. The ERS-7 head servos are geared for about 60 degrees in 0.16 s under
 // load; we take 360 deg/s for the pan (a 90-degree pan step takes 0.25 s = 7.5 vision frames)
@@ -33,18 +28,12 @@ inline constexpr double kPanSpeedDegS = 360.0;
 inline constexpr double kCraneSpeedDegS = 300.0;
 inline constexpr double kMouthSpeedDegS = 400.0;
 
-// Robot geometry for the head kinematics (reference-facts, "Head"): the look-at frame of the
-// original inverse kinematics has its origin on the ground below the neck base; the neck base
-// sits kShoulderHeightCm + 1.95 cos(bodyTilt) - 0.25 sin(bodyTilt) above it.
-inline constexpr double kShoulderHeightCm = 9.0;
-inline constexpr double kBodyTiltDeg = 13.0;  // nose down
-inline constexpr double kNeckLengthCm = 8.0;
-inline constexpr double kCameraOffCraneAxisCm = 1.46;  // below the crane axis
-// Where the neck base (the shoulders) is, ahead of the body centre (the centre of the robot's
-// 30 cm footprint): the ERS-7's neck stands on the front of its trunk, 1.5 cm behind the chest
-// plate (physics.hpp's kRobotChestFrontCm, 15 cm), so the camera looks down over a grabbed ball.
-inline constexpr double kNeckBaseForwardOfCentreCm = 13.5;
-double neck_base_height_cm();
+using ers7::kBodyTiltDeg;
+using ers7::kCameraOffCraneAxisCm;
+using ers7::kNeckBaseForwardOfCentreCm;
+using ers7::kNeckLengthCm;
+using ers7::kShoulderHeightCm;
+using ers7::neck_base_height_cm;
 
 class HeadModel {
  public:
@@ -68,11 +57,7 @@ class HeadModel {
   uint64_t clamped_commands_ = 0;
 };
 
-// The camera pose of a robot whose body stands at `body` (world frame, body centre on the
-// ground) with the head at `joints` (actual angles). The forward kinematics is the inverse of
-// reference-facts' look-at routine: the neck pitches by (tilt - bodyTilt) about the neck base,
-// the head pans about the neck's axis at the neck top, the crane nods about the panned lateral
-// axis there, and the camera sits kCameraOffCraneAxisCm below the crane axis.
-CameraPose camera_pose_from_head(const league::Pose& body, const HeadJoints& joints);
+// The camera pose from the actual joints (ers7/head_kinematics.hpp).
+using ers7::camera_pose_from_head;
 
 }  // namespace fourlegs::world_sim

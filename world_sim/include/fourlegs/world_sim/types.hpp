@@ -3,6 +3,8 @@
 // World frame = the blue team's frame (reference-facts): x across the field (cm), y along it
 // towards the yellow goal (cm), z up (cm); headings in degrees CCW from +x.
 
+#include <fourlegs/ers7/camera_model.hpp>
+#include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/frames.hpp>
 
 #include <Eigen/Core>
@@ -38,14 +40,8 @@ enum class WalkType : int {
   ShortStep = 2,         // thesis 3.2.1: the default walk with smaller half steps
 };
 
-// Head joint targets or actual angles (reference-facts limits: tilt -80..3, pan -93..93,
-// crane -20..50). mouth_deg: 0 closed, larger = open.
-struct HeadJoints {
-  double tilt_deg = 0;
-  double pan_deg = 0;
-  double crane_deg = 0;
-  double mouth_deg = 0;
-};
+// Head joint targets or actual angles (ers7/head_kinematics.hpp).
+using HeadJoints = ers7::HeadJoints;
 
 enum class Kick : uint8_t {
   None = 0,
@@ -59,17 +55,12 @@ enum class Kick : uint8_t {
   Release = 8,        // let go of a held ball (thesis 4.2.7)
 };
 
-// Pinhole camera. Camera axes: x right, y down, z forward (optical axis).
-struct CameraPose {
-  Eigen::Vector3d position_cm = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d world_from_camera = Eigen::Matrix3d::Identity();
-};
-
-// ERS-7 camera (reference-facts).
-inline constexpr int kImageWidth = 208;
-inline constexpr int kImageHeight = 160;
-inline constexpr double kHorizontalFovDeg = 56.9;
-inline constexpr double kVerticalFovDeg = 45.2;
+// The ERS-7 camera (ers7/camera_model.hpp).
+using CameraPose = ers7::CameraPose;
+using ers7::kHorizontalFovDeg;
+using ers7::kImageHeight;
+using ers7::kImageWidth;
+using ers7::kVerticalFovDeg;
 
 // What the camera renderer needs to know of one robot.
 struct RobotAppearance {

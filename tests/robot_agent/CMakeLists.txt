@@ -1,0 +1,6 @@
+# Tests of the onboard stack, one file of tests per module.
+include(perception_tests.cmake OPTIONAL)
+include(localisation_tests.cmake OPTIONAL)
+include(actuation_tests.cmake OPTIONAL)
+include(behaviour_tests.cmake OPTIONAL)
+include(stack_tests.cmake OPTIONAL)
