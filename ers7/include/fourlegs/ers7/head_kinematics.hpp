@@ -70,7 +70,7 @@ struct LookAtSolution {
   // What to command: `unlimited` with each joint limited to its range. mouth_deg is 0.
   HeadJoints joints;
   // The original routine's output (it limits only the neck tilt, in step 4): Table 2.1's values.
-  // At headings beyond +-105 degrees its crane leaves the crane's range (-22.9 at +-110).
+  // Beyond headings of about +-107 degrees its crane leaves the crane's range (-22.9 at +-110).
   HeadJoints unlimited;
   bool limited = false;   // some joint of `unlimited` was outside its range
   bool rejected = false;  // a non-finite input: joints = unlimited = kHeadStraightAhead
