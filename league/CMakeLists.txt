@@ -5,6 +5,7 @@ add_library(fourlegs_league STATIC
   src/field.cpp
   src/frames.cpp
   src/penalties.cpp
+  src/kickoff.cpp
   src/throw_in.cpp
 )
 target_include_directories(fourlegs_league PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -127,6 +127,11 @@ void Simulation::render_camera(int slot, std::vector<uint8_t>& yuyv_out) {
   cameras_[static_cast<size_t>(slot)]->render(physics_.camera_pose(slot), physics_.scene(), slot, yuyv_out);
 }
 
+const cv::Mat& Simulation::camera_classes(int slot) const {
+  if (!takes_part(slot)) throw std::invalid_argument("robot slot " + std::to_string(slot) + " has no camera");
+  return cameras_[static_cast<size_t>(slot)]->last_classes();
+}
+
 uint64_t Simulation::kicks_rejected() const {
   uint64_t total = 0;
   for (int slot : slots_) total += ball_handlers_[static_cast<size_t>(slot)]->kicks_rejected();

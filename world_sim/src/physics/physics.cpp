@@ -1,5 +1,6 @@
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/world_sim/physics.hpp>
 
 #include <ode/ode.h>
@@ -115,11 +116,7 @@ uint32_t substep_seed(uint32_t seed, uint64_t substep) {
 }  // namespace
 
 league::Pose kickoff_pose(league::Team team, int player, bool kicking_off) {
-  if (player < 1 || player > 4) throw std::out_of_range("player " + std::to_string(player) + " is not 1..4");
-  static constexpr std::array<league::Point, 4> kKickingOff{{{181.5, 25}, {181.5, 236}, {100, 200}, {263, 150}}};
-  static constexpr std::array<league::Point, 4> kDefending{{{181.5, 25}, {181.5, 200}, {90, 180}, {273, 180}}};
-  const league::Point p = (kicking_off ? kKickingOff : kDefending)[static_cast<size_t>(player - 1)];
-  return league::team_to_world(league::Pose{p.x_cm, p.y_cm, 90.0}, team);
+  return league::team_to_world(league::kickoff_position(player, kicking_off), team);
 }
 
 struct Physics::Impl {

@@ -88,9 +88,7 @@ struct CommandCounters {
   uint64_t head_clamped = 0;
 };
 
-// Kick-off positions (team frame) of thesis-era 2005 games: the goalie on its goal line, the
-// kicking-off team's forward just outside the centre circle behind the ball, everyone in its
-// own half.
+// league::kickoff_position of a team's robot, in the world frame.
 league::Pose kickoff_pose(league::Team team, int player, bool kicking_off);
 
 // Not thread-safe; step Physics instances from one thread at a time (ODE's solver random

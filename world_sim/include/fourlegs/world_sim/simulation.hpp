@@ -49,6 +49,9 @@ class Simulation {
   // One vision frame: ball handling for every robot in slot order, then physics.
   void step();
   void render_camera(int slot, std::vector<uint8_t>& yuyv_out);
+  // The colour class of every pixel of the slot's last rendered image (CameraRenderer::
+  // last_classes): ground truth for evaluating the robot's vision, never sent to a robot.
+  const cv::Mat& camera_classes(int slot) const;
 
   RobotState robot(int slot) const { return physics_.robot(slot); }
   const Physics& physics() const { return physics_; }

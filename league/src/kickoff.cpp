@@ -1,0 +1,17 @@
+#include <fourlegs/league/kickoff.hpp>
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace fourlegs::league {
+
+Pose kickoff_position(int player, bool kicking_off) {
+  if (player < 1 || player > 4) throw std::out_of_range("player " + std::to_string(player) + " is not 1..4");
+  static constexpr std::array<Point, 4> kKickingOff{{{181.5, 25}, {181.5, 236}, {100, 200}, {263, 150}}};
+  static constexpr std::array<Point, 4> kDefending{{{181.5, 25}, {181.5, 200}, {90, 180}, {273, 180}}};
+  const Point p = (kicking_off ? kKickingOff : kDefending)[static_cast<std::size_t>(player - 1)];
+  return Pose{p.x_cm, p.y_cm, 90.0};
+}
+
+}  // namespace fourlegs::league
