@@ -6,3 +6,17 @@ include(action_selection_tests.cmake OPTIONAL)
 include(skills_tests.cmake OPTIONAL)
 include(team_play_tests.cmake OPTIONAL)
 include(stack_tests.cmake OPTIONAL)
+include(player_tests.cmake OPTIONAL)
+include(probe_tests.cmake OPTIONAL)
+
+# Vision and world model against ground truth over simulated play (issue 5): the harness is
+# shared by this test, which asserts the targets on a short game, and perception_accuracy_bench.
+if(TARGET fourlegs_perception AND TARGET fourlegs_localisation)
+  add_library(fourlegs_accuracy_harness STATIC ../support/accuracy_harness.cpp)
+  target_link_libraries(fourlegs_accuracy_harness PUBLIC fourlegs_perception fourlegs_localisation fourlegs_world_sim)
+  target_compile_options(fourlegs_accuracy_harness PRIVATE ${FOURLEGS_WARNINGS})
+  add_executable(perception_accuracy_test perception_accuracy_test.cpp)
+  target_link_libraries(perception_accuracy_test PRIVATE fourlegs_accuracy_harness GTest::gtest_main)
+  target_compile_options(perception_accuracy_test PRIVATE ${FOURLEGS_WARNINGS})
+  gtest_discover_tests(perception_accuracy_test TEST_PREFIX "stack." PROPERTIES LABELS unit)
+endif()
