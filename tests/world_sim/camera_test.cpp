@@ -473,3 +473,27 @@ TEST(Debugging, YuyvToBgrGivesAGreenField) {
 
 }  // namespace
 }  // namespace fourlegs::world_sim
+
+namespace fourlegs::world_sim {
+namespace {
+
+// A camera with no roll at all (pan exactly 0) put the horizon's crossing column at about
+// 1e17, beyond an int; the cast was undefined and rows of ground came out as background.
+TEST(CameraRenderer, CameraWithoutRollSeesTheGroundBelowItsHorizon) {
+  CameraRenderer renderer(1, false);
+  Scene scene;
+  scene.ball_on_field = false;
+  for (auto& robot : scene.robots) robot.on_field = false;
+  std::vector<std::uint8_t> image;
+  const league::Pose body{181.5, 100.0, 90.0};
+  renderer.render(camera_pose_from_head(body, HeadJoints{-20.0, 0.0, -1.4, 0.0}), scene, -1, image);
+  const cv::Mat& classes = renderer.last_classes();
+  const int last_row = kImageHeight - 1;
+  for (int u = 0; u < kImageWidth; u += 13) {
+    EXPECT_NE(classes.at<std::uint8_t>(last_row, u), static_cast<std::uint8_t>(PaletteColour::Background))
+        << "column " << u;
+  }
+}
+
+}  // namespace
+}  // namespace fourlegs::world_sim

@@ -429,7 +429,9 @@ HorizonSpans horizon_spans(const Eigen::RowVector3d& ray_down_coefficients) {
     if (a == 0.0) {
       end = at_row >= 0.0 ? kImageWidth : 0;
     } else {
-      const double crossing_u = -at_row / a;
+      // Clamped before the cast: with no roll `a` is tiny and the crossing lies far outside the
+      // image, beyond what an int holds (a cast of it is undefined).
+      const double crossing_u = std::clamp(-at_row / a, -1.0, static_cast<double>(kImageWidth) + 1.0);
       if (a > 0.0) {
         begin = std::clamp(static_cast<int>(std::ceil(crossing_u)), 0, kImageWidth);
         end = kImageWidth;

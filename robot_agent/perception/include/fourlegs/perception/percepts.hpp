@@ -23,9 +23,9 @@ struct ImagePoint {
 // The ball (thesis 2.1, 2.2.1, 3.2.5).
 struct BallPercept {
   bool seen = false;
-  ImagePoint centre;          // fitted circle centre in the image (Algorithm 2.1 uses it)
-  double radius_px = 0.0;     // fitted circle radius
-  int edge_points = 0;        // edge points the circle was fitted to
+  ImagePoint centre;       // fitted circle centre in the image (Algorithm 2.1 uses it)
+  double radius_px = 0.0;  // fitted circle radius
+  int edge_points = 0;     // edge points the circle was fitted to
   bool touches_image_edge = false;
   // Distance from the fitted radius and from projecting the ball's top (its centre raised by
   // the radius) onto the plane at ball height; `distance_cm` is the one the robot uses (the
@@ -33,8 +33,8 @@ struct BallPercept {
   double distance_from_radius_cm = 0.0;
   double distance_from_ground_cm = 0.0;
   double distance_cm = 0.0;
-  double heading_deg = 0.0;   // relative heading, positive left
-  league::Point local;        // ball centre on the ground, robot-local
+  double heading_deg = 0.0;  // relative heading, positive left
+  league::Point local;       // ball centre on the ground, robot-local
   // The close-ball verification of 3.2.5: far balls must pass the edge check (enough edge
   // points on a circle, not a blob of orange noise); close balls switch it off, because a
   // ball under the chin fills the image and has no edge to find.
@@ -46,7 +46,7 @@ enum class GoalColour : std::uint8_t { Blue, Yellow };
 
 // The gap between obstacles in the goal mouth the robot should aim for (4.2.3, 4.2.4, 4.3.5).
 struct GoalGap {
-  double left_heading_deg = 0.0;   // relative headings of the gap's edges, positive left
+  double left_heading_deg = 0.0;  // relative headings of the gap's edges, positive left
   double right_heading_deg = 0.0;
   double width_deg() const { return left_heading_deg - right_heading_deg; }
   double centre_heading_deg() const { return (left_heading_deg + right_heading_deg) / 2.0; }
@@ -55,14 +55,15 @@ struct GoalGap {
 struct GoalPercept {
   bool seen = false;
   GoalColour colour = GoalColour::Blue;
-  double left_edge_heading_deg = 0.0;   // the goal's left and right edges as seen
+  double left_edge_heading_deg = 0.0;  // the goal's left and right edges as seen
   double right_edge_heading_deg = 0.0;
   double centre_heading_deg = 0.0;
-  double distance_cm = 0.0;             // to the middle of the goal mouth, from its bottom edge
-  bool left_post_visible = false;       // an edge that is a post, not the image border
+  double distance_cm = 0.0;        // to the middle of the goal mouth, from its bottom edge
+  bool left_post_visible = false;  // an edge that is a post, not the image border
   bool right_post_visible = false;
-  std::optional<GoalGap> best_gap;      // the widest unobstructed part of the mouth
+  std::optional<GoalGap> best_gap;  // the widest unobstructed part of the mouth
   int pixel_count = 0;
+  league::Point local;  // the middle of the mouth (or the visible post), robot-local
 };
 
 // A beacon identified by its two bands; index into league::kBeaconsWorld (the band colours
@@ -74,6 +75,7 @@ struct BeaconPercept {
   ImagePoint image_centre;
   double height_px = 0.0;
   bool touches_image_edge = false;  // partly outside the image: its distance is a lower bound
+  league::Point local;              // the beacon's axis on the ground, robot-local
 };
 
 // A point on the ground where an obstacle (another robot) meets the field, robot-local: the
@@ -101,7 +103,7 @@ struct Percepts {
   std::vector<ObstaclePoint> obstacles;
   int green_feature_count = 0;  // green classified cells below the horizon (2.2.5, 6.3.2)
   Horizon horizon;
-  bool image_valid = false;     // false when the frame was dropped (wrong size or format)
+  bool image_valid = false;  // false when the frame was dropped (wrong size or format)
 };
 
 }  // namespace fourlegs::perception

@@ -1,0 +1,126 @@
+// What the image says about the field itself: the horizon (Algorithm 2.1
+// CalculateReacquiringDirection needs its two image points), the green feature count (the
+// "no green" back off of 6.3.2) and the obstacle points where robots stand on the field
+// (the dodge box of 4.2.4, the dodgy dog of 6.2.5).
+
+#include "detectors.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourlegs::perception {
+namespace {
+
+// The green features are the pixels of a grid with this spacing (and half of it as the
+// offset) that lie below the horizon and are field green: 52 x 40 = 2080 at most.
+constexpr int kGreenGridStepPx = 4;
+// The obstacle scan looks at every kObstacleColumnStepPx-th column from the bottom up.
+constexpr int kObstacleColumnStepPx = 4;
+// A robot starts where this many robot-coloured pixels follow the field (fewer are noise).
+constexpr int kMinObstacleRunPx = 3;
+// This many pixels of a landmark or ball colour end the scan of a column: what stands there
+// hides the ground behind it.
+constexpr int kMaxForeignRunPx = 3;
+// A foot is only where the robot's lower edge runs across the column: with the pixels this far
+// to either side, two rows lower, off the robot. At a robot's slanted side edge (vertical
+// edges converge in a tilted camera) the column's lowest robot pixel is not on the ground.
+constexpr int kFootCheckOffsetPx = 2;
+// The uniform patch counts when at least this many of its pixels are in the column above the
+// robot's foot.
+constexpr int kMinUniformPx = 2;
+
+bool is_field_colour(ColourClass c) { return c == ColourClass::FieldGreen || c == ColourClass::White; }
+
+}  // namespace
+
+Horizon compute_horizon(const FrameGeometry& geometry) {
+  // A pixel's ray rises by r20 (u - cx) / fx + r21 (v - cy) / fy + r22, with r2. the world_from_camera
+  // row of z; the horizon is where that is zero.
+  const Eigen::RowVector3d r = geometry.camera.world_from_camera.row(2);
+  const ers7::CameraIntrinsics& k = geometry.intrinsics;
+  Horizon horizon;
+  if (std::abs(r(1)) < 1e-9) return horizon;  // the horizon runs vertically through the image
+  const auto row_at = [&](double u_px) {
+    return k.cy_px - k.fy_px * (r(2) + r(0) * (u_px - k.cx_px) / k.fx_px) / r(1);
+  };
+  const double left_x = -0.5;
+  const double right_x = geometry.width - 0.5;
+  horizon.left = {left_x, row_at(left_x)};
+  horizon.right = {right_x, row_at(right_x)};
+  horizon.valid = std::isfinite(horizon.left.y_px) && std::isfinite(horizon.right.y_px);
+  return horizon;
+}
+
+int count_green_features(const cv::Mat& classes, const FrameGeometry& geometry) {
+  const Eigen::RowVector3d r = geometry.camera.world_from_camera.row(2);
+  const ers7::CameraIntrinsics& k = geometry.intrinsics;
+  const auto green = static_cast<std::uint8_t>(ColourClass::FieldGreen);
+  int count = 0;
+  for (int y = kGreenGridStepPx / 2; y < classes.rows; y += kGreenGridStepPx) {
+    const double rise_at_row = r(1) * (y - k.cy_px) / k.fy_px + r(2);
+    const std::uint8_t* row = classes.ptr<std::uint8_t>(y);
+    for (int x = kGreenGridStepPx / 2; x < classes.cols; x += kGreenGridStepPx) {
+      if (row[x] == green && rise_at_row + r(0) * (x - k.cx_px) / k.fx_px < 0.0) ++count;
+    }
+  }
+  return count;
+}
+
+void find_obstacles(const cv::Mat& classes, const FrameGeometry& geometry, league::Team own_team,
+                    std::vector<ObstaclePoint>& obstacles) {
+  const ColourClass own_uniform = own_team == league::Team::Blue ? ColourClass::RobotBlue : ColourClass::RobotRed;
+  const ColourClass other_uniform = own_team == league::Team::Blue ? ColourClass::RobotRed : ColourClass::RobotBlue;
+  for (int x = kObstacleColumnStepPx / 2; x < classes.cols; x += kObstacleColumnStepPx) {
+    bool field_below = false;
+    int robot_run = 0;
+    int robot_start = -1;
+    int foreign_run = 0;
+    for (int y = classes.rows - 1; y >= 0; --y) {
+      if (!geometry.below_horizon(x, y)) break;
+      const auto c = static_cast<ColourClass>(classes.at<std::uint8_t>(y, x));
+      if (is_field_colour(c)) {
+        field_below = true;
+        robot_run = 0;
+        foreign_run = 0;
+        continue;
+      }
+      if (c == ColourClass::Unknown) continue;
+      if (!is_robot_colour(c)) {
+        robot_run = 0;
+        if (++foreign_run >= kMaxForeignRunPx) break;
+        continue;
+      }
+      foreign_run = 0;
+      if (robot_run++ == 0) robot_start = y;
+      if (robot_run < kMinObstacleRunPx) continue;
+      // A robot whose foot is under the image's bottom edge gives no ground point.
+      if (!field_below) break;
+      const int check_y = std::min(robot_start + kFootCheckOffsetPx, classes.rows - 1);
+      const auto robot_at = [&](int cx) {
+        return cx >= 0 && cx < classes.cols &&
+               is_robot_colour(static_cast<ColourClass>(classes.at<std::uint8_t>(check_y, cx)));
+      };
+      if (robot_at(x - kFootCheckOffsetPx) || robot_at(x + kFootCheckOffsetPx)) break;
+      const auto foot = geometry.on_plane(x, robot_start + 0.5, 0.0);
+      if (!foot) break;
+      ObstaclePoint point;
+      point.local = *foot;
+      // The uniform patch: up the column while it stays on the robot.
+      int own = 0;
+      int other = 0;
+      int off_robot = 0;
+      for (int up = robot_start; up >= 0 && off_robot < kMaxForeignRunPx; --up) {
+        const auto above = static_cast<ColourClass>(classes.at<std::uint8_t>(up, x));
+        if (above == own_uniform) ++own;
+        if (above == other_uniform) ++other;
+        off_robot = (is_robot_colour(above) || above == ColourClass::Unknown) ? 0 : off_robot + 1;
+      }
+      point.teammate_colour = own >= kMinUniformPx && own >= other;
+      point.opponent_colour = other >= kMinUniformPx && other > own;
+      obstacles.push_back(point);
+      break;
+    }
+  }
+}
+
+}  // namespace fourlegs::perception
