@@ -1,7 +1,9 @@
+#include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/comms/qos.hpp>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
@@ -14,6 +16,7 @@
 #include <charconv>
 #include <condition_variable>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -45,7 +48,23 @@ rtps::Locator_t udp_locator(const std::string& address) {
   return locator;
 }
 
-dds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
+RtpsGuidPrefix prefix_bytes(const rtps::GuidPrefix_t& prefix) {
+  RtpsGuidPrefix bytes;
+  std::memcpy(bytes.data(), prefix.value, bytes.size());
+  return bytes;
+}
+
+// Fast DDS hands samples between participants of one process without any transport unless
+// told not to; with the fault layer on, everything must cross it. A fourlegs process has one
+// participant, so only tests with several participants in one process notice the change.
+void route_intraprocess_through_transport() {
+  auto settings = eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings();
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+}
+
+dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
+                                          const std::shared_ptr<FaultInjector>& fault_injector) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(options.name);
 
@@ -53,6 +72,7 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options) {
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
   if (options.loopback_only) udp->interfaceWhiteList.emplace_back(kLoopback);
   std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> transport = udp;
+  if (fault_injector) transport = make_fault_transport(transport, fault_injector);
   if (options.transport_decorator) transport = options.transport_decorator(transport);
   // Builtin transports include shared memory; only UDP is used (see qos.cpp).
   qos.transport().use_builtin_transports = false;
@@ -126,6 +146,11 @@ class Participant::Listener : public dds::DomainParticipantListener {
   explicit Listener(Participant& owner) : owner_(owner) {}
   void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     const std::string peer = info.info.m_participantName.to_string();
+    // The mapping outlives the peer's loss: a partitioned peer's announcements must go on
+    // being recognised (and dropped), or it would be rediscovered as an unknown sender.
+    if (owner_.fault_injector_ && info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+      owner_.fault_injector_->learn_peer(prefix_bytes(info.info.m_guid.guidPrefix), peer);
+    }
     switch (info.status) {
       case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT: owner_.peer_event(peer, true); break;
       case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
@@ -138,8 +163,22 @@ class Participant::Listener : public dds::DomainParticipantListener {
   Participant& owner_;
 };
 
+// Follows net/faults for the participant that owns it, so no process main has to.
+class Participant::FaultFollower {
+ public:
+  FaultFollower(Participant& owner, std::shared_ptr<FaultInjector> injector)
+      : injector_(std::move(injector)),
+        reader_(owner, {}, [this](const NetFaults& faults) { injector_->apply(faults); }) {}
+
+ private:
+  std::shared_ptr<FaultInjector> injector_;
+  Reader<NetFaults> reader_;
+};
+
 Participant::Participant(ParticipantOptions options)
-    : options_(std::move(options)), listener_(std::make_unique<Listener>(*this)) {
+    : options_(std::move(options)),
+      fault_injector_(options_.fault_injection ? std::make_shared<FaultInjector>(options_.name) : nullptr),
+      listener_(std::make_unique<Listener>(*this)) {
   if (options_.domain_id < 0 || options_.domain_id > kMaxDomainId) {
     throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) + " is out of range: use 0 to " +
                                 std::to_string(kMaxDomainId));
@@ -147,7 +186,8 @@ Participant::Participant(ParticipantOptions options)
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Only the discovery callbacks are ours; data callbacks belong to each reader.
   const dds::StatusMask mask = dds::StatusMask::none();
-  auto qos = participant_qos(options_);
+  if (fault_injector_) route_intraprocess_through_transport();
+  auto qos = participant_qos(options_, fault_injector_);
   // Fast DDS numbers participants per process and never reuses a number, while unicast
   // discovery only probes slots 0..kMaxParticipantsPerHost-1. So take the lowest slot whose
   // port is free on this host; if another process wins the race for it, try the next.
@@ -161,13 +201,34 @@ Participant::Participant(ParticipantOptions options)
                              std::to_string(options_.domain_id) +
                              ": every participant slot is taken or the loopback interface is down");
   }
+  if (!fault_injector_) return;
+  // Its own messages (discovery sent to its own slot) are never faulted, and not unknown.
+  fault_injector_->learn_peer(prefix_bytes(participant_->guid().guidPrefix), options_.name);
+  try {
+    fault_follower_ = std::make_unique<FaultFollower>(*this, fault_injector_);
+  } catch (...) {
+    participant_->set_listener(nullptr);
+    participant_->delete_contained_entities();
+    factory->delete_participant(participant_);
+    throw;
+  }
 }
 
 Participant::~Participant() {
   if (!participant_) return;
+  fault_follower_.reset();
   participant_->set_listener(nullptr);
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+FaultCounters Participant::fault_counters() const {
+  return fault_injector_ ? fault_injector_->counters() : FaultCounters{};
+}
+
+bool Participant::apply_faults(const NetFaults& faults) {
+  if (!fault_injector_) return false;
+  return fault_injector_->apply(faults);
 }
 
 void Participant::on_peer_discovered(PeerCallback callback) {

@@ -2,6 +2,8 @@
 // RAII DDS participant bound to loopback by default, with peer discovery and loss
 // callbacks driven by the participant lease (a killed process is reported lost).
 
+#include <fourlegs/comms/fault_layer.hpp>
+
 #include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -38,6 +40,10 @@ struct ParticipantOptions {
   std::vector<std::string> peer_hosts;    // unicast discovery peers when not loopback-only
   std::chrono::milliseconds lease{1000};  // a silent peer is lost after this long
   TransportDecorator transport_decorator;
+  // The fault layer (fault_layer.hpp, docs/faults.md): off by default, and then the transport
+  // is plain UDP. On, the participant follows net/faults itself and intraprocess delivery is
+  // turned off for the whole process, so every sample crosses the layer.
+  bool fault_injection = false;
 };
 
 // Domain id: explicit value if given, else FOURLEGS_DOMAIN_ID, else 0. Throws
@@ -71,14 +77,22 @@ class Participant {
   // Blocks until every name in `expected` is alive, or the timeout passes.
   bool wait_for_peers(const std::vector<std::string>& expected, std::chrono::milliseconds timeout) const;
 
+  bool fault_injection() const { return options_.fault_injection; }
+  // What the fault layer did so far; all zero when fault injection is off.
+  FaultCounters fault_counters() const;
+  // Applies a fault plan at once, as a net/faults sample would (tests, tools).
+  bool apply_faults(const NetFaults& faults);
+
   // One topic object per name, created on first use with its registered type.
   eprosima::fastdds::dds::Topic* topic(const std::string& topic_name, eprosima::fastdds::dds::TypeSupport type);
 
  private:
   class Listener;
+  class FaultFollower;
   void peer_event(const std::string& peer, bool alive);
 
   ParticipantOptions options_;
+  std::shared_ptr<FaultInjector> fault_injector_;  // null when fault injection is off
   std::unique_ptr<Listener> listener_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
 
@@ -89,6 +103,7 @@ class Participant {
   PeerCallback discovered_callback_;
   PeerCallback lost_callback_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::unique_ptr<FaultFollower> fault_follower_;  // the net/faults reader
 };
 
 }  // namespace fourlegs::comms
