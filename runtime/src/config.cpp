@@ -115,6 +115,10 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 [&](const YAML::Node& n, const std::string& k) {
                   config.loopback_only = read_scalar<bool>(n, source, k, "true or false");
                 }},
+               {"fault_injection",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.fault_injection = read_scalar<bool>(n, source, k, "true or false");
+                }},
                {"peer_hosts",
                 [&](const YAML::Node& n, const std::string& k) {
                   if (!n.IsSequence()) fail(source, k, "must be a list of host addresses, e.g. [192.0.2.7]");
@@ -201,6 +205,7 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "seed" << YAML::Value << config.seed;
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
   out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
+  out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
   if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
   out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;

@@ -62,7 +62,8 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
   return {.domain_id = comms::resolve_domain_id(config.domain_id),
           .name = name,
           .loopback_only = config.loopback_only,
-          .peer_hosts = config.peer_hosts};
+          .peer_hosts = config.peer_hosts,
+          .fault_injection = config.fault_injection};
 }
 
 int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv,

@@ -89,6 +89,14 @@ TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {
 namespace fourlegs::runtime {
 namespace {
 
+TEST(MatchConfig, FaultInjectionIsOffUnlessAsked) {
+  EXPECT_FALSE(parse_match_config("", "m.yaml").fault_injection);
+  const auto config = parse_match_config("match: {fault_injection: true}", "m.yaml");
+  EXPECT_TRUE(config.fault_injection);
+  EXPECT_TRUE(parse_match_config(to_yaml(config), "again.yaml").fault_injection);
+  EXPECT_NE(error_of("match: {fault_injection: maybe}").find("match.fault_injection"), std::string::npos);
+}
+
 TEST(MatchConfig, PeerHostsNeedLoopbackOffAndValidAddresses) {
   const auto config = parse_match_config("match: {loopback_only: false, peer_hosts: [192.0.2.7, 127.0.0.1]}", "m.yaml");
   EXPECT_FALSE(config.loopback_only);

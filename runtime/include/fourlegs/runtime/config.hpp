@@ -30,6 +30,9 @@ struct MatchConfig {
   // the other hosts' addresses in peer_hosts, on every host of the match.
   bool loopback_only = true;
   std::vector<std::string> peer_hosts;
+  // The fault layer beneath DDS (docs/faults.md): every participant follows net/faults. Off by
+  // default, so the normal transport path is untouched.
+  bool fault_injection = false;
   std::vector<TeamConfig> teams{{"blue", 4, "thesis"}, {"red", 4, "baseline"}};
 
   // game controller
