@@ -36,8 +36,8 @@ struct BodySensors {
 // What a teammate said in its last team message (reference-facts' 2005 message), already in
 // this robot's team frame.
 struct TeammateReport {
-  int player = 0;                      // 1..4
-  std::uint64_t received_frame = 0;    // this robot's frame when it arrived
+  int player = 0;                    // 1..4
+  std::uint64_t received_frame = 0;  // this robot's frame when it arrived
   league::Pose pose;
   double position_variance_cm2 = 0.0;
   double heading_variance_deg2 = 0.0;
@@ -48,16 +48,16 @@ struct TeammateReport {
   int role = 0;
   int role_counter = 0;
   bool penalised = false;
-  bool ball_valid = false;             // the shared ball: only when seen and well localised
+  bool ball_valid = false;  // the shared ball: only when seen and well localised
   league::Point ball;
   double ball_variance_cm2 = 0.0;
 };
 
 // What the game controller says, in this robot's terms.
 struct GameInfo {
-  bool heard = false;                  // any gc/state received
+  bool heard = false;  // any gc/state received
   std::uint64_t last_heard_frame = 0;
-  int state = 0;                       // GamePhase: INITIAL 0 ... FINISHED 4
+  int state = 0;  // GamePhase: INITIAL 0 ... FINISHED 4
   bool first_half = true;
   bool own_kick_off = false;
   int secs_remaining = 0;
@@ -75,22 +75,23 @@ struct SelfEstimate {
   double position_variance_cm2 = 0.0;  // of the best hypothesis (trace of the x-y block / 2)
   double heading_variance_deg2 = 0.0;
   int hypotheses = 0;
-  double best_weight = 0.0;            // the best hypothesis's share of the total weight
-  // Frames in a row in which the best hypothesis disagreed with what was seen; the filter
-  // re-seeds from the landmarks once this is persistent (the robot was moved).
+  double best_weight = 0.0;  // the best hypothesis's share of the total weight
+  // A leaky count of frames in which the best hypothesis disagreed with what was seen (up one
+  // per disagreeing frame, down one per agreeing one); the filter re-seeds from the landmarks
+  // once it reaches 4 (the robot was moved).
   int disagreement_frames = 0;
-  std::uint64_t reseeds = 0;           // hypotheses seeded from landmarks or the game state
+  std::uint64_t reseeds = 0;  // times hypotheses were seeded on disagreement, when lost, or by the game state
 };
 
 struct BallEstimate {
   // The visual ball: this frame's percept, and the last one seen.
   bool visible = false;
-  int lost_frames = 0;                 // vision frames since the ball was last seen (0 = now)
-  perception::BallPercept last_visual;        // the last frame it was seen
+  int lost_frames = 0;                  // vision frames since the ball was last seen (0 = now)
+  perception::BallPercept last_visual;  // the last frame it was seen
   std::uint64_t last_visual_frame = 0;
   bool ever_seen = false;
-  league::Point last_visual_local;     // where it was then, moved by odometry since
-  league::Point visual_global;         // the last visual ball in the global frame, as then seen
+  league::Point last_visual_local;  // where it was then, moved by odometry since
+  league::Point visual_global;      // the last visual ball in the global frame, as then seen
   // The weighted visual ball: the last visual ball's heading and distance smoothed over
   // recent frames (2.2.4 step 2 and the grab checks of 3.2.7).
   bool weighted_valid = false;
@@ -103,15 +104,15 @@ struct BallEstimate {
   double distance_cm = 0.0;
   double heading_deg = 0.0;
   league::Point velocity_global_cm_s;
-  league::Point velocity_local_cm_s;   // the same velocity in the robot's axes (+x right, +y forward)
-  double variance_cm2 = 0.0;           // position variance (trace of the x-y block / 2)
-  bool gps_valid = false;              // the filter has been started by a visual ball
-  int outliers_rejected = 0;           // visual balls the filter's gate refused, in a row
+  league::Point velocity_local_cm_s;  // the same velocity in the robot's axes (+x right, +y forward)
+  double variance_cm2 = 0.0;          // position variance (trace of the x-y block / 2)
+  bool gps_valid = false;             // the filter has been started by a visual ball
+  int outliers_rejected = 0;          // visual balls the filter's gate refused, in a row
   // The wireless ball: from teammates that see it and are well localised.
   bool wireless_valid = false;
   league::Point wireless_global;
   double wireless_variance_cm2 = 0.0;
-  int wireless_teammates = 0;          // how many teammates' balls were fused
+  int wireless_teammates = 0;  // how many teammates' balls were fused
 };
 
 // A goal as seen this frame, named by what it is to this robot.
@@ -124,13 +125,13 @@ struct GoalView {
 // with time.
 struct GpsObstacle {
   league::Point global;
-  double confidence = 0.0;             // 1 when just seen, decaying toward 0
+  double confidence = 0.0;  // 1 when just seen, decaying toward 0
 };
 
 struct WorldModel {
   std::uint64_t frame = 0;
-  int team = 0;                        // 0 blue, 1 red
-  int player = 0;                      // 1..4
+  int team = 0;    // 0 blue, 1 red
+  int player = 0;  // 1..4
   SelfEstimate self;
   BallEstimate ball;
   GoalView own_goal;

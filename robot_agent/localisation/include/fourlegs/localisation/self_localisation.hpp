@@ -1,0 +1,126 @@
+#pragma once
+// Self localisation (thesis 1.4.2: "a multi-modal Kalman Filter for self localisation [that]
+// updates its position using landmarks (i.e. beacons and goals)"). Each hypothesis is an
+// extended Kalman filter over (x, y, heading) in the robot's team frame; hypotheses are weighted
+// by how well they predict what is seen, merged when close, pruned to kMaxHypotheses, and new
+// ones are seeded from the landmarks when the filter persistently disagrees with them (the
+// referee moved the robot) or from the game state when a penalty ends.
+
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frames.hpp>
+#include <fourlegs/perception/percepts.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace fourlegs::localisation {
+
+// Odometry of one frame, robot frame (what the walk engine reports).
+struct OdometryStep {
+  double forward_cm = 0.0;
+  double left_cm = 0.0;
+  double turn_ccw_deg = 0.0;
+};
+
+// Moves a pose by one odometry step, turning half before and half after the translation (the
+// midpoint rule, so a walk on an arc lands where it should).
+league::Pose apply_odometry(const league::Pose& pose, const OdometryStep& step);
+
+// Where a penalised robot comes back (game_controller's kReturnPoseTeamFrame: own half, beside
+// the halfway line, facing the target goal) and its mirror image across the field's long axis,
+// where a human referee may just as well put it.
+inline constexpr std::array<league::Pose, 2> kPenaltyReturnPoses{{
+    {league::kFieldWidthCm / 2.0 + 60.0, league::kFieldLengthCm / 2.0 - 30.0, 90.0},
+    {league::kFieldWidthCm / 2.0 - 60.0, league::kFieldLengthCm / 2.0 - 30.0, 90.0},
+}};
+
+// A landmark of the team frame the filter measures: the four beacons, then the own and the
+// target goal (the middle of the mouth, on the goal line).
+enum class Landmark : int { Beacon0, Beacon1, Beacon2, Beacon3, OwnGoal, TargetGoal };
+inline constexpr int kLandmarkCount = 6;
+
+struct PoseHypothesis {
+  Eigen::Vector3d mean;        // x_cm, y_cm, heading_rad (kept in (-pi, pi])
+  Eigen::Matrix3d covariance;  // cm^2 and rad^2
+  double weight = 1.0;
+};
+
+class SelfLocalisation {
+ public:
+  // At most this many hypotheses survive a frame: enough for the two or three places a robot
+  // can be confused between plus a fresh seed, few enough to stay far below 0.1 ms a frame.
+  static constexpr int kMaxHypotheses = 6;
+
+  explicit SelfLocalisation(league::Team team);
+
+  // Forgets everything and starts from one hypothesis at `pose` with the given spread.
+  void reset(const league::Pose& pose, double position_sigma_cm, double heading_sigma_deg);
+  // Replaces the hypotheses by one per pose, equally weighted (the penalty return hint).
+  void seed_at(const std::vector<league::Pose>& poses, double position_sigma_cm, double heading_sigma_deg);
+
+  void predict(const OdometryStep& step);
+  // One frame of landmarks: the beacons and the goals of `percepts` (the goals by colour).
+  // `frame` stamps the landmark memory the seeds are made from.
+  void update(const perception::Percepts& percepts, std::uint64_t frame);
+
+  const PoseHypothesis& best() const;
+  const std::vector<PoseHypothesis>& hypotheses() const { return hypotheses_; }
+  league::Pose best_pose() const;        // heading in [0, 360)
+  double position_variance_cm2() const;  // of the best hypothesis
+  double heading_variance_deg2() const;
+  double best_weight() const;
+  int disagreement_frames() const { return disagreement_frames_; }
+  std::uint64_t reseeds() const { return reseeds_; }
+
+ private:
+  struct Observation {
+    bool valid = false;
+    std::uint64_t frame = 0;
+    league::Point odometry_frame_point;  // the landmark where odometry alone put it then
+    double distance_sigma_cm = 0.0;
+    double bearing_sigma_rad = 0.0;
+  };
+  struct Seed {
+    league::Pose pose;
+    double position_sigma_cm = 0.0;
+    double heading_sigma_deg = 0.0;
+    double score = 0.0;  // mean squared normalised residual over the remembered landmarks
+  };
+  struct Measurement {
+    Landmark landmark;
+    league::Point position;    // the landmark's place in the team frame
+    double bearing_rad = 0.0;  // relative heading, positive left
+    std::optional<double> distance_cm;
+    double bearing_sigma_rad = 0.0;
+    double distance_sigma_cm = 0.0;
+    bool memorable = false;  // a whole landmark with its distance: seeds are made of it
+  };
+
+  void collect_measurements(const perception::Percepts& percepts);
+  // Updates one hypothesis with one measurement; returns its likelihood, whether the gate
+  // accepted it and its normalised innovation squared per degree of freedom.
+  double update_hypothesis(PoseHypothesis& hypothesis, const Measurement& measurement, bool& accepted,
+                           double& nis_per_dof) const;
+  void remember(const Measurement& measurement, std::uint64_t frame);
+  std::vector<Seed> seeds_from_memory(std::uint64_t frame, std::uint64_t since_frame) const;
+  void add_seeds(const std::vector<Seed>& seeds, double weight);
+  void normalise_merge_prune();
+
+  std::array<league::Point, kLandmarkCount> landmark_positions_{};
+  perception::GoalColour own_goal_colour_ = perception::GoalColour::Blue;
+  std::vector<PoseHypothesis> hypotheses_;
+  std::vector<Measurement> measurements_;
+  std::array<Observation, kLandmarkCount> memory_{};
+  league::Pose odometry_pose_{0.0, 0.0, 90.0};  // dead reckoning alone, in its own frame
+  int disagreement_frames_ = 0;
+  std::uint64_t disagreement_since_frame_ = 0;
+  std::uint64_t last_seed_frame_ = 0;
+  bool seeded_once_ = false;
+  std::uint64_t reseeds_ = 0;
+};
+
+}  // namespace fourlegs::localisation

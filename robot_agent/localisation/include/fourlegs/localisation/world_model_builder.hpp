@@ -1,0 +1,67 @@
+#pragma once
+// Builds the WorldModel once per vision frame (thesis 1.4.2, the localisation module): owns the
+// self-localisation hypotheses, the ball filter, the GPS obstacle cache, the weighted visual
+// ball, the teammate table and the green-feature history.
+
+#include <fourlegs/localisation/ball_filter.hpp>
+#include <fourlegs/localisation/gps_obstacles.hpp>
+#include <fourlegs/localisation/self_localisation.hpp>
+#include <fourlegs/localisation/world_model.hpp>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace fourlegs::localisation {
+
+// 6.3.2: the "no green" back off reads the green feature count averaged over the last 30 frames.
+inline constexpr int kGreenAverageFrames = 30;
+// The weighted visual ball (2.2.4 step 2): the last few visual balls, moved by odometry, the
+// newest weighing most; balls older than kWeightedVisualMaxAgeFrames no longer count.
+inline constexpr int kWeightedVisualBalls = 5;
+inline constexpr std::uint64_t kWeightedVisualMaxAgeFrames = 30;
+
+class WorldModelBuilder {
+ public:
+  WorldModelBuilder(league::Team team, int player);
+
+  // One vision frame. `new_reports` are the team messages that arrived since the last call;
+  // the builder keeps the latest per player and drops them after kTeammateValidFrames.
+  const WorldModel& update(const perception::Percepts& percepts, const BodySensors& body,
+                           const std::vector<TeammateReport>& new_reports, const GameInfo& game);
+
+  const WorldModel& model() const { return model_; }
+  // Starts the self estimate from a known pose (kick-off placement, a test's start).
+  void reset_pose(const league::Pose& pose, double position_sigma_cm = 10.0, double heading_sigma_deg = 10.0);
+  const SelfLocalisation& self_localisation() const { return self_; }
+
+ private:
+  struct VisualBall {
+    std::uint64_t frame = 0;
+    league::Point local;
+  };
+
+  void reject(const std::string& what);
+  bool percepts_finite(perception::Percepts& percepts);
+  void update_ball(const perception::Percepts& percepts, const OdometryStep& step, int frames);
+  void update_teammates(const std::vector<TeammateReport>& new_reports);
+  void update_wireless_ball();
+
+  league::Team team_;
+  int player_;
+  WorldModel model_;
+  SelfLocalisation self_;
+  BallFilter ball_filter_;
+  GpsObstacleMap gps_obstacles_;
+  std::deque<VisualBall> visual_balls_;
+  std::array<int, kGreenAverageFrames> green_history_{};
+  int green_frames_ = 0;
+  int green_sum_ = 0;
+  bool was_penalised_ = false;
+  bool first_frame_ = true;
+  std::uint64_t last_frame_ = 0;
+  std::array<std::optional<TeammateReport>, kPlayersPerTeam> teammate_table_{};
+};
+
+}  // namespace fourlegs::localisation
