@@ -13,3 +13,10 @@ target_compile_options(simulation_bench PRIVATE ${FOURLEGS_WARNINGS})
 
 include(perception_bench.cmake OPTIONAL)
 include(localisation_bench.cmake OPTIONAL)
+
+# Vision and localisation against ground truth over simulated play (issue 5).
+if(TARGET fourlegs_accuracy_harness)
+  add_executable(perception_accuracy_bench perception_accuracy_bench.cpp)
+  target_link_libraries(perception_accuracy_bench PRIVATE fourlegs_accuracy_harness CLI11::CLI11)
+  target_compile_options(perception_accuracy_bench PRIVATE ${FOURLEGS_WARNINGS})
+endif()

@@ -9,14 +9,23 @@ include(stack_tests.cmake OPTIONAL)
 include(player_tests.cmake OPTIONAL)
 include(probe_tests.cmake OPTIONAL)
 
+# The full stack on the simulator in one process (tests/support/sim_team.hpp): the skill
+# scenarios of issue 6. Label "scenario": seconds to minutes, run by CI, skipped by `-L unit`.
+add_library(fourlegs_sim_team STATIC ../support/sim_team.cpp)
+target_link_libraries(fourlegs_sim_team PUBLIC fourlegs_stack fourlegs_world_sim)
+target_compile_options(fourlegs_sim_team PRIVATE ${FOURLEGS_WARNINGS})
+add_executable(skill_scenarios_test skill_scenarios_test.cpp)
+target_link_libraries(skill_scenarios_test PRIVATE fourlegs_sim_team GTest::gtest_main)
+target_compile_options(skill_scenarios_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(skill_scenarios_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
+
 # Vision and world model against ground truth over simulated play (issue 5): the harness is
 # shared by this test, which asserts the targets on a short game, and perception_accuracy_bench.
-if(TARGET fourlegs_perception AND TARGET fourlegs_localisation)
-  add_library(fourlegs_accuracy_harness STATIC ../support/accuracy_harness.cpp)
-  target_link_libraries(fourlegs_accuracy_harness PUBLIC fourlegs_perception fourlegs_localisation fourlegs_world_sim)
-  target_compile_options(fourlegs_accuracy_harness PRIVATE ${FOURLEGS_WARNINGS})
-  add_executable(perception_accuracy_test perception_accuracy_test.cpp)
-  target_link_libraries(perception_accuracy_test PRIVATE fourlegs_accuracy_harness GTest::gtest_main)
-  target_compile_options(perception_accuracy_test PRIVATE ${FOURLEGS_WARNINGS})
-  gtest_discover_tests(perception_accuracy_test TEST_PREFIX "stack." PROPERTIES LABELS unit)
-endif()
+add_library(fourlegs_accuracy_harness STATIC ../support/accuracy_harness.cpp)
+target_link_libraries(fourlegs_accuracy_harness PUBLIC fourlegs_perception fourlegs_localisation fourlegs_world_sim
+                                                       fourlegs_sim_team)
+target_compile_options(fourlegs_accuracy_harness PRIVATE ${FOURLEGS_WARNINGS})
+add_executable(perception_accuracy_test perception_accuracy_test.cpp)
+target_link_libraries(perception_accuracy_test PRIVATE fourlegs_accuracy_harness GTest::gtest_main)
+target_compile_options(perception_accuracy_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(perception_accuracy_test TEST_PREFIX "stack." PROPERTIES LABELS scenario)

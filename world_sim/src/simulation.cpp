@@ -1,6 +1,7 @@
 #include <fourlegs/world_sim/simulation.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fourlegs::world_sim {
@@ -125,6 +126,13 @@ void Simulation::step() {
 void Simulation::render_camera(int slot, std::vector<uint8_t>& yuyv_out) {
   if (!takes_part(slot)) throw std::invalid_argument("robot slot " + std::to_string(slot) + " has no camera");
   cameras_[static_cast<size_t>(slot)]->render(physics_.camera_pose(slot), physics_.scene(), slot, yuyv_out);
+}
+
+void Simulation::roll_ball(league::Point velocity_cm_s) {
+  if (!std::isfinite(velocity_cm_s.x_cm) || !std::isfinite(velocity_cm_s.y_cm)) {
+    throw std::invalid_argument("roll_ball: the velocity must be finite");
+  }
+  physics_.set_ball_velocity(Eigen::Vector3d(velocity_cm_s.x_cm, velocity_cm_s.y_cm, 0.0));
 }
 
 const cv::Mat& Simulation::camera_classes(int slot) const {

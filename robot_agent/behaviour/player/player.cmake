@@ -2,7 +2,10 @@
 # chapter 6 built from the skills, the game phases, and the Player that runs one frame.
 add_library(fourlegs_player STATIC
   ${CMAKE_CURRENT_LIST_DIR}/src/locomotion.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/player.cpp
 )
 target_include_directories(fourlegs_player PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
-target_link_libraries(fourlegs_player PUBLIC fourlegs_actuation fourlegs_league)
+target_link_libraries(fourlegs_player PUBLIC fourlegs_actuation fourlegs_league fourlegs_stack_types
+                                      fourlegs_skills fourlegs_action_selection fourlegs_formation fourlegs_role
+                                      fourlegs_localisation)
 target_compile_options(fourlegs_player PRIVATE ${FOURLEGS_WARNINGS})

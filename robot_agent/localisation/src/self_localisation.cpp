@@ -163,11 +163,24 @@ void SelfLocalisation::seed_at(const std::vector<league::Pose>& poses, double po
   ++reseeds_;
 }
 
+OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, bool paw_pressed) {
+  double blocked = std::isfinite(rear_leg_effort) ? std::clamp(rear_leg_effort, 0.0, 1.0) : 0.0;
+  if (paw_pressed) blocked = std::max(blocked, kPawsPressedEffort);
+  if (blocked < kBlockedEffortFloor) return step;
+  const double removed_cm = blocked * std::hypot(step.forward_cm, step.left_cm);
+  step.forward_cm *= 1.0 - blocked;
+  step.left_cm *= 1.0 - blocked;
+  step.blocked_sigma_cm = removed_cm;
+  return step;
+}
+
 void SelfLocalisation::predict(const OdometryStep& step) {
   odometry_pose_ = apply_odometry(odometry_pose_, step);
   const double translation_cm = std::hypot(step.forward_cm, step.left_cm);
-  const double forward_sigma_cm = kOdometryNoiseFraction * std::abs(step.forward_cm) + kOdometryFloorSigmaCm;
-  const double left_sigma_cm = kOdometryNoiseFraction * std::abs(step.left_cm) + kOdometryFloorSigmaCm;
+  const double forward_sigma_cm =
+      kOdometryNoiseFraction * std::abs(step.forward_cm) + kOdometryFloorSigmaCm + step.blocked_sigma_cm;
+  const double left_sigma_cm =
+      kOdometryNoiseFraction * std::abs(step.left_cm) + kOdometryFloorSigmaCm + step.blocked_sigma_cm;
   const double turn_sigma_rad =
       league::deg_to_rad(kOdometryNoiseFraction * std::abs(step.turn_ccw_deg) +
                          kTurnPerTranslationSigmaDeg * translation_cm + kOdometryFloorSigmaDeg);

@@ -124,7 +124,7 @@ const WorldModel& WorldModelBuilder::update(const perception::Percepts& input, c
   perception::Percepts percepts = input;
   if (percepts.image_valid) percepts_finite(percepts);
 
-  self_.predict(step);
+  self_.predict(discount_blocked_motion(step, body.rear_leg_effort, body.paw_left || body.paw_right));
   if (percepts.image_valid) self_.update(percepts, percepts.frame);
   SelfEstimate& self = model_.self;
   self.pose = self_.best_pose();
@@ -190,10 +190,10 @@ void WorldModelBuilder::update_ball(const perception::Percepts& percepts, const 
     while (visual_balls_.size() > static_cast<std::size_t>(kWeightedVisualBalls)) visual_balls_.pop_front();
   } else {
     ball.visible = false;
-    if (ball.ever_seen) {
-      ball.lost_frames += frames;
-      ball.last_visual_local = move_by_odometry(ball.last_visual_local, step);
-    }
+    // A ball never seen counts as lost since the start, so the finding routine (2.2.4) moves on
+    // from looking at where it was to scanning and spinning.
+    ball.lost_frames += frames;
+    if (ball.ever_seen) ball.last_visual_local = move_by_odometry(ball.last_visual_local, step);
   }
   ball.outliers_rejected = ball_filter_.outliers_in_a_row();
 

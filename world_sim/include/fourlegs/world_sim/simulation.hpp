@@ -45,6 +45,9 @@ class Simulation {
   // Carries out a referee request; returns why it was refused (unknown robot, bad place).
   std::optional<std::string> control(const ControlRequest& request);
   bool paused() const { return paused_; }
+  // Sets the ball rolling (cm/s, world frame), as a pass from off the scene would: for the
+  // skill scenarios (a slowly rolling ball to grab). Throws std::invalid_argument unless finite.
+  void roll_ball(league::Point velocity_cm_s);
 
   // One vision frame: ball handling for every robot in slot order, then physics.
   void step();

@@ -24,7 +24,17 @@ struct OdometryStep {
   double forward_cm = 0.0;
   double left_cm = 0.0;
   double turn_ccw_deg = 0.0;
+  // Extra translational uncertainty (cm, one sigma) of a step the body may not have made: the
+  // walk engine reports the commanded motion, which a blocked robot does not carry out.
+  double blocked_sigma_cm = 0.0;
 };
+
+// A robot whose rear legs push this hard (the effort sensor, 0..1) or whose paws press against
+// something is blocked: its odometry reports the walk it was told to do, not what it did. The
+// reported translation is scaled by (1 - effort) and what was removed is added as uncertainty.
+inline constexpr double kBlockedEffortFloor = 0.3;
+inline constexpr double kPawsPressedEffort = 0.5;
+OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, bool paw_pressed);
 
 // Moves a pose by one odometry step, turning half before and half after the translation (the
 // midpoint rule, so a walk on an arc lands where it should).

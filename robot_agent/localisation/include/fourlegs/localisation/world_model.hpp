@@ -86,7 +86,7 @@ struct SelfEstimate {
 struct BallEstimate {
   // The visual ball: this frame's percept, and the last one seen.
   bool visible = false;
-  int lost_frames = 0;                  // vision frames since the ball was last seen (0 = now)
+  int lost_frames = 0;                  // vision frames since the ball was last seen (0 = now), or since start
   perception::BallPercept last_visual;  // the last frame it was seen
   std::uint64_t last_visual_frame = 0;
   bool ever_seen = false;

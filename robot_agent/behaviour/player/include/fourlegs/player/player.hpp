@@ -1,0 +1,83 @@
+#pragma once
+// The robot's top level, one call per vision frame: the game phase (INITIAL, READY, SET,
+// PLAYING, FINISHED, penalised) decides what the robot does; in PLAYING the formation
+// (chapter 7) decides its role from its teammates' messages and the role behaviour (chapter 6)
+// runs the skills of chapters 2 to 5. Its results are the actuator commands of the frame and
+// what the robot tells its teammates.
+
+#include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/roles.hpp>
+#include <fourlegs/localisation/world_model.hpp>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fourlegs::player {
+
+// Which team plays: the thesis's, or the baseline opponent of issue 7 (a plain ball-chasing
+// team with fixed roles and no grabbing, like pre-2005 play).
+enum class BehaviourKind : std::uint8_t { Thesis, Baseline };
+std::optional<BehaviourKind> behaviour_from_name(std::string_view name);  // "thesis", "baseline"
+
+// Reference-facts' 2005 team message: up to 24 obstacle cells.
+inline constexpr std::size_t kSharedObstacleCells = 24;
+// A robot has lost the ball once it has not seen it for more than this (thesis 7.6).
+inline constexpr int kLostBallFrames = 66;
+
+struct SharedObstacle {
+  league::Point global;
+  double weight = 0.0;
+};
+
+// What this robot tells its teammates (team/message), in its team frame.
+struct TeamShare {
+  league::Pose pose;
+  double position_variance_cm2 = 0.0;
+  double heading_variance_deg2 = 0.0;
+  double time_to_reach_ball_ms = 32767.0;
+  bool has_grabbed_ball = false;
+  bool has_seen_ball = false;
+  bool has_lost_ball = true;
+  league::Role role = league::Role::None;
+  int role_counter = 0;
+  int formation = 0;
+  bool penalised = false;
+  bool wireless_down = false;               // it has taken its wireless-down role (7.5)
+  std::array<bool, 4> missing_teammates{};  // index player - 1: teammates it counts as missing
+  bool ball_valid = false;                  // only when seen and well localised
+  league::Point ball;
+  double ball_variance_cm2 = 0.0;
+  std::vector<SharedObstacle> obstacles;  // at most kSharedObstacleCells
+};
+
+class Player {
+ public:
+  Player(league::Team team, int player, BehaviourKind behaviour);
+  ~Player();
+  Player(Player&&) noexcept;
+  Player& operator=(Player&&) noexcept;
+
+  // Decides this frame and commands the actuator.
+  void step(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  // The team message of the frame just decided.
+  TeamShare share(const localisation::WorldModel& model) const;
+
+  league::Role role() const;
+  // What the robot did this frame, for status files and debugging: e.g. "attacker:
+  // GRAB_DRIBBLE_TARGET_GOAL (Algorithm 5.9 line 13): grab".
+  const std::string& activity() const;
+  BehaviourKind behaviour() const { return behaviour_; }
+
+ private:
+  struct State;
+  BehaviourKind behaviour_;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace fourlegs::player

@@ -1,0 +1,635 @@
+#include <fourlegs/formation/ball_finding.hpp>
+#include <fourlegs/formation/formation.hpp>
+#include <fourlegs/formation/role_decision.hpp>
+#include <fourlegs/formation/time_to_reach.hpp>
+#include <fourlegs/formation/wireless_down.hpp>
+#include <fourlegs/league/angles.hpp>
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/league/kickoff.hpp>
+#include <fourlegs/player/locomotion.hpp>
+#include <fourlegs/player/player.hpp>
+#include <fourlegs/role/attacker.hpp>
+#include <fourlegs/role/back_off.hpp>
+#include <fourlegs/role/defender.hpp>
+#include <fourlegs/role/goalie.hpp>
+#include <fourlegs/role/striker.hpp>
+#include <fourlegs/role/supporter.hpp>
+#include <fourlegs/skill/action_selection.hpp>
+#include <fourlegs/skill/ball_tracking.hpp>
+#include <fourlegs/skill/grab.hpp>
+#include <fourlegs/skill/grab_dribble.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fourlegs::player {
+
+namespace {
+
+using league::Point;
+using league::Pose;
+using league::Role;
+using localisation::WorldModel;
+
+// GamePhase codes of gc/state.
+constexpr int kStateInitial = 0;
+constexpr int kStateReady = 1;
+constexpr int kStateSet = 2;
+constexpr int kStatePlaying = 3;
+
+// A shared ball needs a well-localised robot (reference-facts: "only when seen and well
+// localised"): position standard deviation under 30 cm.
+constexpr double kShareBallMaxPositionVarianceCm2 = 30.0 * 30.0;
+// "Stuck" for the back-off mechanisms (6.2.1, 6.3.2): the rear legs push against something
+// (the simulator's effort is 0..1) or a paw is pressed, for this many frames in a row.
+constexpr double kStuckRearLegEffort = 0.8;
+constexpr int kStuckFrames = 10;
+// Active localisation (6.2.3): look at the beacon for this many frames, then scan back.
+constexpr int kActiveLocalisationFrames = 8;
+constexpr double kBeaconLookHeightCm = 20.0;
+// The rear-leg PWM of 5.2.5 (threshold 800) from the simulator's 0..1 effort.
+constexpr double kRearLegPwmPerEffort = 1000.0;
+// Contested-ball corridors (5.2.5): the GPS obstacles counted between robot and ball and
+// behind the robot.
+constexpr double kContestedCorridorWidthCm = skill::kContestedCorridorWidthCm;
+// Avoid-own-goal action: get this far behind the ball, off the line to the own goal.
+constexpr double kAvoidOwnGoalBehindCm = 35.0;
+constexpr double kAvoidOwnGoalSideCm = 25.0;
+// Dribble and the baseline's chase: turn gain per degree of ball heading, and the distance
+// and heading within which the baseline kicks.
+constexpr double kChaseTurnGain = 2.5;
+constexpr double kBaselineKickDistanceCm = 22.0;
+constexpr double kBaselineKickHeadingDeg = 15.0;
+// UPenn side swipes: the ball within the action's activate distance and this heading.
+constexpr double kSwipeMaxAbsHeadingDeg = 20.0;
+// A backing-off robot walks back at this speed, and a turning one turns at this rate.
+constexpr double kBackOffSpeedCmS = 15.0;
+constexpr double kBackOffTurnDegS = 90.0;
+
+actuation::WalkCommand back_off_walk(role::BackOffMove move) {
+  using actuation::WalkCommand;
+  switch (move) {
+    case role::BackOffMove::None: return WalkCommand::stand();
+    case role::BackOffMove::StepBack: return WalkCommand::walk(-kBackOffSpeedCmS, 0, 0, actuation::kAllSpeeds);
+    case role::BackOffMove::StepBackLeft:
+      return WalkCommand::walk(-kBackOffSpeedCmS, kBackOffSpeedCmS, 0, actuation::kAllSpeeds);
+    case role::BackOffMove::StepBackRight:
+      return WalkCommand::walk(-kBackOffSpeedCmS, -kBackOffSpeedCmS, 0, actuation::kAllSpeeds);
+    case role::BackOffMove::TurnAround: return WalkCommand::walk(0, 0, kBackOffTurnDegS, actuation::kAllSpeeds);
+  }
+  return WalkCommand::stand();
+}
+
+std::vector<Point> obstacles_local(const WorldModel& model) {
+  std::vector<Point> points;
+  points.reserve(model.visual_obstacles.size() + model.gps_obstacles.size());
+  for (const auto& obstacle : model.visual_obstacles) points.push_back(obstacle.local);
+  for (const auto& obstacle : model.gps_obstacles) {
+    if (obstacle.confidence >= 0.3) points.push_back(league::global_to_local(model.self.pose, obstacle.global));
+  }
+  return points;
+}
+
+Point self_point(const WorldModel& model) { return {model.self.pose.x_cm, model.self.pose.y_cm}; }
+
+// The ball the behaviours position by: the world-model ball once the filter has one, else the
+// wireless ball, else the field centre.
+Point best_ball(const WorldModel& model) {
+  if (model.ball.gps_valid) return model.ball.global;
+  if (model.ball.wireless_valid) return model.ball.wireless_global;
+  return league::kFieldCentre;
+}
+
+}  // namespace
+
+std::optional<BehaviourKind> behaviour_from_name(std::string_view name) {
+  if (name == "thesis") return BehaviourKind::Thesis;
+  if (name == "baseline") return BehaviourKind::Baseline;
+  return std::nullopt;
+}
+
+struct Player::State {
+  league::Team team;
+  int player;
+  BehaviourKind behaviour;
+
+  skill::BallTracker tracker;
+  skill::Grabber grabber;
+  skill::GrabDribbler dribbler;
+  formation::WirelessDownMonitor wireless;
+
+  Role role = Role::None;
+  int role_counter = 0;  // frames in the current role
+  std::string activity;
+  bool wireless_down = false;
+  std::array<bool, 4> missing{};
+  formation::TimeToReachBall time_to_reach_ball;
+
+  std::optional<skill::AttackerAction> action;
+  std::optional<std::uint64_t> last_grab_attempt_frame;
+  std::optional<std::uint64_t> last_active_localisation_frame;
+  int active_localisation_frames_left = 0;
+  std::optional<Point> active_localisation_beacon;
+  int ball_seen_in_row = 0;
+  int stuck_frames = 0;
+  role::PawBackOff paw_back_off;
+  role::NoGreenBackOff no_green_back_off;
+
+  State(league::Team team_, int player_, BehaviourKind behaviour_)
+      : team(team_), player(player_), behaviour(behaviour_) {}
+
+  void step(const WorldModel& model, actuation::Actuator& actuator);
+
+  void observe(const WorldModel& model);
+  void decide_role(const WorldModel& model);
+  void compute_time_to_reach_ball(const WorldModel& model);
+
+  void stand_looking(const WorldModel& model, actuation::Actuator& actuator, bool track_ball);
+  void ready(const WorldModel& model, actuation::Actuator& actuator);
+  void play(const WorldModel& model, actuation::Actuator& actuator);
+
+  void attacker(const WorldModel& model, actuation::Actuator& actuator);
+  bool attacker_sub_behaviours(const WorldModel& model, actuation::Actuator& actuator);
+  void perform_action(const WorldModel& model, actuation::Actuator& actuator);
+  void chase(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);
+  void chase_walk(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);
+  void position_at(const WorldModel& model, actuation::Actuator& actuator, Point target);
+  void goalie(const WorldModel& model, actuation::Actuator& actuator);
+  void defender(const WorldModel& model, actuation::Actuator& actuator);
+  bool non_attacker_back_off(const WorldModel& model, actuation::Actuator& actuator);
+  void track_head(const WorldModel& model, actuation::Actuator& actuator, bool attacker_role);
+};
+
+void Player::State::observe(const WorldModel& model) {
+  bool teammate_heard = false;
+  for (const auto& mate : model.teammates) {
+    if (mate && mate->received_frame == model.frame) teammate_heard = true;
+  }
+  wireless.on_frame(teammate_heard, model.game.heard && model.game.last_heard_frame == model.frame);
+  wireless_down = wireless.wireless_down();
+  ball_seen_in_row = model.ball.visible ? ball_seen_in_row + 1 : 0;
+  const bool pushing = model.body.rear_leg_effort >= kStuckRearLegEffort || model.body.paw_left || model.body.paw_right;
+  stuck_frames = pushing ? stuck_frames + 1 : 0;
+  for (int mate = 1; mate <= 4; ++mate) {
+    missing[static_cast<std::size_t>(mate - 1)] =
+        mate != player && !model.teammates[static_cast<std::size_t>(mate - 1)].has_value();
+  }
+}
+
+void Player::State::compute_time_to_reach_ball(const WorldModel& model) {
+  formation::TimeToReachBallInput input;
+  input.self = model.self.pose;
+  input.ball = best_ball(model);
+  input.dad_deg = skill::desired_attack_direction_deg(input.ball);
+  input.obstacle_points_to_ball = model.gps_obstacles_between(self_point(model), input.ball, kDodgyDogCorridorWidthCm);
+  input.was_attacker_last_frame = role == Role::Attacker;
+  input.has_grabbed_ball = grabber.is_grabbed();
+  input.lost_ball_frames = model.ball.lost_frames;
+  time_to_reach_ball = formation::time_to_reach_ball(input);
+}
+
+void Player::State::decide_role(const WorldModel& model) {
+  Role next = Role::None;
+  if (player == role::kGoaliePlayer) {
+    next = Role::Goalie;
+  } else if (behaviour == BehaviourKind::Baseline) {
+    // The baseline's fixed roles, like the thesis's wireless-down roles (7.5): 2 and 3 attack.
+    next = formation::wireless_down_role(player).value_or(Role::Attacker);
+  } else {
+    formation::RoleDecisionInput input;
+    input.formation = formation::formation_from_signal(static_cast<std::uint8_t>(model.game.formation))
+                          .value_or(formation::Formation::SupporterDefender);
+    input.self_player = player;
+    input.self_pose = model.self.pose;
+    input.self_time_to_reach_ball_ms = time_to_reach_ball.total_ms;
+    input.self_has_grabbed_ball = grabber.is_grabbed();
+    input.ball = best_ball(model);
+    input.wireless_down = wireless_down;
+    for (const auto& mate : model.teammates) {
+      if (!mate) continue;
+      formation::TeammateReport report;
+      report.player = mate->player;
+      report.pose = mate->pose;
+      report.time_to_reach_ball_ms = mate->time_to_reach_ball_ms;
+      report.has_grabbed_ball = mate->has_grabbed_ball;
+      report.has_lost_ball = mate->has_lost_ball;
+      report.role = league::role_from_code(static_cast<std::uint8_t>(mate->role)).value_or(Role::None);
+      report.penalised = mate->penalised;
+      report.valid = true;
+      input.teammates.push_back(report);
+    }
+    next = formation::decide_role(input).role;
+  }
+  if (next != role) {
+    role = next;
+    role_counter = 0;
+    if (role != Role::Attacker) action.reset();
+  } else {
+    ++role_counter;
+  }
+}
+
+void Player::State::track_head(const WorldModel& model, actuation::Actuator& actuator, bool attacker_role) {
+  skill::TrackOptions options;
+  options.attacker = attacker_role;
+  tracker.perform_track_and_find_ball(model, actuator, options);
+}
+
+void Player::State::stand_looking(const WorldModel& model, actuation::Actuator& actuator, bool track_ball) {
+  if (track_ball) track_head(model, actuator, false);
+  actuator.walk(actuation::WalkCommand::stand());
+}
+
+void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator) {
+  // Walk to the kick-off position; a robot pressed against another (a leg lock in the making)
+  // backs off first (issue 7, game phases).
+  paw_back_off = role::update_paw_back_off(paw_back_off, model.body.paw_left, model.body.paw_right);
+  track_head(model, actuator, false);
+  if (paw_back_off.move != role::BackOffMove::None) {
+    actuator.walk(back_off_walk(paw_back_off.move));
+    return;
+  }
+  const Pose kickoff = league::kickoff_position(player, model.game.own_kick_off);
+  actuator.walk(walk_to_target(model.self.pose, {{kickoff.x_cm, kickoff.y_cm}, kickoff.heading_deg}));
+}
+
+bool Player::State::non_attacker_back_off(const WorldModel& model, actuation::Actuator& actuator) {
+  // The three back-off mechanisms of 6.3.2, in the thesis's order.
+  paw_back_off = role::update_paw_back_off(paw_back_off, model.body.paw_left, model.body.paw_right);
+  if (paw_back_off.move != role::BackOffMove::None) {
+    actuator.walk(back_off_walk(paw_back_off.move));
+    return true;
+  }
+  role::TeammateBackOffInput mates{model.self.pose, best_ball(model), {}};
+  for (const auto& mate : model.teammates) {
+    if (mate) mates.teammates.push_back({mate->pose.x_cm, mate->pose.y_cm});
+  }
+  const role::BackOffMove teammate_move = role::world_model_teammate_back_off(mates);
+  if (teammate_move != role::BackOffMove::None) {
+    actuator.walk(back_off_walk(teammate_move));
+    return true;
+  }
+  no_green_back_off = role::update_no_green_back_off(
+      no_green_back_off, {model.green_feature_average, model.game.penalised, model.body.head.tilt_deg});
+  if (no_green_back_off.active) {
+    actuator.walk(back_off_walk(no_green_back_off.move));
+    return true;
+  }
+  return false;
+}
+
+void Player::State::position_at(const WorldModel& model, actuation::Actuator& actuator, Point target) {
+  track_head(model, actuator, false);
+  if (non_attacker_back_off(model, actuator)) return;
+  const Point ball = best_ball(model);
+  const double face_ball_deg = league::getHeadingBetween(target.x_cm, target.y_cm, ball.x_cm, ball.y_cm);
+  actuator.walk(walk_to_target(model.self.pose, {target, face_ball_deg}));
+}
+
+void Player::State::chase(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close) {
+  skill::TrackOptions options;
+  const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
+  if (track.body_controlled) return;  // the finding routine turns or spins the body itself
+  chase_walk(model, actuator, kick_when_close);
+}
+
+void Player::State::chase_walk(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close) {
+  const double heading = model.ball.visible ? model.ball.weighted_heading_deg : model.ball.heading_deg;
+  const double distance = model.ball.visible ? model.ball.weighted_distance_cm : model.ball.distance_cm;
+  if (kick_when_close && distance < kBaselineKickDistanceCm && std::abs(heading) < kBaselineKickHeadingDeg) {
+    actuator.kick(actuation::Kick::PawKick);
+  }
+  const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);
+  const double turn = std::clamp(kChaseTurnGain * heading, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s);
+  const double forward = std::abs(heading) > 60.0 ? 0.0 : limits.forward_cm_s;
+  double diversion_deg = 0.0;
+  if (behaviour == BehaviourKind::Thesis) {
+    // Dodgy dog (6.2.5) while chasing: its criteria, then the obstacle check toward the ball.
+    role::DodgyDogTriggerInput trigger;
+    trigger.has_grabbed_ball = grabber.is_grabbed();
+    trigger.started_grab_motion = grabber.grabbing_counter() > 0;
+    trigger.ball_distance_cm = distance;
+    trigger.grab_activate_distance_cm = action ? action->activate_distance_cm : skill::GRAB_DIST;
+    trigger.forward_cm_s = forward;
+    trigger.left_cm_s = 0.0;
+    if (role::should_attacker_dodgy_dog(trigger)) {
+      const std::vector<Point> obstacles = obstacles_local(model);
+      diversion_deg = dodgy_dog_diversion_deg(model.ball.local, obstacles).value_or(0.0);
+    }
+  }
+  actuator.walk(actuation::WalkCommand::walk(
+      forward, 0.0, std::clamp(turn + kChaseTurnGain * diversion_deg, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s),
+      actuation::kAllSpeeds));
+}
+
+bool Player::State::attacker_sub_behaviours(const WorldModel& model, actuation::Actuator& actuator) {
+  const Point ball = best_ball(model);
+  const std::uint64_t frame = model.frame;
+  // 6.2.2 own goal box avoidance: only while the ball is in the own goal box.
+  if (!grabber.is_grabbed() && league::is_in_own_goal_box(ball)) {
+    const role::GoalBoxAvoidance avoidance = role::own_goal_box_avoidance({self_point(model), ball, false});
+    if (avoidance.avoidance_case == role::GoalBoxAvoidanceCase::NextToBox ||
+        avoidance.avoidance_case == role::GoalBoxAvoidanceCase::InFrontOfBox) {
+      position_at(model, actuator, avoidance.target);
+      return true;
+    }
+  }
+  // 6.2.1 back off: far from the ball and stuck.
+  role::AttackerBackOffInput back_off;
+  back_off.stuck = stuck_frames >= kStuckFrames;
+  if (model.ball.visible) back_off.visual_ball_distance_cm = model.ball.weighted_distance_cm;
+  back_off.gps_ball_distance_cm = model.ball.distance_cm;
+  back_off.has_grabbed_ball = grabber.is_grabbed();
+  if (last_grab_attempt_frame) back_off.frames_since_grab_attempt = static_cast<int>(frame - *last_grab_attempt_frame);
+  if (role::should_attacker_back_off(back_off)) {
+    track_head(model, actuator, true);
+    actuator.walk(back_off_walk(role::BackOffMove::StepBack));
+    return true;
+  }
+  // 6.2.3 active localisation: a glance at a beacon while the ball is far and ahead.
+  if (active_localisation_frames_left > 0 && active_localisation_beacon) {
+    --active_localisation_frames_left;
+    actuator.look_at_robot_local(league::global_to_local(model.self.pose, *active_localisation_beacon),
+                                 kBeaconLookHeightCm);
+    if (active_localisation_frames_left == 0) tracker.set_action_hint(skill::ActionHint::Scan, frame);
+    chase_walk(model, actuator, false);
+    return true;
+  }
+  role::ActiveLocalisationInput localise;
+  localise.self = model.self.pose;
+  localise.ball_seen_frames_in_row = ball_seen_in_row;
+  if (last_active_localisation_frame) {
+    localise.frames_since_active_localisation = static_cast<int>(frame - *last_active_localisation_frame);
+  }
+  localise.ball_distance_cm = model.ball.distance_cm;
+  localise.ball_heading_deg = model.ball.heading_deg;
+  localise.ball_speed_cm_s = std::hypot(model.ball.velocity_global_cm_s.x_cm, model.ball.velocity_global_cm_s.y_cm);
+  localise.obstacle_points_to_ball = model.gps_obstacles_between(self_point(model), ball, kDodgyDogCorridorWidthCm);
+  const auto beacons = league::beacons_in_team_frame(team);
+  for (std::size_t i = 0; i < beacons.size(); ++i) localise.beacons[i] = beacons[i].position;
+  if (!grabber.is_grabbed() && role::should_actively_localise(localise)) {
+    active_localisation_beacon = role::lookable_beacon(localise);
+    if (active_localisation_beacon) {
+      last_active_localisation_frame = frame;
+      active_localisation_frames_left = kActiveLocalisationFrames;
+    }
+  }
+  return false;
+}
+
+void Player::State::attacker(const WorldModel& model, actuation::Actuator& actuator) {
+  if (grabber.is_grabbed()) {
+    // Chapter 4 with the ball under the chin, toward the target goal or the DAD of the action.
+    const bool to_goal = !action || action->type == skill::AttackerActionType::GrabDribbleToTargetGoal;
+    const skill::DribbleStatus status =
+        to_goal ? dribbler.dribble_to_target_goal(model, grabber, tracker, actuator)
+                : dribbler.dribble_to_dad(model, grabber, tracker, actuator, action->dad_deg);
+    activity = std::string("attacker: grab dribble ") + (to_goal ? "to target goal: " : "to DAD: ") +
+               std::string(skill::dribble_status_name(status));
+    if (status == skill::DribbleStatus::Dribbling || status == skill::DribbleStatus::ActionRunning) return;
+    // The ball left the chin this frame and nothing was commanded: go after it at once (the
+    // dribbler already gave the tracker its follow or spin hint).
+    action.reset();
+  } else {
+    dribbler.observe(model);
+  }
+  if (attacker_sub_behaviours(model, actuator)) return;
+  perform_action(model, actuator);
+}
+
+void Player::State::perform_action(const WorldModel& model, actuation::Actuator& actuator) {
+  const std::uint64_t frame = model.frame;
+  if (!model.ball.gps_valid && !model.ball.visible) {
+    // No ball to select an action for yet: the finding routine of chapter 2.
+    action.reset();
+    activity = "attacker: find ball";
+    chase(model, actuator, false);
+    return;
+  }
+  const Point ball = best_ball(model);
+  // 6.2.4 action selection, every frame unless one of its exceptions holds.
+  role::ActionReselectionInput reselect;
+  reselect.action_finished = !action.has_value();
+  reselect.ball_distance_cm = model.ball.distance_cm;
+  reselect.action_requires_grab = action && skill::requires_grab(action->type);
+  reselect.grab_activate_distance_cm = action ? action->activate_distance_cm : skill::GRAB_DIST;
+  reselect.has_grabbed_ball = grabber.is_grabbed();
+  reselect.started_kicking = actuator.kick_busy();
+  if (role::should_reselect_action(reselect)) {
+    skill::ContestedBallInputs contested;
+    const Point self = self_point(model);
+    const double ball_distance = std::max(1.0, league::distance_cm(self, ball));
+    const double beyond = (ball_distance + skill::kContestedCorridorBeyondBallCm) / ball_distance;
+    const Point past_ball{self.x_cm + (ball.x_cm - self.x_cm) * beyond, self.y_cm + (ball.y_cm - self.y_cm) * beyond};
+    contested.gps_obstacles_between_robot_and_ball =
+        model.gps_obstacles_between(self, past_ball, kContestedCorridorWidthCm);
+    const Point behind = league::local_to_global(model.self.pose, {0.0, -skill::kContestedBehindRobotCm});
+    contested.gps_obstacles_behind_robot = model.gps_obstacles_between(self, behind, kContestedCorridorWidthCm);
+    contested.left_rear_rotator_max_step_pwm = kRearLegPwmPerEffort * model.body.rear_leg_effort;
+    contested.right_rear_rotator_max_step_pwm = kRearLegPwmPerEffort * model.body.rear_leg_effort;
+    contested.left_front_paw_hit = model.body.paw_left;
+    contested.right_front_paw_hit = model.body.paw_right;
+    skill::AttackerSituation situation;
+    situation.self_heading_deg = model.self.pose.heading_deg;
+    situation.ball = ball;
+    situation.ball_heading_deg = model.ball.heading_deg;
+    situation.grabbed = grabber.is_grabbed();
+    situation.contested = skill::is_ball_contested(contested).contested;
+    situation.own_goal_visible = model.own_goal.visible;
+    if (!skill::validate(situation)) action = skill::select_action(situation);
+  }
+  if (!action) {
+    activity = "attacker: chase (no action)";
+    chase(model, actuator, false);
+    return;
+  }
+  activity = "attacker: " + std::string(skill::attacker_action_name(action->type)) + " (" +
+             std::string(action->selected_by) + ")";
+  switch (action->type) {
+    case skill::AttackerActionType::GrabDribbleToDad:
+    case skill::AttackerActionType::GrabDribbleToTargetGoal: {
+      const skill::GrabStatus status = grabber.perform_grab(model, tracker, actuator);
+      if (grabber.grabbing_counter() > 0) last_grab_attempt_frame = frame;
+      if (status == skill::GrabStatus::Failed) action.reset();
+      return;
+    }
+    case skill::AttackerActionType::UpennLeft:
+    case skill::AttackerActionType::UpennRight: {
+      skill::NeckBall neck = skill::neck_relative(model.ball.local);
+      if (model.ball.visible && neck.distance_cm <= action->activate_distance_cm &&
+          std::abs(neck.heading_deg) <= kSwipeMaxAbsHeadingDeg && !actuator.kick_busy()) {
+        actuator.kick(action->type == skill::AttackerActionType::UpennLeft ? actuation::Kick::UpennLeft
+                                                                           : actuation::Kick::UpennRight);
+        tracker.set_action_hint(skill::ActionHint::Follow, frame);
+        action.reset();
+        return;
+      }
+      grabber.approach_ball(model, tracker, actuator);
+      return;
+    }
+    case skill::AttackerActionType::AvoidOwnGoal: {
+      // Behind the ball as seen from the own goal, off the line between them, toward the
+      // middle of the field.
+      const double side = ball.x_cm < league::kFieldWidthCm / 2.0 ? kAvoidOwnGoalSideCm : -kAvoidOwnGoalSideCm;
+      const Point target{ball.x_cm + side, std::max(0.0, ball.y_cm - kAvoidOwnGoalBehindCm)};
+      position_at(model, actuator, target);
+      if (arrived(model.self.pose, {target, std::nullopt})) action.reset();
+      return;
+    }
+    case skill::AttackerActionType::Dribble: chase(model, actuator, false); return;
+  }
+}
+
+void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuator) {
+  role::GoalieInput input;
+  input.self = model.self.pose;
+  input.ball_visible = model.ball.visible;
+  input.ball_global = best_ball(model);
+  input.ball_local = model.ball.local;
+  input.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / 30.0,
+                                            model.ball.velocity_local_cm_s.y_cm / 30.0};
+  switch (role::decide_goalie_action(input)) {
+    case role::GoalieAction::Clear: chase(model, actuator, true); return;
+    case role::GoalieAction::Block:
+    case role::GoalieAction::Position: {
+      const Pose spot = role::goalie_position(input.ball_global);
+      track_head(model, actuator, false);
+      actuator.walk(walk_to_target(model.self.pose, {{spot.x_cm, spot.y_cm}, spot.heading_deg}));
+      return;
+    }
+  }
+}
+
+void Player::State::defender(const WorldModel& model, actuation::Actuator& actuator) {
+  const Point spot = role::defender_position(best_ball(model));
+  role::BallBlockInput block;
+  block.self = model.self.pose;
+  block.defending_position = spot;
+  block.own_goal_visible = model.own_goal.visible;
+  block.ball_visible = model.ball.visible;
+  block.ball_local = model.ball.local;
+  block.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / 30.0,
+                                            model.ball.velocity_local_cm_s.y_cm / 30.0};
+  if (behaviour == BehaviourKind::Thesis && role::should_defender_block(block)) {
+    // 6.5.2: step sideways into the ball's path.
+    track_head(model, actuator, false);
+    const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);
+    const double left = std::clamp(-2.0 * model.ball.local.x_cm, -limits.right_cm_s, limits.left_cm_s);
+    actuator.walk(actuation::WalkCommand::walk(0.0, left, 0.0, actuation::kAllSpeeds));
+    return;
+  }
+  position_at(model, actuator, spot);
+}
+
+void Player::State::play(const WorldModel& model, actuation::Actuator& actuator) {
+  if (behaviour == BehaviourKind::Thesis && role != Role::Goalie && !grabber.is_grabbed()) {
+    // 7.6 distributed ball finding: every valid teammate (and this robot) has lost the ball.
+    std::vector<formation::TeammateReport> mates;
+    for (const auto& mate : model.teammates) {
+      if (!mate) continue;
+      formation::TeammateReport report;
+      report.player = mate->player;
+      report.pose = mate->pose;
+      report.has_lost_ball = mate->has_lost_ball;
+      report.penalised = mate->penalised;
+      report.valid = true;
+      mates.push_back(report);
+    }
+    const bool lost = formation::has_lost_ball(model.ball.lost_frames);
+    if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
+      if (auto target = formation::ball_finding_position(player, self_point(model), mates)) {
+        position_at(model, actuator, *target);
+        return;
+      }
+    }
+  }
+  switch (role) {
+    case Role::Goalie: goalie(model, actuator); return;
+    case Role::Attacker:
+      if (behaviour == BehaviourKind::Baseline) {
+        chase(model, actuator, true);
+      } else {
+        attacker(model, actuator);
+      }
+      return;
+    case Role::Supporter: {
+      role::SupporterPositionInput input;
+      input.ball = best_ball(model);
+      input.can_see_ball = model.ball.visible;
+      for (const auto& mate : model.teammates) {
+        if (mate && league::role_from_code(static_cast<std::uint8_t>(mate->role)) == Role::Attacker) {
+          input.attacker_mate = role::AttackerMate{{mate->pose.x_cm, mate->pose.y_cm}, mate->has_grabbed_ball};
+        }
+      }
+      position_at(model, actuator, role::adjusted_supporter_position(input));
+      return;
+    }
+    case Role::Striker: position_at(model, actuator, role::striker_position(best_ball(model))); return;
+    case Role::Defender: defender(model, actuator); return;
+    case Role::None: stand_looking(model, actuator, true); return;
+  }
+}
+
+void Player::State::step(const WorldModel& model, actuation::Actuator& actuator) {
+  activity = std::string(league::role_name(role));
+  observe(model);
+  compute_time_to_reach_ball(model);
+  if (model.game.penalised) {
+    // Off the field: stand, and forget the ball in the mouth (the referee took it).
+    if (grabber.is_grabbed()) grabber.release();
+    action.reset();
+    actuator.open_mouth();
+    stand_looking(model, actuator, false);
+    return;
+  }
+  const int state = model.game.heard ? model.game.state : kStateInitial;
+  if (state != kStatePlaying && grabber.is_grabbed()) grabber.release();
+  switch (state) {
+    case kStateReady: ready(model, actuator); return;
+    case kStateSet: stand_looking(model, actuator, true); return;
+    case kStatePlaying:
+      decide_role(model);
+      play(model, actuator);
+      return;
+    default: stand_looking(model, actuator, state != kStateInitial); return;
+  }
+}
+
+Player::Player(league::Team team, int player, BehaviourKind behaviour)
+    : behaviour_(behaviour), state_(std::make_unique<State>(team, player, behaviour)) {}
+Player::~Player() = default;
+Player::Player(Player&&) noexcept = default;
+Player& Player::operator=(Player&&) noexcept = default;
+
+void Player::step(const WorldModel& model, actuation::Actuator& actuator) { state_->step(model, actuator); }
+
+league::Role Player::role() const { return state_->role; }
+
+const std::string& Player::activity() const { return state_->activity; }
+
+TeamShare Player::share(const WorldModel& model) const {
+  TeamShare share;
+  share.pose = model.self.pose;
+  share.position_variance_cm2 = model.self.position_variance_cm2;
+  share.heading_variance_deg2 = model.self.heading_variance_deg2;
+  share.time_to_reach_ball_ms = state_->time_to_reach_ball.total_ms;
+  share.has_grabbed_ball = state_->grabber.is_grabbed();
+  share.has_seen_ball = model.ball.visible;
+  share.has_lost_ball = model.ball.lost_frames > kLostBallFrames;
+  share.role = state_->role;
+  share.role_counter = state_->role_counter;
+  share.formation = model.game.formation;
+  share.penalised = model.game.penalised;
+  share.wireless_down = state_->wireless_down;
+  share.missing_teammates = state_->missing;
+  share.ball_valid = model.ball.visible && model.self.position_variance_cm2 <= kShareBallMaxPositionVarianceCm2;
+  share.ball = model.ball.global;
+  share.ball_variance_cm2 = model.ball.variance_cm2;
+  for (const auto& obstacle : model.gps_obstacles) {
+    if (share.obstacles.size() >= kSharedObstacleCells) break;
+    share.obstacles.push_back({obstacle.global, obstacle.confidence});
+  }
+  return share;
+}
+
+}  // namespace fourlegs::player

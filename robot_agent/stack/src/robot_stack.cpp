@@ -1,0 +1,24 @@
+#include <fourlegs/stack/robot_stack.hpp>
+
+#include <utility>
+
+namespace fourlegs::stack {
+
+RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind behaviour,
+                       perception::ColourTable colour_table)
+    : team_(team),
+      vision_(std::move(colour_table), team),
+      world_model_(team, player),
+      player_(team, player, behaviour) {}
+
+StackOutput RobotStack::step(const StackInput& input) {
+  percepts_ = vision_.process(input.image_yuyv, input.image_width, input.image_height, input.body.head, input.frame);
+  const localisation::WorldModel& model = world_model_.update(percepts_, input.body, input.new_reports, input.game);
+  player_.step(model, actuator_);
+  StackOutput output;
+  output.command = actuator_.end_frame();
+  output.share = player_.share(model);
+  return output;
+}
+
+}  // namespace fourlegs::stack

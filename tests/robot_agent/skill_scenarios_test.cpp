@@ -1,0 +1,184 @@
+// Skill scenarios of issue 6: one robot of the thesis's team (full stack: vision, world model,
+// behaviour, actuation) on the simulator, lockstep, 20 seeded runs each. Each scenario prints
+// its success rate and asserts a floor. The ball-holding rule is checked in every run: no
+// robot ever holds the ball for 3 s.
+
+#include "../support/sim_team.hpp"
+
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/world_sim/types.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+
+namespace {
+
+using namespace fourlegs;
+using fourlegs::testing::SimTeam;
+
+constexpr int kRuns = 20;
+constexpr int kBlue2 = 1;  // slot of blue player 2
+constexpr int kRed2 = 5;   // slot of red player 2
+constexpr std::uint32_t kBallHoldingLimitMs = 3000;
+
+struct Outcome {
+  bool success = false;
+  std::uint32_t max_holding_ms = 0;
+};
+
+struct Tally {
+  int successes = 0;
+  std::uint32_t max_holding_ms = 0;
+};
+
+// Runs a scenario kRuns times with seeds 1..kRuns; `run` sets it up and plays it.
+Tally run_scenario(const char* name, const std::function<Outcome(std::uint32_t seed)>& run) {
+  Tally tally;
+  for (std::uint32_t seed = 1; seed <= kRuns; ++seed) {
+    const Outcome outcome = run(seed);
+    if (outcome.success) ++tally.successes;
+    tally.max_holding_ms = std::max(tally.max_holding_ms, outcome.max_holding_ms);
+  }
+  std::printf("[scenario] %-40s %2d / %d  (%.0f %%), longest hold %u ms\n", name, tally.successes, kRuns,
+              100.0 * tally.successes / kRuns, tally.max_holding_ms);
+  return tally;
+}
+
+// Plays up to `frames`, stopping early once `done` holds; tracks the longest hold.
+Outcome play(SimTeam& team, int frames, const std::function<bool()>& done) {
+  Outcome outcome;
+  for (int i = 0; i < frames; ++i) {
+    team.step();
+    outcome.max_holding_ms = std::max(outcome.max_holding_ms, team.sim().physics().holding_ms());
+    if (done()) {
+      outcome.success = true;
+      return outcome;
+    }
+  }
+  return outcome;
+}
+
+void place_ball(SimTeam& team, league::Point world) {
+  world_sim::ControlRequest place;
+  place.kind = world_sim::ControlRequest::Kind::PlaceBall;
+  place.place = {world.x_cm, world.y_cm, 0.0};
+  team.sim().control(place);
+}
+
+bool holds_ball(const SimTeam& team, int slot) { return team.sim().physics().ball_holder() == slot; }
+
+TEST(SkillScenario, FindsABallPlacedBehindTheRobot) {
+  const Tally tally = run_scenario("find a ball placed behind", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> lateral(-60.0, 60.0);
+    team.place_robot(kBlue2, {181.5, 250.0, 90.0});
+    const league::Point ball{181.5 + lateral(rng), 150.0};
+    place_ball(team, ball);
+    // Found: the robot sees the ball where it is, and faces it.
+    return play(team, 30 * 8, [&] {
+      const auto& model = team.robot(kBlue2).stack->world_model();
+      if (!model.ball.visible) return false;
+      const league::Pose truth = team.pose_world(kBlue2);
+      return std::abs(league::relative_heading_deg(truth, team.ball_world())) < 30.0;
+    });
+  });
+  EXPECT_GE(tally.successes, 18);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(SkillScenario, GrabsAStationaryBall) {
+  const Tally tally = run_scenario("grab a stationary ball", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> lateral(-20.0, 20.0);
+    std::uniform_real_distribution<double> ahead(50.0, 90.0);
+    team.place_robot(kBlue2, {181.5, 200.0, 90.0});
+    place_ball(team, {181.5 + lateral(rng), 200.0 + ahead(rng)});
+    return play(team, 30 * 10, [&] { return holds_ball(team, kBlue2); });
+  });
+  EXPECT_GE(tally.successes, 14);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(SkillScenario, GrabsASlowlyRollingBall) {
+  const Tally tally = run_scenario("grab a slowly rolling ball", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> across(-25.0, 25.0);
+    team.place_robot(kBlue2, {181.5, 200.0, 90.0});
+    place_ball(team, {150.0, 300.0});
+    team.sim().roll_ball({across(rng) + 15.0, -20.0});
+    return play(team, 30 * 10, [&] { return holds_ball(team, kBlue2); });
+  });
+  EXPECT_GE(tally.successes, 10);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(SkillScenario, DribblesAndShootsIntoAnEmptyGoal) {
+  const Tally tally = run_scenario("dribble and shoot into an empty goal", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> lateral(-60.0, 60.0);
+    team.place_robot(kBlue2, {181.5 + lateral(rng), 300.0, 90.0});
+    place_ball(team, {181.5 + lateral(rng), 360.0});
+    return play(team, 30 * 30, [&] { return league::ball_in_goal(team.ball_world()) == league::FieldEnd::Target; });
+  });
+  EXPECT_GE(tally.successes, 10);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(SkillScenario, DodgesAStationaryRobotInTheWay) {
+  // Thesis 4.4.2: the ball 50 cm from a stationary red robot that stands between it and the
+  // target goal; the attacker grabs the ball and grab dribbles toward the goal, dodging.
+  const Tally tally = run_scenario("dodge a stationary robot in the way", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2}, player::BehaviourKind::Thesis, player::BehaviourKind::Baseline, {kRed2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> lateral(-10.0, 10.0);
+    const double x = 181.5 + lateral(rng);
+    constexpr double kBallY = 400.0;
+    team.place_robot(kBlue2, {x, kBallY - 25.0, 90.0});
+    place_ball(team, {x, kBallY});
+    team.place_robot(kRed2, {181.5, kBallY + 50.0 + 15.0, 270.0});
+    // Past the obstacle with the ball, having grabbed it, without shoving the obstacle aside:
+    // the ball beyond the red robot's front and the red robot within 15 cm of its spot.
+    const league::Pose obstacle = team.pose_world(kRed2);
+    bool grabbed = false;
+    return play(team, 30 * 15, [&] {
+      grabbed = grabbed || holds_ball(team, kBlue2);
+      const league::Pose now = team.pose_world(kRed2);
+      const bool obstacle_stood = league::distance_cm({now.x_cm, now.y_cm}, {obstacle.x_cm, obstacle.y_cm}) < 15.0;
+      return grabbed && obstacle_stood && team.ball_world().y_cm > obstacle.y_cm;
+    });
+  });
+  EXPECT_GE(tally.successes, 8);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
+  const Tally tally = run_scenario("keep the ball in near an edge", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> along(220.0, 380.0);
+    const double y = along(rng);
+    team.place_robot(kBlue2, {60.0, y - 60.0, 100.0});
+    place_ball(team, {25.0, y});
+    // Success: the robot reaches the ball and the ball never leaves the field for 12 s.
+    bool touched = false;
+    Outcome outcome = play(team, 30 * 12, [&] {
+      if (league::is_ball_out_of_field(team.ball_world())) return true;
+      touched = touched || team.sim().physics().last_touch() == kBlue2;
+      return false;
+    });
+    outcome.success = touched && !league::is_ball_out_of_field(team.ball_world());
+    return outcome;
+  });
+  EXPECT_GE(tally.successes, 12);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+}  // namespace
