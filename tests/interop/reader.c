@@ -30,6 +30,13 @@ enum { EXIT_PASSED = 0, EXIT_CHECK_FAILED = 1, EXIT_BAD_ARGUMENTS = 2 };
 #define MAX_PENALTY_CODE 9
 /* The team/message time to reach the ball is clipped to this (team_message.idl). */
 #define TIME_TO_REACH_BALL_CLIP_MS 32767
+/* league/roles.hpp: none 0, attacker 1, supporter 2, striker 3, defender 4, goalie 5. */
+#define MAX_ROLE_CODE 5
+#define GOALIE_ROLE_CODE 5
+/* league/field.hpp: the field and the widest carpet margin beyond it. */
+#define FIELD_WIDTH_CM 363.0
+#define FIELD_LENGTH_CM 542.0
+#define CARPET_MARGIN_CM 29.0
 /* Samples taken per dds_take call; each drain takes until none are left. */
 #define TAKE_BATCH 32
 /* How often the wait loop looks at the clock and at signals. */
@@ -74,7 +81,7 @@ struct options {
   long expect_players;
   long timeout_s;
   long half_secs;
-  bool expect_placeholder;
+  bool expect_roles;
   const char *trace_file;
 };
 
@@ -105,15 +112,15 @@ static void on_signal(int signal_number) {
 static void usage(FILE *out) {
   fprintf(out,
           "usage: " PROGRAM " --domain N --half-secs S [--expect-players N] [--timeout-s S]\n"
-          "                               [--expect-placeholder] [--trace FILE]\n"
+          "                               [--expect-roles] [--trace FILE]\n"
           "  --domain N            DDS domain id of the running match (0-232), required\n"
           "  --half-secs S         configured half length; gc/state secs_remaining may not\n"
           "                        exceed it, required\n"
           "  --expect-players N    distinct (team, player) pairs to hear on team/message\n"
           "                        (0-8, default 1)\n"
           "  --timeout-s S         give up after S seconds (1-3600, default 30)\n"
-          "  --expect-placeholder  the agents are the placeholder shells: require\n"
-          "                        time_to_reach_ball_ms == 32767 and has_lost_ball\n"
+          "  --expect-roles        the agents run the onboard stack: require role codes\n"
+          "                        0..5 (goalie only for player 1), poses on the carpet\n"
           "  --trace FILE          write a Cyclone DDS trace (finest) to FILE\n");
 }
 
@@ -145,8 +152,8 @@ static int parse_arguments(int argc, char **argv, struct options *options) {
       usage(stdout);
       return EXIT_PASSED;
     }
-    if (strcmp(arg, "--expect-placeholder") == 0) {
-      options->expect_placeholder = true;
+    if (strcmp(arg, "--expect-roles") == 0) {
+      options->expect_roles = true;
       continue;
     }
     if (strcmp(arg, "--trace") == 0) {
@@ -244,7 +251,7 @@ static bool check_game_state(const fourlegs_GameState *state, long half_secs, ch
   return true;
 }
 
-static bool check_team_message(const fourlegs_TeamMessage *message, bool expect_placeholder,
+static bool check_team_message(const fourlegs_TeamMessage *message, bool expect_roles,
                                char *why, size_t why_size) {
   if (message->team != fourlegs_TEAM_BLUE && message->team != fourlegs_TEAM_RED) {
     return fail(why, why_size, "team is %u, expected 0 (blue) or 1 (red)", (unsigned)message->team);
@@ -266,14 +273,24 @@ static bool check_team_message(const fourlegs_TeamMessage *message, bool expect_
     return fail(why, why_size, "header.sender.player is %u, expected %u (the key's player)",
                 (unsigned)sender->player, (unsigned)message->player);
   }
-  if (expect_placeholder) {
-    /* What robot_agent's shell sends until the onboard stack fills it in (issues 5-7). */
-    if (message->time_to_reach_ball_ms != TIME_TO_REACH_BALL_CLIP_MS) {
-      return fail(why, why_size, "time_to_reach_ball_ms is %d, expected %d (placeholder agent)",
-                  (int)message->time_to_reach_ball_ms, TIME_TO_REACH_BALL_CLIP_MS);
+  if (expect_roles) {
+    /* Real agents: a role code of league/roles.hpp (0 none .. 5 goalie), the goalie role only
+     * for player 1, a finite pose on the carpet, and a time to reach ball within its clip. */
+    if (message->role > MAX_ROLE_CODE) {
+      return fail(why, why_size, "role is %u, expected 0..%d", (unsigned)message->role, MAX_ROLE_CODE);
     }
-    if (!message->has_lost_ball) {
-      return fail(why, why_size, "has_lost_ball is false, expected true (placeholder agent)");
+    if (message->role == GOALIE_ROLE_CODE && message->player != 1) {
+      return fail(why, why_size, "player %u announces the goalie role, which only player 1 plays",
+                  (unsigned)message->player);
+    }
+    const fourlegs_Pose2D *pose = &message->self.pose;
+    if (!(pose->x_cm > -CARPET_MARGIN_CM && pose->x_cm < FIELD_WIDTH_CM + CARPET_MARGIN_CM &&
+          pose->y_cm > -CARPET_MARGIN_CM && pose->y_cm < FIELD_LENGTH_CM + CARPET_MARGIN_CM)) {
+      return fail(why, why_size, "self pose (%g, %g) is off the carpet", (double)pose->x_cm, (double)pose->y_cm);
+    }
+    if (message->time_to_reach_ball_ms < -TIME_TO_REACH_BALL_CLIP_MS) {
+      return fail(why, why_size, "time_to_reach_ball_ms is %d, below -%d", (int)message->time_to_reach_ball_ms,
+                  TIME_TO_REACH_BALL_CLIP_MS);
     }
   }
   return true;
@@ -329,7 +346,7 @@ static bool drain_team_messages(dds_entity_t reader, const struct options *optio
       if (!infos[i].valid_data) continue;
       const fourlegs_TeamMessage *message = samples[i];
       char field[256];
-      if (!check_team_message(message, options->expect_placeholder, field, sizeof field)) {
+      if (!check_team_message(message, options->expect_roles, field, sizeof field)) {
         snprintf(why, why_size, "team/message sample %lu (team %u, player %u, frame %lu): %s",
                  progress->team_messages_read + 1, (unsigned)message->team,
                  (unsigned)message->player, (unsigned long)message->header.frame, field);

@@ -84,7 +84,7 @@ echo "interop: domain $domain, work dir $work_dir"
 # The reader starts first, so it is listening from the match's first sample on: its own
 # participant is up in milliseconds and discovers the match's participants as they appear.
 "$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
-  --half-secs "$half_secs" --expect-placeholder &
+  --half-secs "$half_secs" --expect-roles &
 reader_pid=$!
 
 # setsid: the launcher leads its own process group, so cleanup can stop all it started.
