@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
       ->add_option("--script", script_path,
                    "run this controller script (docs/scripts.md); a failed expect fails the match")
       ->check(CLI::ExistingFile);
+  bool console = false;
+  match->add_flag("--console", console,
+                  "type controller commands (docs/scripts.md) on stdin during the match; end of input ends the "
+                  "console, not the match");
   CLI11_PARSE(app, argc, argv);
 
   launcher::MatchOptions options;
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
   options.run_dir = run_dir;
   options.bin_dir = own_bin_dir();
   options.video = !no_video;
+  options.console = console;
   if (!script_path.empty()) {
     // Nothing runs from a script that does not parse: check it before starting any process.
     std::ifstream file(script_path);

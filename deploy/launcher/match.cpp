@@ -3,11 +3,13 @@
 #include "process.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 namespace fourlegs::launcher {
@@ -29,6 +32,7 @@ namespace fs = std::filesystem;
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
+constexpr int kConsolePollMs = 50;  // the forwarding thread looks at shutdown this often
 
 const char* kStateNames[] = {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"};
 
@@ -57,11 +61,24 @@ struct MatchProcess {
   std::string name;
   fs::path status_path;
   std::unique_ptr<ChildProcess> child;
+  int scripted_kills = 0;
+  int restarts = 0;
 };
+
+// A restart the launcher has to do later: after `kill controller` / `kill sim`, nothing else can.
+struct PendingRestart {
+  std::string name;
+  Clock::time_point due;
+};
+
+namespace script = game_controller::script;
 
 class MatchRunner {
  public:
   explicit MatchRunner(MatchOptions options) : options_(std::move(options)) {}
+  ~MatchRunner() { stop_console(); }
+  MatchRunner(const MatchRunner&) = delete;
+  MatchRunner& operator=(const MatchRunner&) = delete;
 
   MatchOutcome run() {
     auto& config = options_.config;
@@ -80,11 +97,16 @@ class MatchRunner {
     comms::Participant participant(runtime::participant_options(config, runtime::kLauncherName));
     comms::Reader<GameState> game_state(participant);
     comms::Reader<WorldState> world(participant);
+    comms::Reader<GameEvent> events(participant);
+    comms::Writer<SimControl> sim_control(participant);
     world_ = &world;
+    events_ = &events;
+    sim_control_ = &sim_control;
     if (options_.video) open_video();
 
     start_ = Clock::now();
     if (!start_all(config_path)) return finish(MatchOutcome::Failed);
+    if (options_.console) start_console();
     if (!wait_for_discovery()) return finish(outcome_or(MatchOutcome::Failed));
     if (!follow_game(game_state)) return finish(outcome_or(MatchOutcome::Failed));
     return finish(MatchOutcome::Finished);
@@ -108,6 +130,7 @@ class MatchRunner {
     argv.insert(argv.end(), {"--config", config_path.string(), "--status-file", status_path.string()});
     if (name == runtime::kGameControllerName) {
       argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
+      if (options_.console) argv.emplace_back("--console");
       if (!options_.script.empty()) argv.insert(argv.end(), {"--script", (options_.run_dir / "script.gcs").string()});
     }
     return argv;
@@ -120,6 +143,7 @@ class MatchRunner {
       fs::remove(process.status_path);
       process.child = std::make_unique<ChildProcess>(name, command_of(name, config_path, process.status_path),
                                                      (options_.run_dir / (stem + ".log")).string());
+      if (name == runtime::kGameControllerName) process.child->set_stdin_pipe(options_.console);
       try {
         process.child->start();
       } catch (const std::exception& e) {
@@ -157,6 +181,7 @@ class MatchRunner {
     while (!runtime::shutdown_requested()) {
       if (!check_children()) return false;
       record_world();
+      carry_out_events();
       if (everyone_discovered()) {
         discovery_s_ = seconds_since(start_);
         std::cout << "all " << processes_.size() << " processes discovered each other in " << discovery_s_ << " s"
@@ -196,6 +221,7 @@ class MatchRunner {
     while (!runtime::shutdown_requested()) {
       if (!check_children()) return false;
       record_world();
+      carry_out_events();
       for (const auto& state : game_state.take_all()) {
         last_state_ = state;
         const int phase = static_cast<int>(state.state());
@@ -219,6 +245,159 @@ class MatchRunner {
       std::this_thread::sleep_for(kPollPeriod);
     }
     return false;
+  }
+
+  MatchProcess* find_process(const std::string& name) {
+    for (auto& process : processes_) {
+      if (process.name == name) return &process;
+    }
+    return nullptr;
+  }
+
+  static std::string process_name(const script::ProcessTarget& target) {
+    switch (target.kind) {
+      case script::ProcessTarget::Kind::Robot:
+        return runtime::agent_name(target.robot.team == script::Team::Blue ? "blue" : "red", target.robot.player);
+      case script::ProcessTarget::Kind::Controller: return runtime::kGameControllerName;
+      case script::ProcessTarget::Kind::Simulator: return runtime::kWorldSimName;
+    }
+    return "";
+  }
+
+  void action_failed(const std::string& what) {
+    failures_.push_back(what);
+    std::cerr << "fourlegs match: " << what << std::endl;
+  }
+
+  // What the controller announced for us: its reason is the command in script syntax.
+  void carry_out_events() {
+    if (events_) {
+      for (const auto& event : events_->take_all()) {
+        const std::string reason = event.reason().to_string();
+        if (event.kind() == EVENT_SCRIPT && reason.rfind("console", 0) == 0) {
+          std::cout << reason << std::endl;  // what a user typed at the console, answered
+          continue;
+        }
+        if (event.kind() != EVENT_ROBOT_KILL && event.kind() != EVENT_ROBOT_RESTART && event.kind() != EVENT_SCRIPT) {
+          continue;
+        }
+        auto parsed = script::parse_timed_command(reason);
+        auto* timed = std::get_if<script::TimedCommand>(&parsed);
+        if (!timed) {
+          if (event.kind() != EVENT_SCRIPT) action_failed("cannot read the controller's request '" + reason + "'");
+          continue;
+        }
+        const auto delay = timed->at && timed->at->kind == script::Time::Kind::After
+                               ? std::chrono::milliseconds(timed->at->value.ms)
+                               : std::chrono::milliseconds(0);
+        const auto* kill = std::get_if<script::Kill>(&timed->command);
+        const auto* restart = std::get_if<script::Restart>(&timed->command);
+        const auto* stall = std::get_if<script::StallSim>(&timed->command);
+        if (kill && event.kind() == EVENT_ROBOT_KILL) {
+          kill_process(process_name(kill->target), reason);
+        } else if (restart && event.kind() == EVENT_ROBOT_RESTART) {
+          pending_restarts_.push_back({process_name(restart->target), Clock::now() + delay});
+        } else if (stall && event.kind() == EVENT_SCRIPT) {
+          stall_sim(std::chrono::milliseconds(stall->duration.ms));
+        }
+      }
+    }
+    const auto now = Clock::now();
+    for (auto it = pending_restarts_.begin(); it != pending_restarts_.end();) {
+      if (it->due > now) {
+        ++it;
+        continue;
+      }
+      restart_process(it->name);
+      it = pending_restarts_.erase(it);
+    }
+    if (stall_until_ && now >= *stall_until_) {
+      stall_until_.reset();
+      send_sim_control(SIM_RESUME);
+    }
+  }
+
+  void kill_process(const std::string& name, const std::string& reason) {
+    auto* process = find_process(name);
+    if (!process) {
+      action_failed("'" + reason + "': " + name + " does not take part in this match");
+      return;
+    }
+    std::cout << "script: kill -9 " << name << std::endl;
+    std::lock_guard lock(console_mutex_);
+    process->child->kill_now();
+    ++process->scripted_kills;
+  }
+
+  // The same arguments again; a running process is killed first. A restarted robot learns the
+  // game at once (gc/state is transient-local), a restarted controller resumes from its journal.
+  void restart_process(const std::string& name) {
+    auto* process = find_process(name);
+    if (!process) {
+      action_failed("restart: " + name + " does not take part in this match");
+      return;
+    }
+    std::cout << "script: restart " << name << std::endl;
+    std::lock_guard lock(console_mutex_);  // the controller's stdin pipe changes
+    if (process->child->running()) process->child->kill_now();
+    try {
+      process->child->start(/*append_log=*/true);
+    } catch (const std::exception& e) {
+      action_failed(name + " failed to restart: " + e.what());
+      return;
+    }
+    ++process->restarts;
+    if (console_ended_) process->child->close_stdin();
+  }
+
+  // The simulator stops stepping for `duration` of wall time (its clock stops with it, so the
+  // game and the script stand still too).
+  void stall_sim(std::chrono::milliseconds duration) {
+    std::cout << "script: stall the simulator for " << duration.count() << " ms" << std::endl;
+    send_sim_control(SIM_PAUSE);
+    stall_until_ = Clock::now() + duration;
+  }
+
+  void send_sim_control(SimCommandKind kind) {
+    if (!sim_control_) return;
+    SimControl control;
+    control.header().sender().kind(PROCESS_LAUNCHER);
+    control.revision(++sim_control_revision_);
+    control.command(kind);
+    sim_control_->write(control);
+  }
+
+  // --console: our stdin goes to the controller's, line by line as it comes; end of input
+  // closes the controller's stdin, which ends its console and not the match.
+  void start_console() {
+    console_thread_ = std::thread([this] {
+      char chunk[1024];
+      while (!console_stop_ && !runtime::shutdown_requested()) {
+        pollfd fd{STDIN_FILENO, POLLIN, 0};
+        const int ready = ::poll(&fd, 1, kConsolePollMs);
+        if (ready == 0 || (ready < 0 && errno == EINTR)) continue;
+        const ssize_t n = ready < 0 ? -1 : ::read(STDIN_FILENO, chunk, sizeof chunk);
+        if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+        std::lock_guard lock(console_mutex_);
+        auto* controller = find_process(runtime::kGameControllerName);
+        if (n <= 0) {
+          console_ended_ = true;
+          if (controller) controller->child->close_stdin();
+          return;
+        }
+        // A controller that is down misses what was typed meanwhile (the pipe is gone).
+        const int out = controller ? controller->child->stdin_fd() : -1;
+        if (out >= 0 && ::write(out, chunk, static_cast<size_t>(n)) < 0) {
+          std::cerr << "fourlegs match: console: the controller is not reading (" << std::strerror(errno) << ")"
+                    << std::endl;
+        }
+      }
+    });
+  }
+
+  void stop_console() {
+    console_stop_ = true;
+    if (console_thread_.joinable()) console_thread_.join();
   }
 
   // The video encodes on a worker thread of idle priority (MatchVideo). OpenCV would also spread
@@ -313,6 +492,7 @@ class MatchRunner {
   }
 
   MatchOutcome finish(MatchOutcome outcome) {
+    stop_console();
     if (outcome == MatchOutcome::Interrupted) std::cout << "fourlegs match: interrupted, stopping" << std::endl;
     // The simulator is the clock: stopped first, it sends no frame that a stopping robot
     // could fail to answer. Then everyone else at once.
@@ -352,6 +532,8 @@ class MatchRunner {
           {"signal", exit ? exit->signal : 0},
           {"log", process.child->log_path()},
           {"status", read_json(process.status_path)},
+          {"scripted_kills", process.scripted_kills},
+          {"restarts", process.restarts},
       };
     }
     nlohmann::json result = {
@@ -385,6 +567,15 @@ class MatchRunner {
   nlohmann::json script_;
   std::optional<GameState> last_state_;
   comms::Reader<WorldState>* world_ = nullptr;  // lives in run()
+  comms::Reader<GameEvent>* events_ = nullptr;  // lives in run()
+  comms::Writer<SimControl>* sim_control_ = nullptr;
+  uint32_t sim_control_revision_ = 0;
+  std::vector<PendingRestart> pending_restarts_;
+  std::optional<Clock::time_point> stall_until_;
+  std::thread console_thread_;
+  std::atomic<bool> console_stop_{false};
+  std::mutex console_mutex_;  // the controller's stdin, shared with the forwarding thread
+  bool console_ended_ = false;
   std::optional<WorldState> last_world_;
   std::unique_ptr<monitor::MatchVideo> video_;
   nlohmann::json pictures_ = nlohmann::json::object();

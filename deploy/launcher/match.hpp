@@ -2,7 +2,10 @@
 // `fourlegs match`: starts the simulator, the controller and the agents of a match as separate
 // processes, waits until all have discovered each other, runs the game, stops everything and
 // writes the run folder (a log per process, the config used, results.json, the match video and
-// a top-down picture of the end).
+// a top-down picture of the end). It also carries out what the controller announces and cannot
+// do itself (gc/event EVENT_ROBOT_KILL / EVENT_ROBOT_RESTART, EVENT_SCRIPT "stall sim D"): kill
+// -9 and restart of a robot, the controller or the simulator with the same arguments, and
+// pausing the simulator on sim/control. A scripted kill is not a crash.
 
 #include <fourlegs/runtime/config.hpp>
 
@@ -17,6 +20,7 @@ struct MatchOptions {
   std::filesystem::path bin_dir;  // where world_sim, game_controller and robot_agent live
   bool video = true;              // match.avi; final.png is written either way
   std::filesystem::path script;   // a controller script (docs/scripts.md); its expects decide the outcome
+  bool console = false;           // forward our stdin to the controller's console
 };
 
 enum class MatchOutcome { Finished = 0, Failed = 1, Interrupted = 130 };

@@ -23,11 +23,33 @@ ChildProcess::ChildProcess(std::string name, std::vector<std::string> argv, std:
 
 ChildProcess::~ChildProcess() {
   if (running()) stop(std::chrono::milliseconds(2000));
+  close_stdin();
 }
 
-void ChildProcess::start() {
-  const int log_fd = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+void ChildProcess::close_stdin() {
+  if (stdin_fd_ >= 0) ::close(stdin_fd_);
+  stdin_fd_ = -1;
+}
+
+void ChildProcess::kill_now() {
+  if (!running()) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  waitpid(pid_, &status, 0);
+  exit_ = ExitInfo{0, SIGKILL};
+}
+
+void ChildProcess::start(bool append_log) {
+  const int log_fd =
+      ::open(log_path_.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC) | O_CLOEXEC, 0644);
   if (log_fd < 0) throw std::runtime_error("cannot create " + log_path_ + ": " + std::strerror(errno));
+  close_stdin();
+  int stdin_pipe[2] = {-1, -1};
+  if (stdin_pipe_ && ::pipe2(stdin_pipe, O_CLOEXEC) != 0) {
+    ::close(log_fd);
+    throw std::runtime_error("cannot make a stdin pipe for " + name_ + ": " + std::strerror(errno));
+  }
+  exit_.reset();
   std::vector<char*> args;
   for (auto& arg : argv_) args.push_back(arg.data());
   args.push_back(nullptr);
@@ -35,12 +57,15 @@ void ChildProcess::start() {
   pid_ = fork();
   if (pid_ < 0) {
     ::close(log_fd);
+    if (stdin_pipe[0] >= 0) ::close(stdin_pipe[0]);
+    if (stdin_pipe[1] >= 0) ::close(stdin_pipe[1]);
     throw std::runtime_error("cannot fork for " + name_ + ": " + std::strerror(errno));
   }
   if (pid_ == 0) {
-    // Child: stdin from /dev/null, output to the log, and die with the launcher.
-    const int null_fd = ::open("/dev/null", O_RDONLY);
-    if (null_fd >= 0) dup2(null_fd, STDIN_FILENO);
+    // Child: stdin from /dev/null (or the launcher's pipe), output to the log, and die with the
+    // launcher.
+    const int in_fd = stdin_pipe[0] >= 0 ? stdin_pipe[0] : ::open("/dev/null", O_RDONLY);
+    if (in_fd >= 0) dup2(in_fd, STDIN_FILENO);
     dup2(log_fd, STDOUT_FILENO);
     dup2(log_fd, STDERR_FILENO);
     prctl(PR_SET_PDEATHSIG, SIGTERM);
@@ -51,6 +76,10 @@ void ChildProcess::start() {
     _exit(kExecFailedCode);
   }
   ::close(log_fd);
+  if (stdin_pipe[0] >= 0) {
+    ::close(stdin_pipe[0]);
+    stdin_fd_ = stdin_pipe[1];
+  }
 }
 
 bool ChildProcess::poll() {

@@ -28,8 +28,16 @@ class ChildProcess {
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
 
-  // Forks and execs; throws std::runtime_error if fork fails.
-  void start();
+  // Forks and execs; throws std::runtime_error if fork fails. Starting a process that has
+  // ended starts it again with the same arguments; append_log keeps the log of the earlier run.
+  void start(bool append_log = false);
+  // kill -9 and reap at once (a scripted kill, not a crash: exit_info() says signal 9).
+  void kill_now();
+  // Before start(): give the child a pipe as stdin instead of /dev/null.
+  void set_stdin_pipe(bool pipe) { stdin_pipe_ = pipe; }
+  // The write end of the child's stdin pipe, -1 without one; close_stdin() sends end of input.
+  int stdin_fd() const { return stdin_fd_; }
+  void close_stdin();
   // Non-blocking: has it exited? Reaps it if so.
   bool poll();
   void signal(int sig) const;
@@ -48,6 +56,8 @@ class ChildProcess {
   std::string log_path_;
   pid_t pid_ = -1;
   std::optional<ExitInfo> exit_;
+  bool stdin_pipe_ = false;
+  int stdin_fd_ = -1;
 };
 
 }  // namespace fourlegs::launcher

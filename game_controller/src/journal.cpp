@@ -28,6 +28,7 @@ constexpr int kFormatVersion = 1;
 constexpr std::string_view kHeaderType = "journal";
 constexpr std::string_view kStateType = "state";
 constexpr std::string_view kEventType = "event";
+constexpr std::string_view kScriptType = "script";
 constexpr size_t kMaxListedDamage = 5;
 
 std::string hex8(uint32_t value) {
@@ -278,6 +279,28 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
     } else if (frame.type == kHeaderType) {
       damaged(line_number, "journal header after line 1");
       continue;
+    } else if (frame.type == kScriptType) {
+      const json payload = json::parse(frame.payload, nullptr, /*allow_exceptions=*/false);
+      JournalScriptLine record;
+      bool decoded = payload.is_object() && payload.contains("script") && payload["script"].is_string() &&
+                     payload.contains("line") && payload["line"].is_number_integer() && payload.contains("results") &&
+                     payload["results"].is_array();
+      if (decoded) {
+        record.script = payload["script"].get<std::string>();
+        record.line = payload["line"].get<int>();
+        for (const auto& outcome : payload["results"]) {
+          if (!outcome.is_string()) {
+            decoded = false;
+            break;
+          }
+          record.results.push_back(outcome.get<std::string>());
+        }
+      }
+      if (!decoded) {
+        damaged(line_number, "invalid script record");
+        continue;
+      }
+      result.script_lines.push_back(std::move(record));
     } else if (frame.type != kEventType) {
       damaged(line_number, "unknown record type '" + std::string(frame.type) + "'");
       continue;
@@ -552,9 +575,24 @@ void Journal::append_event(std::string_view kind, std::string_view reason, uint6
   append_line(kEventType, payload.dump(-1, ' ', false, json::error_handler_t::replace), game_time_ms);
 }
 
+void Journal::append_script_lines(const JournalState& state, const std::vector<JournalScriptLine>& lines,
+                                  uint64_t game_time_ms) {
+  std::string batch = make_line(next_sequence_, game_time_ms, kStateType, to_json_state(state).dump());
+  uint64_t sequence = next_sequence_ + 1;
+  for (const auto& line : lines) {
+    const json payload = {{"script", line.script}, {"line", line.line}, {"results", line.results}};
+    batch +=
+        make_line(sequence++, game_time_ms, kScriptType, payload.dump(-1, ' ', false, json::error_handler_t::replace));
+  }
+  append_lines(batch, sequence - next_sequence_);
+}
+
 void Journal::append_line(std::string_view type, std::string_view payload_json, uint64_t game_time_ms) {
+  append_lines(make_line(next_sequence_, game_time_ms, type, payload_json), 1);
+}
+
+void Journal::append_lines(const std::string& line, uint64_t count) {
   if (fd_ < 0) throw JournalError("game controller journal " + quoted(path_) + " is not open");
-  const std::string line = make_line(next_sequence_, game_time_ms, type, payload_json);
   try {
     write_all(fd_, line);
   } catch (const std::system_error& e) {
@@ -569,7 +607,7 @@ void Journal::append_line(std::string_view type, std::string_view payload_json, 
     throw JournalError("cannot sync game controller journal " + quoted(path_) + ": " + errno_text());
   }
   size_bytes_ += line.size();
-  ++next_sequence_;
+  next_sequence_ += count;
 }
 
 }  // namespace fourlegs::game_controller

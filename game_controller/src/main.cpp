@@ -3,9 +3,21 @@
 // the referee's hands to the simulator on sim/control, journals every change so that a
 // restarted controller goes on with the same game, and broadcasts the 2005 RGme packet on
 // UDP 127.0.0.1:3838. With --script FILE it runs a script (script_runner.hpp): referee
-// commands on the referee, checks against the game state and the team messages; results and
-// the commands it cannot carry out itself (net faults, kill, restart, stall) go out as gc/event
-// EVENT_SCRIPT and into the status file.
+// commands on the referee, checks against the game state and the team messages; results go out
+// as gc/event EVENT_SCRIPT and into the status file. Every script line that is done is
+// journaled with the state it left, so a restarted controller skips what already ran.
+//
+// The commands it cannot carry out itself are announced for the launcher, whose text is the
+// command in script syntax (parse_timed_command reads it back): kill and restart as
+// EVENT_ROBOT_KILL / EVENT_ROBOT_RESTART (team and player set for a robot, team 255 for the
+// controller and the simulator), `stall sim D` as EVENT_SCRIPT. Net faults are announced as
+// EVENT_SCRIPT "net: ..." until the fault layer exists.
+//
+// The console (--console, or stdin is a terminal): one command per line on stdin, parsed with
+// parse_command and run at once by a second ScriptRunner, the same executor as the script. A
+// bad line is reported (console:LINE:COLUMN: message, on stderr and as EVENT_SCRIPT) and counted;
+// end of input ends the console, never the match. stdin is read with poll() in short slices,
+// so SIGINT/SIGTERM end the process as fast as without a console.
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/bridge.hpp>
@@ -15,12 +27,20 @@
 
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <deque>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -32,7 +52,14 @@ constexpr auto kBroadcastPeriod = std::chrono::milliseconds(500);  // gc/state a
 constexpr auto kLoopPeriod = std::chrono::milliseconds(10);
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 constexpr uint8_t kNobody = 255;
-constexpr size_t kReasonLimit = 256;  // string<256> in game_event.idl
+constexpr size_t kReasonLimit = 256;          // string<256> in game_event.idl
+constexpr int kConsolePollMs = 50;            // how long the console thread waits on stdin per slice
+constexpr size_t kConsoleLineLimit = 4096;    // a longer line is cut and reported, not buffered forever
+constexpr uint64_t kSimRestartJumpMs = 1000;  // simulator time this far back is a restarted simulator
+constexpr uint64_t kSimFramePeriodMs = 33;    // what a restarted simulator's first frame counts for
+// After announcing `kill controller` the script waits this long for the launcher's kill -9; a
+// controller run without a launcher then goes on with the script.
+constexpr auto kOwnKillWait = std::chrono::seconds(5);
 
 RulesConfig rules_config(const runtime::MatchConfig& config) {
   RulesConfig rules;
@@ -80,8 +107,19 @@ GameEventKind event_kind(Decision::Kind kind) {
   return EVENT_SCRIPT;
 }
 
+struct LoadedScript {
+  script::Script script;
+  std::string id;  // CRC-32 of the text: which script the journal's script records belong to
+};
+
+std::string hex_id(uint32_t value) {
+  char text[9];
+  std::snprintf(text, sizeof text, "%08x", value);
+  return text;
+}
+
 // Reads and parses a script; on failure prints every error on stderr and returns nothing.
-std::optional<script::Script> load_script(const std::string& path) {
+std::optional<LoadedScript> load_script(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     std::cerr << "game_controller: cannot read script " << path << "\n";
@@ -94,13 +132,84 @@ std::optional<script::Script> load_script(const std::string& path) {
     for (const auto& error : *errors) std::cerr << error.to_string() << "\n";
     return std::nullopt;
   }
-  return std::get<script::Script>(std::move(parsed));
+  return LoadedScript{std::get<script::Script>(std::move(parsed)), hex_id(crc32(text.str()))};
+}
+
+// Reads stdin on its own thread, in slices of kConsolePollMs so that it never holds up a
+// shutdown, and hands whole lines to the main loop.
+class ConsoleReader {
+ public:
+  // A console that is on because stdin is a terminal must not stop the process when it runs in
+  // the background: reading then fails (EIO) instead of raising SIGTTIN, and the console ends.
+  ConsoleReader() {
+    std::signal(SIGTTIN, SIG_IGN);
+    thread_ = std::thread([this] { read_loop(); });
+  }
+  ~ConsoleReader() {
+    stop_ = true;
+    thread_.join();
+  }
+  ConsoleReader(const ConsoleReader&) = delete;
+  ConsoleReader& operator=(const ConsoleReader&) = delete;
+
+  std::vector<std::string> take_lines() {
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> lines(lines_.begin(), lines_.end());
+    lines_.clear();
+    return lines;
+  }
+  bool ended() const { return ended_; }
+
+ private:
+  void read_loop() {
+    std::string partial;
+    char chunk[1024];
+    while (!stop_ && !runtime::shutdown_requested()) {
+      pollfd fd{STDIN_FILENO, POLLIN, 0};
+      const int ready = ::poll(&fd, 1, kConsolePollMs);
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready < 0) break;
+      if (ready == 0) continue;
+      const ssize_t n = ::read(STDIN_FILENO, chunk, sizeof chunk);
+      if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+      if (n <= 0) break;  // end of input (or an unreadable stdin): the console ends, the match goes on
+      partial.append(chunk, static_cast<size_t>(n));
+      size_t newline;
+      while ((newline = partial.find('\n')) != std::string::npos) {
+        push(partial.substr(0, newline));
+        partial.erase(0, newline + 1);
+      }
+      if (partial.size() > kConsoleLineLimit) {
+        push(std::move(partial));
+        partial.clear();
+      }
+    }
+    if (!partial.empty()) push(std::move(partial));
+    ended_ = true;
+  }
+
+  void push(std::string line) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::lock_guard lock(mutex_);
+    lines_.push_back(std::move(line));
+  }
+
+  std::mutex mutex_;
+  std::deque<std::string> lines_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> ended_{false};
+  std::thread thread_;
+};
+
+bool blank_or_comment(const std::string& line) {
+  const size_t first = line.find_first_not_of(" \t");
+  return first == std::string::npos || line[first] == '#';
 }
 
 class GameController {
  public:
   GameController(const runtime::MatchConfig& config, const std::string& status_file, const std::string& journal_path,
-                 std::optional<script::Script> script = std::nullopt)
+                 std::optional<LoadedScript> script, bool console)
       : config_(config),
         status_file_(status_file),
         referee_(rules_config(config)),
@@ -112,10 +221,16 @@ class GameController {
         team_messages_(participant_),
         faults_writer_(participant_),
         control_writer_(participant_) {
-    if (!journal_path.empty()) open_journal(journal_path);
     if (script) {
-      spdlog::info("running script {} ({} commands)", script->file, script->commands.size());
-      runner_.emplace(std::move(*script));
+      spdlog::info("running script {} ({} commands)", script->script.file, script->script.commands.size());
+      script_id_ = script->id;
+      runner_.emplace(std::move(script->script));
+    }
+    if (!journal_path.empty()) open_journal(journal_path);
+    if (console) {
+      console_runner_.emplace(script::Script{"console", {}});
+      console_.emplace();
+      spdlog::info("console: type script commands on stdin (docs/scripts.md)");
     }
     runtime::watch_peers(participant_, status_dirty_);
   }
@@ -134,11 +249,15 @@ class GameController {
       const uint32_t revision_before = referee_.status().revision;
       const uint32_t secs_before = referee_.status().secs_remaining;
       if (auto world = take_world()) {
-        sim_time_ms_ = world->sim_time_ms();
-        for (const auto& decision : referee_.update(to_world_view(*world))) announce(decision);
+        sim_time_ms_ = monotonic_sim_time(world->sim_time_ms());
+        WorldView view = to_world_view(*world);
+        view.sim_time_ms = *sim_time_ms_;
+        for (const auto& decision : referee_.update(view)) announce(decision);
         send_sim_requests();
       }
+      read_console();
       step_script();
+      step_console();
       const auto& status = referee_.status();
       const bool changed = status.revision != revision_before;
       const bool second_passed = status.secs_remaining != secs_before;
@@ -155,6 +274,18 @@ class GameController {
   }
 
  private:
+  // A restarted simulator starts its clock at 0 again; the game, the script and the ages of team
+  // messages go on from where they were.
+  uint64_t monotonic_sim_time(uint64_t raw_ms) {
+    if (last_raw_sim_ms_ && raw_ms + kSimRestartJumpMs < *last_raw_sim_ms_) {
+      sim_offset_ms_ += *last_raw_sim_ms_ - raw_ms + kSimFramePeriodMs;
+      spdlog::warn("simulator time went back from {} ms to {} ms: a restarted simulator; game time goes on",
+                   *last_raw_sim_ms_, raw_ms);
+    }
+    last_raw_sim_ms_ = raw_ms;
+    return raw_ms + sim_offset_ms_;
+  }
+
   // DDS thread: keep the newest ground truth; the main loop judges it.
   void on_world(const WorldState& world) {
     frame_ = world.header().frame();
@@ -179,6 +310,26 @@ class GameController {
       spdlog::error("journal {} is damaged ({} lines): {}; the damaged file was moved to {}", path,
                     replayed.damaged_lines, *replayed.damage,
                     journal_->moved_aside() ? journal_->moved_aside()->string() : std::string("(nowhere)"));
+    }
+    if (runner_) {
+      std::vector<DoneLine> done;
+      size_t other_script = 0;
+      for (const auto& record : replayed.script_lines) {
+        if (record.script == script_id_) {
+          done.push_back(DoneLine{record.line, record.results});
+        } else {
+          ++other_script;
+        }
+      }
+      if (other_script > 0) {
+        spdlog::warn("journal {} holds {} lines of another script; they are not skipped in this one", path,
+                     other_script);
+      }
+      if (!done.empty()) {
+        spdlog::info("script: {} lines already ran before the restart; going on after them", done.size());
+        script_lines_resumed_ = done.size();
+        runner_->resume(done);
+      }
     }
     if (replayed.state) {
       referee_.restore(to_referee_snapshot(*replayed.state, referee_.config()));
@@ -217,8 +368,7 @@ class GameController {
 
   // The script runs on simulator time, so it starts with the first world frame. A team
   // message's age is simulator time since the frame it arrived with.
-  void step_script() {
-    if (!runner_ || !sim_time_ms_ || runner_->finished()) return;
+  ScriptObservation observe() const {
     ScriptObservation observation;
     observation.status = &referee_.status();
     for (size_t slot = 0; slot < newest_messages_.size(); ++slot) {
@@ -227,16 +377,23 @@ class GameController {
       const uint64_t age = *sim_time_ms_ >= heard->arrival_sim_ms ? *sim_time_ms_ - heard->arrival_sim_ms : 0;
       observation.team_messages[slot] = TeamMessageView{heard->role, heard->has_lost_ball, age};
     }
-    runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observation);
+    return observation;
+  }
+
+  void step_script() {
+    if (!runner_ || !sim_time_ms_ || runner_->finished()) return;
+    if (own_kill_announced_) {
+      if (Clock::now() - *own_kill_announced_ < kOwnKillWait) return;
+      spdlog::warn("script: nobody carried out 'kill controller' within {} s (no launcher?); going on",
+                   std::chrono::duration_cast<std::chrono::seconds>(kOwnKillWait).count());
+      own_kill_announced_.reset();
+    }
+    runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observe());
     for (const auto& decision : referee_.take_decisions()) announce(decision);
     send_sim_requests();
-    bool reported = false;
-    for (const auto& action : runner_->take_outside_actions()) {
-      reported = true;
-      // Nobody carries these out yet: they are announced for the launcher and the logs.
-      spdlog::info("script line {}: {} (not carried out by the controller)", action.line, action.text);
-      announce_script(std::string(outside_action_kind_name(action.kind)) + ": " + action.text);
-    }
+    // Journaled before anything goes to the launcher: a kill of this controller follows at once.
+    journal_script_lines(runner_->take_done_lines());
+    bool reported = carry_out(runner_->take_outside_actions(), "script");
     for (const auto& result : runner_->take_new_results()) {
       reported = true;
       if (result.rfind("FAIL", 0) == 0) {
@@ -251,6 +408,98 @@ class GameController {
       const std::string summary = runner_->failed() ? "script finished: FAILED" : "script finished: passed";
       spdlog::info("{}", summary);
       announce_script(summary);
+    }
+    if (reported) status_dirty_ = true;
+  }
+
+  void journal_script_lines(const std::vector<DoneLine>& done) {
+    if (!journal_ || done.empty()) return;
+    std::vector<JournalScriptLine> records;
+    for (const auto& line : done) records.push_back(JournalScriptLine{script_id_, line.line, line.results});
+    try {
+      journal_->append_script_lines(to_journal_state(referee_.snapshot()), records, referee_.status().game_time_ms);
+    } catch (const std::exception& e) {
+      ++journal_failures_;
+      spdlog::error("journal: {}", e.what());
+    }
+  }
+
+  // Kill, restart and stall go to the launcher; net faults are announced until the fault layer
+  // exists. Returns whether there was anything.
+  bool carry_out(const std::vector<OutsideAction>& actions, const char* source) {
+    for (const auto& action : actions) {
+      spdlog::info("{} line {}: {} (for the launcher)", source, action.line, action.text);
+      if (action.kind == OutsideAction::Kind::Kill || action.kind == OutsideAction::Kind::Restart) {
+        announce_process(action);
+        if (action.kind == OutsideAction::Kind::Kill && action.target &&
+            action.target->kind == script::ProcessTarget::Kind::Controller) {
+          own_kill_announced_ = Clock::now();
+        }
+      } else if (action.kind == OutsideAction::Kind::Stall) {
+        announce_script(action.text);
+      } else {
+        announce_script(std::string(outside_action_kind_name(action.kind)) + ": " + action.text);
+      }
+    }
+    return !actions.empty();
+  }
+
+  void announce_process(const OutsideAction& action) {
+    GameEvent event;
+    event.header(header());
+    event.revision(referee_.status().revision);
+    event.game_time_ms(static_cast<uint32_t>(referee_.status().game_time_ms));
+    event.kind(action.kind == OutsideAction::Kind::Kill ? EVENT_ROBOT_KILL : EVENT_ROBOT_RESTART);
+    event.team(kNobody);
+    if (action.target && action.target->kind == script::ProcessTarget::Kind::Robot) {
+      event.team(static_cast<uint8_t>(action.target->robot.team));
+      event.player(static_cast<uint8_t>(action.target->robot.player));
+    }
+    event.reason(action.text.substr(0, kReasonLimit));
+    event_writer_.write(event);
+  }
+
+  void read_console() {
+    if (!console_) return;
+    if (console_->ended() && !console_ended_) {
+      console_ended_ = true;
+      status_dirty_ = true;
+      spdlog::info("console: end of input; the match goes on");
+    }
+    for (auto& line : console_->take_lines()) {
+      ++console_lines_;
+      status_dirty_ = true;
+      if (blank_or_comment(line)) continue;
+      auto parsed = script::parse_command(line);
+      if (auto* error = std::get_if<script::ParseError>(&parsed)) {
+        error->file = "console";
+        error->line = static_cast<int>(console_lines_);
+        ++console_errors_;
+        console_last_error_ = error->to_string();
+        std::cerr << console_last_error_ << std::endl;
+        spdlog::warn("{}", console_last_error_);
+        announce_script(console_last_error_);
+        continue;
+      }
+      auto command = std::get<script::Command>(std::move(parsed));
+      spdlog::info("console line {}: {}", console_lines_, script::to_string(command));
+      ++console_commands_;
+      console_runner_->append(script::TimedCommand{std::nullopt, std::move(command), static_cast<int>(console_lines_)});
+    }
+  }
+
+  // Console commands run through the same executor as the script, at once.
+  void step_console() {
+    if (!console_runner_ || !sim_time_ms_ || console_runner_->finished()) return;
+    console_runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observe());
+    for (const auto& decision : referee_.take_decisions()) announce(decision);
+    send_sim_requests();
+    console_runner_->take_done_lines();  // the journal's snapshots keep what the console changed
+    bool reported = carry_out(console_runner_->take_outside_actions(), "console");
+    for (const auto& result : console_runner_->take_new_results()) {
+      reported = true;
+      std::cout << "console: " << result << std::endl;
+      announce_script("console: " + result);
     }
     if (reported) status_dirty_ = true;
   }
@@ -368,8 +617,15 @@ class GameController {
         {"team_messages_rejected", team_messages_.counters().rejected.load()},
     };
     if (runner_) {
-      fields["script"] = {
-          {"finished", runner_->finished()}, {"failed", runner_->failed()}, {"results", runner_->results()}};
+      fields["script"] = {{"finished", runner_->finished()},
+                          {"failed", runner_->failed()},
+                          {"results", runner_->results()},
+                          {"lines_resumed_from_journal", script_lines_resumed_}};
+    }
+    if (console_runner_) {
+      fields["console"] = {{"lines", console_lines_},        {"commands", console_commands_},
+                           {"errors", console_errors_},      {"last_error", console_last_error_},
+                           {"end_of_input", console_ended_}, {"results", console_runner_->results()}};
     }
     runtime::write_status_file(status_file_, fields);
   }
@@ -406,6 +662,18 @@ class GameController {
   std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot
   std::optional<uint64_t> sim_time_ms_;                                     // of the newest world frame
   std::optional<ScriptRunner> runner_;
+  std::string script_id_;
+  std::optional<Clock::time_point> own_kill_announced_;
+  size_t script_lines_resumed_ = 0;
+  std::optional<uint64_t> last_raw_sim_ms_;
+  uint64_t sim_offset_ms_ = 0;
+  std::optional<ScriptRunner> console_runner_;
+  std::optional<ConsoleReader> console_;
+  uint64_t console_lines_ = 0;
+  uint64_t console_commands_ = 0;
+  uint64_t console_errors_ = 0;
+  std::string console_last_error_;
+  bool console_ended_ = false;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kGameControllerName);
   Clock::time_point last_status_;
 };
@@ -422,11 +690,14 @@ int main(int argc, char** argv) {
   std::string script_path;
   app.add_option("--script", script_path,
                  "run this script (docs/scripts.md); a script that does not parse is reported and nothing runs");
+  bool console = false;
+  app.add_flag("--console", console,
+               "read script commands from stdin during the match (on anyway when stdin is a terminal)");
   int script_exit = 0;
   const int code = runtime::run_shell(
       app, options, argc, argv, [] { return std::string(runtime::kGameControllerName); },
       [&](const runtime::MatchConfig& config) {
-        std::optional<script::Script> script;
+        std::optional<LoadedScript> script;
         if (!script_path.empty()) {
           script = load_script(script_path);
           if (!script) {
@@ -434,7 +705,9 @@ int main(int argc, char** argv) {
             return;
           }
         }
-        GameController(config, options.status_file, journal_path, std::move(script)).run();
+        GameController(config, options.status_file, journal_path, std::move(script),
+                       console || ::isatty(STDIN_FILENO) == 1)
+            .run();
       });
   return code != 0 ? code : script_exit;
 }

@@ -1,5 +1,7 @@
 #include <fourlegs/game_controller/script.hpp>
 
+#include <fourlegs/league/formations.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -370,7 +372,14 @@ class Parser {
       Formation formation{expect_team(), 0, line_};
       const Token& value = peek();
       if (value.kind == Token::Kind::Word) {
-        formation.formation = lower(next().text);
+        const std::string name = lower(value.text);
+        if (!league::formation_from_name(name)) {
+          std::vector<std::string_view> names;
+          for (const auto& entry : league::kFormationNames) names.push_back(entry.name);
+          fail_expected("a formation (" + join_or(names) + ") or a formation number", suggestion(value.text, names));
+        }
+        next();
+        formation.formation = name;
       } else if (value.kind == Token::Kind::Number) {
         const auto number = integer_of(value.text);
         if (!number || *number < 0 || *number > 1000) {

@@ -1,5 +1,7 @@
 #include <fourlegs/game_controller/script_runner.hpp>
 
+#include <fourlegs/league/formations.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -85,7 +87,7 @@ std::string observed_text(const Observed& value) {
 
 // A quantity the executor cannot observe yet, or nullptr.
 const char* unobservable(const script::Quantity& quantity) {
-  if (quantity.name == "wireless_down" || quantity.name == "alive" || quantity.name == "missing") {
+  if (quantity.name == "wireless_down" || quantity.name == "missing") {
     return quantity.name.c_str();
   }
   if (quantity.name == "state" && quantity.player) return "state of a robot";
@@ -135,6 +137,11 @@ std::optional<script::Role> role_of_code(uint8_t code) {
 
 Observed observe(const script::Quantity& quantity, const ScriptObservation& observation) {
   const std::string& name = quantity.name;
+  if (name == "alive") {
+    auto slot = slot_of(quantity);
+    if (!slot) return {};
+    return fresh_message(observation, *slot) != nullptr;
+  }
   if (name == "role" || name == "lost_ball") {
     auto slot = slot_of(quantity);
     if (!slot) return {};
@@ -266,6 +273,53 @@ const char* outside_action_kind_name(OutsideAction::Kind kind) {
 
 ScriptRunner::ScriptRunner(script::Script script) : script_(std::move(script)) {}
 
+void ScriptRunner::resume(const std::vector<DoneLine>& done) {
+  for (const auto& line : done) {
+    resumed_lines_.push_back(line.line);
+    for (const auto& result : line.results) {
+      if (result.rfind("FAIL", 0) == 0) failed_ = true;
+      results_.push_back(result);
+    }
+  }
+  std::sort(resumed_lines_.begin(), resumed_lines_.end());
+  results_taken_ = results_.size();
+  results_at_last_done_ = results_.size();
+}
+
+void ScriptRunner::append(script::TimedCommand command) { script_.commands.push_back(std::move(command)); }
+
+std::vector<DoneLine> ScriptRunner::take_done_lines() { return std::exchange(done_, {}); }
+
+void ScriptRunner::done(int line) {
+  DoneLine record{line, {}};
+  record.results.assign(results_.begin() + static_cast<std::ptrdiff_t>(results_at_last_done_), results_.end());
+  results_at_last_done_ = results_.size();
+  done_.push_back(std::move(record));
+}
+
+void ScriptRunner::skip_resumed() {
+  while (!started_ && !finished() &&
+         std::binary_search(resumed_lines_.begin(), resumed_lines_.end(), script_.commands[index_].line)) {
+    ++index_;
+  }
+}
+
+void ScriptRunner::kill_with_restart(const script::Kill& kill, int line) {
+  const bool controller = kill.target.kind == script::ProcessTarget::Kind::Controller;
+  const std::string name = controller ? "controller" : "sim";
+  const script::TimedCommand* next = index_ + 1 < script_.commands.size() ? &script_.commands[index_ + 1] : nullptr;
+  const auto* restart = next ? std::get_if<script::Restart>(&next->command) : nullptr;
+  if (!restart || restart->target != kill.target || (next->at && next->at->kind != script::Time::Kind::After)) {
+    fail("FAIL line " + std::to_string(line) + ": kill " + name + " must be followed by 'restart " + name +
+         "' (at once or 'after D'): the script runs in the controller on the simulator's clock, so nothing "
+         "after a kill of either could restart it; nothing was killed");
+    return;
+  }
+  outside_.push_back(OutsideAction{OutsideAction::Kind::Kill, "kill " + name, line, kill.target});
+  outside_.push_back(OutsideAction{OutsideAction::Kind::Restart, script::to_string(*next), next->line, kill.target});
+  paired_restart_ = true;
+}
+
 std::vector<std::string> ScriptRunner::take_new_results() {
   std::vector<std::string> fresh(results_.begin() + static_cast<std::ptrdiff_t>(results_taken_), results_.end());
   results_taken_ = results_.size();
@@ -321,9 +375,14 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                    referee_result(referee.unpenalise(static_cast<int>(c.robot.team), c.robot.player));
                  },
                  [&](const script::Formation& c) {
-                   const int* number = std::get_if<int>(&c.formation);
+                   std::optional<int> number;
+                   if (const int* given = std::get_if<int>(&c.formation)) {
+                     number = *given;
+                   } else if (auto named = league::formation_from_name(std::get<std::string>(c.formation))) {
+                     number = static_cast<int>(*named);
+                   }
                    if (!number) {
-                     referee_result("formation names are not known to the executor yet; give the number");
+                     referee_result("unknown formation '" + std::get<std::string>(c.formation) + "'");
                    } else if (*number < 0 || *number > 255) {
                      referee_result("formation number " + std::to_string(*number) + " does not fit the signal (0-255)");
                    } else {
@@ -335,8 +394,18 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                  [&](const script::NetDelay&) { outside(OutsideAction::Kind::Net); },
                  [&](const script::NetPartition&) { outside(OutsideAction::Kind::Net); },
                  [&](const script::NetHeal&) { outside(OutsideAction::Kind::Net); },
-                 [&](const script::Kill&) { outside(OutsideAction::Kind::Kill); },
-                 [&](const script::Restart&) { outside(OutsideAction::Kind::Restart); },
+                 [&](const script::Kill& c) {
+                   if (c.target.kind == script::ProcessTarget::Kind::Robot) {
+                     outside_.push_back(
+                         OutsideAction{OutsideAction::Kind::Kill, script::to_string(timed.command), line, c.target});
+                   } else {
+                     kill_with_restart(c, line);
+                   }
+                 },
+                 [&](const script::Restart& c) {
+                   outside_.push_back(
+                       OutsideAction{OutsideAction::Kind::Restart, script::to_string(timed.command), line, c.target});
+                 },
                  [&](const script::StallSim&) { outside(OutsideAction::Kind::Stall); },
                  [&](const script::WaitUntil& c) {
                    if (!check_observable(c.condition)) started_ = false;
@@ -419,13 +488,16 @@ bool ScriptRunner::advance(const script::TimedCommand& timed, uint64_t sim_time_
 void ScriptRunner::step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& referee,
                         const ScriptObservation& observation) {
   if (!previous_done_sim_ms_) previous_done_sim_ms_ = sim_time_ms;
-  while (!finished()) {
+  while (true) {
+    skip_resumed();
+    if (finished()) return;
     const auto& timed = script_.commands[index_];
     if (!started_) {
       if (!gate_open(timed, game_time_ms, sim_time_ms)) return;
       start(timed, sim_time_ms, referee, observation);
       if (!started_) {  // failed at start (not observable)
         previous_done_sim_ms_ = sim_time_ms;
+        done(timed.line);
         ++index_;
         continue;
       }
@@ -433,7 +505,16 @@ void ScriptRunner::step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& re
     if (!advance(timed, sim_time_ms, observation)) return;
     started_ = false;
     previous_done_sim_ms_ = sim_time_ms;
+    done(timed.line);
     ++index_;
+    if (paired_restart_) {
+      // Nothing more this step: the launcher is about to kill the controller or the simulator,
+      // and what follows must not race with that.
+      paired_restart_ = false;
+      done(script_.commands[index_].line);
+      ++index_;
+      return;
+    }
   }
 }
 

@@ -282,6 +282,49 @@ TEST_F(JournalTest, ASnapshotThatDoesNotDecodeIsDamage) {
   EXPECT_EQ(*result.state, state_at(1));
 }
 
+// A script line is journaled with the state it left, in one write; replay hands every one back
+// in order, and a reopened journal goes on after them.
+TEST_F(JournalTest, ScriptLinesReplayInOrderWithTheirResults) {
+  const std::vector<JournalScriptLine> first = {{"0badf00d", 1, {}}, {"0badf00d", 3, {"PASS line 3 'x' after 0 s"}}};
+  const std::vector<JournalScriptLine> second = {{"0badf00d", 4, {"FAIL line 4: \"q\"\ttab\nnewline"}}};
+  {
+    auto journal = Journal::open(path_);
+    journal.append_script_lines(state_at(1), first, 100);
+    journal.append_state(state_at(2), 200);
+  }
+  {
+    auto journal = Journal::open(path_);
+    EXPECT_EQ(journal.replayed().script_lines, first);
+    EXPECT_EQ(journal.next_sequence(), 5u);
+    journal.append_script_lines(state_at(3), second, 300);
+  }
+  const std::string content = read_file(path_);
+  const auto lines = lines_of(content);
+  ASSERT_EQ(lines.size(), 7u) << content;
+  EXPECT_TRUE(std::regex_match(lines[1], std::regex("1\t100\tstate\t\\{.*\\}\t[0-9a-f]{8}")));
+  EXPECT_EQ(lines[2].rfind("2\t100\tscript\t{\"line\":1,\"results\":[],\"script\":\"0badf00d\"}\t", 0), 0u) << lines[2];
+  const auto result = replay_journal(path_);
+  EXPECT_FALSE(result.damage.has_value()) << *result.damage;
+  EXPECT_EQ(*result.state, state_at(3));
+  ASSERT_EQ(result.script_lines.size(), 3u);
+  EXPECT_EQ(result.script_lines[2], second[0]);
+  EXPECT_EQ(result.records_read, 7u);
+}
+
+TEST_F(JournalTest, AScriptRecordThatDoesNotDecodeIsDamage) {
+  write_states(1);
+  std::string content = read_file(path_);
+  content += forged_line("9\t100\tscript\t{\"line\":\"two\",\"results\":[],\"script\":\"x\"}");
+  content += forged_line("10\t100\tscript\t{\"line\":2,\"results\":[5],\"script\":\"x\"}");
+  content += forged_line("11\t100\tscript\t{\"line\":2,\"results\":[],\"script\":\"x\"}");
+  write_file(path_, content);
+  const auto result = replay_journal(path_);
+  ASSERT_TRUE(result.damage.has_value());
+  EXPECT_EQ(*result.damage, "line 4: invalid script record; line 5: invalid script record");
+  ASSERT_EQ(result.script_lines.size(), 1u);
+  EXPECT_EQ(result.script_lines[0], (JournalScriptLine{"x", 2, {}}));
+}
+
 TEST_F(JournalTest, OnlyTheSnapshotReplayNeedsIsDecoded) {
   // Documented: a superseded snapshot with a good checksum is checked for framing only.
   write_states(1);

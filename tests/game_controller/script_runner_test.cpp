@@ -2,6 +2,7 @@
 // actions.
 
 #include <fourlegs/game_controller/script_runner.hpp>
+#include <fourlegs/league/formations.hpp>
 
 #include <gtest/gtest.h>
 
@@ -205,10 +206,127 @@ TEST(ScriptRunner, FormationKickoffBallOutAndPlacement) {
   EXPECT_EQ(h.referee.status().formation[1], 2);
   EXPECT_EQ(h.referee.status().kick_off_team, 1);
   EXPECT_TRUE(h.runner.finished());
-  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_FALSE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 1u);
   EXPECT_EQ(h.runner.results()[0], "PASS line 6 'kickoff is red' after 0 s");
-  EXPECT_EQ(h.runner.results()[1].rfind("FAIL line 7: formation blue supporter_defender: ", 0), 0u)
-      << h.runner.results()[1];
+  EXPECT_EQ(h.referee.status().formation[0], static_cast<uint8_t>(league::Formation::SupporterDefender));
+}
+
+// Thesis 7.2 and 7.3: the names of league/formations.hpp become its signal numbers.
+TEST(ScriptRunner, FormationNamesAreTheLeagueTable) {
+  for (const auto& entry : league::kFormationNames) {
+    Harness h("play\nformation red 7\nformation red " + std::string(entry.name) + "\n");
+    h.step(0, 0);
+    EXPECT_FALSE(h.runner.failed()) << entry.name;
+    EXPECT_EQ(h.referee.status().formation[1], static_cast<uint8_t>(entry.formation)) << entry.name;
+  }
+  EXPECT_EQ(league::formation_from_name("striker_defender"), league::Formation::StrikerDefender);
+  EXPECT_EQ(league::formation_name(league::Formation::SupporterDefender), "supporter_defender");
+  EXPECT_FALSE(league::formation_from_signal(9));
+}
+
+TEST(ScriptRunner, AliveIsATeamMessageWithinTheLastSecondAndAHalf) {
+  Harness h("expect \"up\" alive of blue 2 within 5s\nexpect \"down\" not alive of blue 2 within 5s\n");
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.results().empty()) << "never heard is not alive";
+  h.message(league::Team::Blue, 2, RoleCode::None, false, 0);
+  h.step(0, 100);
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'up' after 0.1 s");
+  h.message(league::Team::Blue, 2, RoleCode::None, false, kTeamMessageFreshMs);
+  h.step(0, 200);
+  EXPECT_EQ(h.runner.results().size(), 1u) << "a message 1.5 s old still counts";
+  h.message(league::Team::Blue, 2, RoleCode::None, false, kTeamMessageFreshMs + 1);
+  h.step(0, 300);
+  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[1], "PASS line 2 'down' after 0.2 s");
+}
+
+// The script runs in the controller on the simulator's clock: the restart of either must go
+// out with the kill, for the launcher to carry out.
+TEST(ScriptRunner, KillingTheControllerOrTheSimulatorTakesTheRestartWithIt) {
+  Harness h("play\nkill controller\nafter 2s restart controller\ngoal blue\nkill sim\nrestart sim\n");
+  h.step(0, 0);
+  auto actions = h.runner.take_outside_actions();
+  ASSERT_EQ(actions.size(), 2u);
+  EXPECT_EQ(h.referee.status().score[0], 0) << "the step ends with the kill: nothing races with it";
+  h.step(0, 10);
+  for (auto& action : h.runner.take_outside_actions()) actions.push_back(std::move(action));
+  ASSERT_EQ(actions.size(), 4u);
+  EXPECT_EQ(actions[0].kind, OutsideAction::Kind::Kill);
+  EXPECT_EQ(actions[0].text, "kill controller");
+  EXPECT_EQ(actions[0].line, 2);
+  EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Restart);
+  EXPECT_EQ(actions[1].text, "after 2s restart controller");
+  EXPECT_EQ(actions[1].line, 3);
+  ASSERT_TRUE(actions[1].target);
+  EXPECT_EQ(actions[1].target->kind, script::ProcessTarget::Kind::Controller);
+  EXPECT_EQ(actions[2].text, "kill sim");
+  EXPECT_EQ(actions[3].text, "restart sim");
+  EXPECT_EQ(h.referee.status().score[0], 1);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed());
+  std::vector<int> lines;
+  for (const auto& done : h.runner.take_done_lines()) lines.push_back(done.line);
+  EXPECT_EQ(lines, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+}
+
+TEST(ScriptRunner, AKillOfTheControllerWithoutItsRestartFailsAndKillsNothing) {
+  Harness h("kill controller\ngoal blue\nkill sim\nat 0:05 restart sim\n");
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[0].rfind("FAIL line 1: kill controller must be followed by 'restart controller'", 0), 0u)
+      << h.runner.results()[0];
+  EXPECT_EQ(h.runner.results()[1].rfind("FAIL line 3: kill sim must be followed by 'restart sim'", 0), 0u);
+  EXPECT_TRUE(h.runner.take_outside_actions().empty());
+}
+
+// A controller killed mid-script and restarted: what ran is not run again, its results count.
+TEST(ScriptRunner, ResumeSkipsTheLinesThatRanAndKeepsTheirResults) {
+  const std::string text =
+      "play\ngoal blue\nexpect \"one\" score blue == 1 within 1s\nexpect score red == 1 within 1s\n"
+      "at 0:10 goal red\nexpect score is 1-1 within 1s\n";
+  std::vector<DoneLine> done;
+  {
+    Harness first(text);
+    first.step(0, 0);
+    first.step(0, 1000);  // line 4 fails at its deadline
+    done = first.runner.take_done_lines();
+    EXPECT_TRUE(first.runner.take_done_lines().empty());
+  }
+  ASSERT_EQ(done.size(), 4u);
+  EXPECT_EQ(done[1], (DoneLine{2, {}}));
+  EXPECT_EQ(done[2], (DoneLine{3, {"PASS line 3 'one' after 0 s"}}));
+  EXPECT_EQ(done[3].results.size(), 1u);
+
+  Harness second(text);
+  ASSERT_EQ(second.referee.set_phase(Phase::Playing), std::nullopt);
+  ASSERT_EQ(second.referee.goal(0), std::nullopt);  // what the journal's snapshot holds
+  second.runner.resume(done);
+  EXPECT_TRUE(second.runner.failed()) << "the FAIL of line 4 is kept";
+  EXPECT_TRUE(second.runner.take_new_results().empty()) << "announced before the restart";
+  second.step(0, 5000);
+  EXPECT_EQ(second.referee.status().score[0], 1) << "goal blue ran once";
+  EXPECT_TRUE(second.runner.take_done_lines().empty());
+  second.step(10000, 6000);
+  EXPECT_EQ(second.referee.status().score[1], 1);
+  EXPECT_TRUE(second.runner.finished());
+  ASSERT_EQ(second.runner.results().size(), 3u);
+  EXPECT_EQ(second.runner.results()[2], "PASS line 6 'score is 1-1' after 0 s");
+}
+
+// The console: one runner whose script grows a line at a time.
+TEST(ScriptRunner, AppendedCommandsRunAtTheNextStep) {
+  Harness h("");
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.finished());
+  h.runner.append(std::get<script::TimedCommand>(script::parse_timed_command("play")));
+  h.runner.append(std::get<script::TimedCommand>(script::parse_timed_command("goal red")));
+  h.step(0, 100);
+  EXPECT_EQ(h.referee.status().score[1], 1);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_EQ(h.runner.take_done_lines().size(), 2u);
 }
 
 TEST(ScriptRunner, AtFollowsTheGameTimeNotTheSimulatorTime) {
@@ -273,13 +391,13 @@ TEST(ScriptRunner, MeasureComputesTheFraction) {
 }
 
 TEST(ScriptRunner, UnobservableQuantitiesFail) {
-  Harness h("expect \"down\" wireless_down of blue 2 within 2s\nwait until alive of red 1\nready\n");
+  Harness h("expect \"down\" wireless_down of blue 2 within 2s\nwait until missing of red 1 is none\nready\n");
   h.step(0, 0);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_TRUE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 2u);
   EXPECT_EQ(h.runner.results()[0], "FAIL line 1: wireless_down of blue 2 not observable yet");
-  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: alive of red 1 not observable yet");
+  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: missing of red 1 not observable yet");
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
 }
 

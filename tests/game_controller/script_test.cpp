@@ -107,6 +107,8 @@ TEST(ScriptParse, Formation) {
   EXPECT_EQ(named.team, Team::Blue);
   EXPECT_EQ(named.formation, (std::variant<int, std::string>{std::string("supporter_defender")}));
   EXPECT_EQ(parse_as<Formation>("formation red 2").formation, (std::variant<int, std::string>{2}));
+  EXPECT_EQ(parse_as<Formation>("formation red Striker_Defender").formation,
+            (std::variant<int, std::string>{std::string("striker_defender")}));
 }
 
 TEST(ScriptParse, NetFaults) {
@@ -446,6 +448,9 @@ TEST(ScriptErrors, BadNumbers) {
   expect_error("place ball 1x 2", 12, "bad number '1x': expected an x coordinate in cm");
   expect_error("place ball 1e9 2", 12, "bad number '1e9': expected an x coordinate in cm");
   expect_error("formation blue -1", 16, "bad formation number '-1': expected a whole number from 0 to 1000");
+  expect_error("formation blue strikr_defender", 16,
+               "expected a formation (supporter_defender or striker_defender) or a formation number after 'blue', "
+               "found 'strikr_defender'; did you mean 'striker_defender'?");
   expect_error("expect score is 1:0 within 1s", 17, "bad score '1:0': expected a score blue-red (e.g. 1-0)");
   expect_error("measure \"x\" half is first for 1s min 1.2", 38, "bad fraction '1.2': it must be from 0 to 1");
 }

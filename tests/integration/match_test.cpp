@@ -17,6 +17,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -465,6 +466,252 @@ TEST(ScriptedMatch, AScriptThatDoesNotParseRunsNothing) {
   EXPECT_NE(read_text(temp.path() / "out.txt").find("bad.gcs:1:6"), std::string::npos)
       << read_text(temp.path() / "out.txt");
   EXPECT_FALSE(fs::exists(temp.path() / "run"));
+}
+
+}  // namespace
+
+namespace {
+
+// Like spawn, with a pipe as stdin; its write end goes to *stdin_fd.
+Spawned spawn_with_stdin(const std::vector<std::string>& argv, const fs::path& output, int* stdin_fd) {
+  int in[2];
+  if (pipe(in) != 0) {
+    ADD_FAILURE() << "pipe failed";
+    return {};
+  }
+  std::vector<std::string> copy = argv;
+  std::vector<char*> args;
+  for (auto& arg : copy) args.push_back(arg.data());
+  args.push_back(nullptr);
+  Spawned spawned;
+  spawned.pid = fork();
+  if (spawned.pid == 0) {
+    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(in[0], STDIN_FILENO);
+    close(in[0]);
+    close(in[1]);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(in[0]);
+  *stdin_fd = in[1];
+  return spawned;
+}
+
+bool write_all(int fd, const std::string& text) { return write(fd, text.data(), text.size()) == ssize_t(text.size()); }
+
+// Issue 4 item 7: commands typed during a match run at once; a bad line is reported with its
+// line and column and counted; end of input ends the console, not the match.
+TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--console", "--no-video"});
+  int console = -1;
+  auto launcher = spawn_with_stdin(command, temp.path() / "out.txt", &console);
+  ASSERT_GE(console, 0);
+  auto playing = [&] {
+    const json status = read_json(run / "game_controller.status.json");
+    return status.is_object() && status["state"] == "PLAYING";
+  };
+  for (int i = 0; i < 1500 && !playing(); ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_TRUE(playing()) << read_text(temp.path() / "out.txt");
+  EXPECT_TRUE(write_all(console, "goal red\n\ngoal grn\n# a comment\nexpect score is 0-1 within 2s\n"));
+  close(console);  // end of input: the match goes on to its end
+
+  EXPECT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  ASSERT_TRUE(results.is_object());
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  EXPECT_EQ(results["final_state"]["score"]["red"], 1);
+  EXPECT_EQ(results["final_state"]["score"]["blue"], 0);
+  const json& console_status = results["processes"]["game_controller"]["status"]["console"];
+  ASSERT_TRUE(console_status.is_object()) << results["processes"]["game_controller"].dump();
+  EXPECT_EQ(console_status["lines"], 5);
+  EXPECT_EQ(console_status["commands"], 2);
+  EXPECT_EQ(console_status["errors"], 1);
+  EXPECT_EQ(console_status["end_of_input"], true);
+  EXPECT_EQ(console_status["last_error"].get<std::string>().rfind("console:3:6: expected a team", 0), 0u)
+      << console_status.dump();
+  ASSERT_EQ(console_status["results"].size(), 1u);
+  EXPECT_EQ(console_status["results"][0].get<std::string>().rfind("PASS line 5", 0), 0u) << console_status.dump();
+  const std::string out = read_text(temp.path() / "out.txt");
+  EXPECT_NE(out.find("console:3:6"), std::string::npos) << "the launcher shows the error to the user:\n" << out;
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+TEST(Console, AControllerWithAConsoleStillEndsAtOnceOnSigterm) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");
+  const int domain = 210 + static_cast<int>(getpid() % 20);
+  int console = -1;
+  auto controller =
+      spawn_with_stdin({(kBin / "game_controller").string(), "--console", "--config", config.string(), "--domain",
+                        std::to_string(domain), "--status-file", (temp.path() / "status.json").string()},
+                       temp.path() / "out.txt", &console);
+  for (int i = 0; i < 250 && !fs::exists(temp.path() / "status.json"); ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_TRUE(fs::exists(temp.path() / "status.json")) << read_text(temp.path() / "out.txt");
+  EXPECT_TRUE(write_all(console, "goal bl"));  // half a line, and stdin stays open
+  const auto start = std::chrono::steady_clock::now();
+  kill(controller.pid, SIGTERM);
+  EXPECT_EQ(exit_code(controller.wait(5s)), 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
+  close(console);
+}
+
+fs::path write_script(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "game.gcs";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Issue 4 item 6: the launcher carries out the script's kill and restart of a robot; the
+// restarted robot learns the game at once and is heard again.
+TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 2}}\n"
+                                   // Lock-step runs many times faster than real time while blue 2
+                                   // is down; the half leaves its restart a few seconds of wall time.
+                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(),
+                                   "expect \"both up\" alive of blue 2 and alive of blue 1 within 5s\n"
+                                   "at 0:02 kill blue 2\n"
+                                   "expect \"blue 2 is gone\" not alive of blue 2 within 5s\n"
+                                   "expect \"blue 1 plays on\" alive of blue 1 within 1s\n"
+                                   "restart blue 2\n"
+                                   "expect \"blue 2 is back\" alive of blue 2 within 40s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
+  EXPECT_EQ(results["script"]["results"].size(), 4u) << results["script"].dump();
+  EXPECT_TRUE(results["failures"].empty()) << results["failures"].dump();
+  const json& robot = results["processes"]["robot_agent/blue/2"];
+  EXPECT_EQ(robot["scripted_kills"], 1);
+  EXPECT_EQ(robot["restarts"], 1);
+  EXPECT_EQ(robot["exit_code"], 0) << "the restarted robot stopped cleanly at the end";
+  EXPECT_EQ(robot["status"]["last_game_state"], 4) << "the restarted robot followed the game to its end";
+  EXPECT_EQ(results["processes"]["robot_agent/blue/1"]["restarts"], 0);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// Item 6: the simulator is the clock; the launcher restarts it and the game goes on (the
+// controller keeps its game time across the new simulator's clock starting at 0).
+TEST(ScriptedMatch, AKilledSimulatorIsRestartedAndTheGameGoesOn) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 20, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(),
+                                   "at 0:02 kill sim\n"
+                                   "after 1s restart sim\n"
+                                   "expect \"blue 1 answers the new simulator\" alive of blue 1 within 10s\n"
+                                   "at 0:06 goal blue\n"
+                                   "expect score is 1-0 within 2s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  EXPECT_EQ(results["processes"]["world_sim"]["scripted_kills"], 1);
+  EXPECT_EQ(results["processes"]["world_sim"]["restarts"], 1);
+  const json& sim = results["processes"]["world_sim"]["status"];
+  // The new simulator's clock started at 0 and ran the rest of the half (18 s at 30 Hz).
+  EXPECT_GT(sim["frame"].get<int>(), 400) << sim.dump();
+  EXPECT_EQ(sim["frozen_events"], 0) << "blue 1 answered every frame of the new simulator";
+  EXPECT_EQ(results["processes"]["game_controller"]["restarts"], 0);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// Item 6: `stall sim D` stops the simulator for D of wall time (sim/control SIM_PAUSE, then
+// SIM_RESUME), and the game goes on afterwards.
+TEST(ScriptedMatch, AStalledSimulatorStandsStillForTheWallTimeGiven) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 10, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(), "at 0:02 stall sim 2s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  // Watch the simulator's status while the match runs: paused, and its frame standing still.
+  std::optional<std::chrono::steady_clock::time_point> paused_since;
+  std::chrono::steady_clock::duration paused_for{};
+  int64_t paused_frame = -1;
+  bool frame_moved_while_paused = false;
+  int status = 0;
+  for (int i = 0; i < 6000; ++i) {
+    if (waitpid(launcher.pid, &status, WNOHANG) == launcher.pid) break;
+    const json sim = read_json(run / "world_sim.status.json");
+    if (sim.is_object() && sim.value("paused", false)) {
+      if (!paused_since) {
+        paused_since = std::chrono::steady_clock::now();
+        paused_frame = sim["frame"].get<int64_t>();
+      }
+      if (sim["frame"].get<int64_t>() != paused_frame) frame_moved_while_paused = true;
+      paused_for = std::chrono::steady_clock::now() - *paused_since;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << read_text(temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(status), 0) << read_text(temp.path() / "out.txt");
+  ASSERT_TRUE(paused_since) << "the simulator never reported a pause";
+  // Its status is written every 0.5 s while paused, so the pause seen is at least 2 - 0.5 - 0.5 s.
+  EXPECT_GE(paused_for, 1s);
+  EXPECT_LE(paused_for, 3s);
+  EXPECT_FALSE(frame_moved_while_paused);
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  EXPECT_EQ(results["processes"]["world_sim"]["status"]["paused"], false);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// Items 4 and 6: the script kills the controller mid-game; the launcher restarts it; it resumes
+// the game and the script from its journal: no goal counted twice, no result lost.
+TEST(ScriptedMatch, AKilledControllerGoesOnWithTheScriptWhereItWas) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 30, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(),
+                                   "at 0:02 goal blue\n"
+                                   "expect \"one goal\" score is 1-0 within 2s\n"
+                                   "at 0:03 kill controller\n"
+                                   "after 1s restart controller\n"
+                                   "expect \"still one goal\" score is 1-0 within 3s\n"
+                                   "at 0:08 goal red\n"
+                                   "expect score is 1-1 within 3s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["final_state"]["score"]["blue"], 1);
+  EXPECT_EQ(results["final_state"]["score"]["red"], 1);
+  const json& controller = results["processes"]["game_controller"];
+  EXPECT_EQ(controller["scripted_kills"], 1);
+  EXPECT_EQ(controller["restarts"], 1);
+  EXPECT_EQ(controller["status"]["resumed_from_journal"], true);
+  EXPECT_EQ(controller["status"]["script"]["lines_resumed_from_journal"], 4) << controller.dump();
+  ASSERT_EQ(results["script"]["results"].size(), 3u) << results["script"].dump();
+  EXPECT_EQ(results["script"]["results"][0].get<std::string>().rfind("PASS line 2 'one goal'", 0), 0u);
+  EXPECT_EQ(results["script"]["results"][1].get<std::string>().rfind("PASS line 5 'still one goal'", 0), 0u);
+  EXPECT_EQ(results["script"]["failed"], false);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 
 }  // namespace

@@ -9,14 +9,21 @@
 //
 // - sequence: decimal, strictly increasing; the first line is the header with sequence 0.
 // - game_time_ms: decimal, the controller's game time when the record was written.
-// - type: "journal" (header, line 1 only), "state" (a full JournalState snapshot) or "event"
-//   (a free-form {"kind", "reason"} record, kept for the record and ignored by replay).
+// - type: "journal" (header, line 1 only), "state" (a full JournalState snapshot), "event"
+//   (a free-form {"kind", "reason"} record, kept for the record and ignored by replay) or
+//   "script" (one script line that is done: {"script", "line", "results"}; "script" names the
+//   script by the CRC-32 of its text, so a journal never skips lines of another script).
 // - payload: compact JSON on one line (control characters, tabs and newlines are escaped).
 // - crc32: 8 lowercase hex digits, CRC-32 (IEEE 802.3, as zlib) of every byte of the line
 //   before the last tab.
 //
 // Line 1 is always the same header:
 //   0\t0\tjournal\t{"format":"fourlegs-game-controller-journal","version":1}\t<crc32>
+//
+// A script line is journaled in the same write(2) as the snapshot of the state it left, so a
+// controller killed at any moment has either both (the line is skipped on restart) or neither
+// (it runs again on a game that does not have its effect yet): a goal is never counted twice
+// nor lost. Replay returns every valid script record in order.
 //
 // Replay is the last valid snapshot: every snapshot is the whole game status, so nothing has to
 // be summed up and one lost record costs nothing but its own change. Snapshot payload keys are
@@ -58,6 +65,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fourlegs::game_controller {
 
@@ -94,6 +102,15 @@ struct JournalState {
   bool operator==(const JournalState&) const = default;
 };
 
+// One script line that was done, with the results (PASS/FAIL lines) it produced.
+struct JournalScriptLine {
+  std::string script;  // the script's id: CRC-32 of its text, 8 hex digits
+  int line = 0;
+  std::vector<std::string> results;
+
+  bool operator==(const JournalScriptLine&) const = default;
+};
+
 struct ReplayResult {
   std::optional<JournalState> state;  // the last valid snapshot; empty when there is none
   size_t records_read = 0;            // valid records, the header included
@@ -101,7 +118,8 @@ struct ReplayResult {
   // "line 58: incomplete last line"; several damaged lines are listed, separated by "; ".
   std::optional<std::string> damage;
   size_t damaged_lines = 0;
-  uint64_t last_sequence = 0;  // of the last valid record
+  uint64_t last_sequence = 0;                   // of the last valid record
+  std::vector<JournalScriptLine> script_lines;  // in journal order
 };
 
 // Reads the journal at path. Throws JournalError if it is missing, unreadable, foreign or of
@@ -133,6 +151,9 @@ class Journal {
   // its last whole record, so a failed write leaves no torn line.
   void append_state(const JournalState& state, uint64_t game_time_ms);
   void append_event(std::string_view kind, std::string_view reason, uint64_t game_time_ms);
+  // The snapshot of the state and the script lines done, in one write (see above).
+  void append_script_lines(const JournalState& state, const std::vector<JournalScriptLine>& lines,
+                           uint64_t game_time_ms);
 
   const std::filesystem::path& path() const { return path_; }
   // Where a damaged journal was moved by open(), if it was.
@@ -144,6 +165,8 @@ class Journal {
  private:
   Journal(std::filesystem::path path, int fd, JournalOptions options);
   void append_line(std::string_view type, std::string_view payload_json, uint64_t game_time_ms);
+  // Writes whole lines (made with the sequence numbers from next_sequence_ on) in one write(2).
+  void append_lines(const std::string& lines, uint64_t count);
 
   std::filesystem::path path_;
   int fd_ = -1;

@@ -21,7 +21,7 @@
 //                | 'place' 'ball' X Y
 //                | 'penalise' team player PENALTY            (penalties.hpp names, not none)
 //                | 'unpenalise' team player
-//                | 'formation' team (NAME | N)
+//                | 'formation' team (NAME | N)               (NAME of league/formations.hpp)
 //                | 'net' 'loss' P links | 'net' 'duplicate' P links     (0 <= P <= 1)
 //                | 'net' 'delay' duration ['jitter' duration] links
 //                | 'net' 'partition' robots 'from' robots

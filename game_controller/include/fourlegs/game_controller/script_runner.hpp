@@ -11,18 +11,28 @@
 // - Referee commands (state, kickoff, goal, ball out, place ball, penalise, unpenalise,
 //   formation) run on the Referee; a refused command becomes a FAIL result naming the line.
 // - `net ...`, `kill`, `restart`, `stall` become OutsideAction records for the process or the
-//   launcher to carry out (take_outside_actions).
+//   launcher to carry out (take_outside_actions). The script runs inside the controller and on
+//   the simulator's clock, so once either is dead nothing in the script could restart it:
+//   `kill controller` and `kill sim` must be followed by `restart controller` / `restart sim`
+//   (no time, or `after D`); both lines are done at once and become two actions, the restart
+//   text keeping its `after D` for the launcher to count in wall time; the step ends there. A
+//   kill not followed by its restart is a FAIL and kills nothing.
+// - Every command that is done is reported once by take_done_lines(), with the results it
+//   produced, for the journal; resume() skips the lines a killed controller had already run.
 // - `wait until`, `expect` and `measure` BLOCK the following commands: a wait until its
 //   condition holds (FAIL at its `within` deadline, if any), an expect until its condition
 //   holds (PASS) or its deadline passes (FAIL), a measure for its whole duration. Deadlines and
 //   durations are simulator time from the moment the command started. A failure does not stop
 //   the script: the next command runs.
-// - Conditions that name a quantity the executor cannot observe yet (wireless_down, alive,
-//   missing, state of a robot) FAIL at once with "not observable yet".
+// - Conditions that name a quantity the executor cannot observe yet (wireless_down, missing,
+//   state of a robot) FAIL at once with "not observable yet". `alive of TEAM N` is a team
+//   message from that robot within kTeamMessageFreshMs.
+// - The console is a second runner whose script grows one line at a time (append()).
 
 #include <fourlegs/game_controller/rules.hpp>
 #include <fourlegs/game_controller/script.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -54,16 +64,30 @@ struct ScriptObservation {
 struct OutsideAction {
   enum class Kind : uint8_t { Net, Kill, Restart, Stall };
   Kind kind = Kind::Net;
-  std::string text;  // the command, as script::to_string prints it
+  std::string text;  // the command, as script::to_string prints it; parse_timed_command reads it back
   int line = 0;
+  std::optional<script::ProcessTarget> target;  // Kill and Restart
   friend bool operator==(const OutsideAction&, const OutsideAction&) = default;
 };
 
 const char* outside_action_kind_name(OutsideAction::Kind kind);  // "net", "kill", ...
 
+// A command that is done, and the results it produced: what the journal keeps of a script.
+struct DoneLine {
+  int line = 0;
+  std::vector<std::string> results;
+  friend bool operator==(const DoneLine&, const DoneLine&) = default;
+};
+
 class ScriptRunner {
  public:
   explicit ScriptRunner(script::Script script);
+
+  // Before the first step: these lines already ran in a controller that was killed; they are
+  // skipped, their results count (failed() included) and are not reported again.
+  void resume(const std::vector<DoneLine>& done);
+  // Adds a command at the end (the console); a finished runner runs it at the next step.
+  void append(script::TimedCommand command);
 
   // Runs what is due at this game time (ms of playing time) and simulator time (ms; for
   // `after`, `within` and `measure`). Once finished, does nothing.
@@ -78,6 +102,8 @@ class ScriptRunner {
   // The results added since the last call.
   std::vector<std::string> take_new_results();
   std::vector<OutsideAction> take_outside_actions();
+  // The commands done since the last call, in order.
+  std::vector<DoneLine> take_done_lines();
   // The line of the command being run or waited for; 0 when finished.
   int current_line() const;
 
@@ -89,6 +115,10 @@ class ScriptRunner {
   bool advance(const script::TimedCommand& command, uint64_t sim_time_ms, const ScriptObservation& observation);
   void pass(std::string line);
   void fail(std::string line);
+  void done(int line);
+  void skip_resumed();
+  // kill controller / kill sim: the restart on the next line, or an error.
+  void kill_with_restart(const script::Kill& kill, int line);
 
   script::Script script_;
   size_t index_ = 0;
@@ -103,6 +133,10 @@ class ScriptRunner {
   std::vector<std::string> results_;
   size_t results_taken_ = 0;
   std::vector<OutsideAction> outside_;
+  std::vector<DoneLine> done_;
+  size_t results_at_last_done_ = 0;
+  bool paired_restart_ = false;     // the current kill took the restart on the next line with it
+  std::vector<int> resumed_lines_;  // sorted
 };
 
 }  // namespace fourlegs::game_controller
