@@ -243,7 +243,8 @@ class GameController {
         ++heard_[runtime::agent_name(message.team() == 0 ? "blue" : "red", message.player())];
         if (auto slot = slot_of(message.team(), message.player())) {
           newest_messages_[static_cast<size_t>(*slot)] =
-              HeardMessage{message.role(), message.has_lost_ball(), sim_time_ms_.value_or(0)};
+              HeardMessage{message.role(), message.has_lost_ball(), message.wireless_down(), message.missing_players(),
+                           sim_time_ms_.value_or(0)};
         }
       }
       const uint32_t revision_before = referee_.status().revision;
@@ -375,7 +376,8 @@ class GameController {
       const auto& heard = newest_messages_[slot];
       if (!heard) continue;
       const uint64_t age = *sim_time_ms_ >= heard->arrival_sim_ms ? *sim_time_ms_ - heard->arrival_sim_ms : 0;
-      observation.team_messages[slot] = TeamMessageView{heard->role, heard->has_lost_ball, age};
+      observation.team_messages[slot] =
+          TeamMessageView{heard->role, heard->has_lost_ball, heard->wireless_down, heard->missing_players, age};
     }
     return observation;
   }
@@ -657,6 +659,8 @@ class GameController {
   struct HeardMessage {
     uint8_t role = 0;
     bool has_lost_ball = false;
+    bool wireless_down = false;
+    uint8_t missing_players = 0;
     uint64_t arrival_sim_ms = 0;
   };
   std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot

@@ -67,8 +67,17 @@ const char* state_name(Phase phase) {
 }
 
 // What a quantity is now: unknown (monostate), a truth value, or a script value.
+// A set of robots (the `missing` quantity) is kept sorted by team and player, so == compares sets.
 using Observed = std::variant<std::monostate, bool, double, script::Role, league::Penalty, Phase, script::Half,
-                              league::Team, script::ScoreLine>;
+                              league::Team, script::ScoreLine, std::vector<script::RobotId>>;
+
+std::vector<script::RobotId> sorted_robots(std::vector<script::RobotId> robots) {
+  std::sort(robots.begin(), robots.end(), [](const script::RobotId& a, const script::RobotId& b) {
+    return std::pair(static_cast<int>(a.team), a.player) < std::pair(static_cast<int>(b.team), b.player);
+  });
+  robots.erase(std::unique(robots.begin(), robots.end()), robots.end());
+  return robots;
+}
 
 std::string observed_text(const Observed& value) {
   return std::visit(Overloaded{
@@ -81,15 +90,21 @@ std::string observed_text(const Observed& value) {
                         [](script::Half h) -> std::string { return h == script::Half::First ? "first" : "second"; },
                         [](league::Team t) { return std::string(league::team_name(t)); },
                         [](const script::ScoreLine& s) { return std::to_string(s.blue) + "-" + std::to_string(s.red); },
+                        [](const std::vector<script::RobotId>& robots) -> std::string {
+                          if (robots.empty()) return "none";
+                          std::string text;
+                          for (const auto& robot : robots) {
+                            if (!text.empty()) text += ", ";
+                            text += std::string(league::team_name(robot.team)) + " " + std::to_string(robot.player);
+                          }
+                          return text;
+                        },
                     },
                     value);
 }
 
 // A quantity the executor cannot observe yet, or nullptr.
 const char* unobservable(const script::Quantity& quantity) {
-  if (quantity.name == "wireless_down" || quantity.name == "missing") {
-    return quantity.name.c_str();
-  }
   if (quantity.name == "state" && quantity.player) return "state of a robot";
   return nullptr;
 }
@@ -142,12 +157,20 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
     if (!slot) return {};
     return fresh_message(observation, *slot) != nullptr;
   }
-  if (name == "role" || name == "lost_ball") {
+  if (name == "role" || name == "lost_ball" || name == "wireless_down" || name == "missing") {
     auto slot = slot_of(quantity);
     if (!slot) return {};
     const auto* message = fresh_message(observation, *slot);
     if (!message) return {};
     if (name == "lost_ball") return message->has_lost_ball;
+    if (name == "wireless_down") return message->wireless_down;
+    if (name == "missing") {
+      std::vector<script::RobotId> missing;
+      for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
+        if ((message->missing_players & (1u << (player - 1))) != 0) missing.push_back({*quantity.team, player});
+      }
+      return sorted_robots(std::move(missing));
+    }
     if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
     if (auto role = role_of_code(message->role)) return *role;
     return {};
@@ -190,7 +213,7 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
 Observed expected_of(const script::Value& value) {
   return std::visit(Overloaded{
                         [](std::monostate) -> Observed { return {}; },
-                        [](const std::vector<script::RobotId>&) -> Observed { return {}; },
+                        [](const std::vector<script::RobotId>& robots) -> Observed { return sorted_robots(robots); },
                         [](const auto& v) -> Observed { return v; },
                     },
                     value);

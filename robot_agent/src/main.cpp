@@ -1,15 +1,23 @@
-// robot_agent: one robot. For now a shell: it answers every sensor frame with a stand-still
-// command and shares a team message every 5 frames (reference-facts: the 2005 rate). The
-// onboard stack (perception, localisation, behaviour, actuation) fills it in (issues 5-7).
+// robot_agent: one robot. A thin shell around the onboard stack (stack/robot_stack.hpp): each
+// sensor frame goes through vision, world model, behaviour and actuation, and its answer goes
+// back as the frame's command; every 5 frames (reference-facts: the 2005 rate) it shares its
+// team message, never while penalised.
 
+#include "messages.hpp"
+
+#include <fourlegs/actuation/actuator_command_idl.hpp>
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/probe/probe.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
+#include <fourlegs/stack/robot_stack.hpp>
 
 #include <spdlog/spdlog.h>
 
+#include <iostream>
 #include <map>
+#include <string_view>
 
 namespace {
 
@@ -22,8 +30,10 @@ constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 
 class RobotAgent {
  public:
-  RobotAgent(const runtime::MatchConfig& config, league::Team team, int player, const std::string& status_file)
+  RobotAgent(const runtime::MatchConfig& config, league::Team team, int player, const std::string& status_file,
+             const std::string& colour_table_path)
       : config_(config),
+        team_enum_(team),
         team_(static_cast<uint8_t>(team)),
         player_(static_cast<uint8_t>(player)),
         name_(runtime::agent_name(std::string(league::team_name(team)), player)),
@@ -35,7 +45,8 @@ class RobotAgent {
         game_state_(participant_),
         team_inbox_(participant_, {.team = team_}),
         team_outbox_(participant_, {.team = team_}),
-        faults_(participant_) {
+        faults_(participant_),
+        stack_(team, player, behaviour_of(config, team), perception::ColourTable::load(colour_table_path)) {
     runtime::watch_peers(participant_, status_dirty_);
   }
 
@@ -58,26 +69,45 @@ class RobotAgent {
     return h;
   }
 
+  static player::BehaviourKind behaviour_of(const runtime::MatchConfig& config, league::Team team) {
+    for (const auto& entry : config.teams) {
+      if (entry.colour == league::team_name(team)) {
+        return player::behaviour_from_name(entry.behaviour).value_or(player::BehaviourKind::Thesis);
+      }
+    }
+    return player::BehaviourKind::Thesis;
+  }
+
   void on_frame(const SensorFrame& frame) {
     ++frames_;
     last_frame_ = frame.header().frame();
+    drain_inboxes();
+    stack::StackInput input;
+    input.frame = last_frame_;
+    input.image_yuyv = std::span<const std::uint8_t>(frame.image_yuv422().data(), frame.image_yuv422().size());
+    input.image_width = frame.image_width();
+    input.image_height = frame.image_height();
+    input.body = agent::body_sensors_from(frame);
+    input.new_reports = std::move(pending_reports_);
+    pending_reports_.clear();
+    input.game = game_info_;
+    const stack::StackOutput output = stack_.step(input);
+
     ActuatorCommand command;
+    actuation::fill_actuator_command(output.command, command);
     command.team(team_);
     command.player(player_);
     command.header(header(last_frame_));
     command.answers_frame(last_frame_);
-    command.walk().cmd_type("ssd");  // thesis 3.2.3 default: stand still
     commands_.write(command);
-    if (last_frame_ % kTeamMessageEveryFrames == 0) send_team_message();
+    if (last_frame_ % kTeamMessageEveryFrames == 0 && !output.share.penalised) send_team_message(output.share);
   }
 
-  void send_team_message() {
-    TeamMessage message;
+  void send_team_message(const player::TeamShare& share) {
+    TeamMessage message = agent::team_message_from(share);
     message.team(team_);
     message.player(player_);
     message.header(header(last_frame_));
-    message.time_to_reach_ball_ms(32767);  // placeholder: no ball seen yet
-    message.has_lost_ball(true);
     team_outbox_.write(message);
   }
 
@@ -85,10 +115,13 @@ class RobotAgent {
     for (const auto& state : game_state_.take_all()) {
       ++game_states_;
       last_game_state_ = static_cast<int>(state.state());
+      game_info_ = agent::game_info_from(state, team_enum_, player_, last_frame_);
     }
     for (const auto& message : team_inbox_.take_all()) {
-      if (message.player() == player_) continue;  // our own message, looped back
+      auto report = agent::teammate_report_from(message, team_enum_, player_, last_frame_);
+      if (!report) continue;  // our own message, looped back
       ++teammates_heard_[std::to_string(message.player())];
+      pending_reports_.push_back(*report);
     }
     faults_received_ += faults_.take_all().size();
   }
@@ -118,10 +151,23 @@ class RobotAgent {
                           {"peers_missing", participant_.missing_peers(expected_peers_)},
                           {"peers_lost", participant_.lost_peers()},
                           {"memory", runtime::memory_usage()},
+                          {"world_model", world_model_status()},
                       });
   }
 
+  nlohmann::json world_model_status() const {
+    const auto& model = stack_.world_model();
+    return {{"pose", {model.self.pose.x_cm, model.self.pose.y_cm, model.self.pose.heading_deg}},
+            {"position_variance_cm2", model.self.position_variance_cm2},
+            {"ball_visible", model.ball.visible},
+            {"ball_lost_frames", model.ball.lost_frames},
+            {"ball", {model.ball.global.x_cm, model.ball.global.y_cm}},
+            {"role", league::role_name(stack_.player().role())},
+            {"images_dropped", stack_.vision().dropped_images()}};
+  }
+
   runtime::MatchConfig config_;
+  league::Team team_enum_;
   uint8_t team_;
   uint8_t player_;
   std::string name_;
@@ -143,21 +189,28 @@ class RobotAgent {
   std::map<std::string, uint64_t> teammates_heard_;
   uint64_t faults_received_ = 0;
   Clock::time_point last_status_;
+  stack::RobotStack stack_;
+  localisation::GameInfo game_info_;
+  std::vector<localisation::TeammateReport> pending_reports_;
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `robot_agent probe`: the behaviour probe of DESIGN.md (docs/probe.md), no DDS.
+  if (argc >= 2 && std::string_view(argv[1]) == "probe") return probe::run_probe(std::cin, std::cout, std::cerr);
   CLI::App app{"robot_agent: one fourlegs robot with its full onboard stack"};
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
   std::string team_text;
   int player = 0;
+  std::string colour_table = perception::default_colour_table_path().string();
+  app.add_option("--colour-table", colour_table, "the colour calibration (docs/perception.md)");
   app.add_option("--team", team_text, "blue or red")->required()->check(CLI::IsMember({"blue", "red"}));
   app.add_option("--player", player, "player number 1-4 (1 is the goalie)")->required()->check(CLI::Range(1, 4));
   return runtime::run_shell(
       app, options, argc, argv, [&] { return runtime::agent_name(team_text, player); },
       [&](const runtime::MatchConfig& config) {
-        RobotAgent(config, *league::parse_team(team_text), player, options.status_file).run();
+        RobotAgent(config, *league::parse_team(team_text), player, options.status_file, colour_table).run();
       });
 }

@@ -40,9 +40,10 @@ struct Harness {
     referee.take_decisions();
   }
 
-  void message(league::Team team, int player, RoleCode role, bool lost_ball = false, uint64_t age_ms = 0) {
+  void message(league::Team team, int player, RoleCode role, bool lost_ball = false, uint64_t age_ms = 0,
+               bool wireless_down = false, uint8_t missing_players = 0) {
     observation.team_messages[static_cast<size_t>(team) * 4 + static_cast<size_t>(player) - 1] =
-        TeamMessageView{static_cast<uint8_t>(role), lost_ball, age_ms};
+        TeamMessageView{static_cast<uint8_t>(role), lost_ball, wireless_down, missing_players, age_ms};
   }
 
   Referee referee{manual_config()};
@@ -391,14 +392,34 @@ TEST(ScriptRunner, MeasureComputesTheFraction) {
 }
 
 TEST(ScriptRunner, UnobservableQuantitiesFail) {
-  Harness h("expect \"down\" wireless_down of blue 2 within 2s\nwait until missing of red 1 is none\nready\n");
+  Harness h("expect \"heard\" state of blue 2 is playing within 2s\nready\n");
   h.step(0, 0);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_TRUE(h.runner.failed());
-  ASSERT_EQ(h.runner.results().size(), 2u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: wireless_down of blue 2 not observable yet");
-  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: missing of red 1 not observable yet");
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: state of blue 2 not observable yet");
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+}
+
+TEST(ScriptRunner, WirelessDownAndMissingAreWhatTheRobotAnnounces) {
+  Harness h(
+      "expect \"down\" wireless_down of blue 2 within 2s\n"
+      "expect \"misses 3\" missing of blue 2 is blue 3 within 2s\n"
+      "expect \"back\" not wireless_down of blue 2 and missing of blue 2 is none within 2s\n");
+  h.message(league::Team::Blue, 2, RoleCode::Attacker, false, 0, false, 0);
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.results().empty());
+  h.message(league::Team::Blue, 2, RoleCode::Attacker, false, 0, true, 0b0100);  // player 3's bit
+  h.step(100, 100);
+  h.step(200, 200);
+  ASSERT_GE(h.runner.results().size(), 2u);
+  EXPECT_EQ(h.runner.results()[0].rfind("PASS", 0), 0u) << h.runner.results()[0];
+  EXPECT_EQ(h.runner.results()[1].rfind("PASS", 0), 0u) << h.runner.results()[1];
+  h.message(league::Team::Blue, 2, RoleCode::Supporter, false, 0, false, 0);
+  h.step(300, 300);
+  ASSERT_EQ(h.runner.results().size(), 3u);
+  EXPECT_EQ(h.runner.results()[2].rfind("PASS", 0), 0u) << h.runner.results()[2];
+  EXPECT_FALSE(h.runner.failed());
 }
 
 TEST(ScriptRunner, TakeNewResultsHandsOutEachOnce) {

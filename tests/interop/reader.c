@@ -284,8 +284,8 @@ static bool check_team_message(const fourlegs_TeamMessage *message, bool expect_
                   (unsigned)message->player);
     }
     const fourlegs_Pose2D *pose = &message->self.pose;
-    if (!(pose->x_cm > -CARPET_MARGIN_CM && pose->x_cm < FIELD_WIDTH_CM + CARPET_MARGIN_CM &&
-          pose->y_cm > -CARPET_MARGIN_CM && pose->y_cm < FIELD_LENGTH_CM + CARPET_MARGIN_CM)) {
+    if (!(pose->x_cm >= -CARPET_MARGIN_CM && pose->x_cm <= FIELD_WIDTH_CM + CARPET_MARGIN_CM &&
+          pose->y_cm >= -CARPET_MARGIN_CM && pose->y_cm <= FIELD_LENGTH_CM + CARPET_MARGIN_CM)) {
       return fail(why, why_size, "self pose (%g, %g) is off the carpet", (double)pose->x_cm, (double)pose->y_cm);
     }
     if (message->time_to_reach_ball_ms < -TIME_TO_REACH_BALL_CLIP_MS) {

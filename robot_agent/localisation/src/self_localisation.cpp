@@ -472,6 +472,12 @@ void SelfLocalisation::update(const perception::Percepts& percepts, std::uint64_
 }
 
 void SelfLocalisation::normalise_merge_prune() {
+  // A robot is always on the carpet: a correction that carries a hypothesis beyond it (a far
+  // landmark seen at a wrong distance) is pulled back to its edge.
+  for (PoseHypothesis& hypothesis : hypotheses_) {
+    hypothesis.mean.x() = std::clamp(hypothesis.mean.x(), league::kCarpetRect.min_x_cm, league::kCarpetRect.max_x_cm);
+    hypothesis.mean.y() = std::clamp(hypothesis.mean.y(), league::kCarpetRect.min_y_cm, league::kCarpetRect.max_y_cm);
+  }
   double total = 0.0;
   for (const PoseHypothesis& hypothesis : hypotheses_) total += hypothesis.weight;
   if (!(total > 0.0) || !std::isfinite(total)) {

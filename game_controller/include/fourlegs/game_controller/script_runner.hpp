@@ -24,9 +24,10 @@
 //   holds (PASS) or its deadline passes (FAIL), a measure for its whole duration. Deadlines and
 //   durations are simulator time from the moment the command started. A failure does not stop
 //   the script: the next command runs.
-// - Conditions that name a quantity the executor cannot observe yet (wireless_down, missing,
-//   state of a robot) FAIL at once with "not observable yet". `alive of TEAM N` is a team
-//   message from that robot within kTeamMessageFreshMs.
+// - Conditions that name a quantity the executor cannot observe yet (state of a robot) FAIL
+//   at once with "not observable yet". `alive of TEAM N` is a team message from that robot
+//   within kTeamMessageFreshMs; `wireless_down` and `missing` are what its newest fresh team
+//   message says.
 // - The console is a second runner whose script grows one line at a time (append()).
 
 #include <fourlegs/game_controller/rules.hpp>
@@ -39,10 +40,12 @@
 #include <string>
 #include <vector>
 
+#include <fourlegs/league/roles.hpp>
+
 namespace fourlegs::game_controller {
 
-// The role codes a robot announces in its team messages.
-enum class RoleCode : uint8_t { None = 0, Attacker = 1, Supporter = 2, Striker = 3, Defender = 4, Goalie = 5 };
+// The role codes a robot announces in its team messages: the league's table.
+using RoleCode = league::Role;
 
 // A team message older than this counts as unknown: comparisons on it are false.
 inline constexpr uint64_t kTeamMessageFreshMs = 1500;
@@ -51,7 +54,9 @@ inline constexpr uint64_t kTeamMessageFreshMs = 1500;
 struct TeamMessageView {
   uint8_t role = 0;  // RoleCode
   bool has_lost_ball = false;
-  uint64_t age_ms = 0;  // how long ago it arrived
+  bool wireless_down = false;   // it took its fixed wireless-down role (thesis 7.5)
+  uint8_t missing_players = 0;  // bit p-1: it counts teammate p as missing
+  uint64_t age_ms = 0;          // how long ago it arrived
 };
 
 struct ScriptObservation {
