@@ -1,2 +1,4 @@
 # The script executor: runs a parsed script on the referee (script_runner.hpp). Pure logic.
 target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/script_runner.cpp)
+# The network faults in force, published on net/faults (docs/faults.md).
+target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/net_plan.cpp)

@@ -10,8 +10,8 @@
 // The commands it cannot carry out itself are announced for the launcher, whose text is the
 // command in script syntax (parse_timed_command reads it back): kill and restart as
 // EVENT_ROBOT_KILL / EVENT_ROBOT_RESTART (team and player set for a robot, team 255 for the
-// controller and the simulator), `stall sim D` as EVENT_SCRIPT. Net faults are announced as
-// EVENT_SCRIPT "net: ..." until the fault layer exists.
+// controller and the simulator), `stall sim D` as EVENT_SCRIPT. Net faults change the plan in
+// force (net_plan.hpp), published on net/faults, and are announced as EVENT_SCRIPT "net: ...".
 //
 // The console (--console, or stdin is a terminal): one command per line on stdin, parsed with
 // parse_command and run at once by a second ScriptRunner, the same executor as the script. A
@@ -21,6 +21,7 @@
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/bridge.hpp>
+#include <fourlegs/game_controller/net_plan.hpp>
 #include <fourlegs/game_controller/script_runner.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
@@ -41,6 +42,8 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 namespace {
 
@@ -426,8 +429,8 @@ class GameController {
     }
   }
 
-  // Kill, restart and stall go to the launcher; net faults are announced until the fault layer
-  // exists. Returns whether there was anything.
+  // Kill, restart and stall go to the launcher; net faults go out on net/faults. Returns
+  // whether there was anything.
   bool carry_out(const std::vector<OutsideAction>& actions, const char* source) {
     for (const auto& action : actions) {
       spdlog::info("{} line {}: {} (for the launcher)", source, action.line, action.text);
@@ -440,10 +443,44 @@ class GameController {
       } else if (action.kind == OutsideAction::Kind::Stall) {
         announce_script(action.text);
       } else {
-        announce_script(std::string(outside_action_kind_name(action.kind)) + ": " + action.text);
+        apply_net(action);
       }
     }
     return !actions.empty();
+  }
+
+  // A `net` command: the plan in force changes and goes out on net/faults, where every
+  // participant of a match with match.fault_injection applies it beneath DDS.
+  void apply_net(const OutsideAction& action) {
+    const auto parsed = script::parse_command(action.text);
+    const auto* command = std::get_if<script::Command>(&parsed);
+    std::optional<std::string> error;
+    bool is_net = true;
+    if (command) {
+      error = std::visit(
+          [&](const auto& c) -> std::optional<std::string> {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_same_v<T, script::NetLoss> || std::is_same_v<T, script::NetDuplicate> ||
+                          std::is_same_v<T, script::NetDelay> || std::is_same_v<T, script::NetPartition> ||
+                          std::is_same_v<T, script::NetHeal>) {
+              return net_plan_.apply(c);
+            } else {
+              is_net = false;
+              return std::nullopt;
+            }
+          },
+          *command);
+    }
+    if (!command || !is_net) error = "not a net command";
+    if (error) {
+      ++net_errors_;
+      spdlog::error("line {}: {}: {}", action.line, action.text, *error);
+      announce_script("FAIL net line " + std::to_string(action.line) + ": " + *error);
+      return;
+    }
+    faults_writer_.write(net_plan_.message());
+    spdlog::info("net/faults revision {}: {} link rules", net_plan_.revision(), net_plan_.links().size());
+    announce_script("net: " + action.text);
   }
 
   void announce_process(const OutsideAction& action) {
@@ -615,6 +652,9 @@ class GameController {
         {"peers_missing", participant_.missing_peers(expected_peers_)},
         {"peers_lost", participant_.lost_peers()},
         {"memory", runtime::memory_usage()},
+        {"faults", runtime::fault_status(participant_)},
+        {"net_faults",
+         {{"revision", net_plan_.revision()}, {"links", net_plan_.links().size()}, {"errors", net_errors_}}},
         {"team_messages_heard", heard_},
         {"team_messages_rejected", team_messages_.counters().rejected.load()},
     };
@@ -648,6 +688,8 @@ class GameController {
   comms::Reader<WorldState> world_;
   comms::Reader<TeamMessage> team_messages_;  // monitoring only, both partitions
   comms::Writer<NetFaults> faults_writer_;
+  NetPlan net_plan_{first_revision_from_clock(), config_.seed};
+  uint64_t net_errors_ = 0;
   comms::Writer<SimControl> control_writer_;
   bool resumed_ = false;
   std::string journal_damage_;

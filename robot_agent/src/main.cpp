@@ -151,6 +151,7 @@ class RobotAgent {
                           {"peers_missing", participant_.missing_peers(expected_peers_)},
                           {"peers_lost", participant_.lost_peers()},
                           {"memory", runtime::memory_usage()},
+                          {"faults", runtime::fault_status(participant_)},
                           {"world_model", world_model_status()},
                       });
   }

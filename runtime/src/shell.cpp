@@ -66,8 +66,8 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .fault_injection = config.fault_injection};
 }
 
-int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv,
-              const std::function<std::string()>& identity, const std::function<void(const MatchConfig&)>& body) {
+int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const std::function<std::string()>& identity,
+              const std::function<void(const MatchConfig&)>& body) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -103,6 +103,22 @@ void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirt
     spdlog::warn("lost peer {}", peer);
     status_dirty = true;
   });
+}
+
+nlohmann::json fault_status(const comms::Participant& participant) {
+  if (!participant.fault_injection()) return {{"enabled", false}};
+  const comms::FaultCounters c = participant.fault_counters();
+  return {{"enabled", true},
+          {"revision", c.revision},
+          {"received", c.received},
+          {"passed", c.passed},
+          {"dropped_loss", c.dropped_loss},
+          {"dropped_partition", c.dropped_partition},
+          {"duplicated", c.duplicated},
+          {"delayed", c.delayed},
+          {"delay_queue_overflow", c.delay_queue_overflow},
+          {"unknown_sender", c.unknown_sender},
+          {"ignored_revisions", c.ignored_revisions}};
 }
 
 nlohmann::json memory_usage() {

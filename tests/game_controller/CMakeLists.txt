@@ -12,3 +12,8 @@ add_executable(script_runner_test script_runner_test.cpp)
 target_link_libraries(script_runner_test PRIVATE fourlegs_game_controller GTest::gtest_main)
 target_compile_options(script_runner_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(script_runner_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+
+add_executable(net_plan_test net_plan_test.cpp)
+target_link_libraries(net_plan_test PRIVATE fourlegs_game_controller GTest::gtest_main)
+target_compile_options(net_plan_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(net_plan_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)

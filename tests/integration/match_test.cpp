@@ -604,6 +604,37 @@ TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 
+// Network faults from a script go out on net/faults and act beneath DDS (docs/faults.md): a
+// robot partitioned from its team stops hearing its teammates and they stop hearing it, as the
+// `missing` each announces shows; after `net heal` they hear each other again.
+TEST(ScriptedMatch, APartitionedRobotIsMissedByItsTeamUntilHealed) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "match: {fault_injection: true}\n"
+                                   "teams: {blue: {robots: 4}}\n"
+                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script =
+      write_script(temp.path(),
+                   "expect \"all heard\" missing of blue 3 is none and missing of blue 2 is none within 10s\n"
+                   "net partition blue 2 from blue\n"
+                   "expect \"blue 3 misses blue 2\" missing of blue 3 is blue 2 within 5s\n"
+                   "expect \"blue 2 misses its team\" missing of blue 2 is blue 1 3 4 within 5s\n"
+                   "net heal\n"
+                   "expect \"healed\" missing of blue 3 is none and missing of blue 2 is none within 10s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
+  EXPECT_EQ(results["script"]["results"].size(), 4u) << results["script"].dump();
+  const json& faults = results["processes"]["robot_agent/blue/3"]["status"]["faults"];
+  EXPECT_EQ(faults["enabled"], true) << faults.dump();
+  EXPECT_GT(faults["dropped_partition"].get<int>(), 0) << faults.dump();
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
 // Item 6: the simulator is the clock; the launcher restarts it and the game goes on (the
 // controller keeps its game time across the new simulator's clock starting at 0).
 TEST(ScriptedMatch, AKilledSimulatorIsRestartedAndTheGameGoesOn) {

@@ -291,6 +291,7 @@ class WorldSim {
                                    {"peers_missing", participant_.missing_peers(expected_peers_)},
                                    {"peers_lost", participant_.lost_peers()},
                                    {"memory", runtime::memory_usage()},
+                                   {"faults", runtime::fault_status(participant_)},
                                    {"frozen_events", frozen_events_},
                                    {"frozen_now", barrier_.frozen_count()},
                                    {"sensors", {{"sent", sensors_sent}}},

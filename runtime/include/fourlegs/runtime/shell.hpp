@@ -48,8 +48,8 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
 // a message naming the problem), installs the SIGINT/SIGTERM handlers, ties the process to
 // its parent, logs with `identity()` and runs `body`. An exception from `body` is logged and
 // gives exit code 1; a clean return gives 0.
-int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv,
-              const std::function<std::string()>& identity, const std::function<void(const MatchConfig&)>& body);
+int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const std::function<std::string()>& identity,
+              const std::function<void(const MatchConfig&)>& body);
 
 // Logs lost peers and marks the process's status for rewriting on every discovery change.
 void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty);
@@ -57,6 +57,9 @@ void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirt
 // Resident memory of this process (VmRSS and its peak VmHWM from /proc/self/status), in kB,
 // as a JSON object for status files.
 nlohmann::json memory_usage();
+// What the participant's fault layer did (docs/faults.md), for status files; {"enabled":
+// false} when the match runs without fault injection.
+nlohmann::json fault_status(const comms::Participant& participant);
 
 // Written atomically (temp file + rename), so the launcher never reads half a file.
 void write_status_file(const std::string& path, const nlohmann::json& status);
