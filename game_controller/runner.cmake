@@ -2,3 +2,5 @@
 target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/script_runner.cpp)
 # The network faults in force, published on net/faults (docs/faults.md).
 target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/net_plan.cpp)
+# What the controller measures of the teams' play (issue 7's evaluation).
+target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/team_statistics.cpp)

@@ -23,6 +23,7 @@
 #include <fourlegs/game_controller/bridge.hpp>
 #include <fourlegs/game_controller/net_plan.hpp>
 #include <fourlegs/game_controller/script_runner.hpp>
+#include <fourlegs/game_controller/team_statistics.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
@@ -253,10 +254,15 @@ class GameController {
       const uint32_t revision_before = referee_.status().revision;
       const uint32_t secs_before = referee_.status().secs_remaining;
       if (auto world = take_world()) {
+        const std::optional<uint64_t> previous_sim_ms = sim_time_ms_;
         sim_time_ms_ = monotonic_sim_time(world->sim_time_ms());
         WorldView view = to_world_view(*world);
         view.sim_time_ms = *sim_time_ms_;
+        const Phase phase_before = referee_.status().phase;
         for (const auto& decision : referee_.update(view)) announce(decision);
+        if (previous_sim_ms && *sim_time_ms_ > *previous_sim_ms) {
+          team_statistics_.add_play(observe(), phase_before, *sim_time_ms_ - *previous_sim_ms);
+        }
         send_sim_requests();
       }
       read_console();
@@ -562,6 +568,7 @@ class GameController {
   }
 
   void announce(const Decision& decision) {
+    team_statistics_.add_decision(decision);
     spdlog::info("{}", decision.reason);
     GameEvent event;
     event.header(header());
@@ -653,6 +660,7 @@ class GameController {
         {"peers_lost", participant_.lost_peers()},
         {"memory", runtime::memory_usage()},
         {"faults", runtime::fault_status(participant_)},
+        {"team_statistics", team_statistics_.to_json()},
         {"net_faults",
          {{"revision", net_plan_.revision()}, {"links", net_plan_.links().size()}, {"errors", net_errors_}}},
         {"team_messages_heard", heard_},
@@ -689,6 +697,7 @@ class GameController {
   comms::Reader<TeamMessage> team_messages_;  // monitoring only, both partitions
   comms::Writer<NetFaults> faults_writer_;
   NetPlan net_plan_{first_revision_from_clock(), config_.seed};
+  TeamStatistics team_statistics_;
   uint64_t net_errors_ = 0;
   comms::Writer<SimControl> control_writer_;
   bool resumed_ = false;

@@ -164,7 +164,9 @@ class RobotAgent {
             {"ball_lost_frames", model.ball.lost_frames},
             {"ball", {model.ball.global.x_cm, model.ball.global.y_cm}},
             {"role", league::role_name(stack_.player().role())},
-            {"images_dropped", stack_.vision().dropped_images()}};
+            {"images_dropped", stack_.vision().dropped_images()},
+            {"activity", stack_.player().activity()},
+            {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}}};
   }
 
   runtime::MatchConfig config_;

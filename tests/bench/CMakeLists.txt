@@ -20,3 +20,9 @@ if(TARGET fourlegs_accuracy_harness)
   target_link_libraries(perception_accuracy_bench PRIVATE fourlegs_accuracy_harness CLI11::CLI11)
   target_compile_options(perception_accuracy_bench PRIVATE ${FOURLEGS_WARNINGS})
 endif()
+
+# Issue 7's evaluation: seeded full matches through the launcher.
+add_executable(evaluation_bench evaluation_bench.cpp)
+target_link_libraries(evaluation_bench PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(evaluation_bench PRIVATE ${FOURLEGS_WARNINGS})
+add_dependencies(evaluation_bench fourlegs)

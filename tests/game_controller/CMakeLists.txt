@@ -17,3 +17,8 @@ add_executable(net_plan_test net_plan_test.cpp)
 target_link_libraries(net_plan_test PRIVATE fourlegs_game_controller GTest::gtest_main)
 target_compile_options(net_plan_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(net_plan_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+
+add_executable(team_statistics_test team_statistics_test.cpp)
+target_link_libraries(team_statistics_test PRIVATE fourlegs_game_controller GTest::gtest_main)
+target_compile_options(team_statistics_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(team_statistics_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)

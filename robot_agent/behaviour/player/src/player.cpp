@@ -121,6 +121,10 @@ struct Player::State {
   Role role = Role::None;
   int role_counter = 0;  // frames in the current role
   std::string activity;
+  std::uint64_t grab_attempts = 0;
+  std::uint64_t grabs = 0;
+  int last_grabbing_counter = 0;
+  bool last_grabbed = false;
   bool wireless_down = false;
   std::array<bool, 4> missing{};
   formation::TimeToReachBall time_to_reach_ball;
@@ -601,7 +605,18 @@ Player::~Player() = default;
 Player::Player(Player&&) noexcept = default;
 Player& Player::operator=(Player&&) noexcept = default;
 
-void Player::step(const WorldModel& model, actuation::Actuator& actuator) { state_->step(model, actuator); }
+void Player::step(const WorldModel& model, actuation::Actuator& actuator) {
+  state_->step(model, actuator);
+  State& s = *state_;
+  const int counter = s.grabber.grabbing_counter();
+  if (counter > 0 && s.last_grabbing_counter == 0) ++s.grab_attempts;
+  if (s.grabber.is_grabbed() && !s.last_grabbed) ++s.grabs;
+  s.last_grabbing_counter = counter;
+  s.last_grabbed = s.grabber.is_grabbed();
+}
+
+std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
+std::uint64_t Player::grabs() const { return state_->grabs; }
 
 league::Role Player::role() const { return state_->role; }
 

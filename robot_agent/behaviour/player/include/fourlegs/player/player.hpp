@@ -72,6 +72,10 @@ class Player {
   // What the robot did this frame, for status files and debugging: e.g. "attacker:
   // GRAB_DRIBBLE_TARGET_GOAL (Algorithm 5.9 line 13): grab".
   const std::string& activity() const;
+  // Grab motions started (Algorithm 3.2's counter leaving 0) and grabs completed, for the
+  // evaluation's grab success rate.
+  std::uint64_t grab_attempts() const;
+  std::uint64_t grabs() const;
   BehaviourKind behaviour() const { return behaviour_; }
 
  private:

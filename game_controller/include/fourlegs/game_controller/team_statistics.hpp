@@ -1,0 +1,40 @@
+#pragma once
+// What the controller measures of the teams' play (issue 7's evaluation), from the team
+// messages it monitors and its own decisions: for each team the playing time with no, exactly
+// one and two or more robots announcing the attacker role, and the penalties called per code.
+// Written into the controller's status file, and so into results.json.
+
+#include <fourlegs/game_controller/phase.hpp>
+#include <fourlegs/game_controller/rules.hpp>
+#include <fourlegs/game_controller/script_runner.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+
+namespace fourlegs::game_controller {
+
+class TeamStatistics {
+ public:
+  // `dt_ms` of playing time passed with the team messages of `observation` (fresh ones count;
+  // penalised robots do not announce). Nothing is counted outside PLAYING.
+  void add_play(const ScriptObservation& observation, Phase phase, std::uint64_t dt_ms);
+  void add_decision(const Decision& decision);
+
+  // Per team ("blue", "red"): attackers_ms {zero, one, two_or_more}, exactly_one_fraction,
+  // penalties {name: count}; and the playing time measured.
+  nlohmann::json to_json() const;
+
+  std::uint64_t playing_ms() const { return playing_ms_; }
+  std::uint64_t attackers_ms(int team, int bucket) const {
+    return attackers_ms_[static_cast<std::size_t>(team)][static_cast<std::size_t>(bucket)];
+  }
+
+ private:
+  std::uint64_t playing_ms_ = 0;
+  std::array<std::array<std::uint64_t, 3>, 2> attackers_ms_{};  // [team][0 / 1 / 2+]
+  std::array<std::array<std::uint32_t, 10>, 2> penalties_{};    // [team][penalty code]
+};
+
+}  // namespace fourlegs::game_controller

@@ -1,0 +1,139 @@
+// evaluation_bench: issue 7's evaluation. Plays N seeded full matches through the launcher
+// (every robot, the controller and the simulator separate processes, lockstep), the thesis's
+// team (blue) against the baseline (red), and prints per match and in total: the score, the
+// fraction of playing time with exactly one blue attacker (and with none or two or more), the
+// ball-holding penalties, the grab success rate, the speed against real time and the agents'
+// peak resident memory.
+//
+//   build/bin/evaluation_bench [matches=10] [half_secs=600]
+//
+// Targets (issue 7): the thesis's team wins at least 8 of 10; exactly one attacker at least
+// 90 % of playing time; no ball-holding penalties; at least 5 times faster than real time;
+// every agent under 100 MB resident. Each target is printed PASS or FAIL; exit 1 on a FAIL.
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Totals {
+  int wins = 0;
+  int draws = 0;
+  int losses = 0;
+  int goals_for = 0;
+  int goals_against = 0;
+  double playing_ms = 0;
+  double one_attacker_ms = 0;
+  double zero_attackers_ms = 0;
+  double two_plus_attackers_ms = 0;
+  int ball_holding = 0;
+  double grab_attempts = 0;
+  double grabs = 0;
+  double game_s = 0;
+  double wall_s = 0;
+  double agent_peak_mb = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int matches = argc > 1 ? std::atoi(argv[1]) : 10;
+  const int half_secs = argc > 2 ? std::atoi(argv[2]) : 600;
+  if (matches < 1 || half_secs < 1) {
+    std::cerr << "usage: evaluation_bench [matches >= 1] [half_secs >= 1]\n";
+    return 2;
+  }
+  const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
+  const fs::path work = fs::temp_directory_path() / ("fourlegs-evaluation-" + std::to_string(getpid()));
+  fs::create_directories(work);
+
+  Totals total;
+  std::printf("%-5s %7s %10s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.", "2+ att.",
+              "holding", "grabs", "speed", "wall s", "agent MB");
+  for (int i = 0; i < matches; ++i) {
+    const int seed = i + 1;
+    const fs::path run = work / ("run" + std::to_string(seed));
+    const std::string command = (bin / "fourlegs").string() + " match --half-secs " + std::to_string(half_secs) +
+                                " --halves 2 --no-video --seed " + std::to_string(seed) + " --run-dir " + run.string() +
+                                " > " + (work / "out.txt").string() + " 2>&1";
+    if (std::system(command.c_str()) != 0) {
+      std::cerr << "match " << seed << " failed; see " << run << "\n";
+      return 1;
+    }
+    std::ifstream in(run / "results.json");
+    const auto results = nlohmann::json::parse(in);
+    const int blue = results["final_state"]["score"]["blue"].get<int>();
+    const int red = results["final_state"]["score"]["red"].get<int>();
+    total.goals_for += blue;
+    total.goals_against += red;
+    (blue > red ? total.wins : blue == red ? total.draws : total.losses) += 1;
+    const auto& stats = results["processes"]["game_controller"]["status"]["team_statistics"];
+    const double playing_ms = stats["playing_ms"].get<double>();
+    const auto& blue_ms = stats["blue"]["attackers_ms"];
+    total.playing_ms += playing_ms;
+    total.one_attacker_ms += blue_ms["one"].get<double>();
+    total.zero_attackers_ms += blue_ms["zero"].get<double>();
+    total.two_plus_attackers_ms += blue_ms["two_or_more"].get<double>();
+    const int holding = stats["blue"]["penalties"].value("ball_holding", 0);
+    total.ball_holding += holding;
+    double attempts = 0;
+    double grabs = 0;
+    double peak_mb = 0;
+    for (const auto& [name, process] : results["processes"].items()) {
+      if (name.rfind("robot_agent/", 0) != 0) continue;
+      peak_mb = std::max(peak_mb, process["status"]["memory"]["peak_rss_kb"].get<double>() / 1024.0);
+      if (name.rfind("robot_agent/blue/", 0) != 0) continue;
+      const auto& g = process["status"]["world_model"]["grabs"];
+      attempts += g["attempts"].get<double>();
+      grabs += g["successes"].get<double>();
+    }
+    total.grab_attempts += attempts;
+    total.grabs += grabs;
+    total.agent_peak_mb = std::max(total.agent_peak_mb, peak_mb);
+    const double game_s = 2.0 * half_secs;
+    const double wall_s = results["wall_s"].get<double>();
+    total.game_s += game_s;
+    total.wall_s += wall_s;
+    auto fraction = [&](double ms) { return playing_ms > 0 ? 100.0 * ms / playing_ms : 0.0; };
+    std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %4.0f/%-4.0f %9.1fx %9.1f %9.1f\n", seed, blue, red,
+                fraction(blue_ms["one"].get<double>()), fraction(blue_ms["zero"].get<double>()),
+                fraction(blue_ms["two_or_more"].get<double>()), holding, grabs, attempts, game_s / wall_s, wall_s,
+                peak_mb);
+  }
+  fs::remove_all(work);
+
+  const double one_fraction = total.playing_ms > 0 ? total.one_attacker_ms / total.playing_ms : 0.0;
+  const double speed = total.wall_s > 0 ? total.game_s / total.wall_s : 0.0;
+  std::printf("\n%d matches of 2 x %d s: blue (thesis) won %d, drew %d, lost %d; goals %d for, %d against\n", matches,
+              half_secs, total.wins, total.draws, total.losses, total.goals_for, total.goals_against);
+  std::printf("blue attackers: exactly one %.1f %%, none %.1f %%, two or more %.1f %% of playing time\n",
+              100.0 * one_fraction, 100.0 * total.zero_attackers_ms / std::max(1.0, total.playing_ms),
+              100.0 * total.two_plus_attackers_ms / std::max(1.0, total.playing_ms));
+  std::printf("grab success: %.0f of %.0f grab motions (%.1f %%); ball-holding penalties: %d\n", total.grabs,
+              total.grab_attempts, total.grab_attempts > 0 ? 100.0 * total.grabs / total.grab_attempts : 0.0,
+              total.ball_holding);
+  std::printf("speed: %.1f x real time; agents' peak resident memory at most %.1f MB\n", speed, total.agent_peak_mb);
+
+  bool pass = true;
+  auto check = [&](bool ok, const std::string& what) {
+    std::printf("%s %s\n", ok ? "PASS" : "FAIL", what.c_str());
+    pass = pass && ok;
+  };
+  check(total.wins * 10 >= matches * 8, "the thesis's team wins at least 8 of 10");
+  check(one_fraction >= 0.9, "exactly one attacker at least 90 % of playing time");
+  check(total.ball_holding == 0, "no ball-holding penalties");
+  check(speed >= 5.0, "at least 5 times faster than real time");
+  check(total.agent_peak_mb < 100.0, "every agent under 100 MB resident");
+  return pass ? 0 : 1;
+}
