@@ -32,7 +32,6 @@ gtest_discover_tests(perception_accuracy_test TEST_PREFIX "stack." PROPERTIES LA
 
 # Thesis 2.4.1: tracking while spinning, with and without the heading clip (Tables 2.2, 2.3).
 add_executable(spin_tracking_test spin_tracking_test.cpp)
-target_link_libraries(spin_tracking_test PRIVATE fourlegs_perception fourlegs_localisation fourlegs_skills
-                                                 fourlegs_actuation fourlegs_world_sim GTest::gtest_main)
+target_link_libraries(spin_tracking_test PRIVATE fourlegs_sim_team GTest::gtest_main)
 target_compile_options(spin_tracking_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(spin_tracking_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)

@@ -8,6 +8,8 @@
 // the head; the body spins at the finding routine's spin speed until the ball is seen, then
 // turns toward it.
 
+#include "../support/sim_team.hpp"
+
 #include <fourlegs/actuation/actuator.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/localisation/world_model_builder.hpp>
@@ -26,6 +28,8 @@
 namespace {
 
 using namespace fourlegs;
+using fourlegs::testing::body_of;
+using fourlegs::testing::to_sim;
 
 constexpr int kRuns = 20;
 constexpr int kSlot = 1;  // blue 2
@@ -45,26 +49,6 @@ struct ThesisRow {
 constexpr ThesisRow kThesis[] = {
     {50, 1.000, 0.980}, {80, 0.759, 1.000}, {130, 0.164, 0.980}, {180, -1, 0.932}, {230, -1, 0.712}, {250, -1, 0.567},
 };
-
-world_sim::RobotCommand to_sim(const actuation::ActuatorOutput& output) {
-  world_sim::RobotCommand command;
-  command.walk.forward = output.walk.forward;
-  command.walk.left = output.walk.left;
-  command.walk.turn_ccw = output.walk.turn_ccw;
-  command.walk.cmd_type = output.walk.cmd_type.to_string();
-  command.walk.walk_type = static_cast<int>(output.walk.walk_type);
-  command.head = output.head;
-  return command;
-}
-
-localisation::BodySensors body_of(const world_sim::RobotState& state) {
-  localisation::BodySensors body;
-  body.head = state.head;
-  body.odometry_forward_cm = state.odometry_since_last_frame.forward_cm;
-  body.odometry_left_cm = state.odometry_since_last_frame.left_cm;
-  body.odometry_turn_ccw_deg = state.odometry_since_last_frame.turn_ccw_deg;
-  return body;
-}
 
 // One run: true when the robot turned to face the ball within kTrackFrames of first seeing it
 // and never lost it for more than kMaxLostInARow frames in a row meanwhile.

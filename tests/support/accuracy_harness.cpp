@@ -126,19 +126,6 @@ int band_of(double distance_cm) {
   return kBallBands - 1;
 }
 
-localisation::BodySensors body_of(const world_sim::RobotState& state) {
-  localisation::BodySensors body;
-  body.head = state.head;
-  body.paw_left = state.paw_left;
-  body.paw_right = state.paw_right;
-  body.chest_ir_cm = state.chest_ir_cm;
-  body.rear_leg_effort = state.rear_leg_effort;
-  body.odometry_forward_cm = state.odometry_since_last_frame.forward_cm;
-  body.odometry_left_cm = state.odometry_since_last_frame.left_cm;
-  body.odometry_turn_ccw_deg = state.odometry_since_last_frame.turn_ccw_deg;
-  return body;
-}
-
 void evaluate_frame_for(const world_sim::Simulation& sim, int slot, Team team, const perception::Percepts& percepts,
                         const localisation::WorldModel& model, AccuracyReport& report) {
   const Pose truth = league::world_to_team(sim.robot(slot).pose, team);

@@ -14,6 +14,29 @@ namespace {
 constexpr std::uint64_t kTeamMessageEveryFrames = 5;
 constexpr int kStatePlaying = 3;
 
+localisation::TeammateReport report_of(const SimRobot& robot, std::uint64_t frame) {
+  const player::TeamShare& share = robot.last_output.share;
+  localisation::TeammateReport report;
+  report.player = robot.player;
+  report.received_frame = frame;
+  report.pose = share.pose;
+  report.position_variance_cm2 = share.position_variance_cm2;
+  report.heading_variance_deg2 = share.heading_variance_deg2;
+  report.time_to_reach_ball_ms = share.time_to_reach_ball_ms;
+  report.has_grabbed_ball = share.has_grabbed_ball;
+  report.has_seen_ball = share.has_seen_ball;
+  report.has_lost_ball = share.has_lost_ball;
+  report.role = static_cast<int>(share.role);
+  report.role_counter = share.role_counter;
+  report.penalised = share.penalised;
+  report.ball_valid = share.ball_valid;
+  report.ball = share.ball;
+  report.ball_variance_cm2 = share.ball_variance_cm2;
+  return report;
+}
+
+}  // namespace
+
 localisation::BodySensors body_of(const world_sim::RobotState& state) {
   localisation::BodySensors body;
   body.head = state.head;
@@ -39,29 +62,6 @@ world_sim::RobotCommand to_sim(const actuation::ActuatorOutput& output) {
   command.kick = static_cast<world_sim::Kick>(output.kick);
   return command;
 }
-
-localisation::TeammateReport report_of(const SimRobot& robot, std::uint64_t frame) {
-  const player::TeamShare& share = robot.last_output.share;
-  localisation::TeammateReport report;
-  report.player = robot.player;
-  report.received_frame = frame;
-  report.pose = share.pose;
-  report.position_variance_cm2 = share.position_variance_cm2;
-  report.heading_variance_deg2 = share.heading_variance_deg2;
-  report.time_to_reach_ball_ms = share.time_to_reach_ball_ms;
-  report.has_grabbed_ball = share.has_grabbed_ball;
-  report.has_seen_ball = share.has_seen_ball;
-  report.has_lost_ball = share.has_lost_ball;
-  report.role = static_cast<int>(share.role);
-  report.role_counter = share.role_counter;
-  report.penalised = share.penalised;
-  report.ball_valid = share.ball_valid;
-  report.ball = share.ball;
-  report.ball_variance_cm2 = share.ball_variance_cm2;
-  return report;
-}
-
-}  // namespace
 
 namespace {
 std::vector<int> all_slots(std::vector<int> slots, const std::vector<int>& stationary) {

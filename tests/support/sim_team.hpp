@@ -17,6 +17,11 @@
 
 namespace fourlegs::testing {
 
+// The simulator's sensors of one robot as the stack reads them, and a frame's actuator output
+// as the simulator takes it: the conversions robot_agent makes through DDS, without DDS.
+localisation::BodySensors body_of(const world_sim::RobotState& state);
+world_sim::RobotCommand to_sim(const actuation::ActuatorOutput& output);
+
 struct SimRobot {
   int slot = 0;
   league::Team team = league::Team::Blue;
