@@ -210,6 +210,8 @@ bool blank_or_comment(const std::string& line) {
   return first == std::string::npos || line[first] == '#';
 }
 
+static_assert(kGameStateNotHeard == GAME_STATE_NOT_HEARD, "the executor and the IDL agree on 'not heard'");
+
 class GameController {
  public:
   GameController(const runtime::MatchConfig& config, const std::string& status_file, const std::string& journal_path,
@@ -218,11 +220,12 @@ class GameController {
         status_file_(status_file),
         referee_(rules_config(config)),
         participant_(runtime::participant_options(config, runtime::kGameControllerName)),
+        monitor_participant_(runtime::participant_options(config, runtime::kGameControllerMonitorName)),
         state_writer_(participant_),
         event_writer_(participant_),
         world_(participant_, {.clock = *comms::parse_clock_mode(config.clock)},
                [this](const WorldState& w) { on_world(w); }),
-        team_messages_(participant_),
+        team_messages_(monitor_participant_),
         faults_writer_(participant_),
         control_writer_(participant_) {
     if (script) {
@@ -246,9 +249,12 @@ class GameController {
       for (const auto& message : team_messages_.take_all()) {
         ++heard_[runtime::agent_name(message.team() == 0 ? "blue" : "red", message.player())];
         if (auto slot = slot_of(message.team(), message.player())) {
-          newest_messages_[static_cast<size_t>(*slot)] =
-              HeardMessage{message.role(), message.has_lost_ball(), message.wireless_down(), message.missing_players(),
-                           sim_time_ms_.value_or(0)};
+          const TeamMessageView view{.role = message.role(),
+                                     .has_lost_ball = message.has_lost_ball(),
+                                     .wireless_down = message.wireless_down(),
+                                     .missing_players = message.missing_players(),
+                                     .game_state = message.game_state()};
+          newest_messages_[static_cast<size_t>(*slot)] = HeardMessage{view, sim_time_ms_.value_or(0)};
         }
       }
       const uint32_t revision_before = referee_.status().revision;
@@ -385,8 +391,8 @@ class GameController {
       const auto& heard = newest_messages_[slot];
       if (!heard) continue;
       const uint64_t age = *sim_time_ms_ >= heard->arrival_sim_ms ? *sim_time_ms_ - heard->arrival_sim_ms : 0;
-      observation.team_messages[slot] =
-          TeamMessageView{heard->role, heard->has_lost_ball, heard->wireless_down, heard->missing_players, age};
+      observation.team_messages[slot] = heard->view;
+      observation.team_messages[slot]->age_ms = age;
     }
     return observation;
   }
@@ -691,10 +697,11 @@ class GameController {
   std::atomic<uint32_t> frame_{0};
   std::atomic<bool> status_dirty_{true};
   comms::Participant participant_;
+  comms::Participant monitor_participant_;  // team messages only (kGameControllerMonitorName)
   comms::Writer<GameState> state_writer_;
   comms::Writer<GameEvent> event_writer_;
   comms::Reader<WorldState> world_;
-  comms::Reader<TeamMessage> team_messages_;  // monitoring only, both partitions
+  comms::Reader<TeamMessage> team_messages_;  // on monitor_participant_, both partitions
   comms::Writer<NetFaults> faults_writer_;
   NetPlan net_plan_{first_revision_from_clock(), config_.seed};
   TeamStatistics team_statistics_;
@@ -708,10 +715,7 @@ class GameController {
   uint32_t control_revision_ = 0;
   std::map<std::string, uint64_t> heard_;
   struct HeardMessage {
-    uint8_t role = 0;
-    bool has_lost_ball = false;
-    bool wireless_down = false;
-    uint8_t missing_players = 0;
+    TeamMessageView view;  // age_ms filled in by observe()
     uint64_t arrival_sim_ms = 0;
   };
   std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot

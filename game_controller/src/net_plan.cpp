@@ -22,6 +22,7 @@ std::vector<std::pair<std::uint8_t, std::uint8_t>> endpoints_of(const std::optio
     }
     for (int player : group.players) out.emplace_back(team, static_cast<std::uint8_t>(player));
   }
+  if (set->controller) out.emplace_back(CONTROLLER_TEAM, ANY_PLAYER);
   return out;
 }
 

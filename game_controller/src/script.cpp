@@ -353,14 +353,24 @@ class Parser {
       return PlaceBall{expect_point(), line_};
     }
     if (word == "penalise" || word == "penalize") {
-      Penalise penalise{expect_robot(), Penalty::BallHolding, line_};
+      Penalise penalise{{}, Penalty::BallHolding, line_};
+      if (peek_word_after_team("attacker")) {
+        penalise.robot = {expect_team(), 0};
+        next();
+        penalise.the_attacker = true;
+      } else {
+        penalise.robot = expect_robot();
+      }
       const Token& name = peek();
       const auto names = penalty_names(false);
       const std::string what = "a penalty (" + join_or(names) + ")";
       if (name.kind != Token::Kind::Word) fail_expected(what);
       const auto penalty = league::parse_penalty(name.text);
       if (penalty == Penalty::None) {
-        fail(name, "'none' is not a penalty to give; write 'unpenalise " + robot_text(penalise.robot) + "'");
+        fail(name, "'none' is not a penalty to give; write 'unpenalise " +
+                       (penalise.the_attacker ? std::string(league::team_name(penalise.robot.team)) + " N"
+                                              : robot_text(penalise.robot)) +
+                       "'");
       }
       if (!penalty) fail_expected(what, suggestion(name.text, names));
       next();
@@ -444,6 +454,12 @@ class Parser {
     return token;
   }
   bool is_word(std::string_view word) const { return peek().kind == Token::Kind::Word && peek().text == word; }
+  // Whether the token after the next one (the team) is the word `word`.
+  bool peek_word_after_team(std::string_view word) const {
+    if (pos_ + 1 >= tokens_.size()) return false;
+    const Token& after = tokens_[pos_ + 1];
+    return after.kind == Token::Kind::Word && after.text == word;
+  }
   bool is_op(std::string_view op) const { return peek().kind == Token::Kind::Op && peek().text == op; }
 
   static std::string describe(const Token& token) {
@@ -585,8 +601,15 @@ class Parser {
   RobotSet expect_robots() {
     RobotSet set;
     while (true) {
+      if (is_word("controller")) {
+        next();
+        set.controller = true;
+        if (!is_op(",")) break;
+        next();
+        continue;
+      }
       RobotGroup group;
-      if (!peek_team()) fail_expected("a team (blue or red), optionally with player numbers");
+      if (!peek_team()) fail_expected("a team (blue or red, optionally with player numbers) or 'controller'");
       group.team = expect_team();
       while (peek().kind == Token::Kind::Number) {
         const int player = expect_player();
@@ -897,6 +920,7 @@ std::string robots_text(const RobotSet& set) {
     out += team_text(set.groups[i].team);
     for (int player : set.groups[i].players) out += " " + std::to_string(player);
   }
+  if (set.controller) out += set.groups.empty() ? "controller" : ", controller";
   return out;
 }
 
@@ -999,7 +1023,8 @@ struct CommandPrinter {
     return "place ball " + format_number(c.position.x_cm) + " " + format_number(c.position.y_cm);
   }
   std::string operator()(const Penalise& c) const {
-    return "penalise " + robot_text(c.robot) + " " + std::string(league::penalty_name(c.penalty));
+    const std::string who = c.the_attacker ? team_text(c.robot.team) + " attacker" : robot_text(c.robot);
+    return "penalise " + who + " " + std::string(league::penalty_name(c.penalty));
   }
   std::string operator()(const Unpenalise& c) const { return "unpenalise " + robot_text(c.robot); }
   std::string operator()(const Formation& c) const {

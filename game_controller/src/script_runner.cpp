@@ -11,6 +11,38 @@
 
 namespace fourlegs::game_controller {
 
+const TeamMessageView* fresh_message(const ScriptObservation& observation, int slot) {
+  if (slot < 0 || slot >= kRobotSlots) return nullptr;
+  const auto& message = observation.team_messages[static_cast<size_t>(slot)];
+  if (!message || message->age_ms > kTeamMessageFreshMs) return nullptr;
+  return &*message;
+}
+
+const TeamMessageView* on_field_message(const ScriptObservation& observation, int slot) {
+  const TeamMessageView* message = fresh_message(observation, slot);
+  if (!message || !observation.status) return message;
+  const auto& player = observation.status->players[static_cast<size_t>(slot / league::kPlayersPerTeam)]
+                                                  [static_cast<size_t>(slot % league::kPlayersPerTeam)];
+  return player.penalty != league::Penalty::None ? nullptr : message;
+}
+
+int announced_attacker(const ScriptObservation& observation, int team) {
+  for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
+    const auto* message = on_field_message(observation, team * league::kPlayersPerTeam + player - 1);
+    if (message && message->role == static_cast<uint8_t>(RoleCode::Attacker)) return player;
+  }
+  return 0;
+}
+
+int robots_announcing(const ScriptObservation& observation, int team, RoleCode role) {
+  int count = 0;
+  for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
+    const auto* message = on_field_message(observation, team * league::kPlayersPerTeam + player - 1);
+    if (message && message->role == static_cast<uint8_t>(role)) ++count;
+  }
+  return count;
+}
+
 namespace {
 
 using script::CompareOp;
@@ -103,12 +135,6 @@ std::string observed_text(const Observed& value) {
                     value);
 }
 
-// A quantity the executor cannot observe yet, or nullptr.
-const char* unobservable(const script::Quantity& quantity) {
-  if (quantity.name == "state" && quantity.player) return "state of a robot";
-  return nullptr;
-}
-
 void collect_comparisons(const Condition& condition, std::vector<const Comparison*>& out) {
   if (condition.kind == Condition::Kind::Compare) {
     out.push_back(&condition.compare);
@@ -117,32 +143,11 @@ void collect_comparisons(const Condition& condition, std::vector<const Compariso
   for (const auto& operand : condition.operands) collect_comparisons(operand, out);
 }
 
-// The first quantity of the condition that cannot be observed, with its text.
-std::optional<std::string> find_unobservable(const Condition& condition) {
-  std::vector<const Comparison*> comparisons;
-  collect_comparisons(condition, comparisons);
-  for (const auto* comparison : comparisons) {
-    if (unobservable(comparison->quantity)) {
-      Condition single;
-      single.compare.quantity = comparison->quantity;
-      // Print just the quantity (a truthy comparison prints as the bare quantity).
-      return script::to_string(single);
-    }
-  }
-  return std::nullopt;
-}
-
 std::optional<int> slot_of(const script::Quantity& quantity) {
   if (!quantity.team || !quantity.player) return std::nullopt;
   const int player = *quantity.player;
   if (player < 1 || player > league::kPlayersPerTeam) return std::nullopt;
   return static_cast<int>(*quantity.team) * league::kPlayersPerTeam + player - 1;
-}
-
-const TeamMessageView* fresh_message(const ScriptObservation& observation, int slot) {
-  const auto& message = observation.team_messages[static_cast<size_t>(slot)];
-  if (!message || message->age_ms > kTeamMessageFreshMs) return nullptr;
-  return &*message;
 }
 
 std::optional<script::Role> role_of_code(uint8_t code) {
@@ -156,6 +161,14 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
     auto slot = slot_of(quantity);
     if (!slot) return {};
     return fresh_message(observation, *slot) != nullptr;
+  }
+  if (name == "state" && quantity.player) {
+    // As the robot last heard it: a robot that has the game state announces it.
+    auto slot = slot_of(quantity);
+    if (!slot) return {};
+    const auto* message = fresh_message(observation, *slot);
+    if (!message || message->game_state > static_cast<uint8_t>(Phase::Finished)) return {};
+    return static_cast<Phase>(message->game_state);
   }
   if (name == "role" || name == "lost_ball" || name == "wireless_down" || name == "missing") {
     auto slot = slot_of(quantity);
@@ -171,6 +184,8 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
       }
       return sorted_robots(std::move(missing));
     }
+    // A penalised robot is off the field and has no role there, whatever it last announced.
+    if (!on_field_message(observation, *slot)) return {};
     if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
     if (auto role = role_of_code(message->role)) return *role;
     return {};
@@ -182,13 +197,7 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
   for (const auto& [count_name, code] : kCounts) {
     if (name != count_name) continue;
     if (!quantity.team) return {};
-    int count = 0;
-    for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
-      const int slot = static_cast<int>(*quantity.team) * league::kPlayersPerTeam + player - 1;
-      const auto* message = fresh_message(observation, slot);
-      if (message && message->role == static_cast<uint8_t>(code)) ++count;
-    }
-    return static_cast<double>(count);
+    return static_cast<double>(robots_announcing(observation, static_cast<int>(*quantity.team), code));
   }
   const GameStatus* status = observation.status;
   if (!status) return {};
@@ -378,13 +387,6 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
   auto outside = [&](OutsideAction::Kind kind) {
     outside_.push_back(OutsideAction{kind, script::to_string(timed.command), line});
   };
-  auto check_observable = [&](const Condition& condition) {
-    if (auto what = find_unobservable(condition)) {
-      fail("FAIL line " + std::to_string(line) + ": " + *what + " not observable yet");
-      return false;
-    }
-    return true;
-  };
   std::visit(Overloaded{
                  [&](const script::SetState& c) { referee_result(referee.set_phase(c.state)); },
                  [&](const script::Kickoff& c) { referee_result(referee.set_kick_off(static_cast<int>(c.team))); },
@@ -392,7 +394,15 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                  [&](const script::BallOut& c) { referee_result(referee.ball_out(static_cast<int>(c.by), c.exit)); },
                  [&](const script::PlaceBall& c) { referee_result(referee.place_ball(c.position)); },
                  [&](const script::Penalise& c) {
-                   referee_result(referee.penalise(static_cast<int>(c.robot.team), c.robot.player, c.penalty));
+                   const int team = static_cast<int>(c.robot.team);
+                   const int player = c.the_attacker ? announced_attacker(observation, team) : c.robot.player;
+                   if (player == 0) {
+                     referee_result("no robot of " + std::string(league::team_name(c.robot.team)) +
+                                    " on the field announces the attacker role now; wait until attackers of " +
+                                    std::string(league::team_name(c.robot.team)) + " >= 1 first");
+                     return;
+                   }
+                   referee_result(referee.penalise(team, player, c.penalty));
                  },
                  [&](const script::Unpenalise& c) {
                    referee_result(referee.unpenalise(static_cast<int>(c.robot.team), c.robot.player));
@@ -430,17 +440,9 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                        OutsideAction{OutsideAction::Kind::Restart, script::to_string(timed.command), line, c.target});
                  },
                  [&](const script::StallSim&) { outside(OutsideAction::Kind::Stall); },
-                 [&](const script::WaitUntil& c) {
-                   if (!check_observable(c.condition)) started_ = false;
-                 },
-                 [&](const script::Expect& c) {
-                   if (!check_observable(c.condition)) started_ = false;
-                 },
+                 [&](const script::WaitUntil&) {},
+                 [&](const script::Expect&) {},
                  [&](const script::Measure& c) {
-                   if (!check_observable(c.condition)) {
-                     started_ = false;
-                     return;
-                   }
                    held_ms_ = 0;
                    last_sample_sim_ms_ = sim_time_ms;
                    last_value_ = holds(c.condition, observation);
@@ -518,12 +520,6 @@ void ScriptRunner::step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& re
     if (!started_) {
       if (!gate_open(timed, game_time_ms, sim_time_ms)) return;
       start(timed, sim_time_ms, referee, observation);
-      if (!started_) {  // failed at start (not observable)
-        previous_done_sim_ms_ = sim_time_ms;
-        done(timed.line);
-        ++index_;
-        continue;
-      }
     }
     if (!advance(timed, sim_time_ms, observation)) return;
     started_ = false;

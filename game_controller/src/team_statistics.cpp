@@ -11,15 +11,7 @@ void TeamStatistics::add_play(const ScriptObservation& observation, Phase phase,
   if (phase != Phase::Playing || dt_ms == 0) return;
   playing_ms_ += dt_ms;
   for (int team = 0; team < 2; ++team) {
-    int attackers = 0;
-    for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
-      const auto& message =
-          observation.team_messages[static_cast<std::size_t>(team * league::kPlayersPerTeam + player - 1)];
-      if (message && message->age_ms <= kTeamMessageFreshMs &&
-          message->role == static_cast<std::uint8_t>(RoleCode::Attacker)) {
-        ++attackers;
-      }
-    }
+    const int attackers = robots_announcing(observation, team, RoleCode::Attacker);
     attackers_ms_[static_cast<std::size_t>(team)][static_cast<std::size_t>(std::min(attackers, 2))] += dt_ms;
   }
 }

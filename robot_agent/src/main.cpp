@@ -8,6 +8,7 @@
 #include <fourlegs/actuation/actuator_command_idl.hpp>
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/penalties.hpp>
 #include <fourlegs/probe/probe.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
@@ -17,6 +18,7 @@
 
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <string_view>
 
 namespace {
@@ -47,7 +49,16 @@ class RobotAgent {
         team_outbox_(participant_, {.team = team_}),
         faults_(participant_),
         stack_(team, player, behaviour_of(config, team), perception::ColourTable::load(colour_table_path)) {
-    runtime::watch_peers(participant_, status_dirty_);
+    // DESIGN.md: liveliness with a lease, so a dead robot is noticed by its teammates: a lost
+    // teammate is forgotten at once rather than 45 frames after its last message (7.5).
+    runtime::watch_peers(participant_, status_dirty_, [this](const std::string& peer) {
+      for (int mate = 1; mate <= league::kPlayersPerTeam; ++mate) {
+        if (mate != player_ && peer == runtime::agent_name(std::string(league::team_name(team_enum_)), mate)) {
+          const std::lock_guard lock(lost_mutex_);
+          lost_teammates_.push_back(mate);
+        }
+      }
+    });
   }
 
   void run() {
@@ -91,6 +102,12 @@ class RobotAgent {
     input.new_reports = std::move(pending_reports_);
     pending_reports_.clear();
     input.game = game_info_;
+    {
+      const std::lock_guard lock(lost_mutex_);
+      input.teammates_lost = std::move(lost_teammates_);
+      lost_teammates_.clear();
+    }
+    teammates_lost_ += input.teammates_lost.size();
     const stack::StackOutput output = stack_.step(input);
 
     ActuatorCommand command;
@@ -142,6 +159,7 @@ class RobotAgent {
                           {"game_states_received", game_states_},
                           {"last_game_state", last_game_state_},
                           {"teammates_heard", teammates_heard_},
+                          {"teammates_lost", teammates_lost_},
                           {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
                           {"team_messages_rejected", inbox_counts.rejected},
                           {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
@@ -177,6 +195,8 @@ class RobotAgent {
   std::string status_file_;
   comms::ClockMode clock_;
   std::atomic<bool> status_dirty_{true};  // set from DDS callbacks: outlives the participant
+  std::mutex lost_mutex_;                 // the same: lost_teammates_ is filled on a DDS thread
+  std::vector<int> lost_teammates_;       // players lost since the last frame
   comms::Participant participant_;
   comms::Reader<SensorFrame> sensors_;
   comms::Writer<ActuatorCommand> commands_;
@@ -195,6 +215,7 @@ class RobotAgent {
   stack::RobotStack stack_;
   localisation::GameInfo game_info_;
   std::vector<localisation::TeammateReport> pending_reports_;
+  uint64_t teammates_lost_ = 0;
 };
 
 }  // namespace

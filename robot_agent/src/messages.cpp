@@ -34,6 +34,9 @@ localisation::GameInfo game_info_from(const GameState& state, league::Team team,
   info.secs_remaining = static_cast<int>(state.secs_remaining());
   info.penalised = me.penalty() != 0;
   info.secs_till_unpenalised = me.secs_till_unpenalised();
+  for (std::size_t mate = 0; mate < info.player_penalised.size() && mate < own_team.players().size(); ++mate) {
+    info.player_penalised[mate] = own_team.players()[mate].penalty() != 0;
+  }
   info.formation = own_team.formation();
   if (state.drop_in_team() != kNoDropInTeam) info.drop_in_by_own_team = state.drop_in_team() == own;
   info.drop_in_time_s = static_cast<int>(state.drop_in_time());
@@ -85,6 +88,8 @@ TeamMessage team_message_from(const player::TeamShare& share) {
     if (share.missing_teammates[i]) missing = static_cast<std::uint8_t>(missing | (1u << i));
   }
   message.missing_players(missing);
+  message.game_state(share.game_state ? static_cast<std::uint8_t>(std::clamp(*share.game_state, 0, 254))
+                                      : GAME_STATE_NOT_HEARD);
   message.ball().valid(share.ball_valid);
   message.ball().x_cm(static_cast<float>(share.ball.x_cm));
   message.ball().y_cm(static_cast<float>(share.ball.y_cm));

@@ -97,11 +97,13 @@ int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const
   return 0;
 }
 
-void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty) {
+void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty,
+                 comms::Participant::PeerCallback on_lost) {
   participant.on_peer_discovered([&status_dirty](const std::string&) { status_dirty = true; });
-  participant.on_peer_lost([&status_dirty](const std::string& peer) {
+  participant.on_peer_lost([&status_dirty, on_lost = std::move(on_lost)](const std::string& peer) {
     spdlog::warn("lost peer {}", peer);
     status_dirty = true;
+    if (on_lost) on_lost(peer);
   });
 }
 

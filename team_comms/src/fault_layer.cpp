@@ -9,6 +9,7 @@ namespace fourlegs::comms {
 namespace {
 
 constexpr std::string_view kAgentPrefix = "robot_agent/";
+constexpr std::string_view kControllerName = "game_controller";  // runtime's kGameControllerName
 constexpr int kPlayersPerTeam = 4;
 
 uint64_t fnv1a(std::string_view text) {
@@ -34,6 +35,7 @@ double unit_draw(std::mt19937_64& random) { return static_cast<double>(random() 
 }  // namespace
 
 FaultEndpoint endpoint_of(std::string_view name) {
+  if (name == kControllerName) return {.controller = true};
   if (!name.starts_with(kAgentPrefix)) return {};
   name.remove_prefix(kAgentPrefix.size());
   const auto slash = name.find('/');
@@ -56,6 +58,7 @@ FaultEndpoint endpoint_of(std::string_view name) {
 
 bool side_matches(uint8_t team, uint8_t player, const FaultEndpoint& endpoint) {
   if (team == ANY_TEAM && player == ANY_PLAYER) return true;
+  if (team == CONTROLLER_TEAM) return endpoint.controller;
   if (!endpoint.robot) return false;
   return (team == ANY_TEAM || team == endpoint.team) && (player == ANY_PLAYER || player == endpoint.player);
 }

@@ -77,6 +77,19 @@ TEST(NetPlan, PartitionCutsBothDirectionsInOneRevision) {
   EXPECT_EQ(plan.links()[1].to_player(), 2);
 }
 
+// Thesis 7.5's wireless down needs the controller's data gone too: `controller` names it.
+TEST(NetPlan, TheControllerIsALinkEndpoint) {
+  NetPlan plan(1, 1);
+  EXPECT_FALSE(apply_line(plan, "net loss 1 from controller to blue 2"));
+  ASSERT_EQ(plan.links().size(), 1u);
+  EXPECT_EQ(plan.links()[0].from_team(), CONTROLLER_TEAM);
+  EXPECT_EQ(plan.links()[0].from_player(), ANY_PLAYER);
+  EXPECT_EQ(plan.links()[0].to_team(), 0);
+  EXPECT_EQ(plan.links()[0].to_player(), 2);
+  EXPECT_FALSE(apply_line(plan, "net partition blue 3 from blue, controller"));
+  EXPECT_EQ(plan.links().size(), 5u) << "blue 3 <-> blue and blue 3 <-> controller, both ways";
+}
+
 TEST(NetPlan, HealClearsEverythingAndStillAdvancesTheRevision) {
   NetPlan plan(10, 1);
   EXPECT_FALSE(apply_line(plan, "net partition blue from red"));

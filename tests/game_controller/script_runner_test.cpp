@@ -149,6 +149,49 @@ TEST(ScriptRunner, OldOrMissingMessagesAreUnknown) {
   EXPECT_EQ(h.runner.results()[2], "FAIL line 3: role of blue 2 is not attacker not true within 1 s (was unknown)");
 }
 
+// Issue 7's "a new attacker within 1 s when the attacker is penalised": the script penalises
+// whoever attacks, and a penalised robot's last message no longer counts as play.
+TEST(ScriptRunner, PenaliseTheAttackerPicksTheRobotAnnouncingIt) {
+  Harness h(
+      "play\npenalise blue attacker ball_holding\n"
+      "expect \"a new attacker\" attackers of blue == 1 within 1s\n");
+  h.message(league::Team::Blue, 2, RoleCode::Supporter);
+  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.step(0, 0);
+  EXPECT_EQ(h.referee.status().players[0][2].penalty, league::Penalty::BallHolding);
+  EXPECT_EQ(h.referee.status().players[0][1].penalty, league::Penalty::None);
+  // Blue 3's last message still says attacker, but it is off the field: no attacker yet.
+  EXPECT_FALSE(h.runner.finished());
+  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.step(0, 500);
+  EXPECT_TRUE(h.runner.finished());
+  EXPECT_FALSE(h.runner.failed()) << h.runner.results().front();
+}
+
+TEST(ScriptRunner, PenaliseTheAttackerWithoutOneFailsAndPenalisesNobody) {
+  Harness h("play\npenalise red attacker ball_holding\n");
+  h.message(league::Team::Red, 2, RoleCode::Defender);
+  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.step(0, 0);
+  EXPECT_TRUE(h.runner.failed());
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_NE(h.runner.results()[0].find("no robot of red on the field announces the attacker role"), std::string::npos)
+      << h.runner.results()[0];
+  for (const auto& team : h.referee.status().players) {
+    for (const auto& player : team) EXPECT_EQ(player.penalty, league::Penalty::None);
+  }
+}
+
+TEST(ScriptRunner, APenalisedRobotHasNoRoleOnTheField) {
+  Harness h("play\npenalise blue 4 ball_holding\nexpect role of blue 4 is defender within 1s\n");
+  h.message(league::Team::Blue, 4, RoleCode::Defender);
+  h.step(0, 0);
+  h.step(0, 1000);
+  EXPECT_TRUE(h.runner.failed());
+  EXPECT_EQ(robots_announcing(h.observation, 0, RoleCode::Defender), 0);
+  EXPECT_EQ(announced_attacker(h.observation, 0), 0);
+}
+
 TEST(ScriptRunner, RolesOfFreshMessages) {
   Harness h("expect role of blue 1 is goalie and defenders of red == 1 and lost_ball of red 2 within 1s\n");
   h.message(league::Team::Blue, 1, RoleCode::Goalie, false, 1500);
@@ -391,14 +434,26 @@ TEST(ScriptRunner, MeasureComputesTheFraction) {
   EXPECT_TRUE(h.runner.finished());
 }
 
-TEST(ScriptRunner, UnobservableQuantitiesFail) {
+// Issue 8c: "the restarted agent has the game state at once": each robot announces the phase
+// it last heard from the controller.
+TEST(ScriptRunner, TheStateOfARobotIsWhatItLastHeard) {
   Harness h("expect \"heard\" state of blue 2 is playing within 2s\nready\n");
+  TeamMessageView view{static_cast<uint8_t>(RoleCode::Attacker), false, false, 0, 0};
+  h.observation.team_messages[1] = view;  // blue 2, never heard the controller
   h.step(0, 0);
+  EXPECT_FALSE(h.runner.finished()) << "a robot that heard nothing has no state";
+  view.game_state = static_cast<uint8_t>(Phase::Set);
+  h.observation.team_messages[1] = view;
+  h.step(0, 500);
+  EXPECT_FALSE(h.runner.finished());
+  view.game_state = static_cast<uint8_t>(Phase::Playing);
+  h.observation.team_messages[1] = view;
+  h.step(0, 1000);
   EXPECT_TRUE(h.runner.finished());
-  EXPECT_TRUE(h.runner.failed());
-  ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: state of blue 2 not observable yet");
+  EXPECT_FALSE(h.runner.failed());
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
+  ASSERT_EQ(h.runner.results().size(), 1u);
+  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'heard' after 1 s");
 }
 
 TEST(ScriptRunner, WirelessDownAndMissingAreWhatTheRobotAnnounces) {

@@ -100,6 +100,12 @@ TEST(ScriptParse, Penalties) {
   }
   EXPECT_EQ(parse_as<Penalise>("penalize red 1 REQ_FOR_PICKUP").penalty, Penalty::ReqForPickup);
   EXPECT_EQ(parse_as<Unpenalise>("unpenalise red 2").robot, (RobotId{Team::Red, 2}));
+  // Whoever attacks when the command runs.
+  const auto attacker = parse_as<Penalise>("penalise red attacker illegal_defender");
+  EXPECT_TRUE(attacker.the_attacker);
+  EXPECT_EQ(attacker.robot.team, Team::Red);
+  EXPECT_EQ(attacker.penalty, Penalty::IllegalDefender);
+  EXPECT_FALSE(p.the_attacker);
 }
 
 TEST(ScriptParse, Formation) {
@@ -308,6 +314,7 @@ TEST(ScriptRoundTrip, EveryCommandPrintsBackToItself) {
       "place ball -12.25 100",
       "penalise blue 3 ball_holding",
       "penalise red 1 req_for_pickup",
+      "penalise blue attacker ball_holding",
       "unpenalise red 2",
       "formation blue supporter_defender",
       "formation red 3",
@@ -318,6 +325,8 @@ TEST(ScriptRoundTrip, EveryCommandPrintsBackToItself) {
       "net duplicate 0.1",
       "net delay 50ms",
       "net delay 2s jitter 10ms to red 4",
+      "net loss 1 from controller to blue 2",
+      "net partition blue 2 from blue, controller",
       "net partition blue 2 from blue",
       "net partition blue from red",
       "net partition blue 1 2, red 1 from blue 3 4",
@@ -406,8 +415,9 @@ TEST(ScriptErrors, WrongTeam) {
   expect_error("goal green", 6, "expected a team (blue or red) after 'goal', found 'green'");
   expect_error("kickoff bleu", 9, "expected a team (blue or red) after 'kickoff', found 'bleu'; did you mean 'blue'?");
   expect_error("penalise 3 ball_holding", 10, "expected a team (blue or red) after 'penalise', found '3'");
-  expect_error("net loss 0.1 from green", 19,
-               "expected a team (blue or red), optionally with player numbers after 'from', found 'green'");
+  expect_error(
+      "net loss 0.1 from green", 19,
+      "expected a team (blue or red, optionally with player numbers) or 'controller' after 'from', found 'green'");
 }
 
 TEST(ScriptErrors, MissingArgument) {

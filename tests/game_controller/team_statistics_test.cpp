@@ -40,6 +40,17 @@ TEST(TeamStatistics, StaleMessagesDoNotCountAsAttackers) {
   EXPECT_EQ(stats.attackers_ms(1, 0), 100u);
 }
 
+TEST(TeamStatistics, APenalisedRobotsLastMessageDoesNotCountAsAnAttacker) {
+  TeamStatistics stats;
+  ScriptObservation observation = with_attackers(2, 0);
+  GameStatus status;
+  status.players[0][1].penalty = league::Penalty::BallHolding;  // blue 2, one of the two attackers
+  observation.status = &status;
+  stats.add_play(observation, Phase::Playing, 100);
+  EXPECT_EQ(stats.attackers_ms(0, 1), 100u);
+  EXPECT_EQ(stats.attackers_ms(0, 2), 0u);
+}
+
 TEST(TeamStatistics, PenaltiesAreCountedPerTeamAndCode) {
   TeamStatistics stats;
   Decision holding;

@@ -553,6 +553,30 @@ TEST(GpsObstacles, CacheIsBounded) {
   EXPECT_EQ(builder.model().gps_obstacles.size(), GpsObstacleMap::kMaxObstacles);
 }
 
+// DDS liveliness: a teammate whose process was lost is forgotten at once, reports of it still
+// in flight are ignored, and its next message brings it back.
+TEST(Wireless, ALostTeammateIsForgottenAtOnceUntilItSpeaksAgain) {
+  WorldModelBuilder builder(league::Team::Blue, 3);
+  perception::Percepts nothing;
+  nothing.image_valid = true;
+  nothing.frame = 10;
+  const WorldModel& model = builder.update(nothing, {}, {teammate(2, 10, {100.0, 200.0}, 100.0)}, {});
+  ASSERT_TRUE(model.teammates[1].has_value());
+  nothing.frame = 12;
+  builder.forget_teammate(2, 12);
+  builder.update(nothing, {}, {teammate(2, 11, {100.0, 200.0}, 100.0)}, {});  // arrived before the loss
+  EXPECT_FALSE(model.teammates[1].has_value());
+  EXPECT_EQ(model.valid_teammate_count(), 0);
+  nothing.frame = 13;
+  builder.update(nothing, {}, {teammate(2, 13, {100.0, 200.0}, 100.0)}, {});  // the restarted robot
+  EXPECT_TRUE(model.teammates[1].has_value());
+  // Not a teammate: refused and counted, nothing forgotten.
+  builder.forget_teammate(3, 13);
+  builder.forget_teammate(9, 13);
+  EXPECT_EQ(model.rejected_inputs, 2u);
+  EXPECT_TRUE(model.teammates[1].has_value());
+}
+
 TEST(WorldModel, GreenAverageOverThirtyFrames) {
   WorldModelBuilder builder(league::Team::Blue, 2);
   perception::Percepts percepts;

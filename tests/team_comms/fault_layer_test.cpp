@@ -75,6 +75,9 @@ TEST(FaultRules, ParticipantNamesNameRobots) {
   EXPECT_EQ(endpoint_of("robot_agent/blue/2"), kBlue2);
   EXPECT_EQ(endpoint_of("robot_agent/red/2"), kRed2);
   EXPECT_EQ(endpoint_of("robot_agent/red/4"), (FaultEndpoint{.robot = true, .team = kRed, .player = 4}));
+  EXPECT_TRUE(endpoint_of("game_controller").controller);
+  EXPECT_FALSE(endpoint_of("world_sim").controller);
+  EXPECT_FALSE(endpoint_of("robot_agent/blue/2").controller);
   for (const char* other : {"game_controller", "world_sim", "fourlegs", "robot_agent/green/2", "robot_agent/blue/5",
                             "robot_agent/blue/0", "robot_agent/blue/", "robot_agent/blue/2x", "robot_agent/blue", ""}) {
     EXPECT_FALSE(endpoint_of(other).robot) << other;
@@ -93,6 +96,13 @@ TEST(FaultRules, WildcardsMatchSetsOfEndpoints) {
   EXPECT_FALSE(side_matches(ANY_TEAM, 2, kController));
   EXPECT_TRUE(side_matches(kBlue, 2, kBlue2));
   EXPECT_FALSE(side_matches(kBlue, 2, kRed2));
+  // `controller` in a script's robot set: the game controller and nothing else.
+  const FaultEndpoint controller = endpoint_of("game_controller");
+  const FaultEndpoint simulator = endpoint_of("world_sim");
+  EXPECT_TRUE(side_matches(CONTROLLER_TEAM, ANY_PLAYER, controller));
+  EXPECT_FALSE(side_matches(CONTROLLER_TEAM, ANY_PLAYER, simulator));
+  EXPECT_FALSE(side_matches(CONTROLLER_TEAM, ANY_PLAYER, kBlue2));
+  EXPECT_FALSE(side_matches(kBlue, ANY_PLAYER, controller));
 }
 
 // "net partition blue 2 from blue" is two directed rules; blue 2 keeps hearing itself.

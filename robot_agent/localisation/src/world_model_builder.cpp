@@ -230,6 +230,16 @@ void WorldModelBuilder::update_ball(const perception::Percepts& percepts, const 
   }
 }
 
+void WorldModelBuilder::forget_teammate(int player, std::uint64_t frame) {
+  if (player < 1 || player > kPlayersPerTeam || player == player_) {
+    reject("lost teammate " + std::to_string(player) + ": not a teammate's player number (1 to 4, not this robot)");
+    return;
+  }
+  teammate_table_[static_cast<std::size_t>(player - 1)].reset();
+  teammate_lost_frame_[static_cast<std::size_t>(player - 1)] = frame;
+  model_.teammates = teammate_table_;
+}
+
 void WorldModelBuilder::update_teammates(const std::vector<TeammateReport>& new_reports) {
   for (const TeammateReport& report : new_reports) {
     if (report.player < 1 || report.player > kPlayersPerTeam) {
@@ -245,6 +255,8 @@ void WorldModelBuilder::update_teammates(const std::vector<TeammateReport>& new_
       continue;
     }
     if (report.player == player_) continue;
+    const auto& lost_frame = teammate_lost_frame_[static_cast<std::size_t>(report.player - 1)];
+    if (lost_frame && report.received_frame <= *lost_frame) continue;  // sent before it was lost
     std::optional<TeammateReport>& slot = teammate_table_[static_cast<std::size_t>(report.player - 1)];
     if (!slot || report.received_frame >= slot->received_frame) slot = report;
   }

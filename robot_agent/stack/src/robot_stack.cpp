@@ -12,6 +12,7 @@ RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind beha
       player_(team, player, behaviour) {}
 
 StackOutput RobotStack::step(const StackInput& input) {
+  for (int player : input.teammates_lost) world_model_.forget_teammate(player, input.frame);
   percepts_ = vision_.process(input.image_yuyv, input.image_width, input.image_height, input.body.head, input.frame);
   const localisation::WorldModel& model = world_model_.update(percepts_, input.body, input.new_reports, input.game);
   player_.step(model, actuator_);

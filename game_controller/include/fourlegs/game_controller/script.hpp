@@ -88,9 +88,11 @@ struct RobotGroup {
   friend bool operator==(const RobotGroup&, const RobotGroup&) = default;
 };
 
-// A union of groups: `blue 1 2, red`.
+// A union of groups: `blue 1 2, red`; in net commands also `controller`, the game controller
+// (its gc/state is the "game controller data" of thesis 7.5's wireless-down check).
 struct RobotSet {
   std::vector<RobotGroup> groups;
+  bool controller = false;
   friend bool operator==(const RobotSet&, const RobotSet&) = default;
 };
 
@@ -187,6 +189,9 @@ struct Penalise {
   RobotId robot;
   Penalty penalty = Penalty::BallHolding;  // never Penalty::None
   int line = 0;
+  // `penalise blue attacker ...`: whoever of robot.team announces the attacker role when the
+  // command runs (robot.player is then 0); the executor picks it.
+  bool the_attacker = false;
   friend bool operator==(const Penalise&, const Penalise&) = default;
 };
 struct Unpenalise {

@@ -24,10 +24,9 @@
 //   holds (PASS) or its deadline passes (FAIL), a measure for its whole duration. Deadlines and
 //   durations are simulator time from the moment the command started. A failure does not stop
 //   the script: the next command runs.
-// - Conditions that name a quantity the executor cannot observe yet (state of a robot) FAIL
-//   at once with "not observable yet". `alive of TEAM N` is a team message from that robot
-//   within kTeamMessageFreshMs; `wireless_down` and `missing` are what its newest fresh team
-//   message says.
+// - `alive of TEAM N` is a team message from that robot within kTeamMessageFreshMs;
+//   `wireless_down`, `missing` and `state of TEAM N` are what its newest fresh team message
+//   says; roles and role counts leave out the robots the referee has penalised.
 // - The console is a second runner whose script grows one line at a time (append()).
 
 #include <fourlegs/game_controller/rules.hpp>
@@ -47,6 +46,9 @@ namespace fourlegs::game_controller {
 // The role codes a robot announces in its team messages: the league's table.
 using RoleCode = league::Role;
 
+// TeamMessage.game_state of a robot that has not heard the controller yet.
+inline constexpr uint8_t kGameStateNotHeard = 255;
+
 // A team message older than this counts as unknown: comparisons on it are false.
 inline constexpr uint64_t kTeamMessageFreshMs = 1500;
 
@@ -54,9 +56,10 @@ inline constexpr uint64_t kTeamMessageFreshMs = 1500;
 struct TeamMessageView {
   uint8_t role = 0;  // RoleCode
   bool has_lost_ball = false;
-  bool wireless_down = false;   // it took its fixed wireless-down role (thesis 7.5)
-  uint8_t missing_players = 0;  // bit p-1: it counts teammate p as missing
-  uint64_t age_ms = 0;          // how long ago it arrived
+  bool wireless_down = false;               // it took its fixed wireless-down role (thesis 7.5)
+  uint8_t missing_players = 0;              // bit p-1: it counts teammate p as missing
+  uint64_t age_ms = 0;                      // how long ago it arrived
+  uint8_t game_state = kGameStateNotHeard;  // the Phase it last heard from the controller
 };
 
 struct ScriptObservation {
@@ -64,6 +67,18 @@ struct ScriptObservation {
   // By slot (team * 4 + player - 1); nullopt = never heard.
   std::array<std::optional<TeamMessageView>, kRobotSlots> team_messages{};
 };
+
+// The newest team message of the robot in `slot` (team * 4 + player - 1) if it is fresh, or
+// nullptr.
+const TeamMessageView* fresh_message(const ScriptObservation& observation, int slot);
+// The same, but nullptr while the referee has the robot penalised: it is off the field, and the
+// last message it sent before the penalty (it sends none while penalised) is not its play.
+const TeamMessageView* on_field_message(const ScriptObservation& observation, int slot);
+// How many robots of `team` on the field announce `role` (`attackers of blue`, statistics).
+int robots_announcing(const ScriptObservation& observation, int team, RoleCode role);
+// The lowest-numbered robot of `team` on the field announcing the attacker role, or 0
+// (`penalise blue attacker ...`).
+int announced_attacker(const ScriptObservation& observation, int team);
 
 // A command the referee cannot carry out: for the process (net faults) or the launcher.
 struct OutsideAction {

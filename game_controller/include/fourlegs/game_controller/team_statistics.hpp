@@ -17,8 +17,9 @@ namespace fourlegs::game_controller {
 
 class TeamStatistics {
  public:
-  // `dt_ms` of playing time passed with the team messages of `observation` (fresh ones count;
-  // penalised robots do not announce). Nothing is counted outside PLAYING.
+  // `dt_ms` of playing time passed with the team messages of `observation`: the robots on the
+  // field (robots_announcing: fresh messages, penalised robots left out). Nothing is counted
+  // outside PLAYING.
   void add_play(const ScriptObservation& observation, Phase phase, std::uint64_t dt_ms);
   void add_decision(const Decision& decision);
 

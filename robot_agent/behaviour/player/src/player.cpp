@@ -100,6 +100,26 @@ Point best_ball(const WorldModel& model) {
   return league::kFieldCentre;
 }
 
+std::vector<formation::TeammateReport> teammate_reports(const WorldModel& model) {
+  std::vector<formation::TeammateReport> reports;
+  for (const auto& mate : model.teammates) {
+    if (!mate) continue;
+    formation::TeammateReport report;
+    report.player = mate->player;
+    report.pose = mate->pose;
+    report.time_to_reach_ball_ms = mate->time_to_reach_ball_ms;
+    report.has_grabbed_ball = mate->has_grabbed_ball;
+    report.has_lost_ball = mate->has_lost_ball;
+    report.role = league::role_from_code(static_cast<std::uint8_t>(mate->role)).value_or(Role::None);
+    // A penalised robot stops sending, so its last message still says what it did on the field;
+    // the controller's word (gc/state) takes it out of the team at once.
+    report.penalised = mate->penalised || teammate_penalised(model.game, mate->player);
+    report.valid = true;
+    reports.push_back(report);
+  }
+  return reports;
+}
+
 }  // namespace
 
 std::optional<BehaviourKind> behaviour_from_name(std::string_view name) {
@@ -209,19 +229,7 @@ void Player::State::decide_role(const WorldModel& model) {
     input.self_has_grabbed_ball = grabber.is_grabbed();
     input.ball = best_ball(model);
     input.wireless_down = wireless_down;
-    for (const auto& mate : model.teammates) {
-      if (!mate) continue;
-      formation::TeammateReport report;
-      report.player = mate->player;
-      report.pose = mate->pose;
-      report.time_to_reach_ball_ms = mate->time_to_reach_ball_ms;
-      report.has_grabbed_ball = mate->has_grabbed_ball;
-      report.has_lost_ball = mate->has_lost_ball;
-      report.role = league::role_from_code(static_cast<std::uint8_t>(mate->role)).value_or(Role::None);
-      report.penalised = mate->penalised;
-      report.valid = true;
-      input.teammates.push_back(report);
-    }
+    input.teammates = teammate_reports(model);
     next = formation::decide_role(input).role;
   }
   if (next != role) {
@@ -528,17 +536,7 @@ void Player::State::defender(const WorldModel& model, actuation::Actuator& actua
 void Player::State::play(const WorldModel& model, actuation::Actuator& actuator) {
   if (behaviour == BehaviourKind::Thesis && role != Role::Goalie && !grabber.is_grabbed()) {
     // 7.6 distributed ball finding: every valid teammate (and this robot) has lost the ball.
-    std::vector<formation::TeammateReport> mates;
-    for (const auto& mate : model.teammates) {
-      if (!mate) continue;
-      formation::TeammateReport report;
-      report.player = mate->player;
-      report.pose = mate->pose;
-      report.has_lost_ball = mate->has_lost_ball;
-      report.penalised = mate->penalised;
-      report.valid = true;
-      mates.push_back(report);
-    }
+    const std::vector<formation::TeammateReport> mates = teammate_reports(model);
     const bool lost = formation::has_lost_ball(model.ball.lost_frames);
     if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
       if (auto target = formation::ball_finding_position(player, self_point(model), mates)) {
@@ -637,6 +635,7 @@ TeamShare Player::share(const WorldModel& model) const {
   share.penalised = model.game.penalised;
   share.wireless_down = state_->wireless_down;
   share.missing_teammates = state_->missing;
+  if (model.game.heard) share.game_state = model.game.state;
   share.ball_valid = model.ball.visible && model.self.position_variance_cm2 <= kShareBallMaxPositionVarianceCm2;
   share.ball = model.ball.global;
   share.ball_variance_cm2 = model.ball.variance_cm2;

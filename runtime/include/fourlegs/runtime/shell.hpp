@@ -32,6 +32,11 @@ MatchConfig load_config(const ShellOptions& options);
 // "robot_agent/blue/2".
 inline constexpr const char* kWorldSimName = "world_sim";
 inline constexpr const char* kGameControllerName = "game_controller";
+// The controller's second participant, which only monitors team messages (for script
+// conditions and statistics). It is not the referee: a net command naming `controller` cuts
+// the referee's data (gc/state, thesis 7.5's "game controller data") but not this tap, so a
+// script can still watch a robot it has cut off from the referee.
+inline constexpr const char* kGameControllerMonitorName = "game_controller/monitor";
 inline constexpr const char* kLauncherName = "fourlegs";
 std::string agent_name(const std::string& colour, int player);
 // File-system friendly form: "robot_agent_blue_2".
@@ -51,8 +56,10 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
 int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const std::function<std::string()>& identity,
               const std::function<void(const MatchConfig&)>& body);
 
-// Logs lost peers and marks the process's status for rewriting on every discovery change.
-void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty);
+// Logs lost peers and marks the process's status for rewriting on every discovery change;
+// `on_lost`, if given, is also called with each lost peer's name (on a DDS thread).
+void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirty,
+                 comms::Participant::PeerCallback on_lost = {});
 
 // Resident memory of this process (VmRSS and its peak VmHWM from /proc/self/status), in kB,
 // as a JSON object for status files.

@@ -22,21 +22,24 @@
 
 namespace fourlegs::comms {
 
-// What a participant is on the field: a robot (team 0 blue, 1 red; player 1..4) or another
-// process (game controller, simulator, launcher, tools).
+// What a participant is on the field: a robot (team 0 blue, 1 red; player 1..4), the game
+// controller, or another process (simulator, launcher, tools).
 struct FaultEndpoint {
   bool robot = false;
   uint8_t team = 0;
   uint8_t player = 0;
+  bool controller = false;
   friend bool operator==(const FaultEndpoint&, const FaultEndpoint&) = default;
 };
 
-// "robot_agent/blue/2" -> robot (0, 2); every other name is a non-robot endpoint. Same
+// "robot_agent/blue/2" -> robot (0, 2); "game_controller" -> the controller; every other name
+// is a non-robot endpoint. Same
 // spelling as runtime's agent_name(), which team_comms must not depend on.
 FaultEndpoint endpoint_of(std::string_view participant_name);
 
 // One side of a LinkFault: ANY_TEAM with ANY_PLAYER matches every endpoint (docs/scripts.md:
-// "a missing side matches every endpoint"); anything narrower matches robots only.
+// "a missing side matches every endpoint"); CONTROLLER_TEAM matches the game controller;
+// anything else matches robots only.
 bool side_matches(uint8_t team, uint8_t player, const FaultEndpoint& endpoint);
 
 // The combined effect of every LinkFault that matches a directed link. Each matching rule

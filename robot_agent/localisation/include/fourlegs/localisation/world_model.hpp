@@ -63,12 +63,19 @@ struct GameInfo {
   int secs_remaining = 0;
   bool penalised = false;
   int secs_till_unpenalised = 0;
+  // The own team's penalties by player number - 1 (this robot's included), as gc/state says.
+  std::array<bool, 4> player_penalised{};
   int formation = 0;
   std::optional<bool> drop_in_by_own_team;  // ball-out signal (2.2.9): who kicked it out
   int drop_in_time_s = 0;
   int own_score = 0;
   int opponent_score = 0;
 };
+
+// Whether gc/state says own-team `player` (1..4) is penalised; false for other numbers.
+inline bool teammate_penalised(const GameInfo& game, int player) {
+  return player >= 1 && player <= 4 && game.player_penalised[static_cast<std::size_t>(player - 1)];
+}
 
 struct SelfEstimate {
   league::Pose pose;                   // global, heading in [0, 360)

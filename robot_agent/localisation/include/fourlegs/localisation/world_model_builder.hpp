@@ -31,6 +31,12 @@ class WorldModelBuilder {
   const WorldModel& update(const perception::Percepts& percepts, const BodySensors& body,
                            const std::vector<TeammateReport>& new_reports, const GameInfo& game);
 
+  // DDS reported the teammate's process lost (its participant lease expired: killed, or cut
+  // off by the network) at this robot's frame `frame`: its data is dropped now instead of
+  // kTeammateValidFrames after its last message, and reports of it that arrived by `frame`
+  // (already in flight) are ignored. A later message brings it back.
+  void forget_teammate(int player, std::uint64_t frame);
+
   const WorldModel& model() const { return model_; }
   // Starts the self estimate from a known pose (kick-off placement, a test's start).
   void reset_pose(const league::Pose& pose, double position_sigma_cm = 10.0, double heading_sigma_deg = 10.0);
@@ -62,6 +68,7 @@ class WorldModelBuilder {
   bool first_frame_ = true;
   std::uint64_t last_frame_ = 0;
   std::array<std::optional<TeammateReport>, kPlayersPerTeam> teammate_table_{};
+  std::array<std::optional<std::uint64_t>, kPlayersPerTeam> teammate_lost_frame_{};
 };
 
 }  // namespace fourlegs::localisation

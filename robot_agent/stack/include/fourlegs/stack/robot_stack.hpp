@@ -28,6 +28,7 @@ struct StackInput {
   int image_height = 0;
   localisation::BodySensors body;
   std::vector<localisation::TeammateReport> new_reports;  // arrived since the last frame
+  std::vector<int> teammates_lost;  // players DDS reported lost since the last frame (lease expired)
   localisation::GameInfo game;
 };
 

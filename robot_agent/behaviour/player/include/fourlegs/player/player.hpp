@@ -50,6 +50,7 @@ struct TeamShare {
   bool penalised = false;
   bool wireless_down = false;               // it has taken its wireless-down role (7.5)
   std::array<bool, 4> missing_teammates{};  // index player - 1: teammates it counts as missing
+  std::optional<int> game_state;            // the phase it last heard from the controller
   bool ball_valid = false;                  // only when seen and well localised
   league::Point ball;
   double ball_variance_cm2 = 0.0;

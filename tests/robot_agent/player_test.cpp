@@ -1,0 +1,220 @@
+// The Player's top level (robot_agent/behaviour/player): game phases, the role decision from
+// teammates' messages and the controller's word, wireless down (7.5) and the team message it
+// shares. The world models are hand-made; the decisions are the real ones.
+
+#include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/league/kickoff.hpp>
+#include <fourlegs/player/player.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace fourlegs;
+using league::Role;
+using localisation::TeammateReport;
+using localisation::WorldModel;
+using player::BehaviourKind;
+using player::Player;
+
+constexpr int kInitial = 0;
+constexpr int kReady = 1;
+constexpr int kSet = 2;
+constexpr int kPlaying = 3;
+constexpr int kFinished = 4;
+
+// A robot at `self` in game state `state`, seeing the ball at `ball`; the controller was heard
+// this frame.
+WorldModel model_at(std::uint64_t frame, int player, league::Pose self, league::Point ball, int state = kPlaying) {
+  WorldModel model;
+  model.frame = frame;
+  model.player = player;
+  model.self.pose = self;
+  model.self.position_variance_cm2 = 100.0;
+  model.ball.visible = true;
+  model.ball.ever_seen = true;
+  model.ball.gps_valid = true;
+  model.ball.global = ball;
+  const league::Point local = league::global_to_local(self, ball);
+  model.ball.local = local;
+  model.ball.distance_cm = std::hypot(local.x_cm, local.y_cm);
+  model.ball.heading_deg = std::atan2(-local.x_cm, local.y_cm) * 180.0 / M_PI;
+  model.game.heard = true;
+  model.game.last_heard_frame = frame;
+  model.game.state = state;
+  model.green_feature_count = 200;
+  model.green_feature_average = 200.0;
+  return model;
+}
+
+TeammateReport teammate(int player, std::uint64_t frame, league::Pose pose, double time_to_reach_ball_ms, Role role) {
+  TeammateReport report;
+  report.player = player;
+  report.received_frame = frame;
+  report.pose = pose;
+  report.time_to_reach_ball_ms = time_to_reach_ball_ms;
+  report.has_lost_ball = false;
+  report.has_seen_ball = true;
+  report.role = static_cast<int>(role);
+  return report;
+}
+
+void put(WorldModel& model, const TeammateReport& report) {
+  model.teammates[static_cast<std::size_t>(report.player - 1)] = report;
+}
+
+// Steps the player once and returns what it commanded.
+actuation::ActuatorOutput step(Player& player, const WorldModel& model) {
+  actuation::Actuator actuator;
+  player.step(model, actuator);
+  return actuator.end_frame();
+}
+
+const league::Pose kNearBall{180, 250, 90};
+const league::Point kBall{180, 300};
+const league::Pose kFarFromBall{60, 60, 90};
+
+TEST(PlayerRoles, PlayerOneIsAlwaysTheGoalie) {
+  for (BehaviourKind kind : {BehaviourKind::Thesis, BehaviourKind::Baseline}) {
+    Player goalie(league::Team::Blue, 1, kind);
+    step(goalie, model_at(1, 1, kNearBall, kBall));
+    EXPECT_EQ(goalie.role(), Role::Goalie);
+  }
+}
+
+TEST(PlayerRoles, TheBaselineHasFixedRoles) {
+  Player two(league::Team::Red, 2, BehaviourKind::Baseline);
+  Player four(league::Team::Red, 4, BehaviourKind::Baseline);
+  // Even far from the ball and with a teammate right at it, the baseline does not switch.
+  WorldModel model = model_at(1, 4, kFarFromBall, kBall);
+  put(model, teammate(2, 1, kNearBall, 200, Role::Attacker));
+  step(four, model);
+  step(two, model_at(1, 2, kFarFromBall, kBall));
+  EXPECT_EQ(two.role(), Role::Attacker);
+  EXPECT_EQ(four.role(), Role::Defender);
+}
+
+TEST(PlayerRoles, AloneNearTheBallItAttacks) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 3, kNearBall, kBall);
+  put(model, teammate(2, 1, kFarFromBall, 9000, Role::Supporter));
+  step(player, model);
+  EXPECT_EQ(player.role(), Role::Attacker);
+  const auto share = player.share(model);
+  EXPECT_EQ(share.role, Role::Attacker);
+  EXPECT_LT(share.time_to_reach_ball_ms, 9000.0);
+}
+
+TEST(PlayerRoles, ATeammateMuchCloserToTheBallTakesTheAttack) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 3, kFarFromBall, kBall);
+  put(model, teammate(2, 1, kNearBall, 100, Role::Attacker));
+  step(player, model);
+  EXPECT_NE(player.role(), Role::Attacker);
+  EXPECT_NE(player.role(), Role::None);
+}
+
+// Issue 7: "a new attacker within 1 s when the attacker is penalised". A penalised robot stops
+// sending, so its last message (attacker, closest to the ball) stays valid for 45 frames; the
+// controller's gc/state takes it out of the decision the frame it arrives.
+TEST(PlayerRoles, ATeammatePenalisedByTheControllerIsOutOfTheDecisionAtOnce) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 3, kFarFromBall, kBall);
+  put(model, teammate(2, 1, kNearBall, 100, Role::Attacker));
+  step(player, model);
+  ASSERT_NE(player.role(), Role::Attacker);
+
+  model = model_at(2, 3, kFarFromBall, kBall);
+  put(model, teammate(2, 1, kNearBall, 100, Role::Attacker));  // the same, now one frame old
+  model.game.player_penalised[1] = true;
+  step(player, model);
+  EXPECT_EQ(player.role(), Role::Attacker);
+}
+
+TEST(PlayerPhases, ReadyWalksToTheKickOffPosition) {
+  Player player(league::Team::Blue, 4, BehaviourKind::Thesis);
+  const league::Pose kickoff = league::kickoff_position(4, true);
+  // Far behind and to the side of its kick-off position, facing it.
+  const league::Pose start{kickoff.x_cm, kickoff.y_cm - 150.0, 90.0};
+  WorldModel model = model_at(1, 4, start, kBall, kReady);
+  model.game.own_kick_off = true;
+  const auto out = step(player, model);
+  EXPECT_GT(out.walk.forward_cm_s(), 0.0) << "it walks on toward the kick-off position";
+  EXPECT_EQ(player.role(), Role::None) << "roles are decided in PLAYING only";
+}
+
+TEST(PlayerPhases, InitialSetFinishedAndPenalisedStand) {
+  for (int state : {kInitial, kSet, kFinished}) {
+    Player player(league::Team::Red, 2, BehaviourKind::Thesis);
+    const auto out = step(player, model_at(1, 2, kNearBall, kBall, state));
+    EXPECT_EQ(out.walk.forward_cm_s(), 0.0) << "state " << state;
+    EXPECT_EQ(out.walk.left_cm_s(), 0.0) << "state " << state;
+    EXPECT_EQ(out.walk.turn_ccw_deg_s(), 0.0) << "state " << state;
+  }
+  Player penalised(league::Team::Red, 2, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 2, kNearBall, kBall, kPlaying);
+  model.game.penalised = true;
+  const auto out = step(penalised, model);
+  EXPECT_EQ(out.walk.forward_cm_s(), 0.0);
+  EXPECT_TRUE(penalised.share(model).penalised);
+}
+
+TEST(PlayerPhases, PlayingNearTheBallItMovesToIt) {
+  Player player(league::Team::Blue, 2, BehaviourKind::Thesis);
+  const league::Pose self{180, 150, 90};  // the ball 150 cm straight ahead
+  const auto out = step(player, model_at(1, 2, self, kBall));
+  EXPECT_EQ(player.role(), Role::Attacker);
+  EXPECT_GT(out.walk.forward_cm_s(), 0.0);
+}
+
+// Thesis 7.5: no teammate message for 45 frames and no controller data for 2 s: the fixed
+// role by player number; the first message back returns it to dynamic roles.
+TEST(PlayerWirelessDown, SilenceFromTeamAndControllerGivesTheFixedRoleUntilAMessageComes) {
+  Player player(league::Team::Blue, 4, BehaviourKind::Thesis);
+  std::uint64_t frame = 1;
+  {
+    WorldModel model = model_at(frame, 4, kNearBall, kBall);
+    put(model, teammate(2, frame, kFarFromBall, 9000, Role::Supporter));
+    step(player, model);
+  }
+  EXPECT_EQ(player.role(), Role::Attacker);
+  int frames_to_down = 0;
+  WorldModel silent;
+  for (int i = 1; i <= 90; ++i) {
+    ++frame;
+    silent = model_at(frame, 4, kNearBall, kBall);
+    silent.game.last_heard_frame = 1;  // the controller's last word was frame 1
+    step(player, silent);
+    if (player.share(silent).wireless_down) {
+      frames_to_down = i;
+      break;
+    }
+  }
+  EXPECT_EQ(frames_to_down, 60) << "the 2 s of controller silence is the later condition";
+  EXPECT_EQ(player.role(), Role::Defender) << "player 4's wireless-down role";
+  EXPECT_TRUE(player.share(silent).missing_teammates[1]) << "teammate 2 is missing";
+
+  ++frame;
+  WorldModel back = model_at(frame, 4, kNearBall, kBall);
+  put(back, teammate(2, frame, kFarFromBall, 9000, Role::Supporter));
+  step(player, back);
+  EXPECT_FALSE(player.share(back).wireless_down);
+  EXPECT_EQ(player.role(), Role::Attacker) << "dynamic roles again: it is the nearest to the ball";
+  EXPECT_FALSE(player.share(back).missing_teammates[1]);
+}
+
+TEST(PlayerWirelessDown, TeammatesSilentButTheControllerHeardIsNotWirelessDown) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model;
+  for (std::uint64_t frame = 1; frame <= 120; ++frame) {
+    model = model_at(frame, 3, kFarFromBall, kBall);
+    step(player, model);
+  }
+  EXPECT_FALSE(player.share(model).wireless_down);
+  EXPECT_EQ(player.role(), Role::Attacker) << "the only field player it knows of attacks";
+}
+
+}  // namespace
