@@ -74,6 +74,25 @@ std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& so
   return teams;
 }
 
+// match.hosts: netns gives every robot its own network namespace and the net commands act in
+// nftables there; the DDS-level fault layer would act on them a second time, so the two are
+// exclusive. (peer_hosts is the launcher's to fill in then; it checks that itself, since the
+// config it writes for the processes has them.)
+void check_hosts(const MatchConfig& config, const std::string& source) {
+  if (config.hosts != "loopback" && config.hosts != "netns") {
+    fail(source, "match.hosts",
+         "is '" + config.hosts +
+             "', expected loopback (every process on this host's loopback, the default) or netns (every robot in "
+             "its own network namespace; needs root)");
+  }
+  if (config.hosts != "netns") return;
+  if (config.fault_injection) {
+    fail(source, "match.fault_injection",
+         "cannot be true with match.hosts: netns (the net commands then act in nftables between the namespaces); "
+         "remove one of the two");
+  }
+}
+
 }  // namespace
 
 MatchConfig parse_match_config(const std::string& yaml_text, const std::string& source) {
@@ -119,6 +138,10 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 [&](const YAML::Node& n, const std::string& k) {
                   config.fault_injection = read_scalar<bool>(n, source, k, "true or false");
                 }},
+               {"hosts",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.hosts = read_scalar<std::string>(n, source, k, "loopback or netns");
+                }},
                {"peer_hosts",
                 [&](const YAML::Node& n, const std::string& k) {
                   if (!n.IsSequence()) fail(source, k, "must be a list of host addresses, e.g. [192.0.2.7]");
@@ -163,6 +186,7 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     fail(source, "sim.realtime_hz", "must be between 1 and 1000");
   }
   if (config.teams.empty()) fail(source, "teams", "must name at least one team");
+  check_hosts(config, source);
   for (const auto& host : config.peer_hosts) {
     int a = 0, b = 0, c = 0, d = 0;
     char rest = 0;
@@ -206,6 +230,7 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
   out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
   out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
+  out << YAML::Key << "hosts" << YAML::Value << config.hosts;
   if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
   out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;

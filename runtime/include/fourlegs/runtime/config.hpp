@@ -33,6 +33,11 @@ struct MatchConfig {
   // The fault layer beneath DDS (docs/faults.md): every participant follows net/faults. Off by
   // default, so the normal transport path is untouched.
   bool fault_injection = false;
+  // Where the processes run (docs/faults.md "Separate hosts"): "loopback", all in this network
+  // namespace; or "netns", each robot in its own network namespace behind a bridge, with the
+  // net commands carried out by nftables. netns needs root; the launcher then sets
+  // loopback_only and peer_hosts itself.
+  std::string hosts = "loopback";
   std::vector<TeamConfig> teams{{"blue", 4, "thesis"}, {"red", 4, "baseline"}};
 
   // game controller
