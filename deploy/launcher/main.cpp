@@ -2,6 +2,7 @@
 // the simulator and the game controller as separate processes.
 
 #include "match.hpp"
+#include "netns.hpp"
 
 #include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/runtime/shell.hpp>
@@ -55,6 +56,10 @@ int main(int argc, char** argv) {
       ->add_option("--script", script_path,
                    "run this controller script (docs/scripts.md); a failed expect fails the match")
       ->check(CLI::ExistingFile);
+  bool netns = false;
+  match->add_flag("--netns", netns,
+                  "separate hosts: every robot in its own network namespace, net faults by nftables (as "
+                  "match.hosts: netns; needs root)");
   bool console = false;
   match->add_flag("--console", console,
                   "type controller commands (docs/scripts.md) on stdin during the match; end of input ends the "
@@ -77,7 +82,16 @@ int main(int argc, char** argv) {
     if (robots) {
       for (auto& team : config.teams) team.robots = *robots;
     }
+    if (netns) config.hosts = "netns";
     runtime::check_match_config(config, config_path.empty() ? "command line" : config_path);
+    if (config.hosts == "netns") {
+      // Refused before anything starts: nothing to clean up, and the user learns the fix.
+      if (const auto why = launcher::netns_unavailable()) throw runtime::ConfigError(*why);
+      if (!config.peer_hosts.empty()) {
+        throw runtime::ConfigError(
+            "'match.peer_hosts' is set by the launcher with match.hosts: netns (every namespace's address); remove it");
+      }
+    }
   } catch (const std::exception& e) {
     std::cerr << "fourlegs match: " << e.what() << "\n";
     return 2;

@@ -1,5 +1,6 @@
 #include "match.hpp"
 
+#include "netns.hpp"
 #include "process.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
@@ -10,6 +11,7 @@
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <poll.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -63,7 +65,14 @@ struct MatchProcess {
   std::unique_ptr<ChildProcess> child;
   int scripted_kills = 0;
   int restarts = 0;
+  uint64_t netns_inode_seen = 0;  // match.hosts: netns: /proc/<pid>/ns/net once discovery completed
 };
+
+// The network namespace inode of a process (or "thread-self"), 0 when it cannot be read.
+uint64_t netns_inode_of(const std::string& pid) {
+  struct stat info {};
+  return ::stat(("/proc/" + pid + "/ns/net").c_str(), &info) == 0 ? static_cast<uint64_t>(info.st_ino) : 0;
+}
 
 // A restart the launcher has to do later: after `kill controller` / `kill sim`, nothing else can.
 struct PendingRestart {
@@ -85,6 +94,7 @@ class MatchRunner {
     if (!config.domain_id) config.domain_id = comms::pick_free_domain(config.seed ^ static_cast<uint32_t>(getpid()));
     if (options_.run_dir.empty()) options_.run_dir = default_run_dir(*config.domain_id);
     fs::create_directories(options_.run_dir);
+    if (config.hosts == "netns") make_hosts();
     const fs::path config_path = options_.run_dir / "config.yaml";
     if (!options_.script.empty())
       fs::copy_file(options_.script, options_.run_dir / "script.gcs", fs::copy_options::overwrite_existing);
@@ -93,8 +103,13 @@ class MatchRunner {
     std::cout << "fourlegs match: domain " << *config.domain_id << ", " << config.clock << " clock, seed "
               << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
 
-    // Our own participant follows the game; it is not one of the match's processes.
+    // Our own participant follows the game; it is not one of the match's processes. With
+    // separate hosts it lives in the field namespace, beside the controller and the simulator.
+    if (hosts_) hosts_->enter_field();
     comms::Participant participant(runtime::participant_options(config, runtime::kLauncherName));
+    std::optional<comms::Reader<NetFaults>> net_faults;
+    if (hosts_) net_faults.emplace(participant);
+    net_faults_ = net_faults ? &*net_faults : nullptr;
     comms::Reader<GameState> game_state(participant);
     comms::Reader<WorldState> world(participant);
     comms::Reader<GameEvent> events(participant);
@@ -115,6 +130,37 @@ class MatchRunner {
  private:
   MatchOutcome outcome_or(MatchOutcome fallback) const {
     return runtime::shutdown_requested() ? MatchOutcome::Interrupted : fallback;
+  }
+
+  // match.hosts: netns: the namespaces, and every process's DDS addressing to cross them (no
+  // loopback-only binding; unicast discovery of every namespace's address, no multicast).
+  void make_hosts() {
+    auto& config = options_.config;
+    hosts_.emplace(config);
+    config.loopback_only = false;
+    config.peer_hosts = hosts_->addresses();
+    std::cout << "fourlegs match: separate hosts: " << config.peer_hosts.size() << " network namespaces "
+              << netns_prefix(getpid()) << "* on a bridge in " << netns_prefix(getpid()) << "sw" << std::endl;
+  }
+
+  // The controller's net/faults plan, carried out by nftables on the bridge (netns mode only).
+  void follow_net_faults() {
+    if (!net_faults_) return;
+    for (const auto& faults : net_faults_->take_all()) {
+      if (!hosts_->apply(faults))
+        failures_.push_back("nft refused net/faults revision " + std::to_string(faults.revision()) +
+                            " (see the launcher output)");
+    }
+  }
+
+  // Proof that every process runs where it should: the namespace each one is in, read from /proc
+  // once all are up (before that a child may not have entered its namespace yet).
+  void record_namespaces() {
+    if (!hosts_) return;
+    for (auto& process : processes_) {
+      if (process.child->running()) process.netns_inode_seen = netns_inode_of(std::to_string(process.child->pid()));
+    }
+    launcher_netns_inode_ = netns_inode_of("thread-self");
   }
 
   std::vector<std::string> command_of(const std::string& name, const fs::path& config_path,
@@ -144,6 +190,7 @@ class MatchRunner {
       process.child = std::make_unique<ChildProcess>(name, command_of(name, config_path, process.status_path),
                                                      (options_.run_dir / (stem + ".log")).string());
       if (name == runtime::kGameControllerName) process.child->set_stdin_pipe(options_.console);
+      if (hosts_) process.child->set_netns(hosts_->host_of(name).fd);
       try {
         process.child->start();
       } catch (const std::exception& e) {
@@ -182,8 +229,10 @@ class MatchRunner {
       if (!check_children()) return false;
       record_world();
       carry_out_events();
+      follow_net_faults();
       if (everyone_discovered()) {
         discovery_s_ = seconds_since(start_);
+        record_namespaces();
         std::cout << "all " << processes_.size() << " processes discovered each other in " << discovery_s_ << " s"
                   << std::endl;
         return true;
@@ -222,6 +271,7 @@ class MatchRunner {
       if (!check_children()) return false;
       record_world();
       carry_out_events();
+      follow_net_faults();
       for (const auto& state : game_state.take_all()) {
         last_state_ = state;
         const int phase = static_cast<int>(state.state());
@@ -503,6 +553,11 @@ class MatchRunner {
     for (auto& process : processes_) stop_process(process);
     finish_pictures();
     check_script();
+    if (hosts_) {
+      netns_ = hosts_->summary();
+      netns_["launcher_inode_seen"] = launcher_netns_inode_;
+      std::cout << "separate hosts: nft dropped " << netns_["nft_dropped_packets"] << " packets" << std::endl;
+    }
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
     write_results(outcome);
     if (last_state_) {
@@ -535,6 +590,11 @@ class MatchRunner {
           {"scripted_kills", process.scripted_kills},
           {"restarts", process.restarts},
       };
+      if (hosts_) {
+        const auto& host = hosts_->host_of(process.name);
+        processes[process.name]["netns"] = {
+            {"name", host.netns}, {"inode", host.inode}, {"inode_seen", process.netns_inode_seen}};
+      }
     }
     nlohmann::json result = {
         {"outcome", outcome == MatchOutcome::Finished      ? "finished"
@@ -543,6 +603,7 @@ class MatchRunner {
         {"ok", outcome == MatchOutcome::Finished},
         {"domain_id", *options_.config.domain_id},
         {"clock", options_.config.clock},
+        {"hosts", options_.config.hosts},
         {"seed", options_.config.seed},
         {"discovery_s", discovery_s_},
         {"wall_s", seconds_since(start_)},
@@ -552,6 +613,7 @@ class MatchRunner {
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
     };
+    if (hosts_) result["netns"] = netns_;
     if (last_state_) {
       result["final_state"] = {
           {"state", kStateNames[static_cast<int>(last_state_->state())]},
@@ -562,6 +624,11 @@ class MatchRunner {
   }
 
   MatchOptions options_;
+  // Declared before the processes: they are stopped before their namespaces go.
+  std::optional<NetnsHosts> hosts_;
+  comms::Reader<NetFaults>* net_faults_ = nullptr;  // lives in run()
+  uint64_t launcher_netns_inode_ = 0;
+  nlohmann::json netns_;
   std::vector<MatchProcess> processes_;
   std::vector<std::string> failures_;
   nlohmann::json script_;

@@ -1,6 +1,7 @@
 #include "process.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -70,6 +71,12 @@ void ChildProcess::start(bool append_log) {
     dup2(log_fd, STDERR_FILENO);
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(kExecFailedCode);
+    if (netns_fd_ >= 0 && setns(netns_fd_, CLONE_NEWNET) != 0) {
+      // No allocation between fork and exec: the launcher has threads.
+      static const char kMessage[] = "cannot enter this process's network namespace (match.hosts: netns)\n";
+      (void)!write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+      _exit(kExecFailedCode);
+    }
     execv(args[0], args.data());
     const std::string message = "cannot execute " + argv_[0] + ": " + std::strerror(errno) + "\n";
     (void)!write(STDERR_FILENO, message.data(), message.size());

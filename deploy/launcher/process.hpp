@@ -35,6 +35,9 @@ class ChildProcess {
   void kill_now();
   // Before start(): give the child a pipe as stdin instead of /dev/null.
   void set_stdin_pipe(bool pipe) { stdin_pipe_ = pipe; }
+  // Before start(): run the child (and every restart) in the network namespace this fd opens
+  // (match.hosts: netns). The fd stays the caller's; -1, the default, keeps the launcher's.
+  void set_netns(int netns_fd) { netns_fd_ = netns_fd; }
   // The write end of the child's stdin pipe, -1 without one; close_stdin() sends end of input.
   int stdin_fd() const { return stdin_fd_; }
   void close_stdin();
@@ -58,6 +61,7 @@ class ChildProcess {
   std::optional<ExitInfo> exit_;
   bool stdin_pipe_ = false;
   int stdin_fd_ = -1;
+  int netns_fd_ = -1;
 };
 
 }  // namespace fourlegs::launcher
