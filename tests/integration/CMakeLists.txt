@@ -4,3 +4,11 @@ target_compile_options(match_test PRIVATE ${FOURLEGS_WARNINGS})
 target_compile_definitions(match_test PRIVATE FOURLEGS_BIN_DIR="$<TARGET_FILE_DIR:fourlegs>")
 add_dependencies(match_test fourlegs world_sim game_controller robot_agent)
 gtest_discover_tests(match_test TEST_PREFIX "integration." PROPERTIES LABELS multiprocess TIMEOUT 180)
+
+# Separate hosts (match.hosts: netns): needs root; skips with the reason otherwise.
+add_executable(netns_test netns_test.cpp)
+target_link_libraries(netns_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_options(netns_test PRIVATE ${FOURLEGS_WARNINGS})
+target_compile_definitions(netns_test PRIVATE FOURLEGS_BIN_DIR="$<TARGET_FILE_DIR:fourlegs>")
+add_dependencies(netns_test fourlegs world_sim game_controller robot_agent)
+gtest_discover_tests(netns_test TEST_PREFIX "netns." PROPERTIES LABELS multiprocess TIMEOUT 300)
