@@ -182,16 +182,19 @@ void remove_leftovers() {
 
 std::string short_name(const std::string& colour, int player) { return colour.substr(0, 1) + std::to_string(player); }
 
-std::string rule_text(const NetnsHost& from, const NetnsHost& to, const comms::LinkEffect& effect) {
+// The rules of one directed link. A lossy link first counts every packet it carries
+// (lossy_seen, no verdict), so dropped_loss / lossy_seen is the loss actually applied.
+std::vector<std::string> rules_of(const NetnsHost& from, const NetnsHost& to, const comms::LinkEffect& effect) {
   const std::string match = "ip saddr " + from.address + " ip daddr " + to.address;
   const std::string link = from.role + " -> " + to.role;
   if (effect.partitioned || effect.loss >= 1.0) {
-    return match + " counter name dropped_partition drop comment \"" + link + ": cut\"";
+    return {match + " counter name dropped_partition drop comment \"" + link + ": cut\""};
   }
   const int threshold = static_cast<int>(std::lround(effect.loss * kLossScale));
-  return match + " numgen random mod " + std::to_string(kLossScale) + " < " + std::to_string(threshold) +
-         " counter name dropped_loss drop comment \"" + link + ": loss " + std::to_string(threshold) + "/" +
-         std::to_string(kLossScale) + "\"";
+  return {match + " counter name lossy_seen", match + " numgen random mod " + std::to_string(kLossScale) + " < " +
+                                                  std::to_string(threshold) +
+                                                  " counter name dropped_loss drop comment \"" + link + ": loss " +
+                                                  std::to_string(threshold) + "/" + std::to_string(kLossScale) + "\""};
 }
 
 }  // namespace
@@ -259,9 +262,10 @@ void NetnsHosts::create(const runtime::MatchConfig& config) {
   switch_fd_ = open_netns(switch_netns_);
   // An empty forward chain and the named counters, made once: a plan only refills the chain, so
   // the counters add up over the whole match.
-  const std::string table = "table bridge " + std::string(kTable) +
-                            " {\n  counter dropped_partition {\n  }\n  counter dropped_loss {\n  }\n"
-                            "  chain forward {\n    type filter hook forward priority 0; policy accept;\n  }\n}\n";
+  const std::string table =
+      "table bridge " + std::string(kTable) +
+      " {\n  counter dropped_partition {\n  }\n  counter dropped_loss {\n  }\n  counter lossy_seen {\n  }\n"
+      "  chain forward {\n    type filter hook forward priority 0; policy accept;\n  }\n}\n";
   const auto result = run_tool({find_tool("nft"), "-f", "-"}, switch_fd_, table);
   if (result.code != 0) {
     throw std::runtime_error("match.hosts: netns: nft could not create the table in " + switch_netns_ + ": " +
@@ -324,7 +328,7 @@ std::string NetnsHosts::ruleset_for(const NetFaults& faults) {
       if (!effect) continue;
       if (effect->delay_ms > 0 || effect->jitter_ms > 0 || effect->duplicate > 0) unsupported = true;
       if (!effect->partitioned && effect->loss <= 0) continue;
-      rules_.push_back(rule_text(from, to, *effect));
+      for (auto& rule : rules_of(from, to, *effect)) rules_.push_back(std::move(rule));
     }
   }
   if (unsupported) {
@@ -371,7 +375,9 @@ int64_t NetnsHosts::dropped_packets() const {
   const auto packets = counters();
   if (!packets.is_object()) return -1;
   int64_t total = 0;
-  for (const auto& [name, count] : packets.items()) total += count.get<int64_t>();
+  for (const auto& [name, count] : packets.items()) {
+    if (name.rfind("dropped_", 0) == 0) total += count.get<int64_t>();
+  }
   return total;
 }
 

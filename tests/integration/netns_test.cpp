@@ -233,6 +233,7 @@ TEST(NetnsMatch, APartitionBetweenNamespacesIsCarriedOutByNftablesAndHealed) {
   EXPECT_TRUE(results["failures"].empty()) << results["failures"].dump();
 
   const json& netns = results["netns"];
+  ::testing::Test::RecordProperty("nft_dropped_packets", netns["nft_dropped_packets"].dump());
   EXPECT_GT(netns["nft_dropped_packets"].get<int64_t>(), 0) << netns.dump();
   EXPECT_GT(netns["nft_counters"]["dropped_partition"].get<int64_t>(), 0) << netns.dump();
   EXPECT_GE(netns["revisions_applied"].get<int>(), 2) << "the partition and the heal: " << netns.dump();
@@ -261,6 +262,46 @@ TEST(NetnsMatch, APartitionBetweenNamespacesIsCarriedOutByNftablesAndHealed) {
     }
   }
   EXPECT_EQ(robot_inodes.size(), 4u);
+  expect_nothing_left(launcher.pid, temp);
+}
+
+// net loss becomes a random drop per link on the bridge; net delay cannot be done by nftables
+// and is reported, not silently ignored; the match goes on and heals.
+TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
+  SKIP_WITHOUT_NETNS();
+  TempDir temp;
+  const auto config = write_file(temp.path(), "match.yaml",
+                                 "match: {hosts: netns}\n"
+                                 "teams: {blue: {robots: 4}}\n"
+                                 "game: {half_duration_s: 30, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script =
+      write_file(temp.path(), "game.gcs",
+                 "expect \"all heard\" missing of blue 1 is none and missing of blue 2 is none within 10s\n"
+                 "net loss 0.5 team blue\n"
+                 "net delay 50ms team blue\n"
+                 "after 10s net heal\n"
+                 "expect \"healed\" missing of blue 1 is none and missing of blue 2 is none within 10s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(150s)), 0) << read_text(temp.path() / "out.txt");
+
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
+  const json& netns = results["netns"];
+  // numgen random is the kernel's, not seeded: a loose band around 0.5 over enough packets.
+  const auto seen = netns["nft_counters"]["lossy_seen"].get<int64_t>();
+  const auto dropped = netns["nft_counters"]["dropped_loss"].get<int64_t>();
+  ::testing::Test::RecordProperty("lossy_seen", std::to_string(seen));
+  ::testing::Test::RecordProperty("dropped_loss", std::to_string(dropped));
+  ASSERT_GT(seen, 200) << netns.dump();
+  EXPECT_NEAR(static_cast<double>(dropped) / static_cast<double>(seen), 0.5, 0.1) << netns.dump();
+  EXPECT_EQ(netns["nft_dropped_packets"].get<int64_t>(), dropped) << netns.dump();
+  EXPECT_EQ(netns["nft_counters"]["dropped_partition"].get<int64_t>(), 0) << netns.dump();
+  ASSERT_EQ(netns["unsupported"].size(), 1u) << "the delay's revision only: " << netns.dump();
+  EXPECT_NE(netns["unsupported"][0].get<std::string>().find("net delay"), std::string::npos) << netns.dump();
+  EXPECT_TRUE(netns["nft_rules"].empty()) << "healed at the end: " << netns.dump();
   expect_nothing_left(launcher.pid, temp);
 }
 
