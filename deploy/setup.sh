@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev    # config, command line, logs, JSON
   libgtest-dev libgmock-dev libbenchmark-dev                       # tests and benchmarks
   clang-format clang-tidy
+  iproute2 nftables                                                # match.hosts: netns (docs/faults.md)
 )
 
 missing=()

@@ -187,13 +187,13 @@ TEST(NetnsConfig, FaultInjectionAndNetnsAreExclusive) {
 }
 
 // Without CAP_NET_ADMIN the launcher refuses at once, says what is needed, and creates nothing.
+// As root the test drops the capabilities for the launcher; as a user it simply has none.
 TEST(NetnsConfig, WithoutNetworkAdminTheLauncherRefusesAndSaysWhy) {
-  if (geteuid() != 0) GTEST_SKIP() << "dropping capabilities to simulate a user needs root to begin with";
   TempDir temp;
   const auto config = write_file(temp.path(), "match.yaml", "teams: {blue: {robots: 1}}\n");
   auto command = match_command(config, temp.path() / "run");
   command.push_back("--netns");
-  auto launcher = spawn(command, temp.path() / "out.txt", /*drop_network_admin=*/true);
+  auto launcher = spawn(command, temp.path() / "out.txt", /*drop_network_admin=*/geteuid() == 0);
   EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
   const std::string out = read_text(temp.path() / "out.txt");
   EXPECT_NE(out.find("match.hosts: netns needs root (CAP_NET_ADMIN) and the ip and nft commands; run as root or use "
