@@ -65,7 +65,8 @@ struct MatchProcess {
   std::unique_ptr<ChildProcess> child;
   int scripted_kills = 0;
   int restarts = 0;
-  uint64_t netns_inode_seen = 0;  // match.hosts: netns: /proc/<pid>/ns/net once discovery completed
+  uint64_t netns_inode_seen = 0;    // match.hosts: netns: /proc/<pid>/ns/net once discovery completed
+  uint64_t netns_inode_at_end = 0;  // and just before the end (a restarted process: where the restart ran)
 };
 
 // The network namespace inode of a process (or "thread-self"), 0 when it cannot be read.
@@ -161,6 +162,13 @@ class MatchRunner {
       if (process.child->running()) process.netns_inode_seen = netns_inode_of(std::to_string(process.child->pid()));
     }
     launcher_netns_inode_ = netns_inode_of("thread-self");
+  }
+
+  void record_namespaces_at_end() {
+    if (!hosts_) return;
+    for (auto& process : processes_) {
+      if (process.child->running()) process.netns_inode_at_end = netns_inode_of(std::to_string(process.child->pid()));
+    }
   }
 
   std::vector<std::string> command_of(const std::string& name, const fs::path& config_path,
@@ -544,6 +552,7 @@ class MatchRunner {
   MatchOutcome finish(MatchOutcome outcome) {
     stop_console();
     if (outcome == MatchOutcome::Interrupted) std::cout << "fourlegs match: interrupted, stopping" << std::endl;
+    record_namespaces_at_end();
     // The simulator is the clock: stopped first, it sends no frame that a stopping robot
     // could fail to answer. Then everyone else at once.
     for (auto& process : processes_) {
@@ -592,8 +601,10 @@ class MatchRunner {
       };
       if (hosts_) {
         const auto& host = hosts_->host_of(process.name);
-        processes[process.name]["netns"] = {
-            {"name", host.netns}, {"inode", host.inode}, {"inode_seen", process.netns_inode_seen}};
+        processes[process.name]["netns"] = {{"name", host.netns},
+                                            {"inode", host.inode},
+                                            {"inode_seen", process.netns_inode_seen},
+                                            {"inode_at_end", process.netns_inode_at_end}};
       }
     }
     nlohmann::json result = {

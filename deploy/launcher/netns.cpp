@@ -167,7 +167,7 @@ bool launcher_alive(int pid) {
 void remove_leftovers() {
   std::error_code error;
   if (!fs::is_directory(kNetnsDir, error)) return;
-  static const std::regex ours("^fl([0-9]+)-.*$");
+  static const std::regex ours("^fl([0-9]{1,9})-.*$");  // a pid, never out of int range
   for (const auto& entry : fs::directory_iterator(kNetnsDir, error)) {
     const std::string name = entry.path().filename();
     std::smatch match;

@@ -305,6 +305,37 @@ TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
   expect_nothing_left(launcher.pid, temp);
 }
 
+// A robot killed by the script is restarted by the launcher in the same namespace, and is heard
+// again across the bridge.
+TEST(NetnsMatch, AKilledRobotIsRestartedInItsOwnNamespace) {
+  SKIP_WITHOUT_NETNS();
+  TempDir temp;
+  const auto config = write_file(temp.path(), "match.yaml",
+                                 "match: {hosts: netns}\n"
+                                 "teams: {blue: {robots: 2}}\n"
+                                 "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_file(temp.path(), "game.gcs",
+                                 "expect \"both up\" alive of blue 2 and alive of blue 1 within 5s\n"
+                                 "at 0:02 kill blue 2\n"
+                                 "expect \"blue 2 is gone\" not alive of blue 2 within 5s\n"
+                                 "restart blue 2\n"
+                                 "expect \"blue 2 is back\" alive of blue 2 within 40s\n");
+  const fs::path run = temp.path() / "run";
+  auto command = match_command(config, run);
+  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  ASSERT_EQ(exit_code(launcher.wait(150s)), 0) << read_text(temp.path() / "out.txt");
+
+  const json results = read_json(run / "results.json");
+  EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
+  const json& robot = results["processes"]["robot_agent/blue/2"];
+  EXPECT_EQ(robot["restarts"], 1);
+  EXPECT_EQ(robot["status"]["last_game_state"], 4) << "the restarted robot followed the game to its end";
+  EXPECT_EQ(robot["netns"]["inode_at_end"], robot["netns"]["inode"]) << "restarted elsewhere: " << robot.dump();
+  EXPECT_NE(robot["netns"]["inode"], results["processes"]["robot_agent/blue/1"]["netns"]["inode"]);
+  expect_nothing_left(launcher.pid, temp);
+}
+
 // SIGINT in the middle of a match removes every namespace; a later launcher removes what a
 // launcher that died (kill -9: no cleanup at all) left behind.
 TEST(NetnsMatch, InterruptedOrDeadLaunchersLeaveNoNamespaces) {
