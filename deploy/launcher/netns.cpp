@@ -156,12 +156,14 @@ uint64_t inode_of_fd(int fd) {
   return fstat(fd, &info) == 0 ? static_cast<uint64_t>(info.st_ino) : 0;
 }
 
-// A launcher that left namespaces behind is dead (or its pid now belongs to something else).
-bool launcher_alive(int pid) {
+// Namespaces of launcher `pid` are leftovers when it is gone (or its pid now belongs to
+// something else). Our own pid's are too: we have not made any yet, so an earlier launcher with
+// the same pid left them, and they would block our names.
+bool left_behind(int pid) {
   if (pid == getpid()) return true;
   std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
   std::string name;
-  return comm && std::getline(comm, name) && name == runtime::kLauncherName;
+  return !(comm && std::getline(comm, name) && name == runtime::kLauncherName);
 }
 
 void remove_leftovers() {
@@ -172,7 +174,7 @@ void remove_leftovers() {
     const std::string name = entry.path().filename();
     std::smatch match;
     if (!std::regex_match(name, match, ours)) continue;
-    if (launcher_alive(std::stoi(match[1]))) continue;
+    if (!left_behind(std::stoi(match[1]))) continue;
     std::cerr << "fourlegs match: removing network namespace " << name << ", left behind by a launcher that died"
               << std::endl;
     const auto result = run_tool({find_tool("ip"), "netns", "delete", name});
@@ -190,11 +192,11 @@ std::vector<std::string> rules_of(const NetnsHost& from, const NetnsHost& to, co
   if (effect.partitioned || effect.loss >= 1.0) {
     return {match + " counter name dropped_partition drop comment \"" + link + ": cut\""};
   }
-  const int threshold = static_cast<int>(std::lround(effect.loss * kLossScale));
-  return {match + " counter name lossy_seen", match + " numgen random mod " + std::to_string(kLossScale) + " < " +
-                                                  std::to_string(threshold) +
-                                                  " counter name dropped_loss drop comment \"" + link + ": loss " +
-                                                  std::to_string(threshold) + "/" + std::to_string(kLossScale) + "\""};
+  const std::string threshold = std::to_string(std::lround(effect.loss * kLossScale));
+  const std::string scale = std::to_string(kLossScale);
+  const std::string drop = " numgen random mod " + scale + " < " + threshold + " counter name dropped_loss drop";
+  return {match + " counter name lossy_seen",
+          match + drop + " comment \"" + link + ": loss " + threshold + "/" + scale + "\""};
 }
 
 }  // namespace
