@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
 
   launcher::MatchOptions options;
   try {
-    options.config = config_path.empty() ? runtime::MatchConfig{} : runtime::load_match_config(config_path);
+    if (!config_path.empty()) options.config = runtime::load_match_config(config_path);
     auto& config = options.config;
     if (domain) config.domain_id = domain;
     if (clock) config.clock = *clock;

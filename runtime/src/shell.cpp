@@ -22,7 +22,8 @@ void add_shell_options(CLI::App& app, ShellOptions& options) {
 }
 
 MatchConfig load_config(const ShellOptions& options) {
-  MatchConfig config = options.config_path.empty() ? MatchConfig{} : load_match_config(options.config_path);
+  MatchConfig config;
+  if (!options.config_path.empty()) config = load_match_config(options.config_path);
   if (options.domain_id) config.domain_id = options.domain_id;
   if (options.clock) config.clock = *options.clock;
   if (options.seed) config.seed = *options.seed;
