@@ -539,6 +539,16 @@ TEST(GpsObstacles, CachedGloballyDecayAndCountBetween) {
   EXPECT_TRUE(model.gps_obstacles.empty());
 }
 
+TEST(GpsObstacles, PointsOffTheCarpetAreNotCached) {
+  WorldModelBuilder builder(league::Team::Blue, 2);
+  builder.reset_pose(Pose{181.5, 100.0, 90.0}, 1.0, 0.5);
+  // 30 m ahead (a feature at the horizon) and 3 m to the right, off the carpet; one on it.
+  const WorldModel& model = builder.update(obstacles_at({{0.0, 3000.0}, {300.0, 0.0}, {0.0, 80.0}}, 1), {}, {}, {});
+  ASSERT_EQ(model.gps_obstacles.size(), 1u);
+  EXPECT_NEAR(model.gps_obstacles[0].global.y_cm, 180.0, 1.0);
+  EXPECT_EQ(model.visual_obstacles.size(), 3u) << "what is seen this frame is still reported";
+}
+
 TEST(GpsObstacles, CacheIsBounded) {
   WorldModelBuilder builder(league::Team::Blue, 2);
   builder.reset_pose(Pose{181.5, 100.0, 90.0});

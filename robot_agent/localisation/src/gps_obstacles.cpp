@@ -1,5 +1,7 @@
 #include "fourlegs/localisation/gps_obstacles.hpp"
 
+#include <fourlegs/league/field.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +16,10 @@ void GpsObstacleMap::decay(int frames) {
 void GpsObstacleMap::add(const std::vector<perception::ObstaclePoint>& visual, const league::Pose& self) {
   for (const perception::ObstaclePoint& point : visual) {
     const league::Point global = league::local_to_global(self, point.local);
+    // Robots stand on the carpet: a point beyond it is a misprojection (a feature near the
+    // horizon) or something past the field's edge, and caching it would only mislead (and
+    // once made team messages too far off the field to send).
+    if (!league::kCarpetRect.contains(global)) continue;
     GpsObstacle* nearest = nullptr;
     double nearest_cm = kMergeDistanceCm;
     for (GpsObstacle& obstacle : obstacles_) {
