@@ -226,7 +226,7 @@ class GameController {
         world_(participant_, {.clock = *comms::parse_clock_mode(config.clock)},
                [this](const WorldState& w) { on_world(w); }),
         team_messages_(monitor_participant_),
-        faults_writer_(participant_),
+        faults_writer_(monitor_participant_),
         control_writer_(participant_) {
     if (script) {
       spdlog::info("running script {} ({} commands)", script->script.file, script->script.commands.size());

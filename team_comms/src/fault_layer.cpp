@@ -9,7 +9,8 @@ namespace fourlegs::comms {
 namespace {
 
 constexpr std::string_view kAgentPrefix = "robot_agent/";
-constexpr std::string_view kControllerName = "game_controller";  // runtime's kGameControllerName
+constexpr std::string_view kControllerName = "game_controller";       // runtime's kGameControllerName
+constexpr std::string_view kMonitorName = "game_controller/monitor";  // runtime's kGameControllerMonitorName
 constexpr int kPlayersPerTeam = 4;
 
 uint64_t fnv1a(std::string_view text) {
@@ -36,6 +37,7 @@ double unit_draw(std::mt19937_64& random) { return static_cast<double>(random() 
 
 FaultEndpoint endpoint_of(std::string_view name) {
   if (name == kControllerName) return {.controller = true};
+  if (name == kMonitorName) return {.instrument = true};
   if (!name.starts_with(kAgentPrefix)) return {};
   name.remove_prefix(kAgentPrefix.size());
   const auto slash = name.find('/');
@@ -65,6 +67,7 @@ bool side_matches(uint8_t team, uint8_t player, const FaultEndpoint& endpoint) {
 
 std::optional<LinkEffect> link_effect(const NetFaults& faults, const FaultEndpoint& from, const FaultEndpoint& to) {
   if (from.robot && from == to) return std::nullopt;
+  if (from.instrument || to.instrument) return std::nullopt;
   std::optional<LinkEffect> effect;
   double delivered = 1;  // probability that every matching hop lets the message through
   double single = 1;     // probability that no matching hop duplicates it

@@ -184,10 +184,15 @@ Invalid validate(const NetFaults& msg) {
         .in_range("links[].duplicate", link.duplicate(), 0.0, 1.0)
         .in_range("links[].delay_ms", link.delay_ms(), 0, 60000)
         .in_range("links[].jitter_ms", link.jitter_ms(), 0, 60000);
-    for (unsigned team : {static_cast<unsigned>(link.from_team()), static_cast<unsigned>(link.to_team())}) {
+    const std::pair<unsigned, unsigned> sides[] = {{link.from_team(), link.from_player()},
+                                                   {link.to_team(), link.to_player()}};
+    for (const auto& [team, player] : sides) {
+      if (team == CONTROLLER_TEAM) {
+        // The controller is one endpoint: it has no players.
+        if (player != ANY_PLAYER) check.in_range("links[].player of the controller", player, ANY_PLAYER, ANY_PLAYER);
+        continue;
+      }
       if (team != ANY_TEAM) check.team("links[].team", team);
-    }
-    for (unsigned player : {static_cast<unsigned>(link.from_player()), static_cast<unsigned>(link.to_player())}) {
       if (player != ANY_PLAYER) check.player("links[].player", player);
     }
   }

@@ -118,6 +118,20 @@ TEST(FaultRules, PartitionCutsBothWaysButNeverARobotFromItself) {
   EXPECT_FALSE(link_effect(faults, kRed2, kBlue2));
 }
 
+// The controller's monitor reads team messages and sends net/faults: no rule ever touches it,
+// not even one on every link, so the script's measurements are undisturbed and a heal arrives.
+TEST(FaultRules, TheMonitorIsNeverFaulted) {
+  const FaultEndpoint monitor = endpoint_of("game_controller/monitor");
+  EXPECT_TRUE(monitor.instrument);
+  EXPECT_FALSE(monitor.robot);
+  EXPECT_FALSE(monitor.controller);
+  const auto faults = net_faults(1, {cut(link(ANY_TEAM, ANY_PLAYER, ANY_TEAM, ANY_PLAYER))});
+  EXPECT_FALSE(link_effect(faults, monitor, kBlue2));
+  EXPECT_FALSE(link_effect(faults, kBlue2, monitor));
+  ASSERT_TRUE(link_effect(faults, endpoint_of("game_controller"), kBlue2));
+  EXPECT_TRUE(link_effect(faults, endpoint_of("game_controller"), kBlue2)->partitioned);
+}
+
 TEST(FaultRules, EveryMatchingRuleIsOneMoreImpairedHop) {
   const auto faults = net_faults(1, {lossy(link(ANY_TEAM, ANY_PLAYER, ANY_TEAM, ANY_PLAYER), 0.5f),
                                      delayed(lossy(link(kRed, ANY_PLAYER, kBlue, 1), 0.5f), 50, 10),

@@ -97,6 +97,15 @@ TEST(Validation, NetFaultsLossMustBeAProbability) {
   faults.links()[0].loss(0.3f);
   faults.links()[0].to_player(7);
   EXPECT_TRUE(validate(faults));
+  // `controller` in a net command: CONTROLLER_TEAM, with no player.
+  faults.links()[0].to_player(ANY_PLAYER);
+  faults.links()[0].from_team(CONTROLLER_TEAM);
+  EXPECT_FALSE(validate(faults));
+  faults.links()[0].from_player(2);
+  EXPECT_TRUE(validate(faults));
+  faults.links()[0].from_player(ANY_PLAYER);
+  faults.links()[0].to_team(7);
+  EXPECT_TRUE(validate(faults));
 }
 
 TEST(Validation, WorldStateAllowsNobodyHoldingTheBall) {

@@ -32,10 +32,11 @@ MatchConfig load_config(const ShellOptions& options);
 // "robot_agent/blue/2".
 inline constexpr const char* kWorldSimName = "world_sim";
 inline constexpr const char* kGameControllerName = "game_controller";
-// The controller's second participant, which only monitors team messages (for script
-// conditions and statistics). It is not the referee: a net command naming `controller` cuts
-// the referee's data (gc/state, thesis 7.5's "game controller data") but not this tap, so a
-// script can still watch a robot it has cut off from the referee.
+// The controller's second participant, its instrument: it reads team messages (for script
+// conditions and statistics) and publishes net/faults. It is not the referee, and the fault
+// layer never faults it: a net command naming `controller` cuts the referee's data (gc/state,
+// thesis 7.5's "game controller data") but not this tap, so a script can still watch a robot
+// it has cut off, and every robot hears the fault plan change (a heal always arrives).
 inline constexpr const char* kGameControllerMonitorName = "game_controller/monitor";
 inline constexpr const char* kLauncherName = "fourlegs";
 std::string agent_name(const std::string& colour, int player);

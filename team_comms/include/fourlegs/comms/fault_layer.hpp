@@ -29,11 +29,14 @@ struct FaultEndpoint {
   uint8_t team = 0;
   uint8_t player = 0;
   bool controller = false;
+  // The controller's monitor (team messages in, net/faults out): the test's instrument, never
+  // faulted, so what a script measures is not disturbed and a heal always arrives.
+  bool instrument = false;
   friend bool operator==(const FaultEndpoint&, const FaultEndpoint&) = default;
 };
 
-// "robot_agent/blue/2" -> robot (0, 2); "game_controller" -> the controller; every other name
-// is a non-robot endpoint. Same
+// "robot_agent/blue/2" -> robot (0, 2); "game_controller" -> the controller;
+// "game_controller/monitor" -> the instrument; every other name is a non-robot endpoint. Same
 // spelling as runtime's agent_name(), which team_comms must not depend on.
 FaultEndpoint endpoint_of(std::string_view participant_name);
 
