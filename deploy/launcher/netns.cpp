@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -332,6 +333,18 @@ std::string NetnsHosts::ruleset_for(const NetFaults& faults) {
       if (!effect->partitioned && effect->loss <= 0) continue;
       for (auto& rule : rules_of(from, to, *effect)) rules_.push_back(std::move(rule));
     }
+  }
+  // The controller shares the field's address with the simulator and the monitor: a rule naming
+  // it alone cannot be carried out by address.
+  const bool names_controller = std::any_of(faults.links().begin(), faults.links().end(), [](const LinkFault& link) {
+    return link.from_team() == CONTROLLER_TEAM || link.to_team() == CONTROLLER_TEAM;
+  });
+  if (names_controller) {
+    const std::string what = "net/faults revision " + std::to_string(faults.revision()) +
+                             ": rules naming the controller are not supported with match.hosts: netns (it shares "
+                             "the field namespace with the simulator); use match.fault_injection on loopback";
+    std::cerr << "fourlegs match: warning: " << what << std::endl;
+    unsupported_.push_back(what);
   }
   if (unsupported) {
     const std::string what = "net/faults revision " + std::to_string(faults.revision()) +

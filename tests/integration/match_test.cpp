@@ -2,6 +2,7 @@
 // real Fast DDS on loopback. Every check reads what the processes report (results.json and
 // their status files), never their log text.
 
+#include "../support/launch.hpp"
 #include "../support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -33,64 +34,12 @@ const fs::path kBin = FOURLEGS_BIN_DIR;
 
 using fourlegs::testing::TempDir;
 
-struct Spawned {
-  pid_t pid = -1;
-  // Waits up to `timeout`; returns the wait status, or kills it and fails the test.
-  int wait(std::chrono::seconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (waitpid(pid, &status, WNOHANG) == pid) return status;
-      std::this_thread::sleep_for(10ms);
-    }
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    ADD_FAILURE() << "process " << pid << " did not finish within " << timeout.count() << " s";
-    return -1;
-  }
-};
-
-Spawned spawn(const std::vector<std::string>& argv, const fs::path& output) {
-  std::vector<std::string> copy = argv;
-  std::vector<char*> args;
-  for (auto& arg : copy) args.push_back(arg.data());
-  args.push_back(nullptr);
-  Spawned spawned;
-  spawned.pid = fork();
-  if (spawned.pid == 0) {
-    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return spawned;
-}
-
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in, nullptr, false);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The processes whose command line mentions `marker` (our temp folder): none may outlive a test.
-std::vector<pid_t> processes_mentioning(const std::string& marker) {
-  std::vector<pid_t> found;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = read_text(entry.path() / "cmdline");
-    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(marker) != std::string::npos) found.push_back(std::stoi(name));
-  }
-  return found;
-}
+using fourlegs::testing::exit_code;
+using fourlegs::testing::processes_mentioning;
+using fourlegs::testing::read_json;
+using fourlegs::testing::read_text;
+using fourlegs::testing::spawn;
+using fourlegs::testing::Spawned;
 
 std::set<std::string> shm_files() {
   std::set<std::string> files;

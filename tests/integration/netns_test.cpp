@@ -4,6 +4,7 @@
 // (CAP_NET_ADMIN, CAP_SYS_ADMIN) and the ip and nft commands; without them they skip and say why.
 // The spawn and config helpers are match_test.cpp's.
 
+#include "../support/launch.hpp"
 #include "../support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -40,70 +41,12 @@ const fs::path kNetnsDir = "/run/netns";
 
 using fourlegs::testing::TempDir;
 
-struct Spawned {
-  pid_t pid = -1;
-  // Waits up to `timeout`; returns the wait status, or kills it and fails the test.
-  int wait(std::chrono::seconds timeout) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    int status = 0;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (waitpid(pid, &status, WNOHANG) == pid) return status;
-      std::this_thread::sleep_for(10ms);
-    }
-    kill(pid, SIGKILL);
-    waitpid(pid, &status, 0);
-    ADD_FAILURE() << "process " << pid << " did not finish within " << timeout.count() << " s";
-    return -1;
-  }
-};
-
-// drop_network_admin: the child loses CAP_NET_ADMIN and CAP_SYS_ADMIN from its bounding set, so
-// even as root the program it runs has neither (what an unprivileged user would see).
-Spawned spawn(const std::vector<std::string>& argv, const fs::path& output, bool drop_network_admin = false) {
-  std::vector<std::string> copy = argv;
-  std::vector<char*> args;
-  for (auto& arg : copy) args.push_back(arg.data());
-  args.push_back(nullptr);
-  Spawned spawned;
-  spawned.pid = fork();
-  if (spawned.pid == 0) {
-    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    if (drop_network_admin &&
-        (prctl(PR_CAPBSET_DROP, CAP_NET_ADMIN, 0, 0, 0) != 0 || prctl(PR_CAPBSET_DROP, CAP_SYS_ADMIN, 0, 0, 0) != 0)) {
-      _exit(126);
-    }
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  return spawned;
-}
-
-int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
-
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  return json::parse(in, nullptr, false);
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-// The processes whose command line mentions `marker` (our temp folder): none may outlive a test.
-std::vector<pid_t> processes_mentioning(const std::string& marker) {
-  std::vector<pid_t> found;
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = read_text(entry.path() / "cmdline");
-    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find(marker) != std::string::npos) found.push_back(std::stoi(name));
-  }
-  return found;
-}
+using fourlegs::testing::exit_code;
+using fourlegs::testing::processes_mentioning;
+using fourlegs::testing::read_json;
+using fourlegs::testing::read_text;
+using fourlegs::testing::spawn;
+using fourlegs::testing::Spawned;
 
 fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
   const fs::path path = dir / name;
@@ -280,6 +223,8 @@ TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
                  "net loss 0.5 team blue\n"
                  "net delay 50ms team blue\n"
                  "after 10s net heal\n"
+                 "net partition blue 2 from controller\n"
+                 "net heal\n"
                  "expect \"healed\" missing of blue 1 is none and missing of blue 2 is none within 10s\n");
   const fs::path run = temp.path() / "run";
   auto command = match_command(config, run);
@@ -299,8 +244,10 @@ TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
   EXPECT_NEAR(static_cast<double>(dropped) / static_cast<double>(seen), 0.5, 0.1) << netns.dump();
   EXPECT_EQ(netns["nft_dropped_packets"].get<int64_t>(), dropped) << netns.dump();
   EXPECT_EQ(netns["nft_counters"]["dropped_partition"].get<int64_t>(), 0) << netns.dump();
-  ASSERT_EQ(netns["unsupported"].size(), 1u) << "the delay's revision only: " << netns.dump();
+  ASSERT_EQ(netns["unsupported"].size(), 2u) << "the delay's and the controller's revisions: " << netns.dump();
   EXPECT_NE(netns["unsupported"][0].get<std::string>().find("net delay"), std::string::npos) << netns.dump();
+  EXPECT_NE(netns["unsupported"][1].get<std::string>().find("naming the controller"), std::string::npos)
+      << netns.dump();
   EXPECT_TRUE(netns["nft_rules"].empty()) << "healed at the end: " << netns.dump();
   expect_nothing_left(launcher.pid, temp);
 }

@@ -1,0 +1,8 @@
+# Issue 7 and issue 8 b: team play checked by the controller's expects (team_play.gcs).
+# The thesis's team (blue) against the baseline (red), 4 v 4, on the real-time clock: the
+# network's clocks (leases, discovery) are wall time, so the script's deadlines are too.
+match: {clock: realtime, seed: 7, fault_injection: true}
+teams:
+  blue: {robots: 4, behaviour: thesis}
+  red: {robots: 4, behaviour: baseline}
+game: {half_duration_s: 75, halves: 1, initial_s: 0, ready_s: 2, set_s: 1}
