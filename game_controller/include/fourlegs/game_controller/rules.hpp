@@ -54,9 +54,8 @@ inline constexpr int kRobotSlots = 2 * league::kPlayersPerTeam;  // slot = team 
 inline constexpr uint8_t kNoDropInTeam = 255;
 // Leaving the field: beyond a field line by more than about a robot's half length.
 inline constexpr double kLeavingMarginCm = 15.0;
-// Where a penalised robot comes back, in its team frame: own half, beside the halfway line.
-inline constexpr league::Pose kReturnPoseTeamFrame{league::kFieldWidthCm / 2.0 + 60.0,
-                                                   league::kFieldLengthCm / 2.0 - 30.0, 90.0};
+// Where a penalised robot comes back, in its team frame (the league's table).
+inline constexpr league::Pose kReturnPoseTeamFrame = league::kPenaltyReturnPoseTeamFrame;
 
 struct RulesConfig {
   int half_duration_s = league::kHalfDurationS;

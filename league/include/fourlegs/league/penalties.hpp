@@ -1,5 +1,8 @@
 #pragma once
 
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frames.hpp>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -44,5 +47,10 @@ inline constexpr int kBallHoldingLimitMs = 3000;  // holding longer is BALL_HOLD
 inline constexpr int kHalfDurationS = 600;
 inline constexpr int kPlayersPerTeam = 4;
 inline constexpr int kGoaliePlayer = 1;  // player numbers run 1..kPlayersPerTeam
+
+// Where the referee puts a penalised robot back, in its team frame: own half, beside the
+// halfway line, facing the target goal. The controller places it there; the robot's
+// localisation re-seeds there when its penalty ends.
+inline constexpr Pose kPenaltyReturnPoseTeamFrame{kFieldWidthCm / 2.0 + 60.0, kFieldLengthCm / 2.0 - 30.0, 90.0};
 
 }  // namespace fourlegs::league

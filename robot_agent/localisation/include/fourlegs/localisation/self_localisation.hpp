@@ -8,6 +8,7 @@
 
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/penalties.hpp>
 #include <fourlegs/perception/percepts.hpp>
 
 #include <Eigen/Core>
@@ -40,12 +41,13 @@ OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, 
 // midpoint rule, so a walk on an arc lands where it should).
 league::Pose apply_odometry(const league::Pose& pose, const OdometryStep& step);
 
-// Where a penalised robot comes back (game_controller's kReturnPoseTeamFrame: own half, beside
-// the halfway line, facing the target goal) and its mirror image across the field's long axis,
+// Where a penalised robot comes back (league::kPenaltyReturnPoseTeamFrame: own half, beside the
+// halfway line, facing the target goal) and its mirror image across the field's long axis,
 // where a human referee may just as well put it.
 inline constexpr std::array<league::Pose, 2> kPenaltyReturnPoses{{
-    {league::kFieldWidthCm / 2.0 + 60.0, league::kFieldLengthCm / 2.0 - 30.0, 90.0},
-    {league::kFieldWidthCm / 2.0 - 60.0, league::kFieldLengthCm / 2.0 - 30.0, 90.0},
+    league::kPenaltyReturnPoseTeamFrame,
+    {league::kFieldWidthCm - league::kPenaltyReturnPoseTeamFrame.x_cm, league::kPenaltyReturnPoseTeamFrame.y_cm,
+     league::kPenaltyReturnPoseTeamFrame.heading_deg},
 }};
 
 // A landmark of the team frame the filter measures: the four beacons, then the own and the
