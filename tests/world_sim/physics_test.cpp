@@ -499,3 +499,36 @@ TEST(Physics, BeforeStepHookRunsEveryFrame) {
 
 }  // namespace
 }  // namespace fourlegs::world_sim
+
+namespace {
+
+// The ball guard: a solver fault must never send the ball off into the distance (where the
+// world sample fails validation and the referee, blind, stops the game clock).
+TEST(PhysicsBallGuard, ABallFasterThanAnyKickIsSlowedAndCounted) {
+  fourlegs::world_sim::Physics physics(3);
+  physics.place_ball({180.0, 270.0});
+  physics.set_ball_velocity({0.0, 5000.0, 0.0});
+  physics.step_frame();
+  EXPECT_LE(physics.ball_velocity_cm_s().norm(), 600.0 + 1e-6);
+  EXPECT_GT(physics.ball_speed_clamps(), 0u);
+  EXPECT_EQ(physics.ball_escapes(), 0u);
+}
+
+TEST(PhysicsBallGuard, ABallFarBeyondTheCarpetIsPutBackOnItsEdgeAtRest) {
+  fourlegs::world_sim::Physics physics(4);
+  physics.place_ball({30.0, 3000.0});  // 24 m beyond the far goal line
+  physics.step_frame();
+  const Eigen::Vector3d ball = physics.ball_position_cm();
+  EXPECT_EQ(physics.ball_escapes(), 1u);
+  EXPECT_NEAR(ball.x(), 30.0, 1.0);
+  EXPECT_NEAR(ball.y(), fourlegs::league::kFieldLengthCm - fourlegs::league::kBallRadiusCm, 1.0);
+  EXPECT_LT(physics.ball_velocity_cm_s().norm(), 1.0);
+  // A normal kick is left alone.
+  physics.place_ball({180.0, 200.0});
+  physics.set_ball_velocity({0.0, 250.0, 0.0});
+  for (int i = 0; i < 30; ++i) physics.step_frame();
+  EXPECT_EQ(physics.ball_speed_clamps(), 0u);
+  EXPECT_EQ(physics.ball_escapes(), 1u);
+}
+
+}  // namespace

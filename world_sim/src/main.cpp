@@ -293,6 +293,8 @@ class WorldSim {
                                    {"memory", runtime::memory_usage()},
                                    {"faults", runtime::fault_status(participant_)},
                                    {"frozen_events", frozen_events_},
+                                   {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
+                                   {"ball_escapes", sim_.physics().ball_escapes()},
                                    {"frozen_now", barrier_.frozen_count()},
                                    {"sensors", {{"sent", sensors_sent}}},
                                    {"commands",

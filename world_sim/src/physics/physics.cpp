@@ -59,6 +59,13 @@ constexpr double kBallOnCarpetToleranceCm = 0.5;
 // A ball in a goal is slowed hard (the goal's floor and net), so a ball that goes in stays in.
 constexpr double kBallInGoalDragPerS = 6.0;
 constexpr double kGoalWallThicknessCm = 4.0;
+// The ball guard: no kick or push gives the ball more than about 3 m/s (the NUBot kick is 2.5),
+// so a faster ball is a contact the solver resolved badly (a ball squeezed between a robot and a
+// goal wall) and is slowed to this; a ball that still ends up this far beyond the carpet (where
+// no referee would let it roll) is put back at rest at the nearest point inside the field lines. Both are counted: they
+// mark physics going wrong, not play.
+constexpr double kBallMaxSpeedCmS = 600.0;
+constexpr double kBallEscapeMarginCm = 300.0;
 
 constexpr double kRobotCentreHeightCm = (kRobotBottomCm + kRobotTopCm) / 2.0;
 
@@ -156,6 +163,8 @@ struct Physics::Impl {
   std::optional<int> holder;
   Eigen::Vector3d chin_offset_cm = Eigen::Vector3d::Zero();
   uint64_t holding_substeps = 0;
+  uint64_t ball_speed_clamps = 0;  // guard_ball()
+  uint64_t ball_escapes = 0;
   std::optional<int> last_touch;
   std::array<std::array<bool, kRobotSlots>, kRobotSlots> touching{};
   std::vector<RobotContact> contacts;
@@ -507,7 +516,40 @@ struct Physics::Impl {
       if (robot.on_field) keep_upright(robot);
     }
     snap_held_ball();
+    guard_ball();
     ++substep;
+  }
+
+  void guard_ball() {
+    if (holder) return;
+    const dReal* v = dBodyGetLinearVel(ball_body);
+    const double speed_cm_s = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) * kCmPerMetre;
+    if (!std::isfinite(speed_cm_s)) {
+      dBodySetLinearVel(ball_body, 0, 0, 0);
+      dBodySetAngularVel(ball_body, 0, 0, 0);
+      ++ball_speed_clamps;
+    } else if (speed_cm_s > kBallMaxSpeedCmS) {
+      const double scale = kBallMaxSpeedCmS / speed_cm_s;
+      dBodySetLinearVel(ball_body, v[0] * scale, v[1] * scale, v[2] * scale);
+      ++ball_speed_clamps;
+    }
+    const dReal* p = dBodyGetPosition(ball_body);
+    const league::Point at{p[0] * kCmPerMetre, p[1] * kCmPerMetre};
+    const league::Rect& carpet = league::kCarpetRect;
+    const bool escaped = !std::isfinite(at.x_cm) || !std::isfinite(at.y_cm) || !std::isfinite(p[2]) ||
+                         at.x_cm < carpet.min_x_cm - kBallEscapeMarginCm ||
+                         at.x_cm > carpet.max_x_cm + kBallEscapeMarginCm ||
+                         at.y_cm < carpet.min_y_cm - kBallEscapeMarginCm ||
+                         at.y_cm > carpet.max_y_cm + kBallEscapeMarginCm || p[2] < 0.0;
+    if (!escaped) return;
+    // Inside the lines by a ball radius: clear of the goals' walls, and on the field where the
+    // referee sees it.
+    const double r = league::kBallRadiusCm;
+    const league::Point back{
+        std::isfinite(at.x_cm) ? std::clamp(at.x_cm, r, league::kFieldWidthCm - r) : league::kFieldCentre.x_cm,
+        std::isfinite(at.y_cm) ? std::clamp(at.y_cm, r, league::kFieldLengthCm - r) : league::kFieldCentre.y_cm};
+    place_ball(back);
+    ++ball_escapes;
   }
 
   void step_frame(Physics& physics) {
@@ -681,6 +723,8 @@ std::optional<int> Physics::last_touch() const { return impl_->last_touch; }
 const std::vector<RobotContact>& Physics::contacts() const { return impl_->contacts; }
 uint64_t Physics::sim_time_ms() const { return impl_->frame * 1000 / 30; }
 uint64_t Physics::frame() const { return impl_->frame; }
+uint64_t Physics::ball_speed_clamps() const { return impl_->ball_speed_clamps; }
+uint64_t Physics::ball_escapes() const { return impl_->ball_escapes; }
 
 void Physics::place_ball(league::Point position) {
   check_finite(std::isfinite(position.x_cm) && std::isfinite(position.y_cm), "the ball position");

@@ -138,6 +138,11 @@ class Physics {
   const std::vector<RobotContact>& contacts() const;
   uint64_t sim_time_ms() const;
   uint64_t frame() const;
+  // The ball guard (a solver fault, never play): substeps in which the free ball was faster
+  // than any kick and was slowed, and times it left the carpet by a metre and was put back on
+  // its edge at rest.
+  uint64_t ball_speed_clamps() const;
+  uint64_t ball_escapes() const;
 
   // Referee's hands (sim/control). Positions and velocities that are not finite numbers throw
   // std::invalid_argument and change nothing. The ball is put on the carpet at rest, released
