@@ -764,6 +764,9 @@ int main(int argc, char** argv) {
             return;
           }
         }
+        // Two participants (referee and monitor) in one process: no intraprocess delivery between
+        // them (comms::route_intraprocess_through_transport says why).
+        comms::route_intraprocess_through_transport();
         GameController(config, options.status_file, journal_path, std::move(script),
                        console || ::isatty(STDIN_FILENO) == 1)
             .run();

@@ -25,6 +25,12 @@ namespace fourlegs::comms {
 namespace dds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
+void route_intraprocess_through_transport() {
+  auto settings = eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings();
+  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+}
+
 namespace {
 
 constexpr const char* kLoopback = "127.0.0.1";
@@ -52,15 +58,6 @@ RtpsGuidPrefix prefix_bytes(const rtps::GuidPrefix_t& prefix) {
   RtpsGuidPrefix bytes;
   std::memcpy(bytes.data(), prefix.value, bytes.size());
   return bytes;
-}
-
-// Fast DDS hands samples between participants of one process without any transport unless
-// told not to; with the fault layer on, everything must cross it. A fourlegs process has one
-// participant, so only tests with several participants in one process notice the change.
-void route_intraprocess_through_transport() {
-  auto settings = eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings();
-  settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
-  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
 dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,

@@ -46,6 +46,14 @@ struct ParticipantOptions {
   bool fault_injection = false;
 };
 
+// Fast DDS hands samples between participants of one process without any transport unless told
+// not to. Turns that off for the whole process, so every sample crosses UDP: needed with the
+// fault layer (everything must cross it; the Participant does it itself), and in a process with
+// two participants, where Fast DDS 2.9's intraprocess liveliness deadlocks (each participant's
+// WLP listener holding its own lock while delivering into the other's). Call it before the
+// first participant is created.
+void route_intraprocess_through_transport();
+
 // Domain id: explicit value if given, else FOURLEGS_DOMAIN_ID, else 0. Throws
 // std::invalid_argument naming the source when the value is not an integer in 0..232.
 int resolve_domain_id(std::optional<int> configured);
