@@ -414,7 +414,8 @@ TEST_F(FaultLayerDds, PartitionLosesThePeerAndHealingFindsItAgain) {
   RecordProperty(
       "rediscovered_after_ms",
       static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - healed_at).count()));
-  EXPECT_GT(found_calls.load(), found_before);
+  // The participant marks the peer alive before it calls the callback, outside its lock.
+  EXPECT_TRUE(eventually([&] { return found_calls.load() > found_before; }, 1000ms));
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
   ASSERT_TRUE(out.write(team_message(0, 2)));
   EXPECT_TRUE(in.wait(3000ms)) << "samples did not resume after the heal";
