@@ -361,6 +361,88 @@ TEST(Ball, PartlyHiddenByARobot) {
   EXPECT_LT(heading_error_deg(p.ball.heading_deg, 0.0), 3.0) << p.ball.heading_deg;
 }
 
+// Scenes from simulated play (perception_accuracy_bench --seed 1) where the vision reported a
+// ball at the robot's feet while the real one was 140-260 cm away among robots: the circle
+// fitted to the few edge points left between them ran off to a radius of thousands of pixels,
+// its centre far outside the image, whose ground projection was close, and a close ball has the
+// verification off (3.2.5). A reported ball must be near the real one and not close.
+struct PlayScene {
+  league::Pose body;
+  ers7::HeadJoints head;
+  league::Point ball;
+  std::vector<league::Pose> others;  // slots in order, skipping the camera's robot
+};
+
+TEST(Ball, FarBallAmongRobotsIsNeverTakenForAClose) {
+  const std::vector<PlayScene> scenes{
+      {{267.22, 342.37, 227.94},
+       {3.0, -41.0, -1.706, 0.0},
+       {182.99, 287.84},
+       {{181.58, 28.45, 89.91},
+        {182.17, 268.73, 87.04},
+        {129.63, 195.84, 44.11},
+        {181.28, 105.59, 162.09},
+        {181.11, 512.90, 270.23},
+        {182.14, 306.95, 273.03},
+        {155.27, 427.95, 8.32}}},
+      {{105.02, 482.49, 310.12},
+       {3.0, 3.472, 8.551, 0.0},
+       {277.84, 297.83},
+       {{161.11, 34.75, 301.82},
+        {203.06, 170.57, 291.44},
+        {299.69, 274.46, 96.06},
+        {230.20, 212.53, 133.82},
+        {153.58, 525.31, 204.73},
+        {188.24, 139.09, 21.64},
+        {166.75, 454.80, 147.39}}},
+      {{195.68, 370.41, 293.20},
+       {3.0, -4.704, 2.597, 0.0},
+       {241.58, 224.25},
+       {{162.60, 33.65, 303.12},
+        {229.16, 122.36, 33.21},
+        {251.77, 240.51, 241.24},
+        {242.31, 181.99, 12.92},
+        {153.58, 525.31, 204.73},
+        {188.29, 138.85, 359.43},
+        {164.60, 457.00, 148.18}}},
+      {{201.75, 292.05, 268.44},
+       {3.0, 4.583, 0.989, 0.0},
+       {198.84, 148.67},
+       {{162.60, 33.65, 303.12},
+        {190.42, 127.40, 44.27},
+        {242.44, 160.92, 228.85},
+        {285.16, 173.05, 97.16},
+        {153.58, 525.31, 204.73},
+        {217.11, 142.94, 224.00},
+        {164.60, 457.00, 148.18}}},
+  };
+  int close_reported = 0;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const PlayScene& scene = scenes[i];
+    Shot shot{scene.body, scene.head};
+    shot.scene.ball_on_field = true;
+    shot.scene.ball_cm = {scene.ball.x_cm, scene.ball.y_cm, league::kBallRadiusCm};
+    constexpr int kCameraSlot = 6;  // red 3 in every scene
+    for (int slot = 0, other = 0; slot < world_sim::kRobotSlots; ++slot) {
+      if (slot == kCameraSlot) continue;
+      place_robot(shot.scene, slot, scene.others[static_cast<std::size_t>(other++)]);
+    }
+    const league::Point truth = league::global_to_local(scene.body, scene.ball);
+    const double truth_cm = std::hypot(truth.x_cm, truth.y_cm);
+    for (std::uint32_t seed = 40; seed < 50; ++seed) {
+      Camera camera(seed);
+      const Percepts p = camera.take(shot);
+      if (!p.ball.seen) continue;
+      SCOPED_TRACE(testing::Message() << "scene " << i << ", noise seed " << seed);
+      close_reported += p.ball.close_ball ? 1 : 0;
+      EXPECT_FALSE(p.ball.close_ball) << "radius " << p.ball.radius_px << " px, " << p.ball.distance_cm << " cm";
+      EXPECT_LT(league::distance_cm(p.ball.local, truth), std::max(30.0, 0.3 * truth_cm))
+          << p.ball.distance_cm << " cm seen, " << truth_cm << " cm true";
+    }
+  }
+  EXPECT_EQ(close_reported, 0);
+}
+
 TEST(Ball, NoFalseBallInNoisyBallFreeFrames) {
   Camera camera(12);
   std::mt19937 rng(21);

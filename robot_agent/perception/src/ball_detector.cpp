@@ -33,6 +33,9 @@ constexpr double kMinFillFraction = 0.6;    // orange pixels / the disc's pixels
 constexpr double kMaxDistanceDisagreement = 0.5;  // |radius - ground| / ground distance
 // Without the checks (close ball) a circle needs only this many points.
 constexpr int kMinCloseEdgePoints = 4;
+// A close ball's radius may put it this many times kCloseBallDistanceCm away at most: up close
+// the radius of a ball cut by the image border is poor (56 % mean error at 20 cm), but not 2x.
+constexpr double kCloseBallRadiusDistanceLimit = 2.0;
 // An edge point is on the circle when it lies this near to it (pixel edges are 0.5 px from
 // the pixel centres, and YUYV shares chroma between pixel pairs).
 constexpr double kEdgeInlierTolerancePx = 1.5;
@@ -156,7 +159,11 @@ std::optional<Circle> fit_circle(const std::vector<EdgePoint>& points, double ce
   if (inliers.size() < 3) return std::nullopt;
   circle = refine(circle, inliers);
   inliers = inliers_of(circle, points);
-  if (!(circle.r > 0.0) || !std::isfinite(circle.cx) || !std::isfinite(circle.cy)) return std::nullopt;
+  // The least-squares refinement of nearly collinear points (a ball's straight cut by a robot)
+  // can run off to a huge circle the hypotheses were kept from.
+  if (!(circle.r > 0.0 && circle.r <= kMaxBallRadiusPx) || !std::isfinite(circle.cx) || !std::isfinite(circle.cy)) {
+    return std::nullopt;
+  }
   return circle;
 }
 
@@ -326,8 +333,13 @@ BallPercept detect_ball(const cv::Mat& classes, Segmentation& segmentation, cons
     }
     ball.heading_deg = league::local_heading_deg(ball.local);
 
-    // Thesis 3.2.5: the verification switch, by the ball's distance.
-    ball.close_ball = ball.distance_cm < kCloseBallDistanceCm;
+    // Thesis 3.2.5: the verification switch, by the ball's distance. The radius must not say
+    // the ball is far: a circle fitted to a few pixels of a far ball, its centre well below
+    // them, projects onto the ground at the robot's feet (in simulated play every false ball
+    // was such a "close" ball, 100-250 cm away, fitted 2-5 times too small for a close one).
+    ball.close_ball =
+        ball.distance_cm < kCloseBallDistanceCm &&
+        !(from_radius && ball.distance_from_radius_cm > kCloseBallRadiusDistanceLimit * kCloseBallDistanceCm);
     if (ball.close_ball) {
       if (ball.edge_points < kMinCloseEdgePoints) continue;
       ball.seen = true;
