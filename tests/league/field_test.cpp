@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace fourlegs::league {
 namespace {
 
@@ -48,6 +50,36 @@ TEST(FieldGeometry, GoalsAndBoxes) {
   EXPECT_EQ(kCarpetRect, (Rect{-19.0, -29.0, 382.0, 571.0}));
   EXPECT_EQ(kCentreCircle.centre, (Point{181.5, 271.0}));
   EXPECT_EQ(kCentreCircle.radius_cm, 18.0);
+}
+
+TEST(FieldGeometry, NearestFieldLineGivesTheDistanceAndTheNormalTowardThePoint) {
+  // 5 cm on the target side of the halfway line, away from the centre circle.
+  FieldLineMatch m = nearest_field_line({60.0, 276.0});
+  EXPECT_NEAR(m.distance_cm, 5.0, 1e-9);
+  EXPECT_NEAR(m.normal.x_cm, 0.0, 1e-9);
+  EXPECT_NEAR(m.normal.y_cm, 1.0, 1e-9);
+  // 3 cm inside the left touch line: the normal points into the field.
+  m = nearest_field_line({3.0, 100.0});
+  EXPECT_NEAR(m.distance_cm, 3.0, 1e-9);
+  EXPECT_NEAR(m.normal.x_cm, 1.0, 1e-9);
+  // Outside the own goal box's corner (117.5, 65), beyond both lines' ends: the corner is
+  // nearest, and the normal points from it to the point.
+  m = nearest_field_line({117.5 - 6.0, 65.0 + 8.0});
+  EXPECT_NEAR(m.distance_cm, 10.0, 1e-9);
+  EXPECT_NEAR(m.normal.x_cm, -0.6, 1e-9);
+  EXPECT_NEAR(m.normal.y_cm, 0.8, 1e-9);
+  // 15 cm from the centre: 3 cm inside the 18 cm centre circle (the halfway line is 9 cm
+  // away), the normal toward the centre.
+  m = nearest_field_line({kCentreCircle.centre.x_cm + 12.0, kCentreCircle.centre.y_cm + 9.0});
+  EXPECT_NEAR(m.distance_cm, 3.0, 1e-9);
+  EXPECT_NEAR(m.normal.x_cm, -0.8, 1e-9);
+  EXPECT_NEAR(m.normal.y_cm, -0.6, 1e-9);
+  // Moving a point by e along its normal moves it e away from the line.
+  for (const Point p : {Point{60.0, 276.0}, Point{200.0, 40.0}, Point{300.0, 500.0}, Point{-10.0, -10.0}}) {
+    const FieldLineMatch at = nearest_field_line(p);
+    const FieldLineMatch moved = nearest_field_line({p.x_cm + 0.5 * at.normal.x_cm, p.y_cm + 0.5 * at.normal.y_cm});
+    EXPECT_NEAR(moved.distance_cm, at.distance_cm + 0.5, 1e-6);
+  }
 }
 
 TEST(FieldGeometry, LinesLieOnTheFieldAndIncludeTheMainOnes) {

@@ -23,6 +23,7 @@ using league::Pose;
 constexpr double kHalfFieldOfViewDeg = 56.9 / 2.0;  // reference-facts, "Head"
 constexpr double kLandmarkRangeCm = 450.0;
 constexpr double kBallRangeCm = 300.0;
+constexpr double kLineRangeCm = 150.0;
 
 double heading_error_deg(const Pose& a, const Pose& b) {
   return std::abs(league::normaliseAngle_180(a.heading_deg - b.heading_deg));
@@ -37,14 +38,17 @@ class FakeVision {
   double bearing_noise_deg = 2.0;
   double misread_beacon_rate = 0.0;  // a beacon reported with another beacon's index
   bool bearings_only = false;        // beacons cut by the image edge, goals never whole
+  bool landmarks = true;             // beacons and goals at all
+  bool field_lines = false;          // points of the painted lines within kLineRangeCm
 
   perception::Percepts see(const Pose& truth, double pan_deg, std::optional<Point> ball, std::uint64_t frame) {
     perception::Percepts percepts;
     percepts.frame = frame;
     percepts.image_valid = true;
     percepts.green_feature_count = 40;
+    if (field_lines) see_field_lines(truth, pan_deg, percepts.field_line_points);
     const auto beacons = league::beacons_in_team_frame(team_);
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; landmarks && i < 4; ++i) {
       const Point p = beacons[static_cast<std::size_t>(i)].position;
       const double heading = league::relative_heading_deg(truth, p);
       const double distance = league::distance_cm(Point{truth.x_cm, truth.y_cm}, p);
@@ -59,10 +63,12 @@ class FakeVision {
       percepts.beacons.push_back(beacon);
     }
     const bool blue_is_own = league::own_goal_colour(team_) == league::Colour::Blue;
-    see_goal(truth, pan_deg, league::OWN_GOAL_Y, true, blue_is_own ? percepts.blue_goal : percepts.yellow_goal,
-             blue_is_own ? perception::GoalColour::Blue : perception::GoalColour::Yellow);
-    see_goal(truth, pan_deg, league::TARGET_GOAL_Y, false, blue_is_own ? percepts.yellow_goal : percepts.blue_goal,
-             blue_is_own ? perception::GoalColour::Yellow : perception::GoalColour::Blue);
+    if (landmarks)
+      see_goal(truth, pan_deg, league::OWN_GOAL_Y, true, blue_is_own ? percepts.blue_goal : percepts.yellow_goal,
+               blue_is_own ? perception::GoalColour::Blue : perception::GoalColour::Yellow);
+    if (landmarks)
+      see_goal(truth, pan_deg, league::TARGET_GOAL_Y, false, blue_is_own ? percepts.yellow_goal : percepts.blue_goal,
+               blue_is_own ? perception::GoalColour::Yellow : perception::GoalColour::Blue);
     if (ball) {
       const Point local = league::global_to_local(truth, *ball);
       const double distance = std::hypot(local.x_cm, local.y_cm);
@@ -82,6 +88,35 @@ class FakeVision {
  private:
   static bool in_view(double heading_deg, double pan_deg) {
     return std::abs(league::normaliseAngle_180(heading_deg - pan_deg)) < kHalfFieldOfViewDeg;
+  }
+
+  // Points every 10 cm along the painted lines (the centre circle every 10 degrees), those in
+  // view between 20 cm and kLineRangeCm, with 4 % distance and 1 cm sideways noise.
+  void see_field_lines(const Pose& truth, double pan_deg, std::vector<perception::FieldLinePoint>& points) {
+    std::vector<Point> painted;
+    for (const league::LineSegment& line : league::kFieldLines) {
+      const double length = league::distance_cm(line.from, line.to);
+      for (double along = 0.0; along <= length; along += 10.0) {
+        const double t = along / length;
+        painted.push_back({line.from.x_cm + t * (line.to.x_cm - line.from.x_cm),
+                           line.from.y_cm + t * (line.to.y_cm - line.from.y_cm)});
+      }
+    }
+    for (int deg = 0; deg < 360; deg += 10) {
+      const double a = league::deg_to_rad(deg);
+      painted.push_back({league::kCentreCircle.centre.x_cm + league::kCentreCircle.radius_cm * std::cos(a),
+                         league::kCentreCircle.centre.y_cm + league::kCentreCircle.radius_cm * std::sin(a)});
+    }
+    for (const Point& p : painted) {
+      const Point local = league::global_to_local(truth, p);
+      const double distance = std::hypot(local.x_cm, local.y_cm);
+      if (distance < 20.0 || distance > kLineRangeCm || !in_view(league::local_heading_deg(local), pan_deg)) continue;
+      const double radial = 1.0 + 0.04 * normal_(rng_);
+      const double sideways = 1.0 * normal_(rng_);
+      const Point noisy{local.x_cm * radial + sideways * local.y_cm / distance,
+                        local.y_cm * radial - sideways * local.x_cm / distance};
+      points.push_back({noisy, std::hypot(noisy.x_cm, noisy.y_cm)});
+    }
   }
 
   void see_goal(const Pose& truth, double pan_deg, double line_y_cm, bool own, perception::GoalPercept& goal,
@@ -298,6 +333,52 @@ TEST(SelfLocalisation, RecoversWhenTurnedByACollisionItsOdometryMissed) {
   EXPECT_LT(robot.heading_error(), 10.0);
 }
 
+// Field lines (thesis 1.4.2): with no beacon or goal in view, the painted lines alone pull a
+// pose that is 25 cm and 6 degrees off back onto them, and hold it while the robot walks.
+TEST(SelfLocalisation, FieldLinesAloneCorrectAnOffsetPoseAndTrackAWalk) {
+  // Near the own goal box's corner, facing the own goal: the box front, its side and the goal
+  // line are in view as the head scans.
+  const Pose truth{140.0, 120.0, 270.0};
+  for (const bool lines : {false, true}) {
+    Robot robot(truth, league::Team::Blue, 5);
+    robot.vision.landmarks = false;
+    robot.vision.field_lines = lines;
+    robot.builder.reset_pose(Pose{truth.x_cm + 20.0, truth.y_cm - 15.0, truth.heading_deg + 6.0}, 25.0, 8.0);
+    for (int i = 0; i < 90; ++i) robot.frame();
+    if (!lines) {
+      // Nothing else corrects it: the offset stays.
+      EXPECT_GT(robot.position_error(), 20.0);
+      continue;
+    }
+    RecordProperty("line_only_error_cm", std::to_string(robot.position_error()));
+    EXPECT_LT(robot.position_error(), 5.0);
+    EXPECT_LT(robot.heading_error(), 3.0);
+    EXPECT_GT(robot.builder.model().self.field_line_points_accepted, 0);
+    // A slow walk toward the centre with 10 % odometry noise: the lines keep it on track.
+    double worst_cm = 0.0;
+    for (int i = 0; i < 150; ++i) {
+      robot.frame(OdometryStep{0.6, 0.3, 0.0}, 0.1);
+      worst_cm = std::max(worst_cm, robot.position_error());
+    }
+    RecordProperty("line_only_walk_worst_cm", std::to_string(worst_cm));
+    EXPECT_LT(worst_cm, 12.0);
+  }
+}
+
+TEST(SelfLocalisation, FieldLinesDoNotMoveAHypothesisThatDoesNotKnowWhereItIs) {
+  // 150 cm of spread: which line a point belongs to cannot be told, so nothing is matched.
+  SelfLocalisation localisation(league::Team::Blue);
+  const Pose start{200.0, 300.0, 90.0};
+  localisation.reset(start, 150.0, 30.0);
+  perception::Percepts percepts;
+  percepts.image_valid = true;
+  percepts.field_line_points = {{{10.0, 40.0}, std::hypot(10.0, 40.0)}, {{-20.0, 60.0}, std::hypot(20.0, 60.0)}};
+  localisation.update(percepts, 1);
+  EXPECT_EQ(localisation.field_line_points_accepted(), 0);
+  EXPECT_NEAR(localisation.best_pose().x_cm, start.x_cm, 1e-9);
+  EXPECT_NEAR(localisation.best_pose().y_cm, start.y_cm, 1e-9);
+}
+
 TEST(SelfLocalisation, RecoversAtOnceWithThePenaltyHint) {
   for (const Pose& put_back : kPenaltyReturnPoses) {
     Robot robot(Pose{100.0, 400.0, 300.0});
@@ -328,6 +409,33 @@ TEST(SelfLocalisation, RecoversAtOnceWithThePenaltyHint) {
     EXPECT_LT(robot.position_error(), 15.0) << "put back at x " << put_back.x_cm;
     EXPECT_LT(robot.heading_error(), 10.0) << "put back at x " << put_back.x_cm;
   }
+}
+
+TEST(SelfLocalisation, BlockedMotionDiscountsTheTurnAsWellAsTheTranslation) {
+  const OdometryStep commanded{2.0, 1.0, 3.0};
+  // Unblocked: reported as commanded.
+  const OdometryStep free = discount_blocked_motion(commanded, 0.1, false);
+  EXPECT_EQ(free.turn_ccw_deg, 3.0);
+  EXPECT_EQ(free.blocked_sigma_deg, 0.0);
+  // Effort 0.7: 30 % of the walk and the turn is believed, the rest becomes uncertainty.
+  const OdometryStep blocked = discount_blocked_motion(commanded, 0.7, false);
+  EXPECT_NEAR(blocked.forward_cm, 0.6, 1e-12);
+  EXPECT_NEAR(blocked.left_cm, 0.3, 1e-12);
+  EXPECT_NEAR(blocked.turn_ccw_deg, 0.9, 1e-12);
+  EXPECT_NEAR(blocked.blocked_sigma_cm, 0.7 * std::hypot(2.0, 1.0), 1e-12);
+  EXPECT_NEAR(blocked.blocked_sigma_deg, 2.1, 1e-12);
+  // Paws pressed count as effort 0.5 at least.
+  EXPECT_NEAR(discount_blocked_motion(commanded, 0.0, true).turn_ccw_deg, 1.5, 1e-12);
+  // The uncertainty reaches the filter's heading variance.
+  SelfLocalisation free_filter(league::Team::Blue);
+  SelfLocalisation blocked_filter(league::Team::Blue);
+  free_filter.reset(Pose{100.0, 100.0, 90.0}, 5.0, 2.0);
+  blocked_filter.reset(Pose{100.0, 100.0, 90.0}, 5.0, 2.0);
+  for (int i = 0; i < 10; ++i) {
+    free_filter.predict(OdometryStep{0.0, 0.0, 0.9});
+    blocked_filter.predict(blocked);
+  }
+  EXPECT_GT(blocked_filter.heading_variance_deg2(), 4.0 * free_filter.heading_variance_deg2());
 }
 
 TEST(SelfLocalisation, ApplyOdometryWalksAnArcInTheRobotFrame) {
@@ -662,11 +770,12 @@ TEST(WorldModel, NanInputsAreRejectedAndCounted) {
   bad.beacons.push_back({7, 100.0, 10.0});  // no such beacon
   bad.ball.local.x_cm = nan;
   bad.obstacles.push_back({{nan, 40.0}});
+  bad.field_line_points.push_back({{10.0, nan}, 40.0});
   BodySensors body;
   body.odometry_turn_ccw_deg = nan;
   TeammateReport broken = teammate(3, robot.frame_number, {nan, 10.0}, 10.0);
   const WorldModel& model = robot.builder.update(bad, body, {broken}, {});
-  EXPECT_EQ(model.rejected_inputs, 6u);
+  EXPECT_EQ(model.rejected_inputs, 7u);
   EXPECT_FALSE(model.last_rejected_input.empty());
   EXPECT_TRUE(std::isfinite(model.self.pose.x_cm) && std::isfinite(model.self.pose.y_cm) &&
               std::isfinite(model.self.pose.heading_deg));
@@ -678,7 +787,7 @@ TEST(WorldModel, NanInputsAreRejectedAndCounted) {
   // Good frames afterwards are used as before.
   for (int i = 0; i < 10; ++i) robot.frame({}, 0.0, Point{150.0, 250.0});
   EXPECT_LT(robot.position_error(), 15.0);
-  EXPECT_EQ(robot.builder.model().rejected_inputs, 6u);
+  EXPECT_EQ(robot.builder.model().rejected_inputs, 7u);
 }
 
 }  // namespace

@@ -681,5 +681,58 @@ TEST(Obstacles, RobotInFrontGivesGroundPointsWithItsUniform) {
   EXPECT_TRUE(camera.take({kMidfield, ers7::look_at_ground({0.0, 80.0})}).obstacles.empty());
 }
 
+// Field lines (thesis 1.4.2): every line point, put into the world with the true pose, lies on
+// a painted line within the ground projection's error (3 cm + 4 % of the distance: a pixel of
+// the line's edge, and the line's own 2.5 cm width), and lines in view give points.
+struct LineShot {
+  const char* what;
+  Shot shot;
+  std::size_t min_points;
+};
+
+void expect_points_on_lines(const LineShot& line_shot, const Percepts& p) {
+  SCOPED_TRACE(line_shot.what);
+  EXPECT_GE(p.field_line_points.size(), line_shot.min_points);
+  for (const FieldLinePoint& point : p.field_line_points) {
+    const league::Point world = world_of(line_shot.shot.body, point.local);
+    const double off_cm = league::nearest_field_line(world).distance_cm;
+    EXPECT_LT(off_cm, 3.0 + 0.04 * point.distance_cm)
+        << "point at " << world.x_cm << ", " << world.y_cm << " (" << point.distance_cm << " cm away)";
+    EXPECT_NEAR(point.distance_cm, std::hypot(point.local.x_cm, point.local.y_cm), 1e-9);
+    EXPECT_LE(point.distance_cm, 200.0);
+  }
+}
+
+TEST(FieldLines, PointsLieOnThePaintedLines) {
+  const league::Beacon& beacon = league::kBeaconsWorld[0];
+  std::vector<LineShot> shots{
+      {"halfway line across the view, 80 cm ahead", {{120.0, 190.0, 90.0}, ers7::look_at_ground({0.0, 80.0})}, 20},
+      {"left touch line running away from the camera", {{30.0, 150.0, 90.0}, ers7::look_at_ground({-20.0, 70.0})}, 20},
+      {"own goal box corner", {{150.0, 140.0, 270.0}, ers7::look_at_ground({10.0, 70.0})}, 20},
+      {"centre circle", {{181.5, 205.0, 90.0}, ers7::look_at_ground({0.0, 66.0})}, 20},
+      // The beacon's white base stands on the carpet beside the touch line: not a line.
+      {"beacon and its white base behind the touch line",
+       {{60.0, beacon.position.y_cm, 180.0},
+        ers7::look_at(ers7::look_at_point_from_robot_local({0.0, 60.0 - beacon.position.x_cm}, 8.0))},
+       20},
+  };
+  // A robot and the ball on the halfway line: neither gives line points of its own.
+  Shot crowded{{120.0, 190.0, 90.0}, ers7::look_at_ground({0.0, 80.0})};
+  place_robot(crowded.scene, 4, {140.0, 271.0, 0.0});
+  crowded.scene.ball_on_field = true;
+  crowded.scene.ball_cm = {100.0, 265.0, league::kBallRadiusCm};
+  shots.push_back({"a robot and the ball on the halfway line", crowded, 10});
+  Camera camera(33);
+  for (const LineShot& line_shot : shots) expect_points_on_lines(line_shot, camera.take(line_shot.shot));
+}
+
+TEST(FieldLines, NoneOnPlainCarpet) {
+  // In the target half, facing the right touch line from far off it: only carpet in view.
+  Camera camera(34);
+  const Percepts p = camera.take({{120.0, 380.0, 0.0}, ers7::look_at_ground({0.0, 50.0})});
+  EXPECT_GT(p.green_feature_count, 1000);
+  EXPECT_TRUE(p.field_line_points.empty()) << p.field_line_points.size() << " points";
+}
+
 }  // namespace
 }  // namespace fourlegs::perception

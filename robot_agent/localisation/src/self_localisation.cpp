@@ -34,6 +34,26 @@ constexpr double kGoalDistanceSigmaFloorCm = 10.0;
 constexpr double kGoalBearingSigmaDeg = 5.0;
 constexpr double kPostBearingSigmaDeg = 5.0;
 
+// Field line points (thesis 1.4.2). A point's distance comes from the ray through one pixel,
+// so its error grows with distance; across the line of sight it is the column's angle. The
+// points of one frame share the head's errors (a tilt error moves them all), so each counts
+// for less than an independent measurement: its variance is multiplied by the inflation. Line
+// points refine a hypothesis but do not weigh it: the lines repeat across the field, so they
+// cannot tell one place from another the way a beacon does, and a hypothesis too wide to match
+// them (kLineMaxPositionSigmaCm) would otherwise be judged on other terms than the rest.
+constexpr double kLineRadialSigmaFloorCm = 2.0;
+constexpr double kLineRadialSigmaFraction = 0.06;
+constexpr double kLineTangentialSigmaFloorCm = 1.5;
+constexpr double kLineTangentialSigmaFraction = 0.02;
+constexpr double kLineVarianceInflation = 2.0;
+constexpr std::size_t kMaxLinePointsPerFrame = 12;
+// Which line a point lies on is decided by the pose: only a hypothesis that knows its place
+// better than the lines are apart may match them (the goal box lines are 65 cm from the goal line).
+constexpr double kLineMaxPositionSigmaCm = 40.0;
+// Chi-square at 99 % for one degree of freedom: a point is matched to the nearest line only,
+// so a point of another line must not drag the pose.
+constexpr double kLineGate = 6.63;
+
 // Innovation gates: chi-square at 99.9 % for one and two degrees of freedom.
 constexpr double kGate1Dof = 10.83;
 constexpr double kGate2Dof = 13.82;
@@ -167,10 +187,11 @@ OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, 
   double blocked = std::isfinite(rear_leg_effort) ? std::clamp(rear_leg_effort, 0.0, 1.0) : 0.0;
   if (paw_pressed) blocked = std::max(blocked, kPawsPressedEffort);
   if (blocked < kBlockedEffortFloor) return step;
-  const double removed_cm = blocked * std::hypot(step.forward_cm, step.left_cm);
+  step.blocked_sigma_cm = blocked * std::hypot(step.forward_cm, step.left_cm);
+  step.blocked_sigma_deg = blocked * std::abs(step.turn_ccw_deg);
   step.forward_cm *= 1.0 - blocked;
   step.left_cm *= 1.0 - blocked;
-  step.blocked_sigma_cm = removed_cm;
+  step.turn_ccw_deg *= 1.0 - blocked;
   return step;
 }
 
@@ -181,9 +202,9 @@ void SelfLocalisation::predict(const OdometryStep& step) {
       kOdometryNoiseFraction * std::abs(step.forward_cm) + kOdometryFloorSigmaCm + step.blocked_sigma_cm;
   const double left_sigma_cm =
       kOdometryNoiseFraction * std::abs(step.left_cm) + kOdometryFloorSigmaCm + step.blocked_sigma_cm;
-  const double turn_sigma_rad =
-      league::deg_to_rad(kOdometryNoiseFraction * std::abs(step.turn_ccw_deg) +
-                         kTurnPerTranslationSigmaDeg * translation_cm + kOdometryFloorSigmaDeg);
+  const double turn_sigma_rad = league::deg_to_rad(kOdometryNoiseFraction * std::abs(step.turn_ccw_deg) +
+                                                   kTurnPerTranslationSigmaDeg * translation_cm +
+                                                   kOdometryFloorSigmaDeg + step.blocked_sigma_deg);
   const double turn_rad = league::deg_to_rad(step.turn_ccw_deg);
   for (PoseHypothesis& hypothesis : hypotheses_) {
     const double mid_rad = hypothesis.mean.z() + turn_rad / 2.0;
@@ -401,6 +422,85 @@ void SelfLocalisation::add_seeds(const std::vector<Seed>& seeds, double weight) 
 }
 
 void SelfLocalisation::update(const perception::Percepts& percepts, std::uint64_t frame) {
+  update_with_landmarks(percepts, frame);
+  update_with_field_lines(percepts.field_line_points);
+}
+
+namespace {
+
+// One field line point seen from one hypothesis: matched to the nearest painted line, its
+// innovation (the point should lie on the line), Jacobian and noise.
+struct LinePointInnovation {
+  double distance_cm = 0.0;  // from the nearest line: the innovation is -distance_cm
+  Eigen::RowVector3d jacobian = Eigen::RowVector3d::Zero();
+  double r = 0.0;         // measurement variance along the line's normal
+  double s = 0.0;         // innovation variance
+  bool accepted = false;  // passed kLineGate
+};
+
+LinePointInnovation line_point_innovation(const PoseHypothesis& hypothesis, const perception::FieldLinePoint& point) {
+  LinePointInnovation out;
+  const Eigen::Vector2d relative = Eigen::Rotation2Dd(hypothesis.mean.z()) * forward_left(point.local);
+  const Eigen::Vector2d global = hypothesis.mean.head<2>() + relative;
+  const league::FieldLineMatch match = league::nearest_field_line({global.x(), global.y()});
+  const Eigen::Vector2d normal(match.normal.x_cm, match.normal.y_cm);
+  // The point's noise along and across the line of sight, seen along the line's normal.
+  const double along_sight = point.distance_cm > 1e-9 ? normal.dot(relative) / point.distance_cm : 0.0;
+  const double radial_sigma_cm = kLineRadialSigmaFloorCm + kLineRadialSigmaFraction * point.distance_cm;
+  const double tangential_sigma_cm = kLineTangentialSigmaFloorCm + kLineTangentialSigmaFraction * point.distance_cm;
+  out.distance_cm = match.distance_cm;
+  out.r = kLineVarianceInflation *
+          (sq(radial_sigma_cm) * sq(along_sight) + sq(tangential_sigma_cm) * (1.0 - sq(along_sight)));
+  out.jacobian << normal.x(), normal.y(), normal.dot(Eigen::Vector2d(-relative.y(), relative.x()));
+  out.s = out.jacobian * hypothesis.covariance * out.jacobian.transpose() + out.r;
+  const double mahalanobis_sq = sq(out.distance_cm) / out.s;
+  out.accepted = std::isfinite(mahalanobis_sq) && mahalanobis_sq < kLineGate;
+  return out;
+}
+
+void apply_line_point(PoseHypothesis& hypothesis, const LinePointInnovation& innovation) {
+  const Eigen::Vector3d gain = hypothesis.covariance * innovation.jacobian.transpose() / innovation.s;
+  const Eigen::Matrix3d i_kh = Eigen::Matrix3d::Identity() - gain * innovation.jacobian;
+  hypothesis.mean += gain * -innovation.distance_cm;
+  hypothesis.mean.z() = wrap_rad(hypothesis.mean.z());
+  hypothesis.covariance = i_kh * hypothesis.covariance * i_kh.transpose() + gain * innovation.r * gain.transpose();
+}
+
+}  // namespace
+
+void SelfLocalisation::update_with_field_lines(const std::vector<perception::FieldLinePoint>& points) {
+  field_line_points_accepted_ = 0;
+  // While the landmarks say the pose is wrong, the lines must not hold it: near a wrong pose
+  // they are as easily matched to a wrong line, and their updates would shrink the covariance
+  // the disagreement is widening to let the landmarks back in.
+  if (points.empty() || disagreement_frames_ >= kReseedDisagreementFrames) return;
+  // An even spread of at most kMaxLinePointsPerFrame of the frame's points.
+  const std::size_t used = std::min(points.size(), kMaxLinePointsPerFrame);
+  const std::size_t best_index = static_cast<std::size_t>(&best() - hypotheses_.data());
+  bool any_updated = false;
+  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+    PoseHypothesis& hypothesis = hypotheses_[h];
+    if ((hypothesis.covariance(0, 0) + hypothesis.covariance(1, 1)) / 2.0 > sq(kLineMaxPositionSigmaCm)) continue;
+    // The frame's points must fit the pose as it stands: if most miss every line, the pose is
+    // off by more than the lines can tell (a turn the odometry missed), and updating point by
+    // point would let the first few drag it onto a wrong line that the rest then confirm.
+    std::size_t fitting = 0;
+    for (std::size_t k = 0; k < used; ++k) {
+      fitting += line_point_innovation(hypothesis, points[k * points.size() / used]).accepted ? 1 : 0;
+    }
+    if (2 * fitting < used) continue;
+    any_updated = true;
+    for (std::size_t k = 0; k < used; ++k) {
+      const LinePointInnovation innovation = line_point_innovation(hypothesis, points[k * points.size() / used]);
+      if (!innovation.accepted) continue;
+      if (h == best_index) ++field_line_points_accepted_;
+      apply_line_point(hypothesis, innovation);
+    }
+  }
+  if (any_updated) normalise_merge_prune();
+}
+
+void SelfLocalisation::update_with_landmarks(const perception::Percepts& percepts, std::uint64_t frame) {
   collect_measurements(percepts);
   if (measurements_.empty()) return;
   const std::size_t best_index = static_cast<std::size_t>(&best() - hypotheses_.data());

@@ -86,6 +86,11 @@ bool WorldModelBuilder::percepts_finite(perception::Percepts& percepts) {
     reject(frame + "obstacle point is not finite; it was ignored");
     return true;
   });
+  std::erase_if(percepts.field_line_points, [&](const perception::FieldLinePoint& point) {
+    if (finite(point.local) && finite(point.distance_cm) && point.distance_cm >= 0.0) return false;
+    reject(frame + "field line point is not finite or has a negative distance; it was ignored");
+    return true;
+  });
   if (percepts.green_feature_count < 0) {
     reject(frame + "green_feature_count " + std::to_string(percepts.green_feature_count) + " is negative; 0 was used");
     percepts.green_feature_count = 0;
@@ -134,6 +139,7 @@ const WorldModel& WorldModelBuilder::update(const perception::Percepts& input, c
   self.best_weight = self_.best_weight();
   self.disagreement_frames = self_.disagreement_frames();
   self.reseeds = self_.reseeds();
+  self.field_line_points_accepted = self_.field_line_points_accepted();
 
   update_ball(percepts, step, frames);
 

@@ -60,5 +60,7 @@ Horizon compute_horizon(const FrameGeometry& geometry);
 int count_green_features(const cv::Mat& classes, const FrameGeometry& geometry);
 void find_obstacles(const cv::Mat& classes, const FrameGeometry& geometry, league::Team own_team,
                     std::vector<ObstaclePoint>& obstacles);
+// Points of the painted field lines (field_features.cpp).
+void find_field_line_points(const cv::Mat& classes, const FrameGeometry& geometry, std::vector<FieldLinePoint>& points);
 
 }  // namespace fourlegs::perception

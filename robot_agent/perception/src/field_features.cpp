@@ -1,7 +1,8 @@
 // What the image says about the field itself: the horizon (Algorithm 2.1
 // CalculateReacquiringDirection needs its two image points), the green feature count (the
 // "no green" back off of 6.3.2) and the obstacle points where robots stand on the field
-// (the dodge box of 4.2.4, the dodgy dog of 6.2.5).
+// (the dodge box of 4.2.4, the dodgy dog of 6.2.5), and the points of the painted field lines
+// that localisation matches to the field's lines.
 
 #include "detectors.hpp"
 
@@ -30,6 +31,85 @@ constexpr int kFootCheckOffsetPx = 2;
 constexpr int kMinUniformPx = 2;
 
 bool is_field_colour(ColourClass c) { return c == ColourClass::FieldGreen || c == ColourClass::White; }
+
+// Field lines are scanned along every kLineScanStepPx-th column (bottom up) and row (left to
+// right). A line point is a run of white with field green on both sides, at most
+// kMaxLineBorderPx unknown pixels away (YUYV shares chroma between pixel pairs, so the border
+// pixels of a thin line are often mixed).
+constexpr int kLineScanStepPx = 4;
+constexpr int kMaxLineBorderPx = 2;
+// A painted line is 2.5 cm wide: across a column or row its run covers at most this much ground
+// (a line crossing the scan at 25 degrees; one more oblique is found by the other scan). Wider
+// white is something else: the foot of a beacon's white base is 10 cm across.
+constexpr double kMaxLineRunGroundCm = 6.0;
+// Farther away one pixel covers more ground than a line is wide and the point's distance is
+// poor (about d^2 / (h f): 12 cm per pixel at 250 cm).
+constexpr double kMaxLinePointDistanceCm = 200.0;
+constexpr std::size_t kMaxLinePoints = 96;
+
+// Whether the white above an image point ends in field green (or at the horizon or the image's
+// top): a line running away from the camera does, while the foot of a beacon's white base, whose
+// narrowest chord a row scan can take for a line, ends in its lower band.
+bool white_above_ends_on_field(const cv::Mat& classes, const FrameGeometry& geometry, int x, int y) {
+  for (int up = y; up >= 0 && geometry.below_horizon(x, up); --up) {
+    const auto c = static_cast<ColourClass>(classes.at<std::uint8_t>(up, x));
+    if (c == ColourClass::White || c == ColourClass::Unknown) continue;
+    return c == ColourClass::FieldGreen;
+  }
+  return true;
+}
+
+// Scans one line of pixels, `pixel_at(i)` for i in [0, length), for white runs between green.
+// A row scan (`check_above`) also asks that the white above the run end on the field.
+template <typename PixelAt>
+void scan_line_points(int length, PixelAt pixel_at, bool check_above, const cv::Mat& classes,
+                      const FrameGeometry& geometry, std::vector<FieldLinePoint>& points) {
+  constexpr int kNone = -1000;
+  int green_end = kNone;  // the last green pixel before the current white run
+  int white_first = -1;
+  int white_last = -1;
+  const cv::Point2d step = cv::Point2d(pixel_at(1) - pixel_at(0));
+  const auto emit = [&](int first, int last) {
+    const cv::Point2d a = cv::Point2d(pixel_at(first)) - 0.5 * step;
+    const cv::Point2d b = cv::Point2d(pixel_at(last)) + 0.5 * step;
+    const auto near_edge = geometry.on_plane(a.x, a.y, 0.0);
+    const auto far_edge = geometry.on_plane(b.x, b.y, 0.0);
+    if (!near_edge || !far_edge || league::distance_cm(*near_edge, *far_edge) > kMaxLineRunGroundCm) return;
+    const cv::Point2d middle = 0.5 * (a + b);
+    if (check_above && !white_above_ends_on_field(classes, geometry, static_cast<int>(std::lround(middle.x)),
+                                                  static_cast<int>(std::lround(middle.y)))) {
+      return;
+    }
+    const auto ground = geometry.on_plane(middle.x, middle.y, 0.0);
+    if (!ground) return;
+    const double distance_cm = std::hypot(ground->x_cm, ground->y_cm);
+    if (distance_cm > kMaxLinePointDistanceCm || points.size() >= kMaxLinePoints) return;
+    points.push_back({*ground, distance_cm});
+  };
+  for (int i = 0; i < length; ++i) {
+    const cv::Point p = pixel_at(i);
+    if (!geometry.below_horizon(p.x, p.y)) {
+      green_end = kNone;
+      white_first = -1;
+      continue;
+    }
+    const auto c = static_cast<ColourClass>(classes.at<std::uint8_t>(p.y, p.x));
+    if (c == ColourClass::White) {
+      if (white_first < 0) white_first = i;
+      white_last = i;
+    } else if (c == ColourClass::FieldGreen) {
+      if (white_first >= 0 && white_first - green_end - 1 <= kMaxLineBorderPx &&
+          i - white_last - 1 <= kMaxLineBorderPx) {
+        emit(white_first, white_last);
+      }
+      white_first = -1;
+      green_end = i;
+    } else if (c != ColourClass::Unknown) {
+      green_end = kNone;
+      white_first = -1;
+    }
+  }
+}
 
 }  // namespace
 
@@ -120,6 +200,20 @@ void find_obstacles(const cv::Mat& classes, const FrameGeometry& geometry, leagu
       obstacles.push_back(point);
       break;
     }
+  }
+}
+
+void find_field_line_points(const cv::Mat& classes, const FrameGeometry& geometry,
+                            std::vector<FieldLinePoint>& points) {
+  // Columns from the bottom up find the lines that cross the view; rows the lines that run
+  // away from the camera, which a column meets along their length.
+  for (int x = kLineScanStepPx / 2; x < classes.cols; x += kLineScanStepPx) {
+    scan_line_points(
+        classes.rows, [&](int i) { return cv::Point(x, classes.rows - 1 - i); }, false, classes, geometry, points);
+  }
+  for (int y = kLineScanStepPx / 2; y < classes.rows; y += kLineScanStepPx) {
+    scan_line_points(
+        classes.cols, [&](int i) { return cv::Point(i, y); }, true, classes, geometry, points);
   }
 }
 

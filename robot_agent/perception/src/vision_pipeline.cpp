@@ -42,6 +42,7 @@ Percepts VisionPipeline::process(std::span<const std::uint8_t> yuyv, int width, 
   detect_landmarks(classes_, *segmentation_, geometry, percepts);
   percepts.green_feature_count = count_green_features(classes_, geometry);
   find_obstacles(classes_, geometry, own_team_, percepts.obstacles);
+  find_field_line_points(classes_, geometry, percepts.field_line_points);
   return percepts;
 }
 

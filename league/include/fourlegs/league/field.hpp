@@ -122,6 +122,17 @@ inline constexpr std::array<LineSegment, 11> kFieldLines{{
 
 inline constexpr Circle kCentreCircle{kFieldCentre, kCentreCircleRadiusCm};
 
+// The painted line nearest to a point (kFieldLines and the centre circle, by their centre
+// lines): how far the point is from it and the unit normal from the line toward the point,
+// so that moving the point by e along the normal changes the distance by e. Beyond a line's
+// end the nearest place is the end, and the normal points from it to the point. The same in
+// both team frames.
+struct FieldLineMatch {
+  double distance_cm = 0.0;
+  Point normal{1.0, 0.0};
+};
+FieldLineMatch nearest_field_line(Point p);
+
 // Colours of the field's objects, as the robots' colour classes see them.
 enum class Colour : std::uint8_t { Pink, Blue, Yellow, White, Green, Orange };
 

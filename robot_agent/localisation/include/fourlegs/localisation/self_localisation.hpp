@@ -28,11 +28,14 @@ struct OdometryStep {
   // Extra translational uncertainty (cm, one sigma) of a step the body may not have made: the
   // walk engine reports the commanded motion, which a blocked robot does not carry out.
   double blocked_sigma_cm = 0.0;
+  double blocked_sigma_deg = 0.0;  // the same for the turn: a robot pressed against another turns less
 };
 
 // A robot whose rear legs push this hard (the effort sensor, 0..1) or whose paws press against
 // something is blocked: its odometry reports the walk it was told to do, not what it did. The
-// reported translation is scaled by (1 - effort) and what was removed is added as uncertainty.
+// reported translation and turn are scaled by (1 - effort) and what was removed is added as
+// uncertainty. (In simulated play a robot with both paws pressed and effort 0.7 turned at 15 %
+// of its commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.)
 inline constexpr double kBlockedEffortFloor = 0.3;
 inline constexpr double kPawsPressedEffort = 0.5;
 OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, bool paw_pressed);
@@ -75,7 +78,8 @@ class SelfLocalisation {
   void seed_at(const std::vector<league::Pose>& poses, double position_sigma_cm, double heading_sigma_deg);
 
   void predict(const OdometryStep& step);
-  // One frame of landmarks: the beacons and the goals of `percepts` (the goals by colour).
+  // One frame of landmarks: the beacons and the goals of `percepts` (the goals by colour), then
+  // its field line points, each matched to the nearest painted line of every hypothesis.
   // `frame` stamps the landmark memory the seeds are made from.
   void update(const perception::Percepts& percepts, std::uint64_t frame);
 
@@ -87,6 +91,8 @@ class SelfLocalisation {
   double best_weight() const;
   int disagreement_frames() const { return disagreement_frames_; }
   std::uint64_t reseeds() const { return reseeds_; }
+  // Field line points of the last frame that the best hypothesis took (passed the gate).
+  int field_line_points_accepted() const { return field_line_points_accepted_; }
 
  private:
   struct Observation {
@@ -112,6 +118,8 @@ class SelfLocalisation {
     bool memorable = false;  // a whole landmark with its distance: seeds are made of it
   };
 
+  void update_with_landmarks(const perception::Percepts& percepts, std::uint64_t frame);
+  void update_with_field_lines(const std::vector<perception::FieldLinePoint>& points);
   void collect_measurements(const perception::Percepts& percepts);
   // Updates one hypothesis with one measurement; returns its likelihood, whether the gate
   // accepted it and its normalised innovation squared per degree of freedom.
@@ -133,6 +141,7 @@ class SelfLocalisation {
   std::uint64_t last_seed_frame_ = 0;
   bool seeded_once_ = false;
   std::uint64_t reseeds_ = 0;
+  int field_line_points_accepted_ = 0;
 };
 
 }  // namespace fourlegs::localisation

@@ -87,7 +87,8 @@ struct SelfEstimate {
   // per disagreeing frame, down one per agreeing one); the filter re-seeds from the landmarks
   // once it reaches 4 (the robot was moved).
   int disagreement_frames = 0;
-  std::uint64_t reseeds = 0;  // times hypotheses were seeded on disagreement, when lost, or by the game state
+  std::uint64_t reseeds = 0;           // times hypotheses were seeded on disagreement, when lost, or by the game state
+  int field_line_points_accepted = 0;  // this frame's field line points the best hypothesis took
 };
 
 struct BallEstimate {

@@ -94,6 +94,15 @@ struct Horizon {
   bool valid = false;
 };
 
+// A point on a painted field line (thesis 1.4.2: localisation may use field lines besides the
+// beacons and goals): the middle of a thin white run with field green on both sides, found by
+// scanning columns and rows below the horizon, projected onto the ground, robot-local. Which
+// line it belongs to is not known; localisation matches it to the nearest line of its pose.
+struct FieldLinePoint {
+  league::Point local;
+  double distance_cm = 0.0;  // from the body centre
+};
+
 struct Percepts {
   std::uint64_t frame = 0;
   BallPercept ball;
@@ -101,6 +110,7 @@ struct Percepts {
   GoalPercept yellow_goal;
   std::vector<BeaconPercept> beacons;
   std::vector<ObstaclePoint> obstacles;
+  std::vector<FieldLinePoint> field_line_points;
   int green_feature_count = 0;  // green classified cells below the horizon (2.2.5, 6.3.2)
   Horizon horizon;
   bool image_valid = false;  // false when the frame was dropped (wrong size or format)
