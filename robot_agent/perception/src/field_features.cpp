@@ -59,19 +59,21 @@ bool white_above_ends_on_field(const cv::Mat& classes, const FrameGeometry& geom
   return true;
 }
 
-// Scans one line of pixels, `pixel_at(i)` for i in [0, length), for white runs between green.
-// A row scan (`check_above`) also asks that the white above the run end on the field.
-template <typename PixelAt>
-void scan_line_points(int length, PixelAt pixel_at, bool check_above, const cv::Mat& classes,
+// Scans `length` pixels from `start` in steps of `step` (a column upward or a row rightward) for
+// white runs between green. A row scan (`check_above`) also asks that the white above the run
+// end on the field. The class image is read through its data pointer and the horizon test is
+// kept as a running sum: a frame scans some 16000 pixels this way.
+void scan_line_points(cv::Point start, cv::Point step, int length, bool check_above, const cv::Mat& classes,
                       const FrameGeometry& geometry, std::vector<FieldLinePoint>& points) {
   constexpr int kNone = -1000;
   int green_end = kNone;  // the last green pixel before the current white run
   int white_first = -1;
   int white_last = -1;
-  const cv::Point2d step = cv::Point2d(pixel_at(1) - pixel_at(0));
+  const auto pixel_at = [&](int i) { return cv::Point2d(start.x + i * step.x, start.y + i * step.y); };
   const auto emit = [&](int first, int last) {
-    const cv::Point2d a = cv::Point2d(pixel_at(first)) - 0.5 * step;
-    const cv::Point2d b = cv::Point2d(pixel_at(last)) + 0.5 * step;
+    const cv::Point2d half_step = 0.5 * cv::Point2d(step);
+    const cv::Point2d a = pixel_at(first) - half_step;
+    const cv::Point2d b = pixel_at(last) + half_step;
     const auto near_edge = geometry.on_plane(a.x, a.y, 0.0);
     const auto far_edge = geometry.on_plane(b.x, b.y, 0.0);
     if (!near_edge || !far_edge || league::distance_cm(*near_edge, *far_edge) > kMaxLineRunGroundCm) return;
@@ -86,14 +88,21 @@ void scan_line_points(int length, PixelAt pixel_at, bool check_above, const cv::
     if (distance_cm > kMaxLinePointDistanceCm || points.size() >= kMaxLinePoints) return;
     points.push_back({*ground, distance_cm});
   };
-  for (int i = 0; i < length; ++i) {
-    const cv::Point p = pixel_at(i);
-    if (!geometry.below_horizon(p.x, p.y)) {
+  // below_horizon(x, y) is r20 (x - cx) / fx + r21 (y - cy) / fy + r22 < 0: linear along the scan.
+  const Eigen::Matrix3d& r = geometry.camera.world_from_camera;
+  const ers7::CameraIntrinsics& k = geometry.intrinsics;
+  double rise = r(2, 0) * (start.x - k.cx_px) / k.fx_px + r(2, 1) * (start.y - k.cy_px) / k.fy_px + r(2, 2);
+  const double rise_step = r(2, 0) * step.x / k.fx_px + r(2, 1) * step.y / k.fy_px;
+  const std::uint8_t* pixel = classes.ptr<std::uint8_t>(start.y) + start.x;
+  const std::ptrdiff_t stride =
+      static_cast<std::ptrdiff_t>(step.y) * static_cast<std::ptrdiff_t>(classes.step[0]) + step.x;
+  for (int i = 0; i < length; ++i, pixel += stride, rise += rise_step) {
+    if (rise >= 0.0) {
       green_end = kNone;
       white_first = -1;
       continue;
     }
-    const auto c = static_cast<ColourClass>(classes.at<std::uint8_t>(p.y, p.x));
+    const auto c = static_cast<ColourClass>(*pixel);
     if (c == ColourClass::White) {
       if (white_first < 0) white_first = i;
       white_last = i;
@@ -208,12 +217,10 @@ void find_field_line_points(const cv::Mat& classes, const FrameGeometry& geometr
   // Columns from the bottom up find the lines that cross the view; rows the lines that run
   // away from the camera, which a column meets along their length.
   for (int x = kLineScanStepPx / 2; x < classes.cols; x += kLineScanStepPx) {
-    scan_line_points(
-        classes.rows, [&](int i) { return cv::Point(x, classes.rows - 1 - i); }, false, classes, geometry, points);
+    scan_line_points({x, classes.rows - 1}, {0, -1}, classes.rows, false, classes, geometry, points);
   }
   for (int y = kLineScanStepPx / 2; y < classes.rows; y += kLineScanStepPx) {
-    scan_line_points(
-        classes.cols, [&](int i) { return cv::Point(i, y); }, true, classes, geometry, points);
+    scan_line_points({0, y}, {1, 0}, classes.cols, true, classes, geometry, points);
   }
 }
 
