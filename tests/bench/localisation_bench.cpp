@@ -18,7 +18,9 @@ namespace {
 using namespace fourlegs;
 
 // One lap (720 frames, so the loop closes) of a robot walking a circle with the landmarks it would see: two
-// beacons and the target goal in view, the ball ahead, three obstacle points.
+// beacons and the target goal in view, the ball ahead, three obstacle points, and the points of the
+// painted lines within 150 cm in its 57-degree view (every 5 cm along a line, as the vision's scans
+// give them; localisation uses 12 of them).
 std::vector<perception::Percepts> typical_frames(int count) {
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0.0, 1.0);
@@ -52,6 +54,19 @@ std::vector<perception::Percepts> typical_frames(int count) {
     p.ball.distance_cm = std::hypot(p.ball.local.x_cm, p.ball.local.y_cm);
     p.ball.heading_deg = league::local_heading_deg(p.ball.local);
     for (double x : {-20.0, 0.0, 20.0}) p.obstacles.push_back({{x, 60.0}, false, true});
+    for (const league::LineSegment& line : league::kFieldLines) {
+      const double length = league::distance_cm(line.from, line.to);
+      for (double along = 0.0; along <= length; along += 5.0) {
+        const double t = along / length;
+        const league::Point painted{line.from.x_cm + t * (line.to.x_cm - line.from.x_cm),
+                                    line.from.y_cm + t * (line.to.y_cm - line.from.y_cm)};
+        const league::Point local = league::global_to_local(truth, painted);
+        const double distance = std::hypot(local.x_cm, local.y_cm);
+        if (distance < 20.0 || distance > 150.0 || std::abs(league::local_heading_deg(local)) > 28.0) continue;
+        const double scale = 1.0 + 0.03 * noise(rng);
+        p.field_line_points.push_back({{local.x_cm * scale, local.y_cm * scale}, distance * scale});
+      }
+    }
     frames.push_back(p);
   }
   return frames;

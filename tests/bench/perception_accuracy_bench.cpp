@@ -16,6 +16,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <exception>
+#include <string>
 
 int main(int argc, char** argv) {
   using namespace fourlegs::testing;
@@ -26,12 +28,21 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "simulation seed");
   bool scripted = false;
   app.add_flag("--scripted", scripted, "scripted walk and head instead of the robots' behaviour");
+  std::string trace_csv;
+  app.add_option("--trace", trace_csv, "write one CSV row per evaluated robot and frame to this file");
   CLI11_PARSE(app, argc, argv);
 
   AccuracyOptions options;
   options.seed = seed;
   options.frames = static_cast<int>(seconds * 30.0);
-  const AccuracyReport report = scripted ? run_accuracy(options) : run_accuracy_in_play(options);
+  options.trace_csv = trace_csv;
+  AccuracyReport report;
+  try {
+    report = scripted ? run_accuracy(options) : run_accuracy_in_play(options);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "perception_accuracy_bench: %s\n", error.what());
+    return 2;
+  }
 
   const double pose_median = percentile(report.pose_error_cm, 0.5);
   const double pose_p90 = percentile(report.pose_error_cm, 0.9);
@@ -45,6 +56,10 @@ int main(int argc, char** argv) {
               scripted ? "scripted walking" : "play", options.evaluated.size(), report.evaluated_minutes);
   std::printf("self pose error: median %.1f cm, p90 %.1f cm; heading median %.1f deg, p90 %.1f deg\n", pose_median,
               pose_p90, heading_median, heading_p90);
+  for (const auto& [slot, errors] : report.pose_error_cm_by_slot) {
+    std::printf("  slot %d (%s %d): median %.1f cm, p90 %.1f cm\n", slot, slot < 4 ? "blue" : "red", slot % 4 + 1,
+                percentile(errors, 0.5), percentile(errors, 0.9));
+  }
   std::printf("%-12s %10s %10s %9s %14s %14s\n", "ball band", "in view", "detected", "rate", "visual med cm",
               "model med cm");
   double lower = 0.0;

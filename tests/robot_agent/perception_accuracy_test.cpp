@@ -1,9 +1,9 @@
 // Perception and localisation accuracy on 60 s of simulated play: eight robots, the thesis's
 // team against the baseline, each with its whole stack; four of them measured
 // (perception_accuracy_bench runs the long version, prints the tables and checks issue 5's
-// targets). Ball detection and false balls are held to the targets; the self pose is held to
-// a regression floor, because in full play it does not yet meet the 15 cm target (the figures
-// are in docs/localisation.md).
+// targets). Every figure is held to issue 5's target: median self pose error at most 15 cm and
+// 10 degrees, an unoccluded ball within 150 cm detected in 95 % of frames, fewer than one false
+// ball per robot-minute (the figures are in docs/localisation.md).
 
 #include "../support/accuracy_harness.hpp"
 
@@ -30,11 +30,8 @@ class PerceptionAccuracy : public ::testing::Test {
 
 AccuracyReport* PerceptionAccuracy::report_ = nullptr;
 
-// Regression floor, not the target: full play measures 17-23 cm median today.
-constexpr double kPoseMedianFloorCm = 30.0;
-
-TEST_F(PerceptionAccuracy, MedianSelfPoseErrorStaysUnderItsFloorAndHeadingWithinTenDegrees) {
-  EXPECT_LE(percentile(report_->pose_error_cm, 0.5), kPoseMedianFloorCm);
+TEST_F(PerceptionAccuracy, MedianSelfPoseErrorWithinFifteenCentimetresAndTenDegrees) {
+  EXPECT_LE(percentile(report_->pose_error_cm, 0.5), 15.0);
   EXPECT_LE(percentile(report_->heading_error_deg, 0.5), 10.0);
 }
 

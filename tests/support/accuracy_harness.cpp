@@ -17,8 +17,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <random>
+#include <stdexcept>
 
 namespace fourlegs::testing {
 
@@ -126,13 +128,56 @@ int band_of(double distance_cm) {
   return kBallBands - 1;
 }
 
+// The trace file's rows (AccuracyOptions::trace_csv).
+struct BallRow {
+  Point local_truth;
+  int orange_pixels = 0;
+  bool false_ball = false;
+};
+
+class Trace {
+ public:
+  explicit Trace(const std::string& path) {
+    if (path.empty()) return;
+    out_.open(path);
+    if (!out_) throw std::runtime_error("cannot write the trace file '" + path + "'; fix: give a writable path");
+    out_ << "frame,slot,true_x,true_y,true_heading,x,y,heading,error_cm,heading_error_deg,hypotheses,"
+            "position_sigma_cm,disagreement,reseeds,beacons,goals,line_points,line_points_accepted,ball_seen,"
+            "odometry_turn_deg,true_turn_deg,paws,rear_leg_effort,chest_ir_cm,ball_true_x,ball_true_y,ball_x,ball_y,"
+            "ball_radius_px,ball_edge_points,ball_close,orange_pixels,false_ball\n";
+  }
+  void row(int frame, int slot, const Pose& truth, const world_sim::RobotState& state,
+           const localisation::WorldModel& model, const perception::Percepts& percepts, double error_cm,
+           double heading_error_deg, const BallRow& ball) {
+    if (!out_.is_open()) return;
+    const localisation::SelfEstimate& self = model.self;
+    out_ << frame << ',' << slot << ',' << truth.x_cm << ',' << truth.y_cm << ',' << truth.heading_deg << ','
+         << self.pose.x_cm << ',' << self.pose.y_cm << ',' << self.pose.heading_deg << ',' << error_cm << ','
+         << heading_error_deg << ',' << self.hypotheses << ',' << std::sqrt(self.position_variance_cm2) << ','
+         << self.disagreement_frames << ',' << self.reseeds << ',' << percepts.beacons.size() << ','
+         << (percepts.blue_goal.seen ? 1 : 0) + (percepts.yellow_goal.seen ? 1 : 0) << ','
+         << percepts.field_line_points.size() << ',' << self.field_line_points_accepted << ','
+         << (percepts.ball.seen ? 1 : 0) << ',' << state.odometry_since_last_frame.turn_ccw_deg << ','
+         << state.turn_deg_s * world_sim::kFrameSeconds << ',' << (state.paw_left ? 1 : 0) + (state.paw_right ? 1 : 0)
+         << ',' << state.rear_leg_effort << ',' << state.chest_ir_cm << ',' << ball.local_truth.x_cm << ','
+         << ball.local_truth.y_cm << ',' << percepts.ball.local.x_cm << ',' << percepts.ball.local.y_cm << ','
+         << percepts.ball.radius_px << ',' << percepts.ball.edge_points << ',' << (percepts.ball.close_ball ? 1 : 0)
+         << ',' << ball.orange_pixels << ',' << (ball.false_ball ? 1 : 0) << '\n';
+  }
+
+ private:
+  std::ofstream out_;
+};
+
 void evaluate_frame_for(const world_sim::Simulation& sim, int slot, Team team, const perception::Percepts& percepts,
-                        const localisation::WorldModel& model, AccuracyReport& report) {
+                        const localisation::WorldModel& model, AccuracyReport& report, Trace& trace, int frame) {
   const Pose truth = league::world_to_team(sim.robot(slot).pose, team);
-  report.pose_error_cm.push_back(
-      league::distance_cm({truth.x_cm, truth.y_cm}, {model.self.pose.x_cm, model.self.pose.y_cm}));
-  report.heading_error_deg.push_back(
-      std::abs(league::normaliseAngle_180(model.self.pose.heading_deg - truth.heading_deg)));
+  const double error_cm = league::distance_cm({truth.x_cm, truth.y_cm}, {model.self.pose.x_cm, model.self.pose.y_cm});
+  const double heading_error_deg =
+      std::abs(league::normaliseAngle_180(model.self.pose.heading_deg - truth.heading_deg));
+  report.pose_error_cm.push_back(error_cm);
+  report.pose_error_cm_by_slot[slot].push_back(error_cm);
+  report.heading_error_deg.push_back(heading_error_deg);
 
   const Eigen::Vector3d ball_world = sim.physics().ball_position_cm();
   const Point ball_team = league::world_to_team(Point{ball_world.x(), ball_world.y()}, team);
@@ -147,22 +192,27 @@ void evaluate_frame_for(const world_sim::Simulation& sim, int slot, Team team, c
     if (percepts.ball.seen) ++report.detected_frames[band];
   }
   // A ball held under the chin is the real ball, however close: not a false ball.
+  bool false_ball = false;
   if (percepts.ball.seen && !held) {
-    const double error_cm = league::distance_cm(percepts.ball.local, ball_local_truth);
-    const bool far_off = error_cm > std::max(kFalseBallMinErrorCm, kFalseBallRelativeError * ball_distance_cm);
-    if (seen_truth.orange_pixels == 0 || far_off) {
+    const double ball_error_cm = league::distance_cm(percepts.ball.local, ball_local_truth);
+    const bool far_off = ball_error_cm > std::max(kFalseBallMinErrorCm, kFalseBallRelativeError * ball_distance_cm);
+    false_ball = seen_truth.orange_pixels == 0 || far_off;
+    if (false_ball) {
       ++report.false_balls;
     } else {
-      report.visual_ball_error_cm[band].push_back(error_cm);
+      report.visual_ball_error_cm[band].push_back(ball_error_cm);
       report.model_ball_error_cm[band].push_back(league::distance_cm(model.ball.global, ball_team));
     }
   }
+  trace.row(frame, slot, truth, sim.robot(slot), model, percepts, error_cm, heading_error_deg,
+            {ball_local_truth, seen_truth.orange_pixels, false_ball});
 }
 
 }  // namespace
 
 AccuracyReport run_accuracy(const AccuracyOptions& options) {
   AccuracyReport report;
+  Trace trace(options.trace_csv);
   world_sim::Simulation sim(options.seed, options.slots);
   std::mt19937 rng(options.seed * 7919u + 17u);
   const perception::ColourTable table = perception::ColourTable::load(perception::default_colour_table_path());
@@ -207,7 +257,7 @@ AccuracyReport run_accuracy(const AccuracyOptions& options) {
       const auto stop = std::chrono::steady_clock::now();
       if (frame < options.warmup_frames) continue;
       report.stack_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-      evaluate_frame_for(sim, robot->slot, robot->team, percepts, model, report);
+      evaluate_frame_for(sim, robot->slot, robot->team, percepts, model, report, trace, frame);
     }
   }
   for (const auto& robot : robots) report.dropped_images += robot->vision.dropped_images();
@@ -218,6 +268,7 @@ AccuracyReport run_accuracy(const AccuracyOptions& options) {
 
 AccuracyReport run_accuracy_in_play(const AccuracyOptions& options) {
   AccuracyReport report;
+  Trace trace(options.trace_csv);
   SimTeam team(options.seed, options.slots);
   std::mt19937 rng(options.seed * 7919u + 29u);
   for (int frame = 0; frame < options.frames; ++frame) {
@@ -237,7 +288,7 @@ AccuracyReport run_accuracy_in_play(const AccuracyOptions& options) {
       }
       report.stack_us.push_back(robot.last_step_us);
       evaluate_frame_for(team.sim(), robot.slot, robot.team, robot.stack->last_percepts(), robot.stack->world_model(),
-                         report);
+                         report, trace, frame);
     });
   }
   for (int slot : options.evaluated) report.dropped_images += team.robot(slot).stack->vision().dropped_images();

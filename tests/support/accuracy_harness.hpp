@@ -9,6 +9,8 @@
 // for perception. run_accuracy_in_play uses the robots' own behaviour instead.
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace fourlegs::testing {
@@ -20,6 +22,9 @@ struct AccuracyOptions {
   std::vector<int> evaluated{1, 2, 5, 6};          // whose perception is measured
   int ball_move_every_frames = 150;
   int warmup_frames = 30;  // frames before errors are counted (start-up convergence)
+  // When set, one CSV row per evaluated robot and frame: the true and estimated pose, the
+  // filter's state and what vision saw (for finding where the error comes from).
+  std::string trace_csv;
 };
 
 // Distance bands of the ball (cm): [0,50), [50,100), [100,150), [150,200), [200,280), [280, inf).
@@ -29,6 +34,7 @@ inline constexpr double kBallBandUpperCm[kBallBands] = {50, 100, 150, 200, 280, 
 struct AccuracyReport {
   std::vector<double> pose_error_cm;
   std::vector<double> heading_error_deg;
+  std::map<int, std::vector<double>> pose_error_cm_by_slot;  // the same, per evaluated robot
   // Per distance band: frames with the ball unoccluded in view, those where vision saw it,
   // and the errors of the visual ball (local) and the world-model ball (global) when seen.
   int unoccluded_frames[kBallBands] = {};
