@@ -100,8 +100,10 @@ Point best_ball(const WorldModel& model) {
   return league::kFieldCentre;
 }
 
-std::vector<formation::TeammateReport> teammate_reports(const WorldModel& model) {
-  std::vector<formation::TeammateReport> reports;
+// This frame's teammates as the role decision (7.4) and ball finding (7.6) read them, into
+// `reports` (cleared first; its capacity is kept, so a frame allocates nothing).
+void fill_teammate_reports(const WorldModel& model, std::vector<formation::TeammateReport>& reports) {
+  reports.clear();
   for (const auto& mate : model.teammates) {
     if (!mate) continue;
     formation::TeammateReport report;
@@ -117,7 +119,6 @@ std::vector<formation::TeammateReport> teammate_reports(const WorldModel& model)
     report.valid = true;
     reports.push_back(report);
   }
-  return reports;
 }
 
 }  // namespace
@@ -158,6 +159,9 @@ struct Player::State {
   int stuck_frames = 0;
   role::PawBackOff paw_back_off;
   role::NoGreenBackOff no_green_back_off;
+  // The role decision's input (7.4), kept so its teammate list is refilled in place each frame;
+  // its teammates are this frame's (fill_teammate_reports in step), ball finding reads them too.
+  formation::RoleDecisionInput role_input;
 
   State(league::Team team_, int player_, BehaviourKind behaviour_)
       : team(team_), player(player_), behaviour(behaviour_) {}
@@ -220,7 +224,7 @@ void Player::State::decide_role(const WorldModel& model) {
     // The baseline's fixed roles, like the thesis's wireless-down roles (7.5): 2 and 3 attack.
     next = formation::wireless_down_role(player).value_or(Role::Attacker);
   } else {
-    formation::RoleDecisionInput input;
+    formation::RoleDecisionInput& input = role_input;
     input.formation = formation::formation_from_signal(static_cast<std::uint8_t>(model.game.formation))
                           .value_or(formation::Formation::SupporterDefender);
     input.self_player = player;
@@ -229,7 +233,6 @@ void Player::State::decide_role(const WorldModel& model) {
     input.self_has_grabbed_ball = grabber.is_grabbed();
     input.ball = best_ball(model);
     input.wireless_down = wireless_down;
-    input.teammates = teammate_reports(model);
     next = formation::decide_role(input).role;
   }
   if (next != role) {
@@ -536,7 +539,7 @@ void Player::State::defender(const WorldModel& model, actuation::Actuator& actua
 void Player::State::play(const WorldModel& model, actuation::Actuator& actuator) {
   if (behaviour == BehaviourKind::Thesis && role != Role::Goalie && !grabber.is_grabbed()) {
     // 7.6 distributed ball finding: every valid teammate (and this robot) has lost the ball.
-    const std::vector<formation::TeammateReport> mates = teammate_reports(model);
+    const std::vector<formation::TeammateReport>& mates = role_input.teammates;
     const bool lost = formation::has_lost_ball(model.ball.lost_frames);
     if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
       if (auto target = formation::ball_finding_position(player, self_point(model), mates)) {
@@ -573,8 +576,9 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
 }
 
 void Player::State::step(const WorldModel& model, actuation::Actuator& actuator) {
-  activity = std::string(league::role_name(role));
+  activity.assign(league::role_name(role));
   observe(model);
+  fill_teammate_reports(model, role_input.teammates);
   compute_time_to_reach_ball(model);
   if (model.game.penalised) {
     // Off the field: stand, and forget the ball in the mouth (the referee took it).
