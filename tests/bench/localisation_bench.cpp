@@ -64,7 +64,7 @@ std::vector<perception::Percepts> typical_frames(int count) {
         const double distance = std::hypot(local.x_cm, local.y_cm);
         if (distance < 20.0 || distance > 150.0 || std::abs(league::local_heading_deg(local)) > 28.0) continue;
         const double scale = 1.0 + 0.03 * noise(rng);
-        p.field_line_points.push_back({{local.x_cm * scale, local.y_cm * scale}, distance * scale});
+        p.field_line_points.push_back({{local.x_cm * scale, local.y_cm * scale}});
       }
     }
     frames.push_back(p);

@@ -115,7 +115,7 @@ class FakeVision {
       const double sideways = 1.0 * normal_(rng_);
       const Point noisy{local.x_cm * radial + sideways * local.y_cm / distance,
                         local.y_cm * radial - sideways * local.x_cm / distance};
-      points.push_back({noisy, std::hypot(noisy.x_cm, noisy.y_cm)});
+      points.push_back({noisy});
     }
   }
 
@@ -372,7 +372,7 @@ TEST(SelfLocalisation, FieldLinesDoNotMoveAHypothesisThatDoesNotKnowWhereItIs) {
   localisation.reset(start, 150.0, 30.0);
   perception::Percepts percepts;
   percepts.image_valid = true;
-  percepts.field_line_points = {{{10.0, 40.0}, std::hypot(10.0, 40.0)}, {{-20.0, 60.0}, std::hypot(20.0, 60.0)}};
+  percepts.field_line_points = {{{10.0, 40.0}}, {{-20.0, 60.0}}};
   localisation.update(percepts, 1);
   EXPECT_EQ(localisation.field_line_points_accepted(), 0);
   EXPECT_NEAR(localisation.best_pose().x_cm, start.x_cm, 1e-9);
@@ -770,7 +770,7 @@ TEST(WorldModel, NanInputsAreRejectedAndCounted) {
   bad.beacons.push_back({7, 100.0, 10.0});  // no such beacon
   bad.ball.local.x_cm = nan;
   bad.obstacles.push_back({{nan, 40.0}});
-  bad.field_line_points.push_back({{10.0, nan}, 40.0});
+  bad.field_line_points.push_back({{10.0, nan}});
   BodySensors body;
   body.odometry_turn_ccw_deg = nan;
   TeammateReport broken = teammate(3, robot.frame_number, {nan, 10.0}, 10.0);

@@ -696,10 +696,9 @@ void expect_points_on_lines(const LineShot& line_shot, const Percepts& p) {
   for (const FieldLinePoint& point : p.field_line_points) {
     const league::Point world = world_of(line_shot.shot.body, point.local);
     const double off_cm = league::nearest_field_line(world).distance_cm;
-    EXPECT_LT(off_cm, 3.0 + 0.04 * point.distance_cm)
-        << "point at " << world.x_cm << ", " << world.y_cm << " (" << point.distance_cm << " cm away)";
-    EXPECT_NEAR(point.distance_cm, std::hypot(point.local.x_cm, point.local.y_cm), 1e-9);
-    EXPECT_LE(point.distance_cm, 200.0);
+    EXPECT_LT(off_cm, 3.0 + 0.04 * point.distance_cm())
+        << "point at " << world.x_cm << ", " << world.y_cm << " (" << point.distance_cm() << " cm away)";
+    EXPECT_LE(point.distance_cm(), 200.0);
   }
 }
 

@@ -440,14 +440,15 @@ struct LinePointInnovation {
 
 LinePointInnovation line_point_innovation(const PoseHypothesis& hypothesis, const perception::FieldLinePoint& point) {
   LinePointInnovation out;
+  const double range_cm = point.distance_cm();  // from the robot
   const Eigen::Vector2d relative = Eigen::Rotation2Dd(hypothesis.mean.z()) * forward_left(point.local);
   const Eigen::Vector2d global = hypothesis.mean.head<2>() + relative;
   const league::FieldLineMatch match = league::nearest_field_line({global.x(), global.y()});
   const Eigen::Vector2d normal(match.normal.x_cm, match.normal.y_cm);
   // The point's noise along and across the line of sight, seen along the line's normal.
-  const double along_sight = point.distance_cm > 1e-9 ? normal.dot(relative) / point.distance_cm : 0.0;
-  const double radial_sigma_cm = kLineRadialSigmaFloorCm + kLineRadialSigmaFraction * point.distance_cm;
-  const double tangential_sigma_cm = kLineTangentialSigmaFloorCm + kLineTangentialSigmaFraction * point.distance_cm;
+  const double along_sight = range_cm > 1e-9 ? normal.dot(relative) / range_cm : 0.0;
+  const double radial_sigma_cm = kLineRadialSigmaFloorCm + kLineRadialSigmaFraction * range_cm;
+  const double tangential_sigma_cm = kLineTangentialSigmaFloorCm + kLineTangentialSigmaFraction * range_cm;
   out.distance_cm = match.distance_cm;
   out.r = kLineVarianceInflation *
           (sq(radial_sigma_cm) * sq(along_sight) + sq(tangential_sigma_cm) * (1.0 - sq(along_sight)));
@@ -476,6 +477,9 @@ void SelfLocalisation::update_with_field_lines(const std::vector<perception::Fie
   if (points.empty() || disagreement_frames_ >= kReseedDisagreementFrames) return;
   // An even spread of at most kMaxLinePointsPerFrame of the frame's points.
   const std::size_t used = std::min(points.size(), kMaxLinePointsPerFrame);
+  const auto point = [&](std::size_t k) -> const perception::FieldLinePoint& {
+    return points[k * points.size() / used];
+  };
   const std::size_t best_index = static_cast<std::size_t>(&best() - hypotheses_.data());
   bool any_updated = false;
   for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
@@ -486,12 +490,13 @@ void SelfLocalisation::update_with_field_lines(const std::vector<perception::Fie
     // point would let the first few drag it onto a wrong line that the rest then confirm.
     std::size_t fitting = 0;
     for (std::size_t k = 0; k < used; ++k) {
-      fitting += line_point_innovation(hypothesis, points[k * points.size() / used]).accepted ? 1 : 0;
+      fitting += line_point_innovation(hypothesis, point(k)).accepted ? 1 : 0;
     }
     if (2 * fitting < used) continue;
     any_updated = true;
     for (std::size_t k = 0; k < used; ++k) {
-      const LinePointInnovation innovation = line_point_innovation(hypothesis, points[k * points.size() / used]);
+      // Recomputed after each update: the mean moved, so the match and the Jacobian may have.
+      const LinePointInnovation innovation = line_point_innovation(hypothesis, point(k));
       if (!innovation.accepted) continue;
       if (h == best_index) ++field_line_points_accepted_;
       apply_line_point(hypothesis, innovation);

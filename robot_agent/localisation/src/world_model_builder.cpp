@@ -87,8 +87,8 @@ bool WorldModelBuilder::percepts_finite(perception::Percepts& percepts) {
     return true;
   });
   std::erase_if(percepts.field_line_points, [&](const perception::FieldLinePoint& point) {
-    if (finite(point.local) && finite(point.distance_cm) && point.distance_cm >= 0.0) return false;
-    reject(frame + "field line point is not finite or has a negative distance; it was ignored");
+    if (finite(point.local)) return false;
+    reject(frame + "field line point is not finite; it was ignored");
     return true;
   });
   if (percepts.green_feature_count < 0) {

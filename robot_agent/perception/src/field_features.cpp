@@ -84,9 +84,9 @@ void scan_line_points(cv::Point start, cv::Point step, int length, bool check_ab
     }
     const auto ground = geometry.on_plane(middle.x, middle.y, 0.0);
     if (!ground) return;
-    const double distance_cm = std::hypot(ground->x_cm, ground->y_cm);
-    if (distance_cm > kMaxLinePointDistanceCm || points.size() >= kMaxLinePoints) return;
-    points.push_back({*ground, distance_cm});
+    const FieldLinePoint point{*ground};
+    if (point.distance_cm() > kMaxLinePointDistanceCm || points.size() >= kMaxLinePoints) return;
+    points.push_back(point);
   };
   // below_horizon(x, y) is r20 (x - cx) / fx + r21 (y - cy) / fy + r22 < 0: linear along the scan.
   const Eigen::Matrix3d& r = geometry.camera.world_from_camera;

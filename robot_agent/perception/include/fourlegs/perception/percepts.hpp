@@ -9,6 +9,7 @@
 #include <fourlegs/league/frames.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -100,7 +101,7 @@ struct Horizon {
 // line it belongs to is not known; localisation matches it to the nearest line of its pose.
 struct FieldLinePoint {
   league::Point local;
-  double distance_cm = 0.0;  // from the body centre
+  double distance_cm() const { return std::hypot(local.x_cm, local.y_cm); }  // from the body centre
 };
 
 struct Percepts {
