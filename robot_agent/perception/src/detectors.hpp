@@ -36,14 +36,20 @@ struct FrameGeometry {
     const Eigen::Vector3d r = ray(x_px, y_px);
     return league::local_heading_deg(league::Point{r.x(), r.y()});
   }
-  // Whether the ray through an image point points below the horizon: the z component of
-  // R K^-1 (x, y, 1), without normalising it.
-  bool below_horizon(double x_px, double y_px) const {
+  // How the ray through an image point rises: the z component of R K^-1 (x, y, 1), not
+  // normalised. Negative below the horizon; linear in x and y, so a scan can step it by
+  // ray_rise_step per pixel.
+  double ray_rise(double x_px, double y_px) const {
     const Eigen::Matrix3d& r = camera.world_from_camera;
     return r(2, 0) * (x_px - intrinsics.cx_px) / intrinsics.fx_px +
-               r(2, 1) * (y_px - intrinsics.cy_px) / intrinsics.fy_px + r(2, 2) <
-           0.0;
+           r(2, 1) * (y_px - intrinsics.cy_px) / intrinsics.fy_px + r(2, 2);
   }
+  double ray_rise_step(double dx_px, double dy_px) const {
+    const Eigen::Matrix3d& r = camera.world_from_camera;
+    return r(2, 0) * dx_px / intrinsics.fx_px + r(2, 1) * dy_px / intrinsics.fy_px;
+  }
+  // Whether the ray through an image point points below the horizon.
+  bool below_horizon(double x_px, double y_px) const { return ray_rise(x_px, y_px) < 0.0; }
 };
 
 // Thesis 2.1, 2.2.1, 3.2.5 (ball_detector.cpp).

@@ -88,11 +88,9 @@ void scan_line_points(cv::Point start, cv::Point step, int length, bool check_ab
     if (point.distance_cm() > kMaxLinePointDistanceCm || points.size() >= kMaxLinePoints) return;
     points.push_back(point);
   };
-  // below_horizon(x, y) is r20 (x - cx) / fx + r21 (y - cy) / fy + r22 < 0: linear along the scan.
-  const Eigen::Matrix3d& r = geometry.camera.world_from_camera;
-  const ers7::CameraIntrinsics& k = geometry.intrinsics;
-  double rise = r(2, 0) * (start.x - k.cx_px) / k.fx_px + r(2, 1) * (start.y - k.cy_px) / k.fy_px + r(2, 2);
-  const double rise_step = r(2, 0) * step.x / k.fx_px + r(2, 1) * step.y / k.fy_px;
+  // below_horizon along the scan, stepped: the ray's rise is linear in the pixel.
+  double rise = geometry.ray_rise(start.x, start.y);
+  const double rise_step = geometry.ray_rise_step(step.x, step.y);
   const std::uint8_t* pixel = classes.ptr<std::uint8_t>(start.y) + start.x;
   const std::ptrdiff_t stride =
       static_cast<std::ptrdiff_t>(step.y) * static_cast<std::ptrdiff_t>(classes.step[0]) + step.x;
@@ -141,15 +139,14 @@ Horizon compute_horizon(const FrameGeometry& geometry) {
 }
 
 int count_green_features(const cv::Mat& classes, const FrameGeometry& geometry) {
-  const Eigen::RowVector3d r = geometry.camera.world_from_camera.row(2);
-  const ers7::CameraIntrinsics& k = geometry.intrinsics;
   const auto green = static_cast<std::uint8_t>(ColourClass::FieldGreen);
+  const double rise_per_column = geometry.ray_rise_step(kGreenGridStepPx, 0.0);
   int count = 0;
   for (int y = kGreenGridStepPx / 2; y < classes.rows; y += kGreenGridStepPx) {
-    const double rise_at_row = r(1) * (y - k.cy_px) / k.fy_px + r(2);
+    double rise = geometry.ray_rise(kGreenGridStepPx / 2, y);
     const std::uint8_t* row = classes.ptr<std::uint8_t>(y);
-    for (int x = kGreenGridStepPx / 2; x < classes.cols; x += kGreenGridStepPx) {
-      if (row[x] == green && rise_at_row + r(0) * (x - k.cx_px) / k.fx_px < 0.0) ++count;
+    for (int x = kGreenGridStepPx / 2; x < classes.cols; x += kGreenGridStepPx, rise += rise_per_column) {
+      if (row[x] == green && rise < 0.0) ++count;
     }
   }
   return count;
