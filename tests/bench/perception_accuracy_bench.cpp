@@ -13,6 +13,8 @@
 
 #include "../support/accuracy_harness.hpp"
 
+#include <fourlegs/world_sim/types.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -57,8 +59,9 @@ int main(int argc, char** argv) {
   std::printf("self pose error: median %.1f cm, p90 %.1f cm; heading median %.1f deg, p90 %.1f deg\n", pose_median,
               pose_p90, heading_median, heading_p90);
   for (const auto& [slot, errors] : report.pose_error_cm_by_slot) {
-    std::printf("  slot %d (%s %d): median %.1f cm, p90 %.1f cm\n", slot, slot < 4 ? "blue" : "red", slot % 4 + 1,
-                percentile(errors, 0.5), percentile(errors, 0.9));
+    std::printf("  slot %d (%s %d): median %.1f cm, p90 %.1f cm\n", slot,
+                fourlegs::world_sim::team_of_slot(slot) == 0 ? "blue" : "red",
+                fourlegs::world_sim::player_of_slot(slot), percentile(errors, 0.5), percentile(errors, 0.9));
   }
   std::printf("%-12s %10s %10s %9s %14s %14s\n", "ball band", "in view", "detected", "rate", "visual med cm",
               "model med cm");
