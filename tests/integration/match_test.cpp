@@ -372,7 +372,10 @@ TEST(ScriptedMatch, ExpectsThatHoldPassAndTheMatchSucceeds) {
                            "penalise red 2 ball_holding\n"
                            "expect penalty of red 2 is ball_holding within 2s\n"
                            "after 1s unpenalise red 2\n"
-                           "expect penalty of red 2 is none within 2s\n";
+                           "expect penalty of red 2 is none within 2s\n"
+                           // The game ends here: a goal from play in the rest of the half would
+                           // change the score this test checks.
+                           "finish\n";
   const fs::path run = temp.path() / "run";
   auto command = match_command(config, run);
   command.insert(command.end(), {"--script", script.string(), "--no-video"});
