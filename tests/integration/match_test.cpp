@@ -35,6 +35,9 @@ const fs::path kBin = FOURLEGS_BIN_DIR;
 using fourlegs::testing::TempDir;
 
 using fourlegs::testing::exit_code;
+using fourlegs::testing::match_command;
+using fourlegs::testing::play_match;
+using fourlegs::testing::PlayedMatch;
 using fourlegs::testing::processes_mentioning;
 using fourlegs::testing::read_json;
 using fourlegs::testing::read_text;
@@ -53,10 +56,6 @@ fs::path write_config(const fs::path& dir, const std::string& yaml) {
   return path;
 }
 
-std::vector<std::string> match_command(const fs::path& config, const fs::path& run_dir) {
-  return {(kBin / "fourlegs").string(), "match", config.string(), "--run-dir", run_dir.string()};
-}
-
 TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   TempDir temp;
   const auto shm_before = shm_files();
@@ -67,10 +66,10 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
                                    // not a loaded machine.
                                    "sim: {frame_timeout_ms: 2000}\n");
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
+  const PlayedMatch match = play_match(kBin, config, run, {}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
 
-  const json results = read_json(run / "results.json");
+  const json& results = match.results;
   ASSERT_TRUE(results.is_object());
   EXPECT_EQ(results["outcome"], "finished");
   EXPECT_TRUE(results["failures"].empty()) << results["failures"].dump();
@@ -112,11 +111,9 @@ TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {
   const auto config =
       write_config(temp.path(), "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(60s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"}, 60s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["clock"], "realtime");
   EXPECT_EQ(results["seed"], 5);
   ASSERT_EQ(results["processes"].size(), 4u);
@@ -129,7 +126,7 @@ TEST(Match, ACrashedAgentIsNamedAndTheLauncherFails) {
   const auto config = write_config(
       temp.path(), "game: {half_duration_s: 60, halves: 1}\nteams: {blue: {robots: 2}, red: {robots: 2}}\n");
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, run), temp.path() / "out.txt");
   // Wait until the agent is up, then kill it the hard way.
   const std::string victim = "--team red --player 2 --config " + (run / "config.yaml").string();
   std::vector<pid_t> pids;
@@ -155,7 +152,7 @@ TEST(Match, InterruptStopsEverythingAndLeavesNothingBehind) {
   TempDir temp;
   const auto config = write_config(temp.path(), "game: {half_duration_s: 600, halves: 2}\n");
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, run), temp.path() / "out.txt");
   for (int i = 0; i < 500 && !fs::exists(run / "world_sim.status.json"); ++i) std::this_thread::sleep_for(20ms);
   std::this_thread::sleep_for(1s);
   kill(launcher.pid, SIGINT);
@@ -171,7 +168,7 @@ TEST(Match, InterruptStopsEverythingAndLeavesNothingBehind) {
 TEST(Match, BadConfigIsRejectedBeforeAnythingStarts) {
   TempDir temp;
   const auto config = write_config(temp.path(), "teams: {blue: {robots: 9}}\n");
-  auto launcher = spawn(match_command(config, temp.path() / "run"), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, temp.path() / "run"), temp.path() / "out.txt");
   EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
   EXPECT_NE(read_text(temp.path() / "out.txt").find("teams.blue.robots"), std::string::npos);
   EXPECT_FALSE(fs::exists(temp.path() / "run"));
@@ -219,9 +216,9 @@ TEST(Match, WritesAMatchVideoInGameTimeAndAFinalPicture) {
                                    "teams: {blue: {robots: 2}, red: {robots: 2}}\n"
                                    "game: {half_duration_s: 3, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(60s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {}, 60s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   ASSERT_TRUE(results.is_object());
   const json& video = results["video"];
   ASSERT_TRUE(video.is_object()) << results.dump();
@@ -245,8 +242,7 @@ TEST(Match, WritesAMatchVideoInGameTimeAndAFinalPicture) {
 
   // --no-video: no video, still the final picture.
   const fs::path quiet = temp.path() / "quiet";
-  auto command = match_command(config, quiet);
-  command.insert(command.end(), {"--team", "blue", "--robots", "1", "--half-secs", "1", "--no-video"});
+  const auto command = match_command(kBin, config, quiet, {"--team", "blue", "--robots", "1", "--half-secs", "1", "--no-video"});
   auto quiet_launcher = spawn(command, temp.path() / "quiet.txt");
   ASSERT_EQ(exit_code(quiet_launcher.wait(60s)), 0) << read_text(temp.path() / "quiet.txt");
   const json quiet_results = read_json(quiet / "results.json");
@@ -377,11 +373,9 @@ TEST(ScriptedMatch, ExpectsThatHoldPassAndTheMatchSucceeds) {
                            // change the score this test checks.
                            "finish\n";
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["finished"], true);
   EXPECT_EQ(results["script"]["failed"], false);
   ASSERT_EQ(results["script"]["results"].size(), 3u) << results["script"].dump();
@@ -396,8 +390,7 @@ TEST(ScriptedMatch, AFailedExpectFailsTheMatchAndSaysWhy) {
                                    "game: {half_duration_s: 10, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const fs::path script = temp.path() / "game.gcs";
   std::ofstream(script) << "at 0:01 goal red\nexpect score red == 5 within 2s\n";
-  auto command = match_command(config, temp.path() / "run");
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  const auto command = match_command(kBin, config, temp.path() / "run", {"--script", script.string(), "--no-video"});
   auto launcher = spawn(command, temp.path() / "out.txt");
   EXPECT_EQ(exit_code(launcher.wait(120s)), 1);
   const std::string out = read_text(temp.path() / "out.txt");
@@ -411,8 +404,7 @@ TEST(ScriptedMatch, AScriptThatDoesNotParseRunsNothing) {
   const auto config = write_config(temp.path(), "teams: {blue: {robots: 1}}\n");
   const fs::path script = temp.path() / "bad.gcs";
   std::ofstream(script) << "goal green\n";
-  auto command = match_command(config, temp.path() / "run");
-  command.insert(command.end(), {"--script", script.string()});
+  const auto command = match_command(kBin, config, temp.path() / "run", {"--script", script.string()});
   auto launcher = spawn(command, temp.path() / "out.txt");
   EXPECT_EQ(exit_code(launcher.wait(20s)), 2);
   EXPECT_NE(read_text(temp.path() / "out.txt").find("bad.gcs:1:6"), std::string::npos)
@@ -462,8 +454,7 @@ TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
                                    "teams: {blue: {robots: 1}}\n"
                                    "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--console", "--no-video"});
+  const auto command = match_command(kBin, config, run, {"--console", "--no-video"});
   int console = -1;
   auto launcher = spawn_with_stdin(command, temp.path() / "out.txt", &console);
   ASSERT_GE(console, 0);
@@ -539,11 +530,9 @@ TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
                                    "restart blue 2\n"
                                    "expect \"blue 2 is back\" alive of blue 2 within 40s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   EXPECT_EQ(results["script"]["results"].size(), 4u) << results["script"].dump();
   EXPECT_TRUE(results["failures"].empty()) << results["failures"].dump();
@@ -574,11 +563,9 @@ TEST(ScriptedMatch, APartitionedRobotIsMissedByItsTeamUntilHealed) {
                    "net heal\n"
                    "expect \"healed\" missing of blue 3 is none and missing of blue 2 is none within 10s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   EXPECT_EQ(results["script"]["results"].size(), 4u) << results["script"].dump();
   const json& faults = results["processes"]["robot_agent/blue/3"]["status"]["faults"];
@@ -601,11 +588,9 @@ TEST(ScriptedMatch, AKilledSimulatorIsRestartedAndTheGameGoesOn) {
                                    "at 0:06 goal blue\n"
                                    "expect score is 1-0 within 2s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   EXPECT_EQ(results["final_state"]["state"], "FINISHED");
   EXPECT_EQ(results["processes"]["world_sim"]["scripted_kills"], 1);
@@ -627,8 +612,7 @@ TEST(ScriptedMatch, AStalledSimulatorStandsStillForTheWallTimeGiven) {
                                    "game: {half_duration_s: 10, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const auto script = write_script(temp.path(), "at 0:02 stall sim 2s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
+  const auto command = match_command(kBin, config, run, {"--script", script.string(), "--no-video"});
   auto launcher = spawn(command, temp.path() / "out.txt");
   // Watch the simulator's status while the match runs: paused, and its frame standing still.
   std::optional<std::chrono::steady_clock::time_point> paused_since;
@@ -678,11 +662,9 @@ TEST(ScriptedMatch, AKilledControllerGoesOnWithTheScriptWhereItWas) {
                                    "at 0:08 goal red\n"
                                    "expect score is 1-1 within 3s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
   EXPECT_EQ(results["final_state"]["score"]["blue"], 1);
   EXPECT_EQ(results["final_state"]["score"]["red"], 1);
   const json& controller = results["processes"]["game_controller"];

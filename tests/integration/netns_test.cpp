@@ -42,6 +42,9 @@ const fs::path kNetnsDir = "/run/netns";
 using fourlegs::testing::TempDir;
 
 using fourlegs::testing::exit_code;
+using fourlegs::testing::match_command;
+using fourlegs::testing::play_match;
+using fourlegs::testing::PlayedMatch;
 using fourlegs::testing::processes_mentioning;
 using fourlegs::testing::read_json;
 using fourlegs::testing::read_text;
@@ -52,10 +55,6 @@ fs::path write_file(const fs::path& dir, const std::string& name, const std::str
   const fs::path path = dir / name;
   std::ofstream(path) << text;
   return path;
-}
-
-std::vector<std::string> match_command(const fs::path& config, const fs::path& run_dir) {
-  return {(kBin / "fourlegs").string(), "match", config.string(), "--run-dir", run_dir.string()};
 }
 
 // The named namespaces (`ip netns list`) whose name starts with `prefix`.
@@ -111,7 +110,7 @@ void expect_nothing_left(pid_t launcher, const TempDir& temp) {
 TEST(NetnsConfig, AnUnknownHostsModeIsRejectedNamingTheKey) {
   TempDir temp;
   const auto config = write_file(temp.path(), "match.yaml", "match: {hosts: bogus}\n");
-  auto launcher = spawn(match_command(config, temp.path() / "run"), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, temp.path() / "run"), temp.path() / "out.txt");
   EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
   const std::string out = read_text(temp.path() / "out.txt");
   EXPECT_NE(out.find("match.hosts"), std::string::npos) << out;
@@ -122,7 +121,7 @@ TEST(NetnsConfig, AnUnknownHostsModeIsRejectedNamingTheKey) {
 TEST(NetnsConfig, FaultInjectionAndNetnsAreExclusive) {
   TempDir temp;
   const auto config = write_file(temp.path(), "match.yaml", "match: {hosts: netns, fault_injection: true}\n");
-  auto launcher = spawn(match_command(config, temp.path() / "run"), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, temp.path() / "run"), temp.path() / "out.txt");
   EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
   const std::string out = read_text(temp.path() / "out.txt");
   EXPECT_NE(out.find("match.fault_injection"), std::string::npos) << out;
@@ -134,7 +133,7 @@ TEST(NetnsConfig, FaultInjectionAndNetnsAreExclusive) {
 TEST(NetnsConfig, WithoutNetworkAdminTheLauncherRefusesAndSaysWhy) {
   TempDir temp;
   const auto config = write_file(temp.path(), "match.yaml", "teams: {blue: {robots: 1}}\n");
-  auto command = match_command(config, temp.path() / "run");
+  auto command = match_command(kBin, config, temp.path() / "run");
   command.push_back("--netns");
   auto launcher = spawn(command, temp.path() / "out.txt", /*drop_network_admin=*/geteuid() == 0);
   EXPECT_EQ(exit_code(launcher.wait(10s)), 2);
@@ -164,12 +163,10 @@ TEST(NetnsMatch, APartitionBetweenNamespacesIsCarriedOutByNftablesAndHealed) {
                  "net heal\n"
                  "expect \"healed\" missing of blue 3 is none and missing of blue 2 is none within 10s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(150s)), 0) << read_text(temp.path() / "out.txt");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 150s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
 
-  const json results = read_json(run / "results.json");
+  const json& results = match.results;
   EXPECT_EQ(results["hosts"], "netns");
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   EXPECT_EQ(results["script"]["results"].size(), 3u) << results["script"].dump();
@@ -205,7 +202,7 @@ TEST(NetnsMatch, APartitionBetweenNamespacesIsCarriedOutByNftablesAndHealed) {
     }
   }
   EXPECT_EQ(robot_inodes.size(), 4u);
-  expect_nothing_left(launcher.pid, temp);
+  expect_nothing_left(match.pid, temp);
 }
 
 // net loss becomes a random drop per link on the bridge; net delay cannot be done by nftables
@@ -227,12 +224,10 @@ TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
                  "net heal\n"
                  "expect \"healed\" missing of blue 1 is none and missing of blue 2 is none within 10s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(150s)), 0) << read_text(temp.path() / "out.txt");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 150s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
 
-  const json results = read_json(run / "results.json");
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   const json& netns = results["netns"];
   // numgen random is the kernel's, not seeded: a loose band around 0.5 over enough packets.
@@ -249,7 +244,7 @@ TEST(NetnsMatch, LossIsDroppedByNftablesAndDelayIsReportedUnsupported) {
   EXPECT_NE(netns["unsupported"][1].get<std::string>().find("naming the controller"), std::string::npos)
       << netns.dump();
   EXPECT_TRUE(netns["nft_rules"].empty()) << "healed at the end: " << netns.dump();
-  expect_nothing_left(launcher.pid, temp);
+  expect_nothing_left(match.pid, temp);
 }
 
 // A robot killed by the script is restarted by the launcher in the same namespace, and is heard
@@ -268,19 +263,17 @@ TEST(NetnsMatch, AKilledRobotIsRestartedInItsOwnNamespace) {
                                  "restart blue 2\n"
                                  "expect \"blue 2 is back\" alive of blue 2 within 40s\n");
   const fs::path run = temp.path() / "run";
-  auto command = match_command(config, run);
-  command.insert(command.end(), {"--script", script.string(), "--no-video"});
-  auto launcher = spawn(command, temp.path() / "out.txt");
-  ASSERT_EQ(exit_code(launcher.wait(150s)), 0) << read_text(temp.path() / "out.txt");
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 150s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
 
-  const json results = read_json(run / "results.json");
+  const json& results = match.results;
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump();
   const json& robot = results["processes"]["robot_agent/blue/2"];
   EXPECT_EQ(robot["restarts"], 1);
   EXPECT_EQ(robot["status"]["last_game_state"], 4) << "the restarted robot followed the game to its end";
   EXPECT_EQ(robot["netns"]["inode_at_end"], robot["netns"]["inode"]) << "restarted elsewhere: " << robot.dump();
   EXPECT_NE(robot["netns"]["inode"], results["processes"]["robot_agent/blue/1"]["netns"]["inode"]);
-  expect_nothing_left(launcher.pid, temp);
+  expect_nothing_left(match.pid, temp);
 }
 
 // SIGINT in the middle of a match removes every namespace; a later launcher removes what a
@@ -294,7 +287,7 @@ TEST(NetnsMatch, InterruptedOrDeadLaunchersLeaveNoNamespaces) {
                                  "game: {half_duration_s: 600, halves: 1}\n");
 
   const fs::path first_run = temp.path() / "first";
-  auto killed = spawn(match_command(config, first_run), temp.path() / "first.txt");
+  auto killed = spawn(match_command(kBin, config, first_run), temp.path() / "first.txt");
   for (int i = 0; i < 500 && !fs::exists(first_run / "world_sim.status.json"); ++i) std::this_thread::sleep_for(20ms);
   ASSERT_FALSE(namespaces_with_prefix(launcher_prefix(killed.pid)).empty()) << read_text(temp.path() / "first.txt");
   kill(killed.pid, SIGKILL);
@@ -305,7 +298,7 @@ TEST(NetnsMatch, InterruptedOrDeadLaunchersLeaveNoNamespaces) {
   ASSERT_FALSE(namespaces_with_prefix(launcher_prefix(killed.pid)).empty());
 
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn(match_command(config, run), temp.path() / "out.txt");
+  auto launcher = spawn(match_command(kBin, config, run), temp.path() / "out.txt");
   for (int i = 0; i < 500 && !fs::exists(run / "world_sim.status.json"); ++i) std::this_thread::sleep_for(20ms);
   EXPECT_TRUE(namespaces_with_prefix(launcher_prefix(killed.pid)).empty()) << "the dead launcher's leftovers";
   EXPECT_FALSE(namespaces_with_prefix(launcher_prefix(launcher.pid)).empty());

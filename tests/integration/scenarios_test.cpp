@@ -32,19 +32,17 @@ const char* kBlueRobots[] = {"robot_agent/blue/1", "robot_agent/blue/2", "robot_
 json play(const std::string& name, std::size_t results_expected) {
   TempDir temp;
   const fs::path run = temp.path() / "run";
-  auto launcher = spawn({(kBin / "fourlegs").string(), "match", (kScenarios / (name + ".yaml")).string(), "--script",
-                         (kScenarios / (name + ".gcs")).string(), "--run-dir", run.string(), "--no-video"},
-                        temp.path() / "out.txt");
-  const int status = launcher.wait(300s);
-  const json results = read_json(run / "results.json");
+  const PlayedMatch match = play_match(kBin, kScenarios / (name + ".yaml"), run,
+                                       {"--script", (kScenarios / (name + ".gcs")).string(), "--no-video"}, 300s);
+  const json& results = match.results;
   std::cout << "scenario " << name << ":\n";
   if (results.is_object()) {
     for (const auto& line : results["script"]["results"]) std::cout << "  " << line.get<std::string>() << "\n";
   }
-  EXPECT_EQ(exit_code(status), 0) << read_text(temp.path() / "out.txt");
+  EXPECT_EQ(match.exit_code, 0) << match.output;
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
   if (!results.is_object()) {
-    ADD_FAILURE() << "no results.json: " << read_text(temp.path() / "out.txt");
+    ADD_FAILURE() << "no results.json: " << match.output;
     return json::object();
   }
   EXPECT_EQ(results["script"]["failed"], false) << results["script"].dump(1);

@@ -78,6 +78,41 @@ inline std::string read_text(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// The launcher's command line: `fourlegs match CONFIG --run-dir RUN_DIR EXTRA...`.
+inline std::vector<std::string> match_command(const std::filesystem::path& bin_dir, const std::filesystem::path& config,
+                                              const std::filesystem::path& run_dir,
+                                              const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> command{(bin_dir / "fourlegs").string(), "match", config.string(), "--run-dir",
+                                   run_dir.string()};
+  command.insert(command.end(), extra.begin(), extra.end());
+  return command;
+}
+
+// A match the launcher played to its end: its pid, its exit code (-1: it was killed at the
+// deadline, and the test failed), what it printed, and the run folder's results.json (a
+// discarded json value if it wrote none).
+struct PlayedMatch {
+  pid_t pid = -1;
+  int exit_code = -1;
+  std::string output;
+  nlohmann::json results;
+};
+
+// Plays match_command(bin_dir, config, run_dir, extra) and waits up to `timeout` for it. What
+// the launcher prints goes to RUN_DIR.txt beside the run folder (which the launcher creates).
+inline PlayedMatch play_match(const std::filesystem::path& bin_dir, const std::filesystem::path& config,
+                              const std::filesystem::path& run_dir, const std::vector<std::string>& extra,
+                              std::chrono::seconds timeout) {
+  const std::filesystem::path output = run_dir.string() + ".txt";
+  Spawned launcher = spawn(match_command(bin_dir, config, run_dir, extra), output);
+  PlayedMatch played;
+  played.pid = launcher.pid;
+  played.exit_code = exit_code(launcher.wait(timeout));
+  played.output = read_text(output);
+  played.results = read_json(run_dir / "results.json");
+  return played;
+}
+
 // The processes whose command line mentions `marker` (a test's temp folder): none may outlive
 // a test.
 inline std::vector<pid_t> processes_mentioning(const std::string& marker) {
