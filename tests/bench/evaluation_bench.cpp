@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
 
 namespace {
@@ -38,6 +39,7 @@ struct Totals {
   double zero_attackers_ms = 0;
   double two_plus_attackers_ms = 0;
   int ball_holding = 0;
+  std::map<std::string, int> penalties[2];  // blue, red: each penalty code's count
   double grab_attempts = 0;
   double grabs = 0;
   double game_s = 0;
@@ -59,8 +61,8 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
 
   Totals total;
-  std::printf("%-5s %7s %10s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.", "2+ att.",
-              "holding", "grabs", "speed", "wall s", "agent MB");
+  std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.",
+              "2+ att.", "holding", "penalised", "grabs", "speed", "wall s", "agent MB");
   for (int i = 0; i < matches; ++i) {
     const int seed = i + 1;
     const fs::path run = work / ("run" + std::to_string(seed));
@@ -87,6 +89,13 @@ int main(int argc, char** argv) {
     total.two_plus_attackers_ms += blue_ms["two_or_more"].get<double>();
     const int holding = stats["blue"]["penalties"].value("ball_holding", 0);
     total.ball_holding += holding;
+    int blue_penalties = 0;  // every call against blue, ball holding included
+    for (int team = 0; team < 2; ++team) {
+      for (const auto& [code, count] : stats[team == 0 ? "blue" : "red"]["penalties"].items()) {
+        total.penalties[team][code] += count.get<int>();
+        if (team == 0) blue_penalties += count.get<int>();
+      }
+    }
     double attempts = 0;
     double grabs = 0;
     double peak_mb = 0;
@@ -106,9 +115,9 @@ int main(int argc, char** argv) {
     total.game_s += game_s;
     total.wall_s += wall_s;
     auto fraction = [&](double ms) { return playing_ms > 0 ? 100.0 * ms / playing_ms : 0.0; };
-    std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %4.0f/%-4.0f %9.1fx %9.1f %9.1f\n", seed, blue, red,
+    std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %9d %4.0f/%-4.0f %9.1fx %9.1f %9.1f\n", seed, blue, red,
                 fraction(blue_ms["one"].get<double>()), fraction(blue_ms["zero"].get<double>()),
-                fraction(blue_ms["two_or_more"].get<double>()), holding, grabs, attempts, game_s / wall_s, wall_s,
+                fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts, game_s / wall_s, wall_s,
                 peak_mb);
   }
   fs::remove_all(work);
@@ -123,6 +132,11 @@ int main(int argc, char** argv) {
   std::printf("grab success: %.0f of %.0f grab motions (%.1f %%); ball-holding penalties: %d\n", total.grabs,
               total.grab_attempts, total.grab_attempts > 0 ? 100.0 * total.grabs / total.grab_attempts : 0.0,
               total.ball_holding);
+  for (int team = 0; team < 2; ++team) {
+    std::printf("%s penalties:", team == 0 ? "blue" : "red");
+    for (const auto& [code, count] : total.penalties[team]) std::printf(" %s %d", code.c_str(), count);
+    std::printf("\n");
+  }
   std::printf("speed: %.1f x real time; agents' peak resident memory at most %.1f MB\n", speed, total.agent_peak_mb);
 
   bool pass = true;
