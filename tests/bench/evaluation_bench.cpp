@@ -38,7 +38,6 @@ struct Totals {
   double one_attacker_ms = 0;
   double zero_attackers_ms = 0;
   double two_plus_attackers_ms = 0;
-  int ball_holding = 0;
   std::map<std::string, int> penalties[2];  // blue, red: each penalty code's count
   double grab_attempts = 0;
   double grabs = 0;
@@ -61,8 +60,8 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
 
   Totals total;
-  std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.",
-              "2+ att.", "holding", "penalised", "grabs", "speed", "wall s", "agent MB");
+  std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.", "2+ att.",
+              "holding", "penalised", "grabs", "speed", "wall s", "agent MB");
   for (int i = 0; i < matches; ++i) {
     const int seed = i + 1;
     const fs::path run = work / ("run" + std::to_string(seed));
@@ -88,7 +87,6 @@ int main(int argc, char** argv) {
     total.zero_attackers_ms += blue_ms["zero"].get<double>();
     total.two_plus_attackers_ms += blue_ms["two_or_more"].get<double>();
     const int holding = stats["blue"]["penalties"].value("ball_holding", 0);
-    total.ball_holding += holding;
     int blue_penalties = 0;  // every call against blue, ball holding included
     for (int team = 0; team < 2; ++team) {
       for (const auto& [code, count] : stats[team == 0 ? "blue" : "red"]["penalties"].items()) {
@@ -117,11 +115,12 @@ int main(int argc, char** argv) {
     auto fraction = [&](double ms) { return playing_ms > 0 ? 100.0 * ms / playing_ms : 0.0; };
     std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %9d %4.0f/%-4.0f %9.1fx %9.1f %9.1f\n", seed, blue, red,
                 fraction(blue_ms["one"].get<double>()), fraction(blue_ms["zero"].get<double>()),
-                fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts, game_s / wall_s, wall_s,
-                peak_mb);
+                fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts,
+                game_s / wall_s, wall_s, peak_mb);
   }
   fs::remove_all(work);
 
+  const int ball_holding = total.penalties[0].count("ball_holding") ? total.penalties[0].at("ball_holding") : 0;
   const double one_fraction = total.playing_ms > 0 ? total.one_attacker_ms / total.playing_ms : 0.0;
   const double speed = total.wall_s > 0 ? total.game_s / total.wall_s : 0.0;
   std::printf("\n%d matches of 2 x %d s: blue (thesis) won %d, drew %d, lost %d; goals %d for, %d against\n", matches,
@@ -131,10 +130,11 @@ int main(int argc, char** argv) {
               100.0 * total.two_plus_attackers_ms / std::max(1.0, total.playing_ms));
   std::printf("grab success: %.0f of %.0f grab motions (%.1f %%); ball-holding penalties: %d\n", total.grabs,
               total.grab_attempts, total.grab_attempts > 0 ? 100.0 * total.grabs / total.grab_attempts : 0.0,
-              total.ball_holding);
+              ball_holding);
   for (int team = 0; team < 2; ++team) {
     std::printf("%s penalties:", team == 0 ? "blue" : "red");
     for (const auto& [code, count] : total.penalties[team]) std::printf(" %s %d", code.c_str(), count);
+    if (total.penalties[team].empty()) std::printf(" none");
     std::printf("\n");
   }
   std::printf("speed: %.1f x real time; agents' peak resident memory at most %.1f MB\n", speed, total.agent_peak_mb);
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
   };
   check(total.wins * 10 >= matches * 8, "the thesis's team wins at least 8 of 10");
   check(one_fraction >= 0.9, "exactly one attacker at least 90 % of playing time");
-  check(total.ball_holding == 0, "no ball-holding penalties");
+  check(ball_holding == 0, "no ball-holding penalties");
   check(speed >= 5.0, "at least 5 times faster than real time");
   check(total.agent_peak_mb < 100.0, "every agent under 100 MB resident");
   return pass ? 0 : 1;

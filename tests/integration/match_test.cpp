@@ -43,6 +43,7 @@ using fourlegs::testing::read_json;
 using fourlegs::testing::read_text;
 using fourlegs::testing::spawn;
 using fourlegs::testing::Spawned;
+using fourlegs::testing::write_file;
 
 std::set<std::string> shm_files() {
   std::set<std::string> files;
@@ -50,11 +51,7 @@ std::set<std::string> shm_files() {
   return files;
 }
 
-fs::path write_config(const fs::path& dir, const std::string& yaml) {
-  const fs::path path = dir / "match.yaml";
-  std::ofstream(path) << yaml;
-  return path;
-}
+fs::path write_config(const fs::path& dir, const std::string& yaml) { return write_file(dir, "match.yaml", yaml); }
 
 TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   TempDir temp;
@@ -111,7 +108,8 @@ TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {
   const auto config =
       write_config(temp.path(), "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const fs::path run = temp.path() / "run";
-  const PlayedMatch match = play_match(kBin, config, run, {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"}, 60s);
+  const PlayedMatch match =
+      play_match(kBin, config, run, {"--team", "red", "--robots", "2", "--clock", "realtime", "--seed", "5"}, 60s);
   ASSERT_EQ(match.exit_code, 0) << match.output;
   const json& results = match.results;
   EXPECT_EQ(results["clock"], "realtime");
@@ -242,7 +240,8 @@ TEST(Match, WritesAMatchVideoInGameTimeAndAFinalPicture) {
 
   // --no-video: no video, still the final picture.
   const fs::path quiet = temp.path() / "quiet";
-  const auto command = match_command(kBin, config, quiet, {"--team", "blue", "--robots", "1", "--half-secs", "1", "--no-video"});
+  const auto command =
+      match_command(kBin, config, quiet, {"--team", "blue", "--robots", "1", "--half-secs", "1", "--no-video"});
   auto quiet_launcher = spawn(command, temp.path() / "quiet.txt");
   ASSERT_EQ(exit_code(quiet_launcher.wait(60s)), 0) << read_text(temp.path() / "quiet.txt");
   const json quiet_results = read_json(quiet / "results.json");
@@ -416,34 +415,6 @@ TEST(ScriptedMatch, AScriptThatDoesNotParseRunsNothing) {
 
 namespace {
 
-// Like spawn, with a pipe as stdin; its write end goes to *stdin_fd.
-Spawned spawn_with_stdin(const std::vector<std::string>& argv, const fs::path& output, int* stdin_fd) {
-  int in[2];
-  if (pipe(in) != 0) {
-    ADD_FAILURE() << "pipe failed";
-    return {};
-  }
-  std::vector<std::string> copy = argv;
-  std::vector<char*> args;
-  for (auto& arg : copy) args.push_back(arg.data());
-  args.push_back(nullptr);
-  Spawned spawned;
-  spawned.pid = fork();
-  if (spawned.pid == 0) {
-    const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(in[0], STDIN_FILENO);
-    close(in[0]);
-    close(in[1]);
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    execv(args[0], args.data());
-    _exit(127);
-  }
-  close(in[0]);
-  *stdin_fd = in[1];
-  return spawned;
-}
-
 bool write_all(int fd, const std::string& text) { return write(fd, text.data(), text.size()) == ssize_t(text.size()); }
 
 // Issue 4 item 7: commands typed during a match run at once; a bad line is reported with its
@@ -456,7 +427,7 @@ TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
   const fs::path run = temp.path() / "run";
   const auto command = match_command(kBin, config, run, {"--console", "--no-video"});
   int console = -1;
-  auto launcher = spawn_with_stdin(command, temp.path() / "out.txt", &console);
+  auto launcher = spawn(command, temp.path() / "out.txt", false, &console);
   ASSERT_GE(console, 0);
   auto playing = [&] {
     const json status = read_json(run / "game_controller.status.json");
@@ -493,10 +464,9 @@ TEST(Console, AControllerWithAConsoleStillEndsAtOnceOnSigterm) {
   const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");
   const int domain = 210 + static_cast<int>(getpid() % 20);
   int console = -1;
-  auto controller =
-      spawn_with_stdin({(kBin / "game_controller").string(), "--console", "--config", config.string(), "--domain",
-                        std::to_string(domain), "--status-file", (temp.path() / "status.json").string()},
-                       temp.path() / "out.txt", &console);
+  auto controller = spawn({(kBin / "game_controller").string(), "--console", "--config", config.string(), "--domain",
+                           std::to_string(domain), "--status-file", (temp.path() / "status.json").string()},
+                          temp.path() / "out.txt", false, &console);
   for (int i = 0; i < 250 && !fs::exists(temp.path() / "status.json"); ++i) std::this_thread::sleep_for(20ms);
   ASSERT_TRUE(fs::exists(temp.path() / "status.json")) << read_text(temp.path() / "out.txt");
   EXPECT_TRUE(write_all(console, "goal bl"));  // half a line, and stdin stays open
@@ -507,11 +477,7 @@ TEST(Console, AControllerWithAConsoleStillEndsAtOnceOnSigterm) {
   close(console);
 }
 
-fs::path write_script(const fs::path& dir, const std::string& text) {
-  const fs::path path = dir / "game.gcs";
-  std::ofstream(path) << text;
-  return path;
-}
+fs::path write_script(const fs::path& dir, const std::string& text) { return write_file(dir, "game.gcs", text); }
 
 // Issue 4 item 6: the launcher carries out the script's kill and restart of a robot; the
 // restarted robot learns the game at once and is heard again.

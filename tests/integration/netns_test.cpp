@@ -2,7 +2,7 @@
 // robot in its own network namespace behind a bridge, and the controller's net commands become
 // nftables rules there, so faults act in a real kernel network stack. These tests need root
 // (CAP_NET_ADMIN, CAP_SYS_ADMIN) and the ip and nft commands; without them they skip and say why.
-// The spawn and config helpers are match_test.cpp's.
+// The launch helpers are tests/support/launch.hpp's.
 
 #include "../support/launch.hpp"
 #include "../support/temp_dir.hpp"
@@ -50,12 +50,7 @@ using fourlegs::testing::read_json;
 using fourlegs::testing::read_text;
 using fourlegs::testing::spawn;
 using fourlegs::testing::Spawned;
-
-fs::path write_file(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
-}
+using fourlegs::testing::write_file;
 
 // The named namespaces (`ip netns list`) whose name starts with `prefix`.
 std::vector<std::string> namespaces_with_prefix(const std::string& prefix) {

@@ -43,9 +43,15 @@ struct Spawned {
 
 // Runs argv[0] with stdout and stderr in `output`. drop_network_admin: the child loses
 // CAP_NET_ADMIN and CAP_SYS_ADMIN from its bounding set, so even as root the program it runs
-// has neither (what an unprivileged user would see).
+// has neither (what an unprivileged user would see). stdin_fd: if given, the child's stdin is a
+// pipe whose write end is put there (a console to type into); otherwise it inherits ours.
 inline Spawned spawn(const std::vector<std::string>& argv, const std::filesystem::path& output,
-                     bool drop_network_admin = false) {
+                     bool drop_network_admin = false, int* stdin_fd = nullptr) {
+  int in[2] = {-1, -1};
+  if (stdin_fd && pipe(in) != 0) {
+    ADD_FAILURE() << "pipe failed";
+    return {};
+  }
   std::vector<std::string> copy = argv;
   std::vector<char*> args;
   for (auto& arg : copy) args.push_back(arg.data());
@@ -53,6 +59,11 @@ inline Spawned spawn(const std::vector<std::string>& argv, const std::filesystem
   Spawned spawned;
   spawned.pid = fork();
   if (spawned.pid == 0) {
+    if (stdin_fd) {
+      dup2(in[0], STDIN_FILENO);
+      close(in[0]);
+      close(in[1]);
+    }
     const int fd = open(output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);
@@ -63,7 +74,19 @@ inline Spawned spawn(const std::vector<std::string>& argv, const std::filesystem
     execv(args[0], args.data());
     _exit(127);
   }
+  if (stdin_fd) {
+    close(in[0]);
+    *stdin_fd = in[1];
+  }
   return spawned;
+}
+
+// Writes `text` to dir/name (a config, a script) and returns the path.
+inline std::filesystem::path write_file(const std::filesystem::path& dir, const std::string& name,
+                                        const std::string& text) {
+  const std::filesystem::path path = dir / name;
+  std::ofstream(path) << text;
+  return path;
 }
 
 inline int exit_code(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
