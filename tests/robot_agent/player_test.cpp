@@ -206,6 +206,26 @@ TEST(PlayerWirelessDown, SilenceFromTeamAndControllerGivesTheFixedRoleUntilAMess
   EXPECT_FALSE(player.share(back).missing_teammates[1]);
 }
 
+// A penalised teammate sends nothing while off the field; gc/state says it is penalised, so it
+// is not counted missing (missing is for a radio gone quiet, 7.5), and counted again once the
+// referee lets it back and it stays silent.
+TEST(PlayerWirelessDown, ATeammateThePenaltySilencesIsNotMissing) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 3, kFarFromBall, kBall);
+  put(model, teammate(2, 1, kNearBall, 100, Role::Attacker));
+  put(model, teammate(4, 1, kFarFromBall, 9000, Role::Defender));
+  model.game.player_penalised[0] = true;  // the goalie, silent and penalised
+  step(player, model);
+  EXPECT_FALSE(player.share(model).missing_teammates[0]) << "penalised, not missing";
+  EXPECT_FALSE(player.share(model).missing_teammates[1]);
+  EXPECT_FALSE(player.share(model).missing_teammates[2]) << "itself";
+  EXPECT_FALSE(player.share(model).missing_teammates[3]);
+
+  model.game.player_penalised[0] = false;  // back on the field, still unheard
+  step(player, model);
+  EXPECT_TRUE(player.share(model).missing_teammates[0]);
+}
+
 TEST(PlayerWirelessDown, TeammatesSilentButTheControllerHeardIsNotWirelessDown) {
   Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
   WorldModel model;

@@ -198,9 +198,12 @@ void Player::State::observe(const WorldModel& model) {
   ball_seen_in_row = model.ball.visible ? ball_seen_in_row + 1 : 0;
   const bool pushing = model.body.rear_leg_effort >= kStuckRearLegEffort || model.body.paw_left || model.body.paw_right;
   stuck_frames = pushing ? stuck_frames + 1 : 0;
+  // Missing: a teammate unheard although on the field. One the referee has penalised sends
+  // nothing while off the field (reference-facts), and gc/state says so: it is not missing.
   for (int mate = 1; mate <= 4; ++mate) {
-    missing[static_cast<std::size_t>(mate - 1)] =
-        mate != player && !model.teammates[static_cast<std::size_t>(mate - 1)].has_value();
+    missing[static_cast<std::size_t>(mate - 1)] = mate != player &&
+                                                  !model.teammates[static_cast<std::size_t>(mate - 1)].has_value() &&
+                                                  !teammate_penalised(model.game, mate);
   }
 }
 
