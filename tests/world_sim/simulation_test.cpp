@@ -162,6 +162,31 @@ TEST(Simulation, TheGrabOfAlgorithm32HoldsABallInReach) {
   EXPECT_FALSE(sim.physics().ball_holder());
 }
 
+// A side swipe reaches a ball 19 cm past the neck, where the body does not touch it: the
+// kicker is the last touch all the same (the referee's ball-out calls name it).
+TEST(Simulation, AKickThatReachesTheBallMakesTheKickerItsLastTouch) {
+  Simulation sim(9, {0});
+  ControlRequest place;
+  place.kind = ControlRequest::Kind::PlaceRobot;
+  place.slot = 0;
+  place.place = {150, 100, 90};
+  ASSERT_FALSE(sim.control(place));
+  place.kind = ControlRequest::Kind::PlaceBall;
+  place.place = {150, 100 + 13.5 + 15, 0};  // 15 cm past the neck base, straight ahead
+  ASSERT_FALSE(sim.control(place));
+  sim.step();
+  ASSERT_FALSE(sim.physics().last_touch()) << "nothing touched the ball yet";
+  RobotCommand command;
+  command.kick = Kick::UpennLeft;
+  sim.command(0, command);
+  for (int frame = 0; frame < 15; ++frame) sim.step();
+  const auto velocity = sim.physics().ball_velocity_cm_s();
+  ASSERT_GT(std::hypot(velocity.x(), velocity.y()), 20.0) << "the swipe struck the ball";
+  EXPECT_GT(velocity.x(), 0.0) << "the left leg sends it to the robot's right (+x when facing +y)";
+  ASSERT_TRUE(sim.physics().last_touch());
+  EXPECT_EQ(*sim.physics().last_touch(), 0);
+}
+
 TEST(Simulation, AKickRequestCountsOnce) {
   Simulation sim(8, {0});
   RobotCommand command;

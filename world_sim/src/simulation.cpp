@@ -110,7 +110,10 @@ void Simulation::handle_ball() {
     switch (output.action) {
       case BallHandlingOutput::Action::Hold: physics_.hold_ball(slot, output.chin_offset_cm); break;
       case BallHandlingOutput::Action::Release:
-      case BallHandlingOutput::Action::SetVelocity: physics_.set_ball_velocity(output.ball_velocity_cm_s); break;
+      case BallHandlingOutput::Action::SetVelocity:
+        physics_.set_ball_velocity(output.ball_velocity_cm_s);
+        physics_.kicked_by(slot);
+        break;
       case BallHandlingOutput::Action::None: break;
     }
   }

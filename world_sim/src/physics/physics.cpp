@@ -643,6 +643,11 @@ void Physics::hold_ball(int slot, const Eigen::Vector3d& chin_offset_in_robot_fr
 
 void Physics::release_ball() { impl_->release_ball(); }
 
+void Physics::kicked_by(int slot) {
+  static_cast<void>(impl_->robot_at(slot));  // throws for a slot that is not a robot
+  impl_->last_touch = slot;
+}
+
 void Physics::set_ball_velocity(const Eigen::Vector3d& v_cm_s) {
   check_finite(v_cm_s.allFinite(), "the ball velocity");
   impl_->release_ball();

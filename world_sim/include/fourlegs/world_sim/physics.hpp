@@ -115,6 +115,9 @@ class Physics {
   void hold_ball(int slot, const Eigen::Vector3d& chin_offset_in_robot_frame_cm);
   void release_ball();
   void set_ball_velocity(const Eigen::Vector3d& v_cm_s);
+  // A robot's kick moved the ball without its body touching it (a side swipe reaches 19 cm):
+  // it is the last touch all the same (the referee's ball-out calls read it).
+  void kicked_by(int slot);
   std::optional<int> ball_holder() const;
   uint32_t holding_ms() const;  // how long the current holder has held the ball, 0 when free
   // An optional callback run at the start of every step_frame(), for simulators that prefer
