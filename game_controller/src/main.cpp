@@ -24,6 +24,7 @@
 #include <fourlegs/game_controller/net_plan.hpp>
 #include <fourlegs/game_controller/script_runner.hpp>
 #include <fourlegs/game_controller/team_statistics.hpp>
+#include <fourlegs/league/roles.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
@@ -573,9 +574,19 @@ class GameController {
     return h;
   }
 
+  // For the log: the role a penalised robot last announced, so a reader of the log can tell
+  // which behaviour walked into a penalty.
+  std::string penalised_role_note(const Decision& decision) const {
+    if (decision.kind != Decision::Penalty || decision.team < 0) return {};
+    const auto slot = slot_of(static_cast<uint8_t>(decision.team), static_cast<uint8_t>(decision.player));
+    if (!slot || !newest_messages_[static_cast<size_t>(*slot)]) return {};
+    const auto role = league::role_from_code(newest_messages_[static_cast<size_t>(*slot)]->view.role);
+    return " (its last team message: " + std::string(role ? league::role_name(*role) : "unknown role") + ")";
+  }
+
   void announce(const Decision& decision) {
     team_statistics_.add_decision(decision);
-    spdlog::info("{}", decision.reason);
+    spdlog::info("{}{}", decision.reason, penalised_role_note(decision));
     GameEvent event;
     event.header(header());
     event.revision(decision.revision);

@@ -302,14 +302,18 @@ void Referee::judge_robots(const WorldView& view) {
       continue;
     }
     if (player != league::kGoaliePlayer && league::is_in_own_goal_box(league::world_to_team(centre_world, team))) {
-      apply_penalty(slot, Penalty::IllegalDefender,
-                    printf_string("%s (a field player) entered its own goal box", robot_label(slot).c_str()));
+      apply_penalty(
+          slot, Penalty::IllegalDefender,
+          printf_string("%s (a field player) entered its own goal box at (%.1f, %.1f), the ball at (%.1f, %.1f)",
+                        robot_label(slot).c_str(), centre_world.x_cm, centre_world.y_cm, view.ball_cm.x_cm,
+                        view.ball_cm.y_cm));
       continue;
     }
     if (is_leaving(centre_world)) {
-      apply_penalty(slot, Penalty::Leaving,
-                    printf_string("%s left the field at (%.1f, %.1f)", robot_label(slot).c_str(), centre_world.x_cm,
-                                  centre_world.y_cm));
+      apply_penalty(
+          slot, Penalty::Leaving,
+          printf_string("%s left the field at (%.1f, %.1f), the ball at (%.1f, %.1f)", robot_label(slot).c_str(),
+                        centre_world.x_cm, centre_world.y_cm, view.ball_cm.x_cm, view.ball_cm.y_cm));
     }
   }
 }
