@@ -147,6 +147,13 @@ TEST(Probe, GoaliePositionAndActions) {
   EXPECT_EQ(r["action"], "block");
   r = result_of("goalie_position", {{"self", self}, {"ball", {{"x", kW / 2}, {"y", 50}}}});
   EXPECT_EQ(r["action"], "clear");
+  EXPECT_EQ(r["clear_plan"]["kick"], "paw_kick");
+  EXPECT_NEAR(r["clear_plan"]["clear_heading_deg"].get<double>(), 90.0, kTol);
+  EXPECT_NEAR(r["clear_plan"]["stand"]["y_cm"].get<double>(), 50.0 - 24.0, kTol);
+  // By the goal line left of the goal: the side swipe from the goal side.
+  r = result_of("goalie_position", {{"self", self}, {"ball", {{"x", 120}, {"y", 10}}}});
+  EXPECT_EQ(r["clear_plan"]["kick"], "swipe_to_the_right");
+  EXPECT_GT(r["clear_plan"]["stand"]["x_cm"].get<double>(), 120.0);
 }
 
 // Algorithm 5.2 line 3: a robot facing its own goal over a ball in the defensive third

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "fourlegs/league/angles.hpp"
 #include "fourlegs/league/field.hpp"
 #include "fourlegs/role/attacker.hpp"
 #include "fourlegs/role/back_off.hpp"
@@ -320,6 +321,64 @@ TEST(GoalieAction, PositionsOtherwise) {
   GoalieInput unseen = goalie_seeing({200.0, 50.0}, {18.5, 15.0}, {0.0, 0.0});
   unseen.ball_visible = false;
   EXPECT_EQ(decide_goalie_action(unseen), GoalieAction::Position);
+}
+
+// The clear: away from the goal, kicked from the goal side of the ball, the goalie never
+// standing over its goal line.
+TEST(GoalieClear, AnOpenBallIsPawKickedStraightUpfieldFromBehind) {
+  const GoalieClear clear = goalie_clear({181.5, 50.0});
+  EXPECT_EQ(clear.kick, GoalieClearKick::PawKick);
+  EXPECT_NEAR(clear.clear_heading_deg, 90.0, kTol);
+  EXPECT_NEAR(clear.stand.x_cm, 181.5, kTol);
+  EXPECT_NEAR(clear.stand.y_cm, 50.0 - kGoalieClearStandOffCm, kTol);
+  EXPECT_NEAR(clear.stand.heading_deg, 90.0, kTol);
+}
+
+TEST(GoalieClear, ABallOutToTheSideGoesOutToThatSide) {
+  const GoalieClear left = goalie_clear({130.0, 60.0});
+  EXPECT_EQ(left.kick, GoalieClearKick::PawKick);
+  EXPECT_GT(left.clear_heading_deg, 90.0);
+  EXPECT_LT(left.clear_heading_deg, 180.0);
+  const GoalieClear right = goalie_clear({233.0, 60.0});
+  EXPECT_NEAR(right.clear_heading_deg, 180.0 - left.clear_heading_deg, kTol) << "mirror images";
+  EXPECT_GE(left.stand.y_cm, kGoalieClearMinApproachYCm);
+}
+
+TEST(GoalieClear, ABallByTheGoalLineIsSweptUpfieldFromTheGoalSide) {
+  // Left of the goal: the goalie faces along the line, out to the left, on the ball's goal side;
+  // the left leg's swipe sends the ball 50 degrees to its right, onto the clear heading.
+  const Point ball{120.0, 10.0};
+  const GoalieClear clear = goalie_clear(ball);
+  EXPECT_EQ(clear.kick, GoalieClearKick::SwipeToTheRight);
+  EXPECT_GT(clear.stand.x_cm, ball.x_cm) << "on the goal side";
+  EXPECT_GE(clear.stand.y_cm, kGoalieSwipeMinStandYCm - kTol) << "in front of the goal line";
+  EXPECT_NEAR(league::distance_cm({clear.stand.x_cm, clear.stand.y_cm}, ball), kGoalieClearStandOffCm, kTol);
+  const double facing_ball = league::getHeadingBetween(clear.stand.x_cm, clear.stand.y_cm, ball.x_cm, ball.y_cm);
+  EXPECT_NEAR(league::normaliseAngle_180(facing_ball - clear.stand.heading_deg), 0.0, kTol) << "the ball dead ahead";
+  const double swept = clear.stand.heading_deg - kGoalieSwipeTurnDeg;
+  EXPECT_GT(league::normaliseAngle_0_360(swept), 90.0) << "out to the left";
+  EXPECT_LT(league::normaliseAngle_0_360(swept), 180.0) << "and upfield";
+
+  const GoalieClear right = goalie_clear({243.0, 10.0});
+  EXPECT_EQ(right.kick, GoalieClearKick::SwipeToTheLeft);
+  EXPECT_LT(right.stand.x_cm, 243.0);
+  EXPECT_GE(right.stand.y_cm, kGoalieSwipeMinStandYCm - kTol);
+}
+
+TEST(GoalieClear, ABallOnTheLineIsSweptFromTheLowestAllowedStand) {
+  const Point ball{236.0, 4.0};  // 4 cm: the plain swipe stand would be behind the line
+  const GoalieClear clear = goalie_clear(ball);
+  EXPECT_EQ(clear.kick, GoalieClearKick::SwipeToTheLeft);
+  EXPECT_NEAR(clear.stand.y_cm, kGoalieSwipeMinStandYCm, kTol);
+  EXPECT_NEAR(league::distance_cm({clear.stand.x_cm, clear.stand.y_cm}, ball), kGoalieClearStandOffCm, kTol);
+  EXPECT_GT(league::normaliseAngle_180(clear.stand.heading_deg), -90.0);
+  EXPECT_LT(league::normaliseAngle_180(clear.stand.heading_deg), 0.0) << "facing a little down, onto the ball";
+}
+
+TEST(GoalieClear, ABallWithNoPositionGivesAFinitePlan) {
+  const GoalieClear clear = goalie_clear({std::nan(""), 30.0});
+  EXPECT_TRUE(std::isfinite(clear.stand.x_cm) && std::isfinite(clear.stand.y_cm) &&
+              std::isfinite(clear.stand.heading_deg) && std::isfinite(clear.clear_heading_deg));
 }
 
 AttackerBackOffInput stuck_far_from_ball() {

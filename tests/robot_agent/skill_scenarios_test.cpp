@@ -1,11 +1,12 @@
-// Skill scenarios of issue 6: one robot of the thesis's team (full stack: vision, world model,
-// behaviour, actuation) on the simulator, lockstep, 20 seeded runs each. Each scenario prints
-// its success rate and asserts a floor. The ball-holding rule is checked in every run: no
-// robot ever holds the ball for 3 s.
+// Skill scenarios of issue 6, and the goalie's clear of issue 7: one robot of the thesis's team
+// (full stack: vision, world model, behaviour, actuation) on the simulator, lockstep, 20 seeded
+// runs each. Each scenario prints its success rate and asserts a floor. The ball-holding rule is
+// checked in every run: no robot ever holds the ball for 3 s.
 
 #include "../support/sim_team.hpp"
 
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/role/goalie.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@ using namespace fourlegs;
 using fourlegs::testing::SimTeam;
 
 constexpr int kRuns = 20;
+constexpr int kBlue1 = 0;  // slot of blue player 1, the goalie
 constexpr int kBlue2 = 1;  // slot of blue player 2
 constexpr int kRed2 = 5;   // slot of red player 2
 constexpr std::uint32_t kBallHoldingLimitMs = 3000;
@@ -178,6 +180,81 @@ TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
     return outcome;
   });
   EXPECT_GE(tally.successes, 12);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+// Issue 7: the goalie (player 1) clears the ball. Blue defends the goal at world y = 0, so the
+// world frame is blue's team frame. A ball the goalie has cleared is out of its clear area (the
+// box and 15 cm around it, role::should_goalie_clear), and not in its own goal; the goalie must
+// not leave the field doing it (the referee's rule: its centre 15 cm past a line).
+struct ClearWatch {
+  bool touched = false;
+  bool left_field = false;
+  bool own_goal = false;
+};
+
+bool outside_clear_area(league::Point ball) {
+  constexpr double kMargin = role::kGoalieClearMarginCm;
+  return ball.y_cm > league::GOALBOX_DEPTH + kMargin || ball.x_cm < league::MIN_GOALBOX_EDGE_X - kMargin ||
+         ball.x_cm > league::MAX_GOALBOX_EDGE_X + kMargin;
+}
+
+Outcome play_clear(SimTeam& team, ClearWatch& watch, int frames) {
+  Outcome outcome = play(team, frames, [&] {
+    watch.touched = watch.touched || team.sim().physics().last_touch() == kBlue1;
+    const league::Pose goalie = team.pose_world(kBlue1);
+    watch.left_field =
+        watch.left_field || goalie.y_cm < -15.0 || goalie.x_cm < -15.0 || goalie.x_cm > league::kFieldWidthCm + 15.0;
+    watch.own_goal = watch.own_goal || league::ball_in_goal(team.ball_world()) == league::FieldEnd::Own;
+    return watch.left_field || watch.own_goal || (watch.touched && outside_clear_area(team.ball_world()));
+  });
+  outcome.success = watch.touched && !watch.left_field && !watch.own_goal && outside_clear_area(team.ball_world());
+  return outcome;
+}
+
+TEST(GoalieScenario, ClearsABallInItsBox) {
+  int left_field = 0;
+  const Tally tally = run_scenario("goalie clears a ball in its box", [&](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue1});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> across(league::MIN_GOALBOX_EDGE_X + 10.0, league::MAX_GOALBOX_EDGE_X - 10.0);
+    std::uniform_real_distribution<double> deep(15.0, league::GOALBOX_DEPTH - 5.0);
+    team.place_robot(kBlue1, {181.5, 35.0, 90.0});
+    place_ball(team, {across(rng), deep(rng) + 10.0});
+    ClearWatch watch;
+    const Outcome outcome = play_clear(team, watch, 30 * 10);
+    if (watch.left_field) ++left_field;
+    return outcome;
+  });
+  std::printf("[scenario] goalie left the field in %d of %d runs\n", left_field, kRuns);
+  EXPECT_GE(tally.successes, 18);
+  EXPECT_EQ(left_field, 0);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(GoalieScenario, ClearsABallByItsGoalLine) {
+  // The hard case: the ball a few cm from the goal line, beside the goal and inside the clear
+  // area. Clearing it upfield from behind would take the goalie over the line.
+  int left_field = 0;
+  const Tally tally = run_scenario("goalie clears a ball by its goal line", [&](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue1});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> off_post(0.0, 30.0);
+    std::uniform_real_distribution<double> off_line(5.0, 20.0);
+    const bool left = seed % 2 == 1;
+    const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
+                               : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
+    const double x = left ? post_x - 5.0 - off_post(rng) : post_x + 5.0 + off_post(rng);
+    team.place_robot(kBlue1, {181.5, 35.0, 90.0});
+    place_ball(team, {x, off_line(rng)});
+    ClearWatch watch;
+    const Outcome outcome = play_clear(team, watch, 30 * 10);
+    if (watch.left_field) ++left_field;
+    return outcome;
+  });
+  std::printf("[scenario] goalie left the field in %d of %d runs\n", left_field, kRuns);
+  EXPECT_GE(tally.successes, 15);
+  EXPECT_EQ(left_field, 0);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
 }
 

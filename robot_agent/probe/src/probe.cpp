@@ -134,6 +134,23 @@ std::string goalie_action_name(role::GoalieAction action) {
   return "position";
 }
 
+std::string goalie_clear_kick_name(role::GoalieClearKick kick);
+
+json clear_plan_json(const role::GoalieClear& clear) {
+  return {{"kick", goalie_clear_kick_name(clear.kick)},
+          {"clear_heading_deg", clear.clear_heading_deg},
+          {"stand", pose_json(clear.stand)}};
+}
+
+std::string goalie_clear_kick_name(role::GoalieClearKick kick) {
+  switch (kick) {
+    case role::GoalieClearKick::SwipeToTheRight: return "swipe_to_the_right";
+    case role::GoalieClearKick::SwipeToTheLeft: return "swipe_to_the_left";
+    case role::GoalieClearKick::PawKick: break;
+  }
+  return "paw_kick";
+}
+
 json goalie_position(const ProbeWorld& world) {
   role::GoalieInput input;
   input.self = world.self;
@@ -144,7 +161,8 @@ json goalie_position(const ProbeWorld& world) {
   return {{"position", pose_json(role::goalie_position(world.ball))},
           {"action", goalie_action_name(role::decide_goalie_action(input))},
           {"block", role::should_goalie_block(input)},
-          {"clear", role::should_goalie_clear(input)}};
+          {"clear", role::should_goalie_clear(input)},
+          {"clear_plan", clear_plan_json(role::goalie_clear(world.ball))}};
 }
 
 std::string field_third_name(skill::FieldThird third) {

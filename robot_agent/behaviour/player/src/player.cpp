@@ -62,6 +62,11 @@ constexpr double kBaselineKickDistanceCm = 22.0;
 constexpr double kBaselineKickHeadingDeg = 15.0;
 // UPenn side swipes: the ball within the action's activate distance and this heading.
 constexpr double kSwipeMaxAbsHeadingDeg = 20.0;
+// The goalie's clear (role::goalie_clear): lined up when it faces the kick's way within this,
+// and the ball is ahead of it on that line, within this lateral offset and distance.
+constexpr double kGoalieLinedUpHeadingDeg = 25.0;
+constexpr double kGoalieLinedUpLateralCm = 8.0;
+constexpr double kGoalieLinedUpMaxAheadCm = 45.0;
 // A backing-off robot walks back at this speed, and a turning one turns at this rate.
 constexpr double kBackOffSpeedCmS = 15.0;
 constexpr double kBackOffTurnDegS = 90.0;
@@ -183,6 +188,10 @@ struct Player::State {
   void chase_walk(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);
   void position_at(const WorldModel& model, actuation::Actuator& actuator, Point target);
   void goalie(const WorldModel& model, actuation::Actuator& actuator);
+  void goalie_clear(const WorldModel& model, actuation::Actuator& actuator);
+  // A side swipe once the ball is in reach under the neck, else the approach (3.2); true when
+  // the kick started.
+  bool swipe(const WorldModel& model, actuation::Actuator& actuator, actuation::Kick kick, double activate_distance_cm);
   void defender(const WorldModel& model, actuation::Actuator& actuator);
   bool non_attacker_back_off(const WorldModel& model, actuation::Actuator& actuator);
   void track_head(const WorldModel& model, actuation::Actuator& actuator, bool attacker_role);
@@ -473,16 +482,9 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
     }
     case skill::AttackerActionType::UpennLeft:
     case skill::AttackerActionType::UpennRight: {
-      skill::NeckBall neck = skill::neck_relative(model.ball.local);
-      if (model.ball.visible && neck.distance_cm <= action->activate_distance_cm &&
-          std::abs(neck.heading_deg) <= kSwipeMaxAbsHeadingDeg && !actuator.kick_busy()) {
-        actuator.kick(action->type == skill::AttackerActionType::UpennLeft ? actuation::Kick::UpennLeft
-                                                                           : actuation::Kick::UpennRight);
-        tracker.set_action_hint(skill::ActionHint::Follow, frame);
-        action.reset();
-        return;
-      }
-      grabber.approach_ball(model, tracker, actuator);
+      const actuation::Kick kick = action->type == skill::AttackerActionType::UpennLeft ? actuation::Kick::UpennLeft
+                                                                                        : actuation::Kick::UpennRight;
+      if (swipe(model, actuator, kick, action->activate_distance_cm)) action.reset();
       return;
     }
     case skill::AttackerActionType::AvoidOwnGoal: {
@@ -498,6 +500,54 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   }
 }
 
+bool Player::State::swipe(const WorldModel& model, actuation::Actuator& actuator, actuation::Kick kick,
+                          double activate_distance_cm) {
+  const skill::NeckBall neck = skill::neck_relative(model.ball.local);
+  if (model.ball.visible && neck.distance_cm <= activate_distance_cm &&
+      std::abs(neck.heading_deg) <= kSwipeMaxAbsHeadingDeg && !actuator.kick_busy()) {
+    actuator.kick(kick);
+    tracker.set_action_hint(skill::ActionHint::Follow, model.frame);
+    return true;
+  }
+  grabber.approach_ball(model, tracker, actuator);
+  return false;
+}
+
+void Player::State::goalie_clear(const WorldModel& model, actuation::Actuator& actuator) {
+  const Point ball = best_ball(model);
+  const role::GoalieClear clear = role::goalie_clear(ball);
+  const Pose& self = model.self.pose;
+  // Where the ball is from the robot: seen, when it is (a few cm of pose error near the goal
+  // line would otherwise keep it lining up); else from the world model.
+  const Point local = model.ball.visible ? model.ball.local : league::global_to_local(self, ball);
+  const double ahead_cm = local.y_cm;
+  const double lateral_cm = local.x_cm;
+  const bool lined_up =
+      std::abs(league::normaliseAngle_180(clear.stand.heading_deg - self.heading_deg)) <= kGoalieLinedUpHeadingDeg &&
+      ahead_cm > 0.0 && ahead_cm <= kGoalieLinedUpMaxAheadCm && std::abs(lateral_cm) <= kGoalieLinedUpLateralCm;
+  if (!lined_up && !actuator.kick_busy()) {
+    activity = "goalie: clear: line up";
+    track_head(model, actuator, false);
+    actuator.walk(walk_to_target(self, {{clear.stand.x_cm, clear.stand.y_cm}, clear.stand.heading_deg}));
+    return;
+  }
+  switch (clear.kick) {
+    case role::GoalieClearKick::PawKick:
+      activity = "goalie: clear: paw kick";
+      chase(model, actuator, true);
+      return;
+    case role::GoalieClearKick::SwipeToTheRight:
+    case role::GoalieClearKick::SwipeToTheLeft:
+      activity = "goalie: clear: side swipe";
+      // The leg on the far side from where the ball should go (UPenn left sends it right).
+      swipe(model, actuator,
+            clear.kick == role::GoalieClearKick::SwipeToTheRight ? actuation::Kick::UpennLeft
+                                                                 : actuation::Kick::UpennRight,
+            skill::kUpennKickActivateDistanceCm);
+      return;
+  }
+}
+
 void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuator) {
   role::GoalieInput input;
   input.self = model.self.pose;
@@ -507,11 +557,21 @@ void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuato
   input.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / 30.0,
                                             model.ball.velocity_local_cm_s.y_cm / 30.0};
   switch (role::decide_goalie_action(input)) {
-    case role::GoalieAction::Clear: chase(model, actuator, true); return;
+    case role::GoalieAction::Clear: goalie_clear(model, actuator); return;
     case role::GoalieAction::Block:
     case role::GoalieAction::Position: {
+      // A lost ball is looked for with chapter 2's finding routine, but only with its moves on
+      // the spot (scan, turn to the wireless ball, spin): the goalie keeps its place in the box.
+      skill::TrackOptions options;
+      options.attacker = false;
+      const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
+      if (track.body_controlled &&
+          (track.action == skill::FindAction::Scan || track.action == skill::FindAction::WirelessBall ||
+           track.action == skill::FindAction::Spin)) {
+        activity = "goalie: find ball";
+        return;
+      }
       const Pose spot = role::goalie_position(input.ball_global);
-      track_head(model, actuator, false);
       actuator.walk(walk_to_target(model.self.pose, {{spot.x_cm, spot.y_cm}, spot.heading_deg}));
       return;
     }

@@ -63,6 +63,32 @@ bool should_goalie_clear(const GoalieInput& input) {
   return input.ball_visible && clear_area.contains(input.ball_global);
 }
 
+GoalieClear goalie_clear(league::Point ball) {
+  GoalieClear clear;
+  if (!std::isfinite(ball.x_cm) || !std::isfinite(ball.y_cm)) ball = {OWN_GOAL_X, GOALBOX_DEPTH};
+  clear.clear_heading_deg =
+      league::getHeadingBetween(OWN_GOAL_X, OWN_GOAL_Y - kGoalieClearPivotBehindCm, ball.x_cm, ball.y_cm);
+  const auto stand_for = [&](double facing_deg) {
+    const double rad = league::deg_to_rad(facing_deg);
+    return league::Pose{ball.x_cm - kGoalieClearStandOffCm * std::cos(rad),
+                        ball.y_cm - kGoalieClearStandOffCm * std::sin(rad), league::normaliseAngle_0_360(facing_deg)};
+  };
+  clear.stand = stand_for(clear.clear_heading_deg);
+  if (clear.stand.y_cm >= kGoalieClearMinApproachYCm) return clear;
+  // By the goal line: face along it, out toward the ball's side; the swipe turns the ball back
+  // upfield onto the clear heading. Left of the goal centre the ball goes to the robot's right.
+  const bool left_side = ball.x_cm < OWN_GOAL_X;
+  clear.kick = left_side ? GoalieClearKick::SwipeToTheRight : GoalieClearKick::SwipeToTheLeft;
+  clear.stand = stand_for(clear.clear_heading_deg + (left_side ? kGoalieSwipeTurnDeg : -kGoalieSwipeTurnDeg));
+  if (clear.stand.y_cm < kGoalieSwipeMinStandYCm) {
+    // On the circle round the ball, at the lowest allowed stand: facing down onto the ball.
+    const double down_deg = league::rad_to_deg(
+        std::asin(std::clamp((ball.y_cm - kGoalieSwipeMinStandYCm) / kGoalieClearStandOffCm, -1.0, 1.0)));
+    clear.stand = stand_for(left_side ? 180.0 - down_deg : down_deg);
+  }
+  return clear;
+}
+
 GoalieAction decide_goalie_action(const GoalieInput& input) {
   if (should_goalie_block(input)) return GoalieAction::Block;
   if (should_goalie_clear(input)) return GoalieAction::Clear;

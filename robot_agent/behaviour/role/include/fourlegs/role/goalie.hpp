@@ -42,6 +42,38 @@ struct GoalieInput {
 // Block before clear: a fast shot needs the legs down now; a slow ball in the box is cleared.
 GoalieAction decide_goalie_action(const GoalieInput& input);
 
+// The clear. The ball goes away from the goal: along the line from a point
+// kGoalieClearPivotBehindCm behind the goal centre through the ball, so upfield and out to the
+// side it is on, never toward the goal. The goalie kicks it there from the goal side of the
+// ball, so it never walks round the ball and over its own goal line:
+// - a paw kick straight along that line when the goalie can stand behind the ball at least
+//   kGoalieClearMinApproachYCm in front of the goal line;
+// - otherwise (a ball by the goal line) a side swipe (thesis 5.2.1, the UPenn kick turns the
+//   ball about 50 degrees to the side away from the swiping leg): the goalie faces along the
+//   line, out toward the ball's touch line, and the swipe turns the ball upfield (the thesis's
+//   "kick the ball either straight out or to the side of the goal box", 6.2.2).
+inline constexpr double kGoalieClearPivotBehindCm = 60.0;
+inline constexpr double kGoalieClearMinApproachYCm = 20.0;
+// Robot centre to ball centre when the kick strikes: 13.5 cm to the neck base
+// (ers7::kNeckBaseForwardOfCentreCm) and about 10 cm on to the ball.
+inline constexpr double kGoalieClearStandOffCm = 24.0;
+// The side swipe turns the ball by this much (world_sim ball_handling.cpp, UPENN_OFFSET_ANGLE).
+inline constexpr double kGoalieSwipeTurnDeg = 50.0;
+// The goalie's centre stays this far in front of the goal line when it swipes, so its side
+// clears the goal posts and the line (the body is about 18 cm wide): for a ball closer to the
+// line it faces a little down, onto the ball, rather than standing lower.
+inline constexpr double kGoalieSwipeMinStandYCm = 12.0;
+
+enum class GoalieClearKick { PawKick, SwipeToTheRight, SwipeToTheLeft };
+
+struct GoalieClear {
+  double clear_heading_deg = 90.0;  // where the ball should go, global
+  GoalieClearKick kick = GoalieClearKick::PawKick;
+  league::Pose stand;  // where the goalie kicks from, facing the way the kick needs
+};
+
+GoalieClear goalie_clear(league::Point ball);
+
 bool should_goalie_block(const GoalieInput& input);
 bool should_goalie_clear(const GoalieInput& input);
 
