@@ -5,7 +5,10 @@
 // ball-holding penalties, the grab success rate, the speed against real time and the agents'
 // peak resident memory.
 //
-//   build/bin/evaluation_bench [matches=10] [half_secs=600]
+//   build/bin/evaluation_bench [matches=10] [half_secs=600] [keep_dir]
+//
+// The run folders (logs, results.json) go to a temp folder removed at the end, or to keep_dir,
+// kept, when it is given (game_controller.log names every penalty with where it happened).
 //
 // Targets (issue 7): the thesis's team wins at least 8 of 10; exactly one attacker at least
 // 90 % of playing time; no ball-holding penalties; at least 5 times faster than real time;
@@ -51,13 +54,21 @@ struct Totals {
 int main(int argc, char** argv) {
   const int matches = argc > 1 ? std::atoi(argv[1]) : 10;
   const int half_secs = argc > 2 ? std::atoi(argv[2]) : 600;
-  if (matches < 1 || half_secs < 1) {
-    std::cerr << "usage: evaluation_bench [matches >= 1] [half_secs >= 1]\n";
+  if (matches < 1 || half_secs < 1 || argc > 4) {
+    std::cerr << "usage: evaluation_bench [matches >= 1] [half_secs >= 1] [keep_dir]\n";
     return 2;
   }
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
-  const fs::path work = fs::temp_directory_path() / ("fourlegs-evaluation-" + std::to_string(getpid()));
-  fs::create_directories(work);
+  const bool keep = argc > 3;
+  const fs::path work =
+      keep ? fs::path(argv[3]) : fs::temp_directory_path() / ("fourlegs-evaluation-" + std::to_string(getpid()));
+  std::error_code made;
+  fs::create_directories(work, made);
+  if (made) {
+    std::cerr << "evaluation_bench: cannot make the folder " << work << ": " << made.message()
+              << " (give a folder you can write)\n";
+    return 2;
+  }
 
   Totals total;
   std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.", "2+ att.",
@@ -118,7 +129,7 @@ int main(int argc, char** argv) {
                 fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts,
                 game_s / wall_s, wall_s, peak_mb);
   }
-  fs::remove_all(work);
+  if (!keep) fs::remove_all(work);
 
   const int ball_holding = total.penalties[0].count("ball_holding") ? total.penalties[0].at("ball_holding") : 0;
   const double one_fraction = total.playing_ms > 0 ? total.one_attacker_ms / total.playing_ms : 0.0;
