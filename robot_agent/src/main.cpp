@@ -184,7 +184,8 @@ class RobotAgent {
             {"role", league::role_name(stack_.player().role())},
             {"images_dropped", stack_.vision().dropped_images()},
             {"activity", stack_.player().activity()},
-            {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}}};
+            {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}},
+            {"guarded_walks", stack_.player().guarded_walks()}};
   }
 
   runtime::MatchConfig config_;

@@ -1,5 +1,6 @@
 #include <fourlegs/actuation/walk_command.hpp>
 #include <fourlegs/league/angles.hpp>
+#include <fourlegs/league/field.hpp>
 #include <fourlegs/player/locomotion.hpp>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,78 @@ TEST(WalkToTarget, NearTheTargetSideStepsInsteadOfTurningAway) {
   const auto walk = player::walk_to_target({100, 100, 90}, {{80, 100}, 90.0});
   EXPECT_GT(walk.left, 0.0);
   EXPECT_NEAR(walk.turn_ccw, 0.0, 1e-9);
+}
+
+// The field guard: integrated frame by frame, a walk straight at a line it may not cross ends
+// short of it, sliding along it.
+league::Pose walk_guarded(league::Pose pose, const actuation::WalkCommand& walk, bool field_player, int frames) {
+  for (int i = 0; i < frames; ++i) pose = advance(pose, player::guard_walk(pose, walk, field_player));
+  return pose;
+}
+
+bool in_own_goal_box(const league::Pose& pose) { return league::is_in_own_goal_box({pose.x_cm, pose.y_cm}); }
+
+TEST(FieldGuard, AWalkFarFromEveryLineIsUnchanged) {
+  const auto walk = actuation::WalkCommand::walk(30.0, 5.0, 10.0);
+  EXPECT_EQ(player::guard_walk({181.5, 271.0, 37.0}, walk, true), walk);
+  const auto grab = actuation::WalkCommand::grab_dribble(4.0, 0.0, 2.0, actuation::kAllStepSizes);
+  EXPECT_EQ(player::guard_walk({100.0, 300.0, 200.0}, grab, true), grab) << "step sizes kept as they are";
+}
+
+TEST(FieldGuard, AFieldPlayerWalkingIntoItsOwnGoalBoxSlidesAlongItsFront) {
+  // From in front of the box, walking down and sideways (facing -y, its left is +x).
+  const league::Pose end = walk_guarded({150.0, 110.0, 270.0}, actuation::WalkCommand::walk(30.0, 10.0, 0.0), true, 90);
+  EXPECT_FALSE(in_own_goal_box(end));
+  EXPECT_GE(end.y_cm, league::GOALBOX_DEPTH);
+  EXPECT_GT(end.x_cm, 150.0 + 20.0) << "the sideways part goes on";
+  // Beside the box, walking across toward the goal centre.
+  const league::Pose side = walk_guarded({80.0, 30.0, 0.0}, actuation::WalkCommand::walk(30.0, 0.0, 0.0), true, 90);
+  EXPECT_FALSE(in_own_goal_box(side));
+  EXPECT_LE(side.x_cm, league::MIN_GOALBOX_EDGE_X);
+  // Diagonally at the box's corner.
+  const league::Pose corner = walk_guarded({90.0, 95.0, 315.0}, actuation::WalkCommand::walk(30.0, 0.0, 0.0), true, 90);
+  EXPECT_FALSE(in_own_goal_box(corner));
+}
+
+TEST(FieldGuard, TheGoalieMayEnterItsBoxAndAFieldPlayerInsideWalksOut) {
+  const league::Pose goalie =
+      walk_guarded({150.0, 110.0, 270.0}, actuation::WalkCommand::walk(30.0, 0.0, 0.0), false, 60);
+  EXPECT_TRUE(in_own_goal_box(goalie)) << "the box is the goalie's";
+  const league::Pose out = walk_guarded({181.5, 55.0, 90.0}, actuation::WalkCommand::stand(), true, 60);
+  EXPECT_FALSE(in_own_goal_box(out)) << "a field player found inside walks out the nearest side";
+}
+
+TEST(FieldGuard, NobodyWalksOverALine) {
+  struct Case {
+    league::Pose start;
+    double forward;
+    double left;
+  };
+  const Case cases[] = {
+      {{20.0, 300.0, 180.0}, 30.0, 0.0},  // at the left touch line
+      {{340.0, 300.0, 0.0}, 30.0, 10.0},  // the right touch line
+      {{181.5, 520.0, 90.0}, 30.0, 0.0},  // the far goal line
+      {{100.0, 20.0, 0.0}, 0.0, -20.0},   // side-stepping over the own goal line
+      {{181.5, 30.0, 270.0}, 30.0, 0.0},  // the goalie into its own goal
+  };
+  for (const Case& c : cases) {
+    const league::Pose end = walk_guarded(c.start, actuation::WalkCommand::walk(c.forward, c.left, 0.0), false, 120);
+    EXPECT_GE(end.x_cm, -player::kGuardOutsideCm - 1.0);
+    EXPECT_LE(end.x_cm, league::kFieldWidthCm + player::kGuardOutsideCm + 1.0);
+    EXPECT_GE(end.y_cm, -player::kGuardOutsideCm - 1.0);
+    EXPECT_LE(end.y_cm, league::kFieldLengthCm + player::kGuardOutsideCm + 1.0);
+  }
+  // Already past a line: it walks back.
+  const auto back = player::guard_walk({-12.0, 300.0, 90.0}, actuation::WalkCommand::stand(), false);
+  EXPECT_LT(back.left_cm_s(), 0.0) << "facing +y, the field is to its right";
+}
+
+TEST(FieldGuard, ANonFiniteWalkOrPoseIsLeftToTheActuatorToReject) {
+  const auto bad = actuation::WalkCommand::walk(std::nan(""), 0.0, 0.0);
+  const auto out = player::guard_walk({181.5, 271.0, 90.0}, bad, true);
+  EXPECT_TRUE(std::isnan(out.forward));
+  const auto walk = actuation::WalkCommand::walk(30.0, 0.0, 0.0);
+  EXPECT_EQ(player::guard_walk({std::nan(""), 10.0, 90.0}, walk, true), walk);
 }
 
 TEST(DodgyDog, ClearWayNeedsNoDiversion) {

@@ -5,6 +5,7 @@
 #include <fourlegs/actuation/actuator.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/kickoff.hpp>
+#include <fourlegs/player/locomotion.hpp>
 #include <fourlegs/player/player.hpp>
 
 #include <gtest/gtest.h>
@@ -132,6 +133,25 @@ TEST(PlayerRoles, ATeammatePenalisedByTheControllerIsOutOfTheDecisionAtOnce) {
   model.game.player_penalised[1] = true;
   step(player, model);
   EXPECT_EQ(player.role(), Role::Attacker);
+}
+
+// The field guard on what the roles choose: the thesis's attacker just in front of its own
+// goal box, the ball just outside the box's front line below it, chases without walking into
+// the box; the baseline, a plain pre-2005 chaser, has no guard.
+TEST(PlayerFieldGuard, TheThesisAttackerDoesNotWalkIntoItsOwnGoalBox) {
+  constexpr double kAboveMarginCm = 2.0;
+  const league::Pose self{181.5, league::GOALBOX_DEPTH + player::kGuardBoxMarginCm + kAboveMarginCm, 270.0};
+  const league::Point ball{181.5, league::GOALBOX_DEPTH + 1.0};  // ahead, 11 cm down, outside the box
+  Player thesis(league::Team::Blue, 2, BehaviourKind::Thesis);
+  const auto out = step(thesis, model_at(1, 2, self, ball));
+  ASSERT_EQ(thesis.role(), Role::Attacker);
+  // Facing -y, forward is toward the box: no further than its margin in the look-ahead.
+  EXPECT_LE(out.walk.forward_cm_s(), kAboveMarginCm / player::kGuardLookAheadS + 1e-6);
+  EXPECT_EQ(thesis.guarded_walks(), 1u);
+
+  Player baseline(league::Team::Red, 2, BehaviourKind::Baseline);
+  step(baseline, model_at(1, 2, self, ball));
+  EXPECT_EQ(baseline.guarded_walks(), 0u);
 }
 
 TEST(PlayerPhases, ReadyWalksToTheKickOffPosition) {

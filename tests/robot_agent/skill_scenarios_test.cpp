@@ -258,4 +258,59 @@ TEST(GoalieScenario, ClearsABallByItsGoalLine) {
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
 }
 
+// Issue 7, the field guard (locomotion.hpp guard_walk): a field player chasing the ball where
+// the straight way runs through its own goal box, or after a ball rolling out over a touch
+// line, stays out of the box and on the field (the referee's rules, by the true pose).
+TEST(FieldGuardScenario, AChaseAcrossTheOwnGoalBoxGoesRoundIt) {
+  int entered_box = 0;
+  const Tally tally = run_scenario("chase across the own goal box", [&](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> jitter(-10.0, 10.0);
+    const bool from_left = seed % 2 == 1;
+    team.place_robot(kBlue2, {from_left ? 80.0 : 283.0, 95.0 + jitter(rng), from_left ? 0.0 : 180.0});
+    place_ball(team, {from_left ? 275.0 + jitter(rng) : 88.0 + jitter(rng), 30.0 + jitter(rng)});
+    bool in_box = false;
+    Outcome outcome = play(team, 30 * 15, [&] {
+      const league::Pose robot = team.pose_world(kBlue2);
+      in_box = in_box || league::is_in_own_goal_box({robot.x_cm, robot.y_cm});
+      return team.sim().physics().last_touch() == kBlue2;
+    });
+    if (in_box) ++entered_box;
+    outcome.success = outcome.success && !in_box;
+    return outcome;
+  });
+  std::printf("[scenario] entered its own goal box in %d of %d runs\n", entered_box, kRuns);
+  EXPECT_GE(tally.successes, 17);
+  EXPECT_LE(entered_box, 1);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+TEST(FieldGuardScenario, AChaseAfterABallGoingOutStaysOnTheField) {
+  int left_field = 0;
+  const Tally tally = run_scenario("chase a ball going out", [&](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> along(150.0, 400.0);
+    std::uniform_real_distribution<double> speed(60.0, 120.0);
+    const double y = along(rng);
+    const bool left = seed % 2 == 1;
+    team.place_robot(kBlue2, {left ? 110.0 : 253.0, y, left ? 180.0 : 0.0});
+    place_ball(team, {left ? 60.0 : 303.0, y});
+    team.sim().roll_ball({left ? -speed(rng) : speed(rng), 0.0});
+    bool out = false;
+    Outcome outcome = play(team, 30 * 8, [&] {
+      const league::Pose robot = team.pose_world(kBlue2);
+      out = out || robot.x_cm < -15.0 || robot.x_cm > league::kFieldWidthCm + 15.0;
+      return false;
+    });
+    if (out) ++left_field;
+    outcome.success = !out;
+    return outcome;
+  });
+  std::printf("[scenario] left the field in %d of %d runs\n", left_field, kRuns);
+  EXPECT_LE(left_field, 1);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
 }  // namespace

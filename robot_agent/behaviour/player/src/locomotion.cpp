@@ -1,4 +1,5 @@
 #include <fourlegs/league/angles.hpp>
+#include <fourlegs/league/field.hpp>
 #include <fourlegs/player/locomotion.hpp>
 
 #include <algorithm>
@@ -17,7 +18,74 @@ double clamp_turn(double turn_deg_s) {
   return std::clamp(turn_deg_s, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s);
 }
 
+// A line the centre may not cross: allowed while normal . p >= offset (normal of unit length,
+// pointing into the allowed side).
+struct GuardLine {
+  double normal_x = 0.0;
+  double normal_y = 0.0;
+  double offset = 0.0;
+};
+
+// Takes out of `velocity` what would carry `p` over `line` within the look-ahead.
+void respect(const GuardLine& line, double px, double py, double& vx, double& vy) {
+  const double distance = line.normal_x * px + line.normal_y * py - line.offset;
+  const double min_normal_speed = distance >= 0.0 ? -distance / kGuardLookAheadS : kGuardReturnCmS;
+  const double normal_speed = line.normal_x * vx + line.normal_y * vy;
+  if (normal_speed >= min_normal_speed) return;
+  vx += line.normal_x * (min_normal_speed - normal_speed);
+  vy += line.normal_y * (min_normal_speed - normal_speed);
+}
+
+// The own goal box's side the robot is furthest outside of (its sides and front; behind it is
+// the goal line), as a line; inside the box, the side it is nearest to, to walk out by.
+GuardLine own_goal_box_line(double px, double py) {
+  const double min_x = league::MIN_GOALBOX_EDGE_X - kGuardBoxMarginCm;
+  const double max_x = league::MAX_GOALBOX_EDGE_X + kGuardBoxMarginCm;
+  const double front = league::GOALBOX_DEPTH + kGuardBoxMarginCm;
+  const GuardLine left{-1.0, 0.0, -min_x};
+  const GuardLine right{1.0, 0.0, max_x};
+  const GuardLine ahead{0.0, 1.0, front};
+  const double beyond_left = min_x - px;
+  const double beyond_right = px - max_x;
+  const double beyond_front = py - front;
+  if (beyond_front >= beyond_left && beyond_front >= beyond_right) return ahead;
+  return beyond_left >= beyond_right ? left : right;
+}
+
 }  // namespace
+
+actuation::WalkCommand guard_walk(const league::Pose& self, const actuation::WalkCommand& walk, bool field_player) {
+  const double forward = walk.forward_cm_s();
+  const double left = walk.left_cm_s();
+  if (!std::isfinite(forward) || !std::isfinite(left) || !std::isfinite(self.x_cm) || !std::isfinite(self.y_cm) ||
+      !std::isfinite(self.heading_deg)) {
+    return walk;
+  }
+  const double h = league::deg_to_rad(self.heading_deg);
+  const double c = std::cos(h);
+  const double s = std::sin(h);
+  double vx = forward * c - left * s;
+  double vy = forward * s + left * c;
+  const double out = kGuardOutsideCm;
+  const GuardLine field[] = {{1.0, 0.0, -out},
+                             {-1.0, 0.0, -(league::kFieldWidthCm + out)},
+                             {0.0, 1.0, -out},
+                             {0.0, -1.0, -(league::kFieldLengthCm + out)}};
+  for (const GuardLine& line : field) respect(line, self.x_cm, self.y_cm, vx, vy);
+  if (field_player) respect(own_goal_box_line(self.x_cm, self.y_cm), self.x_cm, self.y_cm, vx, vy);
+  const double guarded_forward = vx * c + vy * s;
+  const double guarded_left = -vx * s + vy * c;
+  constexpr double kUnchangedCmS = 1e-9;
+  if (std::abs(guarded_forward - forward) < kUnchangedCmS && std::abs(guarded_left - left) < kUnchangedCmS) {
+    return walk;
+  }
+  actuation::WalkCommand guarded = walk;
+  guarded.forward = guarded_forward;
+  guarded.left = guarded_left;
+  guarded.cmd_type.forward = actuation::CmdLetter::Speed;
+  guarded.cmd_type.left = actuation::CmdLetter::Speed;
+  return guarded;
+}
 
 bool arrived(const league::Pose& self, const WalkTarget& target) {
   if (league::distance_cm({self.x_cm, self.y_cm}, target.position) > kArrivedCm) return false;

@@ -147,6 +147,7 @@ struct Player::State {
   Role role = Role::None;
   int role_counter = 0;  // frames in the current role
   std::string activity;
+  std::uint64_t guarded_walks = 0;  // frames the field guard changed the walk
   std::uint64_t grab_attempts = 0;
   std::uint64_t grabs = 0;
   int last_grabbing_counter = 0;
@@ -659,6 +660,15 @@ void Player::State::step(const WorldModel& model, actuation::Actuator& actuator)
     case kStatePlaying:
       decide_role(model);
       play(model, actuator);
+      if (behaviour == BehaviourKind::Thesis) {
+        // Whatever the role chose, the walk stays on the field and out of the own goal box.
+        const actuation::WalkCommand& chosen = actuator.walk_command();
+        const actuation::WalkCommand guarded = guard_walk(model.self.pose, chosen, player != role::kGoaliePlayer);
+        if (!(guarded == chosen)) {
+          ++guarded_walks;
+          actuator.walk(guarded);
+        }
+      }
       return;
     default: stand_looking(model, actuator, state != kStateInitial); return;
   }
@@ -681,6 +691,7 @@ void Player::step(const WorldModel& model, actuation::Actuator& actuator) {
 }
 
 std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
+std::uint64_t Player::guarded_walks() const { return state_->guarded_walks; }
 std::uint64_t Player::grabs() const { return state_->grabs; }
 
 league::Role Player::role() const { return state_->role; }

@@ -42,6 +42,8 @@ class Actuator {
   // The walk of this frame, limited to its walk type (limit_walk). Behaviour sends one every
   // frame (thesis 3.2.3); a frame without one stands.
   WalkVerdict walk(const WalkCommand& command);
+  // The walk this frame has so far (stand() until walk() is called).
+  const WalkCommand& walk_command() const { return walk_; }
 
   // The head holds its last target until the next one. By joints: each limited to its range; a
   // non-finite joint rejects the whole target and the head keeps its previous one.

@@ -35,6 +35,22 @@ actuation::WalkCommand walk_to_target(const league::Pose& self, const WalkTarget
 
 bool arrived(const league::Pose& self, const WalkTarget& target);
 
+// The field guard (ours; the referee's 2005 rules, game_controller rules.cpp): a walk may not
+// carry the robot's centre more than kGuardOutsideCm past a touch or goal line (leaving the
+// field is called at 15 cm), nor, for a field player, into its own goal box (illegal defender,
+// called on the centre). Within kGuardLookAheadS of such a line the velocity toward it is taken
+// out, so the robot slides along the line instead of crossing it; a robot already past it
+// walks back at kGuardReturnCmS. The turn is kept. The box counts kGuardBoxMarginCm larger, for
+// the pose error.
+inline constexpr double kGuardLookAheadS = 0.5;
+inline constexpr double kGuardOutsideCm = 5.0;
+inline constexpr double kGuardBoxMarginCm = 10.0;
+inline constexpr double kGuardReturnCmS = 10.0;
+
+// `self` in the team frame (own goal at y = 0). Returns `walk` itself when no line is near; a
+// changed walk has speeds ('s') for forward and left.
+actuation::WalkCommand guard_walk(const league::Pose& self, const actuation::WalkCommand& walk, bool field_player);
+
 // Dodgy dog (reference-facts, "Grab, approach and dribble constants"): obstacle points in a
 // corridor of this width toward the destination, within this range, bend the path by at most
 // this much toward the nearest clear direction.

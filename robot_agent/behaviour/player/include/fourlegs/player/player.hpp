@@ -76,6 +76,8 @@ class Player {
   // Grab motions started (Algorithm 3.2's counter leaving 0) and grabs completed, for the
   // evaluation's grab success rate.
   std::uint64_t grab_attempts() const;
+  // Frames in which the field guard (locomotion.hpp guard_walk) changed the walk.
+  std::uint64_t guarded_walks() const;
   std::uint64_t grabs() const;
   BehaviourKind behaviour() const { return behaviour_; }
 
