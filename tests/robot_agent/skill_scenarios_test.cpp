@@ -212,21 +212,36 @@ Outcome play_clear(SimTeam& team, ClearWatch& watch, int frames) {
   return outcome;
 }
 
-TEST(GoalieScenario, ClearsABallInItsBox) {
-  int left_field = 0;
-  const Tally tally = run_scenario("goalie clears a ball in its box", [&](std::uint32_t seed) {
+// The goalie at its box centre facing upfield, the ball where `ball_at` puts it for the seed;
+// counts the runs in which the goalie left the field.
+Tally run_goalie_clear(const char* name, const std::function<league::Point(std::uint32_t seed)>& ball_at,
+                       int& left_field) {
+  const Tally tally = run_scenario(name, [&](std::uint32_t seed) {
     SimTeam team(seed, {kBlue1});
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> across(league::MIN_GOALBOX_EDGE_X + 10.0, league::MAX_GOALBOX_EDGE_X - 10.0);
-    std::uniform_real_distribution<double> deep(15.0, league::GOALBOX_DEPTH - 5.0);
     team.place_robot(kBlue1, {181.5, 35.0, 90.0});
-    place_ball(team, {across(rng), deep(rng) + 10.0});
+    place_ball(team, ball_at(seed));
     ClearWatch watch;
     const Outcome outcome = play_clear(team, watch, 30 * 10);
     if (watch.left_field) ++left_field;
     return outcome;
   });
   std::printf("[scenario] goalie left the field in %d of %d runs\n", left_field, kRuns);
+  return tally;
+}
+
+TEST(GoalieScenario, ClearsABallInItsBox) {
+  int left_field = 0;
+  const Tally tally = run_goalie_clear(
+      "goalie clears a ball in its box",
+      [](std::uint32_t seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> across(league::MIN_GOALBOX_EDGE_X + 10.0,
+                                                      league::MAX_GOALBOX_EDGE_X - 10.0);
+        std::uniform_real_distribution<double> deep(15.0, league::GOALBOX_DEPTH - 5.0);
+        const double x = across(rng);
+        return league::Point{x, deep(rng) + 10.0};
+      },
+      left_field);
   EXPECT_GE(tally.successes, 18);
   EXPECT_EQ(left_field, 0);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
@@ -236,23 +251,19 @@ TEST(GoalieScenario, ClearsABallByItsGoalLine) {
   // The hard case: the ball a few cm from the goal line, beside the goal and inside the clear
   // area. Clearing it upfield from behind would take the goalie over the line.
   int left_field = 0;
-  const Tally tally = run_scenario("goalie clears a ball by its goal line", [&](std::uint32_t seed) {
-    SimTeam team(seed, {kBlue1});
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> off_post(0.0, 30.0);
-    std::uniform_real_distribution<double> off_line(5.0, 20.0);
-    const bool left = seed % 2 == 1;
-    const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
-                               : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
-    const double x = left ? post_x - 5.0 - off_post(rng) : post_x + 5.0 + off_post(rng);
-    team.place_robot(kBlue1, {181.5, 35.0, 90.0});
-    place_ball(team, {x, off_line(rng)});
-    ClearWatch watch;
-    const Outcome outcome = play_clear(team, watch, 30 * 10);
-    if (watch.left_field) ++left_field;
-    return outcome;
-  });
-  std::printf("[scenario] goalie left the field in %d of %d runs\n", left_field, kRuns);
+  const Tally tally = run_goalie_clear(
+      "goalie clears a ball by its goal line",
+      [](std::uint32_t seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> off_post(0.0, 30.0);
+        std::uniform_real_distribution<double> off_line(5.0, 20.0);
+        const bool left = seed % 2 == 1;
+        const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
+                                   : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
+        const double x = left ? post_x - 5.0 - off_post(rng) : post_x + 5.0 + off_post(rng);
+        return league::Point{x, off_line(rng)};
+      },
+      left_field);
   EXPECT_GE(tally.successes, 15);
   EXPECT_EQ(left_field, 0);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);

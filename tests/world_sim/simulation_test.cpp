@@ -18,6 +18,19 @@ RobotCommand walk_forward(double speed_cm_s) {
   return command;
 }
 
+// Robot slot 0 at `robot`, the ball at `ball`, as the referee's placements; false if either is
+// refused.
+bool place_robot_and_ball(Simulation& sim, const league::Pose& robot, league::Point ball) {
+  ControlRequest place;
+  place.kind = ControlRequest::Kind::PlaceRobot;
+  place.slot = 0;
+  place.place = robot;
+  if (sim.control(place)) return false;
+  place.kind = ControlRequest::Kind::PlaceBall;
+  place.place = {ball.x_cm, ball.y_cm, 0};
+  return !sim.control(place);
+}
+
 // Algorithm 3.2's head targets, frame by frame (pan 0): forward, lower, then close and hold.
 HeadJoints grab_head(int grabbing_counter) {
   if (grabbing_counter < 7) return {-25, 0, 30, 0};
@@ -123,14 +136,7 @@ TEST(Simulation, PauseStopsTheClockAndResumeStartsIt) {
 
 TEST(Simulation, TheGrabOfAlgorithm32HoldsABallInReach) {
   Simulation sim(7, {0});
-  ControlRequest place;
-  place.kind = ControlRequest::Kind::PlaceRobot;
-  place.slot = 0;
-  place.place = {150, 100, 90};
-  ASSERT_FALSE(sim.control(place));
-  place.kind = ControlRequest::Kind::PlaceBall;
-  place.place = {150, 100 + 15 + 10, 0};  // 10 cm in front of the chest
-  ASSERT_FALSE(sim.control(place));
+  ASSERT_TRUE(place_robot_and_ball(sim, {150, 100, 90}, {150, 100 + 15 + 10}));  // 10 cm in front of the chest
   for (int counter = 0; counter < 40; ++counter) {
     RobotCommand command;
     command.head = grab_head(counter);
@@ -166,14 +172,7 @@ TEST(Simulation, TheGrabOfAlgorithm32HoldsABallInReach) {
 // kicker is the last touch all the same (the referee's ball-out calls name it).
 TEST(Simulation, AKickThatReachesTheBallMakesTheKickerItsLastTouch) {
   Simulation sim(9, {0});
-  ControlRequest place;
-  place.kind = ControlRequest::Kind::PlaceRobot;
-  place.slot = 0;
-  place.place = {150, 100, 90};
-  ASSERT_FALSE(sim.control(place));
-  place.kind = ControlRequest::Kind::PlaceBall;
-  place.place = {150, 100 + 13.5 + 15, 0};  // 15 cm past the neck base, straight ahead
-  ASSERT_FALSE(sim.control(place));
+  ASSERT_TRUE(place_robot_and_ball(sim, {150, 100, 90}, {150, 100 + 13.5 + 15}));  // 15 cm past the neck base
   sim.step();
   ASSERT_FALSE(sim.physics().last_touch()) << "nothing touched the ball yet";
   RobotCommand command;
