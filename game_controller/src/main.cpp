@@ -255,7 +255,11 @@ class GameController {
                                      .wireless_down = message.wireless_down(),
                                      .missing_players = message.missing_players(),
                                      .game_state = message.game_state()};
-          newest_messages_[static_cast<size_t>(*slot)] = HeardMessage{view, sim_time_ms_.value_or(0)};
+          const auto& shared = message.self().pose();
+          const league::Pose believed{shared.x_cm(), shared.y_cm(), shared.heading_deg()};
+          newest_messages_[static_cast<size_t>(*slot)] = HeardMessage{
+              view, sim_time_ms_.value_or(0),
+              league::team_to_world(believed, message.team() == 0 ? league::Team::Blue : league::Team::Red)};
         }
       }
       const uint32_t revision_before = referee_.status().revision;
@@ -574,14 +578,18 @@ class GameController {
     return h;
   }
 
-  // For the log: the role a penalised robot last announced, so a reader of the log can tell
-  // which behaviour walked into a penalty.
+  // For the log: the role a penalised robot last announced and where it believed it was, so a
+  // reader of the log can tell which behaviour walked into a penalty, and a pose error from a
+  // push.
   std::string penalised_role_note(const Decision& decision) const {
     if (decision.kind != Decision::Penalty || decision.team < 0) return {};
     const auto slot = slot_of(static_cast<uint8_t>(decision.team), static_cast<uint8_t>(decision.player));
     if (!slot || !newest_messages_[static_cast<size_t>(*slot)]) return {};
-    const auto role = league::role_from_code(newest_messages_[static_cast<size_t>(*slot)]->view.role);
-    return " (its last team message: " + std::string(role ? league::role_name(*role) : "unknown role") + ")";
+    const HeardMessage& heard = *newest_messages_[static_cast<size_t>(*slot)];
+    const auto role = league::role_from_code(heard.view.role);
+    return fmt::format(" (its last team message: {}, believing itself at ({:.1f}, {:.1f}))",
+                       role ? league::role_name(*role) : std::string_view("unknown role"), heard.believed_world.x_cm,
+                       heard.believed_world.y_cm);
   }
 
   void announce(const Decision& decision) {
@@ -728,6 +736,7 @@ class GameController {
   struct HeardMessage {
     TeamMessageView view;  // age_ms filled in by observe()
     uint64_t arrival_sim_ms = 0;
+    league::Pose believed_world;  // where the robot thought it was, world frame (for the log)
   };
   std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot
   std::optional<uint64_t> sim_time_ms_;                                     // of the newest world frame
