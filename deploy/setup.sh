@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev                       # tests and benchmarks
   clang-format clang-tidy
   iproute2 nftables                                                # match.hosts: netns (docs/faults.md)
+  python3                                                          # deploy/tools (run-folder analysis)
 )
 
 missing=()
