@@ -73,11 +73,6 @@ Point clamp_onto_field(Point p) {
   return Point{std::clamp(p.x_cm, 0.0, league::kFieldWidthCm), std::clamp(p.y_cm, 0.0, league::kFieldLengthCm)};
 }
 
-bool is_leaving(Point centre_world) {
-  return centre_world.x_cm < -kLeavingMarginCm || centre_world.x_cm > league::kFieldWidthCm + kLeavingMarginCm ||
-         centre_world.y_cm < -kLeavingMarginCm || centre_world.y_cm > league::kFieldLengthCm + kLeavingMarginCm;
-}
-
 }  // namespace
 
 std::string team_label(int team) {
@@ -309,7 +304,7 @@ void Referee::judge_robots(const WorldView& view) {
                         view.ball_cm.y_cm));
       continue;
     }
-    if (is_leaving(centre_world)) {
+    if (league::is_leaving_field(centre_world)) {
       apply_penalty(
           slot, Penalty::Leaving,
           printf_string("%s left the field at (%.1f, %.1f), the ball at (%.1f, %.1f)", robot_label(slot).c_str(),

@@ -6,6 +6,7 @@
 #include "../support/sim_team.hpp"
 
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/penalties.hpp>
 #include <fourlegs/role/goalie.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
@@ -186,7 +187,7 @@ TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
 // Issue 7: the goalie (player 1) clears the ball. Blue defends the goal at world y = 0, so the
 // world frame is blue's team frame. A ball the goalie has cleared is out of its clear area (the
 // box and 15 cm around it, role::should_goalie_clear), and not in its own goal; the goalie must
-// not leave the field doing it (the referee's rule: its centre 15 cm past a line).
+// not leave the field doing it (the referee's rule, league::is_leaving_field).
 struct ClearWatch {
   bool touched = false;
   bool left_field = false;
@@ -203,8 +204,7 @@ Outcome play_clear(SimTeam& team, ClearWatch& watch, int frames) {
   Outcome outcome = play(team, frames, [&] {
     watch.touched = watch.touched || team.sim().physics().last_touch() == kBlue1;
     const league::Pose goalie = team.pose_world(kBlue1);
-    watch.left_field =
-        watch.left_field || goalie.y_cm < -15.0 || goalie.x_cm < -15.0 || goalie.x_cm > league::kFieldWidthCm + 15.0;
+    watch.left_field = watch.left_field || league::is_leaving_field({goalie.x_cm, goalie.y_cm});
     watch.own_goal = watch.own_goal || league::ball_in_goal(team.ball_world()) == league::FieldEnd::Own;
     return watch.left_field || watch.own_goal || (watch.touched && outside_clear_area(team.ball_world()));
   });
@@ -312,7 +312,7 @@ TEST(FieldGuardScenario, AChaseAfterABallGoingOutStaysOnTheField) {
     bool out = false;
     Outcome outcome = play(team, 30 * 8, [&] {
       const league::Pose robot = team.pose_world(kBlue2);
-      out = out || robot.x_cm < -15.0 || robot.x_cm > league::kFieldWidthCm + 15.0;
+      out = out || league::is_leaving_field({robot.x_cm, robot.y_cm});
       return false;
     });
     if (out) ++left_field;

@@ -53,7 +53,7 @@ namespace fourlegs::game_controller {
 inline constexpr int kRobotSlots = 2 * league::kPlayersPerTeam;  // slot = team * 4 + player - 1
 inline constexpr uint8_t kNoDropInTeam = 255;
 // Leaving the field: beyond a field line by more than about a robot's half length.
-inline constexpr double kLeavingMarginCm = 15.0;
+inline constexpr double kLeavingMarginCm = league::kLeavingMarginCm;
 // Where a penalised robot comes back, in its team frame (the league's table).
 inline constexpr league::Pose kReturnPoseTeamFrame = league::kPenaltyReturnPoseTeamFrame;
 

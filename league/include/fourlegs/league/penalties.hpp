@@ -48,6 +48,14 @@ inline constexpr int kHalfDurationS = 600;
 inline constexpr int kPlayersPerTeam = 4;
 inline constexpr int kGoaliePlayer = 1;  // player numbers run 1..kPlayersPerTeam
 
+// Leaving the field (LEAVING): the body centre beyond a field line by more than about a
+// robot's half length. The referee judges it; tests and the robots' field guard read it here.
+inline constexpr double kLeavingMarginCm = 15.0;
+inline constexpr bool is_leaving_field(Point centre) {
+  return centre.x_cm < -kLeavingMarginCm || centre.x_cm > kFieldWidthCm + kLeavingMarginCm ||
+         centre.y_cm < -kLeavingMarginCm || centre.y_cm > kFieldLengthCm + kLeavingMarginCm;
+}
+
 // Where the referee puts a penalised robot back, in its team frame: own half, beside the
 // halfway line, facing the target goal. The controller places it there; the robot's
 // localisation re-seeds there when its penalty ends.

@@ -520,12 +520,10 @@ void Player::State::goalie_clear(const WorldModel& model, actuation::Actuator& a
   const Pose& self = model.self.pose;
   // Where the ball is from the robot: seen, when it is (a few cm of pose error near the goal
   // line would otherwise keep it lining up); else from the world model.
-  const Point local = model.ball.visible ? model.ball.local : league::global_to_local(self, ball);
-  const double ahead_cm = local.y_cm;
-  const double lateral_cm = local.x_cm;
+  const Point local = model.ball.visible ? model.ball.local : league::global_to_local(self, ball);  // +y ahead
   const bool lined_up =
       std::abs(league::normaliseAngle_180(clear.stand.heading_deg - self.heading_deg)) <= kGoalieLinedUpHeadingDeg &&
-      ahead_cm > 0.0 && ahead_cm <= kGoalieLinedUpMaxAheadCm && std::abs(lateral_cm) <= kGoalieLinedUpLateralCm;
+      local.y_cm > 0.0 && local.y_cm <= kGoalieLinedUpMaxAheadCm && std::abs(local.x_cm) <= kGoalieLinedUpLateralCm;
   if (!lined_up && !actuator.kick_busy()) {
     activity = "goalie: clear: line up";
     track_head(model, actuator, false);
