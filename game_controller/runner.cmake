@@ -4,3 +4,5 @@ target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/sc
 target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/net_plan.cpp)
 # What the controller measures of the teams' play (issue 7's evaluation).
 target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/team_statistics.cpp)
+# Stalls: PLAYING time with the ball within 20 cm of one spot (issue 14).
+target_sources(fourlegs_game_controller PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src/stall_watch.cpp)

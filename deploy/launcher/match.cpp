@@ -625,6 +625,11 @@ class MatchRunner {
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
     };
     if (hosts_) result["netns"] = netns_;
+    // Issue 14: the controller's stalls (the ball within 20 cm of one spot in PLAYING), on top.
+    if (processes.contains(runtime::kGameControllerName)) {
+      const auto& status = processes[runtime::kGameControllerName]["status"];
+      if (status.is_object() && status.contains("stalls")) result["stalls"] = status["stalls"];
+    }
     if (last_state_) {
       result["final_state"] = {
           {"state", kStateNames[static_cast<int>(last_state_->state())]},

@@ -23,6 +23,7 @@
 #include <fourlegs/game_controller/bridge.hpp>
 #include <fourlegs/game_controller/net_plan.hpp>
 #include <fourlegs/game_controller/script_runner.hpp>
+#include <fourlegs/game_controller/stall_watch.hpp>
 #include <fourlegs/game_controller/team_statistics.hpp>
 #include <fourlegs/league/roles.hpp>
 #include <fourlegs/runtime/shell.hpp>
@@ -33,6 +34,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -62,6 +64,7 @@ constexpr int kConsolePollMs = 50;            // how long the console thread wai
 constexpr size_t kConsoleLineLimit = 4096;    // a longer line is cut and reported, not buffered forever
 constexpr uint64_t kSimRestartJumpMs = 1000;  // simulator time this far back is a restarted simulator
 constexpr uint64_t kSimFramePeriodMs = 33;    // what a restarted simulator's first frame counts for
+constexpr double kStallNearRobotCm = 100.0;   // a stall's log line names the robots this near the ball
 // After announcing `kill controller` the script waits this long for the launcher's kill -9; a
 // controller run without a launcher then goes on with the script.
 constexpr auto kOwnKillWait = std::chrono::seconds(5);
@@ -259,7 +262,8 @@ class GameController {
           const league::Pose believed{shared.x_cm(), shared.y_cm(), shared.heading_deg()};
           newest_messages_[static_cast<size_t>(*slot)] = HeardMessage{
               view, sim_time_ms_.value_or(0),
-              league::team_to_world(believed, message.team() == 0 ? league::Team::Blue : league::Team::Red)};
+              league::team_to_world(believed, message.team() == 0 ? league::Team::Blue : league::Team::Red),
+              message.activity().to_string()};
         }
       }
       const uint32_t revision_before = referee_.status().revision;
@@ -272,7 +276,9 @@ class GameController {
         const Phase phase_before = referee_.status().phase;
         for (const auto& decision : referee_.update(view)) announce(decision);
         if (previous_sim_ms && *sim_time_ms_ > *previous_sim_ms) {
-          team_statistics_.add_play(observe(), phase_before, *sim_time_ms_ - *previous_sim_ms);
+          const uint64_t dt_ms = *sim_time_ms_ - *previous_sim_ms;
+          team_statistics_.add_play(observe(), phase_before, dt_ms);
+          watch_stalls(view, phase_before, dt_ms);
         }
         send_sim_requests();
       }
@@ -578,6 +584,34 @@ class GameController {
     return h;
   }
 
+  // Issue 14: a ball that stays within 20 cm of one spot in PLAYING is a stall; one that passes
+  // 10 s is named in the log with the robots near the ball, what they announce and do.
+  void watch_stalls(const WorldView& view, Phase phase, uint64_t dt_ms) {
+    const auto& status = referee_.status();
+    const auto stall = stall_watch_.add(phase, status.half, view.ball_cm, dt_ms, status.game_time_ms, view.sim_time_ms);
+    if (!stall) return;
+    std::vector<StallRobot> near;
+    for (int slot = 0; slot < kRobotSlots; ++slot) {
+      const RobotView& robot = view.robots[static_cast<size_t>(slot)];
+      if (!robot.active) continue;
+      const double distance = league::distance_cm({robot.pose.x_cm, robot.pose.y_cm}, view.ball_cm);
+      if (!(distance <= kStallNearRobotCm)) continue;
+      StallRobot named{fmt::format("{} {}", slot < 4 ? "blue" : "red", slot % 4 + 1), distance, "unknown", ""};
+      if (const auto& heard = newest_messages_[static_cast<size_t>(slot)]) {
+        const auto role = league::role_from_code(heard->view.role);
+        if (role) named.role = std::string(league::role_name(*role));
+        named.activity = heard->activity;
+      }
+      near.push_back(std::move(named));
+    }
+    std::sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.distance_cm < b.distance_cm; });
+    Stall named = *stall;
+    named.robots = near;
+    stall_watch_.name_robots(std::move(near));
+    spdlog::warn("{}", describe_stall(named));
+    status_dirty_ = true;
+  }
+
   // For the log: the role a penalised robot last announced and where it believed it was, so a
   // reader of the log can tell which behaviour walked into a penalty, and a pose error from a
   // push.
@@ -686,6 +720,7 @@ class GameController {
         {"memory", runtime::memory_usage()},
         {"faults", runtime::fault_status(participant_)},
         {"team_statistics", team_statistics_.to_json()},
+        {"stalls", stall_watch_.to_json()},
         {"net_faults",
          {{"revision", net_plan_.revision()}, {"links", net_plan_.links().size()}, {"errors", net_errors_}}},
         {"team_messages_heard", heard_},
@@ -724,6 +759,7 @@ class GameController {
   comms::Writer<NetFaults> faults_writer_;
   NetPlan net_plan_{first_revision_from_clock(), config_.seed};
   TeamStatistics team_statistics_;
+  StallWatch stall_watch_;
   uint64_t net_errors_ = 0;
   comms::Writer<SimControl> control_writer_;
   bool resumed_ = false;
@@ -737,6 +773,7 @@ class GameController {
     TeamMessageView view;  // age_ms filled in by observe()
     uint64_t arrival_sim_ms = 0;
     league::Pose believed_world;  // where the robot thought it was, world frame (for the log)
+    std::string activity;         // what it said it was doing (for the log)
   };
   std::array<std::optional<HeardMessage>, kRobotSlots> newest_messages_{};  // by slot
   std::optional<uint64_t> sim_time_ms_;                                     // of the newest world frame

@@ -9,6 +9,7 @@
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/penalties.hpp>
+#include <fourlegs/localisation/ball_filter.hpp>
 #include <fourlegs/probe/probe.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
@@ -174,6 +175,8 @@ class RobotAgent {
                       });
   }
 
+  static double frames_to_s(uint64_t frames) { return static_cast<double>(frames) * localisation::kFrameSeconds; }
+
   nlohmann::json world_model_status() const {
     const auto& model = stack_.world_model();
     return {{"pose", {model.self.pose.x_cm, model.self.pose.y_cm, model.self.pose.heading_deg}},
@@ -184,6 +187,8 @@ class RobotAgent {
             {"role", league::role_name(stack_.player().role())},
             {"images_dropped", stack_.vision().dropped_images()},
             {"activity", stack_.player().activity()},
+            {"activity_unchanged_s", frames_to_s(stack_.player().activity_unchanged_frames())},
+            {"still_s", frames_to_s(stack_.player().still_frames())},
             {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}},
             {"guarded_walks", stack_.player().guarded_walks()}};
   }

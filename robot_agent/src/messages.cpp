@@ -4,6 +4,10 @@
 
 namespace fourlegs::agent {
 
+namespace {
+constexpr std::size_t kActivityLimit = 64;  // string<64> in team_message.idl
+}  // namespace
+
 localisation::BodySensors body_sensors_from(const SensorFrame& frame) {
   localisation::BodySensors body;
   body.head.tilt_deg = frame.head().tilt_deg();
@@ -102,6 +106,7 @@ TeamMessage team_message_from(const player::TeamShare& share) {
     cell.weight(static_cast<std::uint16_t>(std::clamp(obstacle.weight * 1000.0, 0.0, 65535.0)));
     message.obstacles().push_back(cell);
   }
+  message.activity(share.activity.substr(0, kActivityLimit));
   return message;
 }
 

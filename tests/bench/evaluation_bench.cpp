@@ -2,8 +2,9 @@
 // (every robot, the controller and the simulator separate processes, lockstep), the thesis's
 // team (blue) against the baseline (red), and prints per match and in total: the score, the
 // fraction of playing time with exactly one blue attacker (and with none or two or more), the
-// ball-holding penalties, the grab success rate, the speed against real time and the agents'
-// peak resident memory.
+// ball-holding penalties, the grab success rate, the stalls (issue 14: PLAYING time with the
+// ball within 20 cm of one spot; the count over 10 s and the longest), the speed against real
+// time and the agents' peak resident memory.
 //
 //   build/bin/evaluation_bench [matches=10] [half_secs=600] [keep_dir]
 //
@@ -12,7 +13,8 @@
 //
 // Targets (issue 7): the thesis's team wins at least 8 of 10; exactly one attacker at least
 // 90 % of playing time; no ball-holding penalties; at least 5 times faster than real time;
-// every agent under 100 MB resident. Each target is printed PASS or FAIL; exit 1 on a FAIL.
+// every agent under 100 MB resident; and (issue 14) no stall over 20 s. Each target is printed
+// PASS or FAIL; exit 1 on a FAIL. Every stall over 10 s is listed with its start and place.
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +28,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -47,7 +50,12 @@ struct Totals {
   double game_s = 0;
   double wall_s = 0;
   double agent_peak_mb = 0;
+  int stalls = 0;              // over 10 s
+  double longest_still_s = 0;  // the longest stall of any match
+  std::vector<std::string> stall_lines;
 };
+
+constexpr double kLongestStallTargetS = 20.0;
 
 }  // namespace
 
@@ -71,8 +79,8 @@ int main(int argc, char** argv) {
   }
 
   Totals total;
-  std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.", "2+ att.",
-              "holding", "penalised", "grabs", "speed", "wall s", "agent MB");
+  std::printf("%-5s %7s %10s %8s %8s %8s %8s %9s %7s %9s %10s %9s %9s\n", "seed", "score", "1 attacker", "0 att.",
+              "2+ att.", "holding", "penalised", "grabs", "stalls", "longest", "speed", "wall s", "agent MB");
   for (int i = 0; i < matches; ++i) {
     const int seed = i + 1;
     const fs::path run = work / ("run" + std::to_string(seed));
@@ -119,15 +127,29 @@ int main(int argc, char** argv) {
     total.grab_attempts += attempts;
     total.grabs += grabs;
     total.agent_peak_mb = std::max(total.agent_peak_mb, peak_mb);
+    const auto& stalls = results["stalls"];
+    const int match_stalls = stalls.value("stalls_over_10s", 0);
+    const double longest_s = stalls.value("longest_still_ball_s", 0.0);
+    total.stalls += match_stalls;
+    total.longest_still_s = std::max(total.longest_still_s, longest_s);
+    for (const auto& stall : stalls.value("stalls", nlohmann::json::array())) {
+      char line[160];
+      std::snprintf(line, sizeof line, "seed %d: %.1f s from %.1f s of play (half %d) at (%.0f, %.0f)%s", seed,
+                    stall.value("duration_s", 0.0), stall.value("start_game_s", 0.0), stall.value("half", 0),
+                    stall.value("x_cm", 0.0), stall.value("y_cm", 0.0),
+                    stall.value("ongoing", false) ? ", at the end" : "");
+      total.stall_lines.emplace_back(line);
+    }
     const double game_s = 2.0 * half_secs;
     const double wall_s = results["wall_s"].get<double>();
     total.game_s += game_s;
     total.wall_s += wall_s;
     auto fraction = [&](double ms) { return playing_ms > 0 ? 100.0 * ms / playing_ms : 0.0; };
-    std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %9d %4.0f/%-4.0f %9.1fx %9.1f %9.1f\n", seed, blue, red,
-                fraction(blue_ms["one"].get<double>()), fraction(blue_ms["zero"].get<double>()),
-                fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts,
-                game_s / wall_s, wall_s, peak_mb);
+    std::printf("%-5d %3d-%-3d %9.1f%% %7.1f%% %7.1f%% %8d %9d %4.0f/%-4.0f %7d %8.1fs %9.1fx %9.1f %9.1f\n", seed,
+                blue, red, fraction(blue_ms["one"].get<double>()), fraction(blue_ms["zero"].get<double>()),
+                fraction(blue_ms["two_or_more"].get<double>()), holding, blue_penalties, grabs, attempts, match_stalls,
+                longest_s, game_s / wall_s, wall_s, peak_mb);
+    std::fflush(stdout);
   }
   if (!keep) fs::remove_all(work);
 
@@ -148,6 +170,8 @@ int main(int argc, char** argv) {
     if (total.penalties[team].empty()) std::printf(" none");
     std::printf("\n");
   }
+  std::printf("stalls over 10 s: %d; the longest still ball: %.1f s\n", total.stalls, total.longest_still_s);
+  for (const auto& line : total.stall_lines) std::printf("  stall %s\n", line.c_str());
   std::printf("speed: %.1f x real time; agents' peak resident memory at most %.1f MB\n", speed, total.agent_peak_mb);
 
   bool pass = true;
@@ -158,6 +182,7 @@ int main(int argc, char** argv) {
   check(total.wins * 10 >= matches * 8, "the thesis's team wins at least 8 of 10");
   check(one_fraction >= 0.9, "exactly one attacker at least 90 % of playing time");
   check(ball_holding == 0, "no ball-holding penalties");
+  check(total.longest_still_s <= kLongestStallTargetS, "no stall over 20 s");
   check(speed >= 5.0, "at least 5 times faster than real time");
   check(total.agent_peak_mb < 100.0, "every agent under 100 MB resident");
   return pass ? 0 : 1;

@@ -22,3 +22,8 @@ add_executable(team_statistics_test team_statistics_test.cpp)
 target_link_libraries(team_statistics_test PRIVATE fourlegs_game_controller GTest::gtest_main)
 target_compile_options(team_statistics_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(team_statistics_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+
+add_executable(stall_watch_test stall_watch_test.cpp)
+target_link_libraries(stall_watch_test PRIVATE fourlegs_game_controller GTest::gtest_main)
+target_compile_options(stall_watch_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(stall_watch_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)

@@ -94,8 +94,23 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
       }
       EXPECT_EQ(status["teammates_heard"].count(std::to_string(player)), 0u) << "its own messages are not counted";
       EXPECT_EQ(status["team_messages_rejected"], 0);
+      // Issue 14: a frozen robot shows: its activity and how long it has not changed.
+      const json& model = status["world_model"];
+      EXPECT_TRUE(model["activity"].is_string());
+      EXPECT_GE(model["activity_unchanged_s"].get<double>(), 0.0);
+      EXPECT_LE(model["activity_unchanged_s"].get<double>(), 2.0 * 4 + 10.0);
+      EXPECT_GE(model["still_s"].get<double>(), 0.0);
     }
   }
+  // Issue 14: the stalls, measured by the controller, on top of results.json. The game's 8 s of
+  // play cannot hold a stall over 10 s.
+  const json& stalls = results["stalls"];
+  ASSERT_TRUE(stalls.is_object()) << results.dump();
+  EXPECT_GE(stalls["longest_still_ball_s"].get<double>(), 0.0);
+  EXPECT_LE(stalls["longest_still_ball_s"].get<double>(), 8.5);
+  EXPECT_EQ(stalls["stalls_over_10s"], 0);
+  EXPECT_TRUE(stalls["stalls"].is_array());
+  EXPECT_EQ(stalls, results["processes"]["game_controller"]["status"]["stalls"]);
   const json& sim = results["processes"]["world_sim"]["status"];
   EXPECT_GT(sim["frame"].get<int>(), 300);
   EXPECT_EQ(sim["frozen_events"], 0);

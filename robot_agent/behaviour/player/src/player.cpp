@@ -152,6 +152,11 @@ struct Player::State {
   std::uint64_t grabs = 0;
   int last_grabbing_counter = 0;
   bool last_grabbed = false;
+  std::string last_activity;
+  std::uint64_t activity_since_frame = 0;
+  std::optional<Point> still_spot;
+  std::uint64_t still_since_frame = 0;
+  std::uint64_t last_step_frame = 0;
   bool wireless_down = false;
   std::array<bool, 4> missing{};
   formation::TimeToReachBall time_to_reach_ball;
@@ -686,7 +691,22 @@ void Player::step(const WorldModel& model, actuation::Actuator& actuator) {
   if (s.grabber.is_grabbed() && !s.last_grabbed) ++s.grabs;
   s.last_grabbing_counter = counter;
   s.last_grabbed = s.grabber.is_grabbed();
+  s.last_step_frame = model.frame;
+  if (s.activity != s.last_activity || model.frame < s.activity_since_frame) {
+    s.last_activity = s.activity;
+    s.activity_since_frame = model.frame;
+  }
+  const Point here = self_point(model);
+  if (!s.still_spot || league::distance_cm(*s.still_spot, here) > kStillRadiusCm || model.frame < s.still_since_frame) {
+    s.still_spot = here;
+    s.still_since_frame = model.frame;
+  }
 }
+
+std::uint64_t Player::activity_unchanged_frames() const {
+  return state_->last_step_frame - state_->activity_since_frame;
+}
+std::uint64_t Player::still_frames() const { return state_->last_step_frame - state_->still_since_frame; }
 
 std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
 std::uint64_t Player::guarded_walks() const { return state_->guarded_walks; }
@@ -715,6 +735,7 @@ TeamShare Player::share(const WorldModel& model) const {
   share.ball_valid = model.ball.visible && model.self.position_variance_cm2 <= kShareBallMaxPositionVarianceCm2;
   share.ball = model.ball.global;
   share.ball_variance_cm2 = model.ball.variance_cm2;
+  share.activity = state_->activity;
   for (const auto& obstacle : model.gps_obstacles) {
     if (share.obstacles.size() >= kSharedObstacleCells) break;
     share.obstacles.push_back({obstacle.global, obstacle.confidence});

@@ -55,7 +55,10 @@ struct TeamShare {
   league::Point ball;
   double ball_variance_cm2 = 0.0;
   std::vector<SharedObstacle> obstacles;  // at most kSharedObstacleCells
+  std::string activity;                   // Player::activity(), for the controller's log
 };
+
+inline constexpr double kStillRadiusCm = 20.0;
 
 class Player {
  public:
@@ -73,6 +76,10 @@ class Player {
   // What the robot did this frame, for status files and debugging: e.g. "attacker:
   // GRAB_DRIBBLE_TARGET_GOAL (Algorithm 5.9 line 13): grab".
   const std::string& activity() const;
+  // Frames since the activity last changed, and since the robot's believed position last left
+  // a circle of kStillRadiusCm: a frozen robot shows in its status file (issue 14).
+  std::uint64_t activity_unchanged_frames() const;
+  std::uint64_t still_frames() const;
   // Grab motions started (Algorithm 3.2's counter leaving 0) and grabs completed, for the
   // evaluation's grab success rate.
   std::uint64_t grab_attempts() const;
