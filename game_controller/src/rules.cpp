@@ -281,6 +281,40 @@ void Referee::judge_ball(const WorldView& view, bool ball_valid) {
   }
 }
 
+void Referee::watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms) {
+  const double dt_s = static_cast<double>(dt_ms) / 1000.0;
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    const RobotView& robot = view.robots[static_cast<size_t>(slot)];
+    const auto index = static_cast<size_t>(slot);
+    uint64_t& kept = at_chin_ms_[index];
+    if (!robot.active || !finite(robot.pose)) {
+      last_pose_[index].reset();
+      speed_cm_s_[index] = 0.0;
+      kept = 0;
+      continue;
+    }
+    if (last_pose_[index] && dt_s > 0.0) {
+      const double moved =
+          league::distance_cm({robot.pose.x_cm, robot.pose.y_cm}, {last_pose_[index]->x_cm, last_pose_[index]->y_cm});
+      const double weight = std::min(1.0, dt_s / kSpeedSmoothingS);
+      // Faster than any walk is a placement (the referee's, a restart's), not a walk.
+      if (moved / dt_s > kPlacementSpeedCmS) {
+        speed_cm_s_[index] = 0.0;
+      } else {
+        speed_cm_s_[index] += (moved / dt_s - speed_cm_s_[index]) * weight;
+      }
+    }
+    last_pose_[index] = robot.pose;
+    const bool on_field = status_.players[code(team_of_slot(slot))][player_of_slot(slot) - 1].penalty == Penalty::None;
+    if (status_.phase != Phase::Playing || !ball_valid || !on_field ||
+        !league::is_ball_at_chin(robot.pose, view.ball_cm, view.ball_z_cm)) {
+      kept = 0;
+      continue;
+    }
+    if (speed_cm_s_[index] < kKeepingMaxSpeedCmS) kept += dt_ms;
+  }
+}
+
 void Referee::judge_robots(const WorldView& view) {
   if (status_.phase != Phase::Playing) return;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
@@ -290,10 +324,18 @@ void Referee::judge_robots(const WorldView& view) {
     const int player = player_of_slot(slot);
     if (status_.players[code(team)][player - 1].penalty != Penalty::None) continue;
     const Point centre_world{robot.pose.x_cm, robot.pose.y_cm};
-    // Thesis 4.1: holding the ball over 3 s costs half a minute off the field.
+    // Thesis 4.1: holding the ball over 3 s costs half a minute off the field. The referee sees
+    // a ball kept under or before the chin as held, grabbed or not (issue 14).
     if (view.holder_slot == slot && view.holding_ms > config_.ball_holding_limit_ms) {
       apply_penalty(slot, Penalty::BallHolding,
                     printf_string("%s held the ball %.1f s", robot_label(slot).c_str(), view.holding_ms / 1000.0));
+      continue;
+    }
+    if (at_chin_ms_[static_cast<size_t>(slot)] > config_.ball_holding_limit_ms) {
+      apply_penalty(slot, Penalty::BallHolding,
+                    printf_string("%s kept the ball before its chin %.1f s, at (%.1f, %.1f)", robot_label(slot).c_str(),
+                                  static_cast<double>(at_chin_ms_[static_cast<size_t>(slot)]) / 1000.0,
+                                  view.ball_cm.x_cm, view.ball_cm.y_cm));
       continue;
     }
     if (player != league::kGoaliePlayer && league::is_in_own_goal_box(league::world_to_team(centre_world, team))) {
@@ -336,6 +378,7 @@ std::vector<Decision> Referee::update(const WorldView& view) {
 
   advance_clocks(dt_ms);
   judge_ball(checked, ball_valid);
+  watch_chins(checked, ball_valid && std::isfinite(view.ball_z_cm), dt_ms);
   judge_robots(checked);
   // Checked after the ball, so a goal at the final whistle still counts.
   if (half_elapsed_ms_ >= half_ms() && status_.phase != Phase::Finished) end_half();
@@ -386,6 +429,9 @@ RefereeSnapshot Referee::snapshot() const {
 
 void Referee::restore(const RefereeSnapshot& snapshot) {
   status_ = snapshot.status;
+  at_chin_ms_.fill(0);
+  last_pose_.fill(std::nullopt);
+  speed_cm_s_.fill(0.0);
   config_.first_kick_off_team = snapshot.first_kick_off_team;
   last_sim_time_ms_ = snapshot.last_sim_time_ms;
   phase_elapsed_ms_ = snapshot.phase_elapsed_ms;

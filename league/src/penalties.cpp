@@ -2,6 +2,8 @@
 
 #include "ascii.hpp"
 
+#include <cmath>
+
 namespace fourlegs::league {
 
 std::string_view penalty_name(Penalty penalty) {
@@ -36,6 +38,13 @@ std::optional<Penalty> penalty_from_code(std::uint16_t code) {
     }
   }
   return std::nullopt;
+}
+
+bool is_ball_at_chin(const Pose& robot, Point ball, double ball_z_cm) {
+  if (!(ball_z_cm <= kChinZoneMaxBallHeightCm)) return false;
+  const Point local = global_to_local(robot, ball);  // +x right, +y ahead
+  return local.y_cm >= kChinZoneMinAheadCm && local.y_cm <= kChinZoneMaxAheadCm &&
+         std::abs(local.x_cm) <= kChinZoneHalfWidthCm;
 }
 
 }  // namespace fourlegs::league

@@ -543,6 +543,76 @@ TEST_F(RulesTest, BallHoldingReasonGivesTheTime) {
   EXPECT_EQ(decisions[0].reason, "blue 3 held the ball 3.2 s");
 }
 
+// Issue 14: the referee sees a ball kept under or before the chin as held, whatever the
+// simulator's grab flag says (here it says nobody holds the ball).
+TEST_F(RulesTest, ABallKeptBeforeTheChinOverThreeSecondsIsBallHoldingWithoutAGrab) {
+  start_playing();
+  world_.robots[slot(0, 4)].pose = {300.0, 400.0, 0.0};  // facing +x
+  world_.ball_cm = {300.0 + 20.0, 403.0};                // 20 cm ahead, 3 cm to its left
+  world_.ball_z_cm = league::kBallRadiusCm;
+  run_for(3000);
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty()) << "exactly 3 s is legal";
+  const auto decisions = of_kind(run_for(100), Decision::Penalty);
+  ASSERT_EQ(decisions.size(), 1u);
+  EXPECT_EQ(decisions[0].team, 0);
+  EXPECT_EQ(decisions[0].player, 4);
+  EXPECT_EQ(decisions[0].penalty, static_cast<uint16_t>(Penalty::BallHolding));
+  EXPECT_NE(decisions[0].reason.find("blue 4 kept the ball before its chin 3.0 s, at (320.0, 403.0)"),
+            std::string::npos)
+      << decisions[0].reason;
+}
+
+TEST_F(RulesTest, TheChinCountStartsAgainWhenTheBallLeavesTheChin) {
+  start_playing();
+  world_.robots[slot(1, 2)].pose = {200.0, 300.0, 270.0};  // facing -y
+  world_.ball_z_cm = league::kBallRadiusCm;
+  for (int i = 0; i < 4; ++i) {
+    world_.ball_cm = {200.0, 300.0 - 19.0};  // against its chest
+    run_for(2500);
+    world_.ball_cm = {200.0, 300.0 - 40.0};  // pushed 20 cm away for a moment
+    run_for(200);
+  }
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty());
+}
+
+TEST_F(RulesTest, ARobotWalkingTheBallOnPushesItAndDoesNotKeepIt) {
+  start_playing();
+  world_.ball_z_cm = league::kBallRadiusCm;
+  // Blue 4 walks up the field at 30 cm/s with the ball against its chest for 6 s.
+  for (int i = 0; i < 180; ++i) {
+    const double y = 200.0 + i;
+    world_.robots[slot(0, 4)].pose = {300.0, y, 90.0};
+    world_.ball_cm = {300.0, y + 19.2};
+    step();
+  }
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty());
+  // Then it stops and stands over it: 3 s later it holds it.
+  run_for(3000 + kFrameMs * 20);
+  const auto penalties = of_kind(all_, Decision::Penalty);
+  ASSERT_EQ(penalties.size(), 1u);
+  EXPECT_EQ(penalties[0].player, 4);
+}
+
+TEST_F(RulesTest, ABallBesideOrBehindTheRobotOrInTheAirIsNotAtItsChin) {
+  const league::Pose robot{100.0, 100.0, 90.0};  // facing +y: +x is its right
+  EXPECT_TRUE(league::is_ball_at_chin(robot, {100.0, 119.2}, league::kBallRadiusCm));
+  EXPECT_TRUE(league::is_ball_at_chin(robot, {105.0, 121.0}, league::kBallRadiusCm));
+  EXPECT_FALSE(league::is_ball_at_chin(robot, {108.0, 119.0}, league::kBallRadiusCm)) << "at the paw";
+  EXPECT_FALSE(league::is_ball_at_chin(robot, {100.0, 124.0}, league::kBallRadiusCm)) << "bounced off the chest";
+  EXPECT_FALSE(league::is_ball_at_chin(robot, {100.0, 80.0}, league::kBallRadiusCm)) << "behind";
+  EXPECT_FALSE(league::is_ball_at_chin(robot, {100.0, 119.2}, 15.0)) << "in the air";
+  EXPECT_FALSE(league::is_ball_at_chin(robot, {100.0, 119.2}, std::nan(""))) << "no height";
+}
+
+TEST_F(RulesTest, AChinCountOnlyRunsInPlaying) {
+  step(0);
+  world_.robots[slot(0, 2)].pose = {200.0, 300.0, 90.0};
+  world_.ball_cm = {200.0, 319.0};
+  world_.ball_z_cm = league::kBallRadiusCm;
+  run_for(5000);  // INITIAL, then READY
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty());
+}
+
 TEST_F(RulesTest, AlreadyPenalisedRobotIsNotPenalisedAgain) {
   start_playing();
   world_.holder_slot = slot(1, 4);

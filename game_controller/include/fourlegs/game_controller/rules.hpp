@@ -26,7 +26,11 @@
 // - Illegal defender: a field player (2-4, not the goalie) whose body centre, in its team
 //   frame, is inside its own goal box, borders included (league::is_in_own_goal_box).
 // - Leaving the field: the body centre beyond a field line by more than kLeavingMarginCm.
-// - Ball holding: holding_ms > ball_holding_limit_ms (exactly the limit is legal).
+// - Ball holding: holding_ms > ball_holding_limit_ms (exactly the limit is legal), or the ball
+//   kept under the robot's chin (league::is_ball_at_chin) that long without a break while the
+//   robot hardly moves (its smoothed speed under kKeepingMaxSpeedCmS: a robot standing or
+//   turning over the ball keeps it; one walking it forward pushes it), whether the simulator
+//   counts it grabbed or not (issue 14).
 // - Only active, unpenalised robots with finite poses are judged; one penalty per robot at a
 //   time, checked in the order ball holding, illegal defender, leaving.
 // - A penalised robot returns at (W/2 + 60, L/2 - 30) in its team frame facing the target goal
@@ -56,6 +60,10 @@ inline constexpr uint8_t kNoDropInTeam = 255;
 inline constexpr double kLeavingMarginCm = league::kLeavingMarginCm;
 // Where a penalised robot comes back, in its team frame (the league's table).
 inline constexpr league::Pose kReturnPoseTeamFrame = league::kPenaltyReturnPoseTeamFrame;
+
+inline constexpr double kKeepingMaxSpeedCmS = 10.0;
+inline constexpr double kSpeedSmoothingS = 0.5;      // time constant of the smoothed robot speed
+inline constexpr double kPlacementSpeedCmS = 200.0;  // a pose moving faster was placed, not walked
 
 struct RulesConfig {
   int half_duration_s = league::kHalfDurationS;
@@ -194,6 +202,7 @@ class Referee {
   void release(int slot, const std::string& reason);
   void judge_ball(const WorldView& view, bool ball_valid);
   void judge_robots(const WorldView& view);
+  void watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms);
   uint64_t half_ms() const;
   void refresh_secs();
 
@@ -211,6 +220,12 @@ class Referee {
   bool goal_latched_ = false;
   bool out_latched_ = false;
   uint64_t ignored_inputs_ = 0;
+  // PLAYING time each robot has kept the ball under its chin while hardly moving, without a
+  // break (league::is_ball_at_chin, kKeepingMaxSpeedCmS); each robot's speed over the ground,
+  // smoothed, from its last pose. Not journaled: a restart forgets at most one 3 s count.
+  std::array<uint64_t, kRobotSlots> at_chin_ms_{};
+  std::array<std::optional<league::Pose>, kRobotSlots> last_pose_{};
+  std::array<double, kRobotSlots> speed_cm_s_{};
 };
 
 const char* decision_kind_name(Decision::Kind kind);       // "state_change", "goal", ...

@@ -56,6 +56,22 @@ inline constexpr bool is_leaving_field(Point centre) {
          centre.y_cm < -kLeavingMarginCm || centre.y_cm > kFieldLengthCm + kLeavingMarginCm;
 }
 
+// Ball holding as the referee sees it (issue 14): the ball kept under the chin, trapped
+// against the chest between the front legs: its centre ahead of the body centre by
+// kChinZoneMinAheadCm..kChinZoneMaxAheadCm (the chest front is 15 cm ahead; a ball touching it
+// is at 19.2 cm, as a grabbed ball is) and within kChinZoneHalfWidthCm of the centre line (the
+// paws are about 7 cm out), on the ground. Kept there without a break longer than
+// kBallHoldingLimitMs is BALL_HOLDING, whether the robot grabbed it or stands over it: the
+// referee sees the robot and the ball, not the grab. A ball pushed along bounces off the chest
+// out of the zone and starts the count again; a wider zone (26 cm ahead, 9 cm to the side)
+// called every pushing chase in full matches.
+inline constexpr double kChinZoneMinAheadCm = 10.0;
+inline constexpr double kChinZoneMaxAheadCm = 22.0;
+inline constexpr double kChinZoneHalfWidthCm = 6.0;
+inline constexpr double kChinZoneMaxBallHeightCm = 10.0;  // ball centre; a ball in the air is not kept
+// `robot` and `ball` in one frame (world or team), the ball's centre height `ball_z_cm`.
+bool is_ball_at_chin(const Pose& robot, Point ball, double ball_z_cm);
+
 // Where the referee puts a penalised robot back, in its team frame: own half, beside the
 // halfway line, facing the target goal. The controller places it there; the robot's
 // localisation re-seeds there when its penalty ends.
