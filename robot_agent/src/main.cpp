@@ -189,6 +189,8 @@ class RobotAgent {
             {"activity", stack_.player().activity()},
             {"activity_unchanged_s", frames_to_s(stack_.player().activity_unchanged_frames())},
             {"still_s", frames_to_s(stack_.player().still_frames())},
+            {"escapes", stack_.player().escapes()},
+            {"no_progress_reselections", stack_.player().no_progress_reselections()},
             {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}},
             {"guarded_walks", stack_.player().guarded_walks()}};
   }

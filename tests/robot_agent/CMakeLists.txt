@@ -18,6 +18,12 @@ add_executable(skill_scenarios_test skill_scenarios_test.cpp)
 target_link_libraries(skill_scenarios_test PRIVATE fourlegs_sim_team GTest::gtest_main)
 target_compile_options(skill_scenarios_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(skill_scenarios_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
+# Issue 14: the frozen games' situation (the ball at a touch line, an attacker and an opponent
+# on it), measured with the controller's stall watch.
+add_executable(stall_scenarios_test stall_scenarios_test.cpp)
+target_link_libraries(stall_scenarios_test PRIVATE fourlegs_sim_team fourlegs_game_controller GTest::gtest_main)
+target_compile_options(stall_scenarios_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(stall_scenarios_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
 
 # Vision and world model against ground truth over simulated play (issue 5): the harness is
 # shared by this test, which asserts the targets on a short game, and perception_accuracy_bench.

@@ -775,4 +775,25 @@ TEST(AttackerAction, NamesAreTheThesiss) {
   EXPECT_FALSE(requires_grab(Type::AvoidOwnGoal));
 }
 
+// Issue 14 with 6.2.4: an action without progress gives way to another.
+TEST(NoProgressAlternative, AGrabGivesWayToADribbleAndTheRestToAGrabDribble) {
+  AttackerAction grab;
+  grab.type = AttackerActionType::GrabDribbleToTargetGoal;
+  grab.dad_deg = 75.0;
+  const AttackerAction dribble = no_progress_alternative(grab);
+  EXPECT_EQ(dribble.type, AttackerActionType::Dribble);
+  EXPECT_DOUBLE_EQ(dribble.dad_deg, 75.0);
+  EXPECT_DOUBLE_EQ(dribble.activate_distance_cm, auto_activate_distance_cm(AttackerActionType::Dribble));
+  for (const auto type : {AttackerActionType::Dribble, AttackerActionType::UpennLeft, AttackerActionType::UpennRight,
+                          AttackerActionType::AvoidOwnGoal}) {
+    AttackerAction stuck;
+    stuck.type = type;
+    stuck.dad_deg = 300.0;
+    const AttackerAction other = no_progress_alternative(stuck);
+    EXPECT_EQ(other.type, AttackerActionType::GrabDribbleToDad);
+    EXPECT_DOUBLE_EQ(other.dad_deg, 300.0);
+    EXPECT_NE(other.selected_by.find("no progress"), std::string_view::npos);
+  }
+}
+
 }  // namespace

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace {
 
@@ -255,6 +256,88 @@ TEST(PlayerWirelessDown, TeammatesSilentButTheControllerHeardIsNotWirelessDown) 
   }
   EXPECT_FALSE(player.share(model).wireless_down);
   EXPECT_EQ(player.role(), Role::Attacker) << "the only field player it knows of attacks";
+}
+
+// ---- issue 14: the freeze guards -------------------------------------------------------------
+
+TEST(PlayerFreezeGuards, APinnedRobotWalksOutTowardTheOpenField) {
+  // Blue 3 with its back on the right touch line, something pressing both its paws, its
+  // position unchanged: after 2 s it walks out toward the open field.
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  const league::Pose pinned{360.0, 400.0, 180.0};  // facing into the field (-x)
+  bool escaped = false;
+  for (std::uint64_t frame = 1; frame <= 90 && !escaped; ++frame) {
+    WorldModel model = model_at(frame, 3, pinned, {300.0, 200.0});
+    model.body.paw_left = true;
+    model.body.paw_right = true;
+    const auto out = step(player, model);
+    if (player.activity().rfind("escape a pin", 0) == 0) {
+      escaped = true;
+      EXPECT_GE(frame, 60u) << "not before 2 s pinned";
+      // Toward the field centre, turned 45 degrees: into the field (forward, -x).
+      EXPECT_GT(out.walk.forward_cm_s() + std::abs(out.walk.turn_ccw_deg_s()), 0.0);
+    }
+  }
+  EXPECT_TRUE(escaped);
+  EXPECT_EQ(player.escapes(), 1u);
+}
+
+TEST(PlayerFreezeGuards, ARobotThatMovesOrFeelsNothingIsNotPinned) {
+  Player free_player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  Player walking(league::Team::Blue, 3, BehaviourKind::Thesis);
+  for (std::uint64_t frame = 1; frame <= 120; ++frame) {
+    step(free_player, model_at(frame, 3, {200.0, 300.0, 90.0}, {200.0, 360.0}));
+    WorldModel moving = model_at(frame, 3, {100.0 + frame, 300.0, 0.0}, {300.0, 300.0});
+    moving.body.paw_left = true;
+    moving.body.paw_right = true;
+    step(walking, moving);
+  }
+  EXPECT_EQ(free_player.escapes(), 0u);
+  EXPECT_EQ(walking.escapes(), 0u) << "pressed, but making its way";
+}
+
+TEST(PlayerFreezeGuards, AnAttackerWithoutProgressWithTheBallDoesSomethingElse) {
+  // The thesis's attacker 25 cm from a ball that never moves (it cannot grab it: no grab ever
+  // succeeds on a hand-made world model): after 3 s it gives up its action for another.
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  const league::Pose self{180.0, 275.0, 90.0};
+  std::string first_activity;
+  for (std::uint64_t frame = 1; frame <= 100; ++frame) {
+    step(player, model_at(frame, 3, self, kBall));
+    if (frame == 5) first_activity = player.activity();
+  }
+  EXPECT_EQ(player.no_progress_reselections(), 1u);
+  EXPECT_NE(player.activity().find("6.2.4 no progress"), std::string::npos) << player.activity();
+  EXPECT_NE(player.activity(), first_activity);
+}
+
+TEST(PlayerFreezeGuards, TheActivityAndTheStillnessAreTimed) {
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  for (std::uint64_t frame = 1; frame <= 31; ++frame) step(player, model_at(frame, 3, kFarFromBall, kBall, kSet));
+  EXPECT_EQ(player.activity_unchanged_frames(), 30u);
+  EXPECT_EQ(player.still_frames(), 30u);
+  step(player, model_at(32, 3, {kFarFromBall.x_cm + 30.0, kFarFromBall.y_cm, 90.0}, kBall, kSet));
+  EXPECT_EQ(player.still_frames(), 0u) << "moved 30 cm";
+  EXPECT_EQ(player.activity_unchanged_frames(), 31u);
+  step(player, model_at(33, 3, kFarFromBall, kBall, kPlaying));
+  EXPECT_EQ(player.activity_unchanged_frames(), 0u) << "a new activity";
+}
+
+TEST(PlayerFreezeGuards, TheFieldGuardTrustsANearBallInSightOverThePose) {
+  // Mislocalised 5 cm past the target goal line (the guard's limit), the ball seen 35 cm ahead:
+  // the ball is on the field, so the robot is too, and it walks to the ball.
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  const league::Pose believed{200.0, league::kFieldLengthCm + 5.0, 90.0};
+  const league::Point seen_ball{200.0, believed.y_cm + 35.0};
+  const auto out = step(player, model_at(1, 3, believed, seen_ball));
+  EXPECT_GT(out.walk.forward_cm_s(), 5.0);
+  EXPECT_EQ(player.guarded_walks(), 0u);
+  // Without the ball in sight the guard holds it at the line.
+  Player blind(league::Team::Blue, 3, BehaviourKind::Thesis);
+  WorldModel model = model_at(1, 3, believed, seen_ball);
+  model.ball.visible = false;
+  const auto held = step(blind, model);
+  EXPECT_LE(held.walk.forward_cm_s(), 0.5);
 }
 
 }  // namespace

@@ -58,6 +58,11 @@ constexpr double kAvoidOwnGoalSideCm = 25.0;
 // Dribble and the baseline's chase: turn gain per degree of ball heading, and the distance
 // and heading within which the baseline kicks.
 constexpr double kChaseTurnGain = 2.5;
+// The field guard trusts a ball seen this near to correct the pose it judges by (guard_pose).
+constexpr double kGuardTrustBallCm = 100.0;
+constexpr double kChaseTurnOnlyHeadingDeg = 60.0;  // beyond it the chase turns on the spot
+constexpr double kChaseSlowNearCm = 40.0;
+constexpr double kChaseFullSpeedHeadingDeg = 30.0;
 constexpr double kBaselineKickDistanceCm = 22.0;
 constexpr double kBaselineKickHeadingDeg = 15.0;
 // UPenn side swipes: the ball within the action's activate distance and this heading.
@@ -67,6 +72,17 @@ constexpr double kSwipeMaxAbsHeadingDeg = 20.0;
 constexpr double kGoalieLinedUpHeadingDeg = 25.0;
 constexpr double kGoalieLinedUpLateralCm = 8.0;
 constexpr double kGoalieLinedUpMaxAheadCm = 45.0;
+// Issue 14, a pinned robot (thesis robots; not the goalie, not with the ball): pressed against
+// something (a paw, or the rear legs pushing) on average this much of the time, and its believed
+// position within kStillRadiusCm of one spot for kPinnedStillFrames, it walks for kEscapeFrames
+// toward a point kEscapeDistanceCm away on the way to the field centre, turned kEscapeTurnDeg
+// away from the pressed paw (else alternately left and right).
+constexpr double kContactAverageWeight = 1.0 / 15.0;  // about half a second of memory
+constexpr double kPinnedContactLevel = 0.5;
+constexpr std::uint64_t kPinnedStillFrames = 60;  // 2 s
+constexpr int kEscapeFrames = 45;                 // 1.5 s
+constexpr double kEscapeDistanceCm = 40.0;
+constexpr double kEscapeTurnDeg = 45.0;
 // A backing-off robot walks back at this speed, and a turning one turns at this rate.
 constexpr double kBackOffSpeedCmS = 15.0;
 constexpr double kBackOffTurnDegS = 90.0;
@@ -96,6 +112,24 @@ std::vector<Point> obstacles_local(const WorldModel& model) {
 }
 
 Point self_point(const WorldModel& model) { return {model.self.pose.x_cm, model.self.pose.y_cm}; }
+
+// The pose the field guard judges by (issue 14): the believed pose, moved by what a near ball in
+// sight says of its error. The ball in play is on the field, at most a radius past a line; seen
+// near, it is placed by the pose, so a ball believed further out than that shows the pose that
+// far out too. A robot mislocalised 35 cm past the goal line was guarded from walking to the ball
+// it saw in front of it for 175 s.
+league::Pose guard_pose(const WorldModel& model) {
+  league::Pose pose = model.self.pose;
+  if (!model.ball.visible || !(model.ball.distance_cm <= kGuardTrustBallCm)) return pose;
+  const Point ball = model.ball.global;
+  const double r = league::kBallRadiusCm;
+  const Point on_field{std::clamp(ball.x_cm, -r, league::kFieldWidthCm + r),
+                       std::clamp(ball.y_cm, -r, league::kFieldLengthCm + r)};
+  if (!std::isfinite(on_field.x_cm) || !std::isfinite(on_field.y_cm)) return pose;
+  pose.x_cm += on_field.x_cm - ball.x_cm;
+  pose.y_cm += on_field.y_cm - ball.y_cm;
+  return pose;
+}
 
 // The ball the behaviours position by: the world-model ball once the filter has one, else the
 // wireless ball, else the field centre.
@@ -154,6 +188,18 @@ struct Player::State {
   bool last_grabbed = false;
   std::string last_activity;
   std::uint64_t activity_since_frame = 0;
+  // Issue 14, the freeze guards: a pinned robot escapes; an attacker without progress with the
+  // ball does something else (6.2.4).
+  double contact_level = 0.0;
+  int escape_frames_left = 0;
+  Point escape_target;
+  bool escape_left_next = true;
+  std::uint64_t escapes = 0;
+  std::optional<Point> progress_ball_spot;
+  std::uint64_t progress_since_frame = 0;
+  std::optional<skill::AttackerAction> fallback_action;
+  std::uint64_t fallback_until_frame = 0;
+  std::uint64_t no_progress_reselections = 0;
   std::optional<Point> still_spot;
   std::uint64_t still_since_frame = 0;
   std::uint64_t last_step_frame = 0;
@@ -184,6 +230,8 @@ struct Player::State {
   void compute_time_to_reach_ball(const WorldModel& model);
 
   void stand_looking(const WorldModel& model, actuation::Actuator& actuator, bool track_ball);
+  bool escape_pin(const WorldModel& model, actuation::Actuator& actuator);
+  void watch_progress(const WorldModel& model, Point ball);
   void ready(const WorldModel& model, actuation::Actuator& actuator);
   void play(const WorldModel& model, actuation::Actuator& actuator);
 
@@ -213,6 +261,7 @@ void Player::State::observe(const WorldModel& model) {
   ball_seen_in_row = model.ball.visible ? ball_seen_in_row + 1 : 0;
   const bool pushing = model.body.rear_leg_effort >= kStuckRearLegEffort || model.body.paw_left || model.body.paw_right;
   stuck_frames = pushing ? stuck_frames + 1 : 0;
+  contact_level += ((pushing ? 1.0 : 0.0) - contact_level) * kContactAverageWeight;
   // Missing: a teammate unheard although on the field. One the referee has penalised sends
   // nothing while off the field (reference-facts), and gc/state says so: it is not missing.
   for (int mate = 1; mate <= 4; ++mate) {
@@ -286,6 +335,45 @@ void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator
   actuator.walk(walk_to_target(model.self.pose, {{kickoff.x_cm, kickoff.y_cm}, kickoff.heading_deg}));
 }
 
+bool Player::State::escape_pin(const WorldModel& model, actuation::Actuator& actuator) {
+  if (escape_frames_left == 0) {
+    const bool still = model.frame >= still_since_frame && model.frame - still_since_frame >= kPinnedStillFrames;
+    if (grabber.is_grabbed() || contact_level < kPinnedContactLevel || !still) return false;
+    // Out toward the open field: the way to the field centre, turned 45 degrees away from the
+    // pressed side (else alternately left and right), kEscapeDistanceCm from here.
+    const Point self = self_point(model);
+    const double to_centre_deg =
+        league::getHeadingBetween(self.x_cm, self.y_cm, league::kFieldCentre.x_cm, league::kFieldCentre.y_cm);
+    bool turn_left = escape_left_next;
+    if (model.body.paw_left != model.body.paw_right) turn_left = model.body.paw_right;
+    escape_left_next = !escape_left_next;
+    const double way_rad = league::deg_to_rad(to_centre_deg + (turn_left ? kEscapeTurnDeg : -kEscapeTurnDeg));
+    escape_target =
+        Point{self.x_cm + kEscapeDistanceCm * std::cos(way_rad), self.y_cm + kEscapeDistanceCm * std::sin(way_rad)};
+    escape_frames_left = kEscapeFrames;
+    ++escapes;
+    // The stillness counts again from here: a robot still pinned after this try tries again.
+    still_spot = self;
+    still_since_frame = model.frame;
+    action.reset();
+  }
+  --escape_frames_left;
+  activity = "escape a pin: walk toward the open field";
+  track_head(model, actuator, role == Role::Attacker);
+  actuator.walk(walk_to_target(model.self.pose, {escape_target, std::nullopt}));
+  return true;
+}
+
+void Player::State::watch_progress(const WorldModel& model, Point ball) {
+  const bool near = model.ball.distance_cm <= skill::kNoProgressBallDistanceCm;
+  if (!progress_ball_spot || !near || grabber.is_grabbed() ||
+      league::distance_cm(*progress_ball_spot, ball) > skill::kNoProgressRadiusCm ||
+      model.frame < progress_since_frame) {
+    progress_ball_spot = ball;
+    progress_since_frame = model.frame;
+  }
+}
+
 bool Player::State::non_attacker_back_off(const WorldModel& model, actuation::Actuator& actuator) {
   // The three back-off mechanisms of 6.3.2, in the thesis's order.
   paw_back_off = role::update_paw_back_off(paw_back_off, model.body.paw_left, model.body.paw_right);
@@ -334,7 +422,15 @@ void Player::State::chase_walk(const WorldModel& model, actuation::Actuator& act
   }
   const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);
   const double turn = std::clamp(kChaseTurnGain * heading, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s);
-  const double forward = std::abs(heading) > 60.0 ? 0.0 : limits.forward_cm_s;
+  // Issue 14: near the ball the walk slows with the heading error, so the turn brings the ball
+  // ahead instead of circling it (at full speed the turning circle is wider than the ball is
+  // near: a chaser orbited a ball for seconds).
+  double forward = std::abs(heading) > kChaseTurnOnlyHeadingDeg ? 0.0 : limits.forward_cm_s;
+  if (distance < kChaseSlowNearCm) {
+    forward *= std::clamp(
+        (kChaseTurnOnlyHeadingDeg - std::abs(heading)) / (kChaseTurnOnlyHeadingDeg - kChaseFullSpeedHeadingDeg), 0.0,
+        1.0);
+  }
   double diversion_deg = 0.0;
   if (behaviour == BehaviourKind::Thesis) {
     // Dodgy dog (6.2.5) while chasing: its criteria, then the obstacle check toward the ball.
@@ -440,6 +536,17 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
     return;
   }
   const Point ball = best_ball(model);
+  // Issue 14 with 6.2.4: an action that has made no progress with the ball for 3 s gives way
+  // to another for 3 s.
+  watch_progress(model, ball);
+  if (fallback_action && frame >= fallback_until_frame) fallback_action.reset();
+  if (!fallback_action && action && frame - progress_since_frame >= skill::kNoProgressFrames) {
+    fallback_action = skill::no_progress_alternative(*action);
+    fallback_until_frame = frame + skill::kNoProgressFallbackFrames;
+    progress_since_frame = frame;
+    ++no_progress_reselections;
+  }
+  if (fallback_action) action = fallback_action;
   // 6.2.4 action selection, every frame unless one of its exceptions holds.
   role::ActionReselectionInput reselect;
   reselect.action_finished = !action.has_value();
@@ -448,7 +555,7 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   reselect.grab_activate_distance_cm = action ? action->activate_distance_cm : skill::GRAB_DIST;
   reselect.has_grabbed_ball = grabber.is_grabbed();
   reselect.started_kicking = actuator.kick_busy();
-  if (role::should_reselect_action(reselect)) {
+  if (!fallback_action && role::should_reselect_action(reselect)) {
     skill::ContestedBallInputs contested;
     const Point self = self_point(model);
     const double ball_distance = std::max(1.0, league::distance_cm(self, ball));
@@ -610,6 +717,18 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
     const bool lost = formation::has_lost_ball(model.ball.lost_frames);
     if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
       if (auto target = formation::ball_finding_position(player, self_point(model), mates)) {
+        // At its position the robot looks for the ball (7.6: "to look for the ball quickly"):
+        // the finding routine of chapter 2 with its spin, not only the head scan (issue 14: a
+        // robot that stood at its position facing away from the ball froze a game).
+        if (arrived(model.self.pose, {*target, std::nullopt})) {
+          activity = "ball finding (7.6): look around";
+          skill::TrackOptions options;
+          options.attacker = true;
+          const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
+          if (!track.body_controlled) actuator.walk(actuation::WalkCommand::stand());
+          return;
+        }
+        activity = "ball finding (7.6): go to position";
         position_at(model, actuator, *target);
         return;
       }
@@ -662,11 +781,13 @@ void Player::State::step(const WorldModel& model, actuation::Actuator& actuator)
     case kStateSet: stand_looking(model, actuator, true); return;
     case kStatePlaying:
       decide_role(model);
-      play(model, actuator);
+      if (behaviour != BehaviourKind::Thesis || role == Role::Goalie || !escape_pin(model, actuator)) {
+        play(model, actuator);
+      }
       if (behaviour == BehaviourKind::Thesis) {
         // Whatever the role chose, the walk stays on the field and out of the own goal box.
         const actuation::WalkCommand& chosen = actuator.walk_command();
-        const actuation::WalkCommand guarded = guard_walk(model.self.pose, chosen, player != role::kGoaliePlayer);
+        const actuation::WalkCommand guarded = guard_walk(guard_pose(model), chosen, player != role::kGoaliePlayer);
         if (!(guarded == chosen)) {
           ++guarded_walks;
           actuator.walk(guarded);
@@ -702,6 +823,9 @@ void Player::step(const WorldModel& model, actuation::Actuator& actuator) {
     s.still_since_frame = model.frame;
   }
 }
+
+std::uint64_t Player::escapes() const { return state_->escapes; }
+std::uint64_t Player::no_progress_reselections() const { return state_->no_progress_reselections; }
 
 std::uint64_t Player::activity_unchanged_frames() const {
   return state_->last_step_frame - state_->activity_since_frame;

@@ -96,6 +96,13 @@ AttackerAction select_action(const AttackerSituation& s) {
   return select_in_offensive_third(s);
 }
 
+AttackerAction no_progress_alternative(const AttackerAction& stuck) {
+  if (requires_grab(stuck.type)) {
+    return make(AttackerActionType::Dribble, stuck.dad_deg, "6.2.4 no progress: dribble instead of a grab");
+  }
+  return make(AttackerActionType::GrabDribbleToDad, stuck.dad_deg, "6.2.4 no progress: grab dribble instead");
+}
+
 // Algorithm 5.2 SelectInDefensiveThird
 AttackerAction select_in_defensive_third(const AttackerSituation& s) {
   const DefensiveThirdAngles a = defensive_third_angles(s);

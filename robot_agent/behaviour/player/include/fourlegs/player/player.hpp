@@ -80,6 +80,9 @@ class Player {
   // a circle of kStillRadiusCm: a frozen robot shows in its status file (issue 14).
   std::uint64_t activity_unchanged_frames() const;
   std::uint64_t still_frames() const;
+  // Issue 14, the freeze guards: escapes from a pin, and actions given up for no progress.
+  std::uint64_t escapes() const;
+  std::uint64_t no_progress_reselections() const;
   // Grab motions started (Algorithm 3.2's counter leaving 0) and grabs completed, for the
   // evaluation's grab success rate.
   std::uint64_t grab_attempts() const;

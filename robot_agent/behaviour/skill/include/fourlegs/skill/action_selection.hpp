@@ -215,6 +215,16 @@ std::optional<AttackerAction> select_in_offensive_third_corner_and_edge(const At
 AttackerAction select_in_offensive_third_other(const AttackerSituation& s);                           // Algorithm 5.9
 AttackerAction select_in_edge(const AttackerSituation& s);                                            // Algorithm 5.10
 
+// Issue 14, with thesis 6.2.4: an attacker whose action has made no progress with the ball for
+// kNoProgressFrames (the ball within kNoProgressRadiusCm of one spot, the attacker near it, no
+// grab) does something else for kNoProgressFallbackFrames: a grab dribble gives way to a dribble
+// (walking the ball on), a dribble or a swipe to a grab dribble toward the same DAD.
+inline constexpr int kNoProgressFrames = 90;          // 3 s
+inline constexpr int kNoProgressFallbackFrames = 90;  // 3 s
+inline constexpr double kNoProgressRadiusCm = 20.0;
+inline constexpr double kNoProgressBallDistanceCm = 60.0;  // farther away, the robot is still going there
+AttackerAction no_progress_alternative(const AttackerAction& stuck);
+
 // The query of 5.2.1 with the input checks. select() refuses a situation with a non-finite
 // number (nullopt: the caller keeps its last action); contested() evaluates only the criteria
 // whose inputs are valid. Both count what they refused and keep the last message.
