@@ -65,13 +65,6 @@ Outcome play(SimTeam& team, int frames, const std::function<bool()>& done) {
   return outcome;
 }
 
-void place_ball(SimTeam& team, league::Point world) {
-  world_sim::ControlRequest place;
-  place.kind = world_sim::ControlRequest::Kind::PlaceBall;
-  place.place = {world.x_cm, world.y_cm, 0.0};
-  team.sim().control(place);
-}
-
 bool holds_ball(const SimTeam& team, int slot) { return team.sim().physics().ball_holder() == slot; }
 
 TEST(SkillScenario, FindsABallPlacedBehindTheRobot) {
@@ -81,7 +74,7 @@ TEST(SkillScenario, FindsABallPlacedBehindTheRobot) {
     std::uniform_real_distribution<double> lateral(-60.0, 60.0);
     team.place_robot(kBlue2, {181.5, 250.0, 90.0});
     const league::Point ball{181.5 + lateral(rng), 150.0};
-    place_ball(team, ball);
+    team.place_ball(ball);
     // Found: the robot sees the ball where it is, and faces it.
     return play(team, 30 * 8, [&] {
       const auto& model = team.robot(kBlue2).stack->world_model();
@@ -101,7 +94,7 @@ TEST(SkillScenario, GrabsAStationaryBall) {
     std::uniform_real_distribution<double> lateral(-20.0, 20.0);
     std::uniform_real_distribution<double> ahead(50.0, 90.0);
     team.place_robot(kBlue2, {181.5, 200.0, 90.0});
-    place_ball(team, {181.5 + lateral(rng), 200.0 + ahead(rng)});
+    team.place_ball({181.5 + lateral(rng), 200.0 + ahead(rng)});
     return play(team, 30 * 10, [&] { return holds_ball(team, kBlue2); });
   });
   EXPECT_GE(tally.successes, 14);
@@ -114,7 +107,7 @@ TEST(SkillScenario, GrabsASlowlyRollingBall) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> across(-25.0, 25.0);
     team.place_robot(kBlue2, {181.5, 200.0, 90.0});
-    place_ball(team, {150.0, 300.0});
+    team.place_ball({150.0, 300.0});
     team.sim().roll_ball({across(rng) + 15.0, -20.0});
     return play(team, 30 * 10, [&] { return holds_ball(team, kBlue2); });
   });
@@ -128,7 +121,7 @@ TEST(SkillScenario, DribblesAndShootsIntoAnEmptyGoal) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> lateral(-60.0, 60.0);
     team.place_robot(kBlue2, {181.5 + lateral(rng), 300.0, 90.0});
-    place_ball(team, {181.5 + lateral(rng), 360.0});
+    team.place_ball({181.5 + lateral(rng), 360.0});
     return play(team, 30 * 30, [&] { return league::ball_in_goal(team.ball_world()) == league::FieldEnd::Target; });
   });
   EXPECT_GE(tally.successes, 10);
@@ -145,7 +138,7 @@ TEST(SkillScenario, DodgesAStationaryRobotInTheWay) {
     const double x = 181.5 + lateral(rng);
     constexpr double kBallY = 400.0;
     team.place_robot(kBlue2, {x, kBallY - 25.0, 90.0});
-    place_ball(team, {x, kBallY});
+    team.place_ball({x, kBallY});
     team.place_robot(kRed2, {181.5, kBallY + 50.0 + 15.0, 270.0});
     // Past the obstacle with the ball, having grabbed it, without shoving the obstacle aside:
     // the ball beyond the red robot's front and the red robot within 15 cm of its spot.
@@ -169,7 +162,7 @@ TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
     std::uniform_real_distribution<double> along(220.0, 380.0);
     const double y = along(rng);
     team.place_robot(kBlue2, {60.0, y - 60.0, 100.0});
-    place_ball(team, {25.0, y});
+    team.place_ball({25.0, y});
     // Success: the robot reaches the ball and the ball never leaves the field for 12 s.
     bool touched = false;
     Outcome outcome = play(team, 30 * 12, [&] {
@@ -219,7 +212,7 @@ Tally run_goalie_clear(const char* name, const std::function<league::Point(std::
   const Tally tally = run_scenario(name, [&](std::uint32_t seed) {
     SimTeam team(seed, {kBlue1});
     team.place_robot(kBlue1, {181.5, 35.0, 90.0});
-    place_ball(team, ball_at(seed));
+    team.place_ball(ball_at(seed));
     ClearWatch watch;
     const Outcome outcome = play_clear(team, watch, 30 * 10);
     if (watch.left_field) ++left_field;
@@ -269,6 +262,28 @@ TEST(GoalieScenario, ClearsABallByItsGoalLine) {
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
 }
 
+TEST(GoalieScenario, ClearsABallJustBehindItsGoalLine) {
+  // Issue 14: the ball up to 4 cm past the goal line beside the goal (still in play), where the
+  // field players' guard keeps them away: the goalie must clear it.
+  int left_field = 0;
+  const Tally tally = run_goalie_clear(
+      "goalie clears a ball just behind its goal line",
+      [](std::uint32_t seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> off_post(5.0, 40.0);
+        std::uniform_real_distribution<double> past_line(0.0, 4.0);
+        const bool left = seed % 2 == 1;
+        const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
+                                   : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
+        const double x = left ? post_x - off_post(rng) : post_x + off_post(rng);
+        return league::Point{x, -past_line(rng)};
+      },
+      left_field);
+  EXPECT_GE(tally.successes, 12);
+  EXPECT_EQ(left_field, 0);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
 // Issue 7, the field guard (locomotion.hpp guard_walk): a field player chasing the ball where
 // the straight way runs through its own goal box, or after a ball rolling out over a touch
 // line, stays out of the box and on the field (the referee's rules, by the true pose).
@@ -280,7 +295,7 @@ TEST(FieldGuardScenario, AChaseAcrossTheOwnGoalBoxGoesRoundIt) {
     std::uniform_real_distribution<double> jitter(-10.0, 10.0);
     const bool from_left = seed % 2 == 1;
     team.place_robot(kBlue2, {from_left ? 80.0 : 283.0, 95.0 + jitter(rng), from_left ? 0.0 : 180.0});
-    place_ball(team, {from_left ? 275.0 + jitter(rng) : 88.0 + jitter(rng), 30.0 + jitter(rng)});
+    team.place_ball({from_left ? 275.0 + jitter(rng) : 88.0 + jitter(rng), 30.0 + jitter(rng)});
     bool in_box = false;
     Outcome outcome = play(team, 30 * 15, [&] {
       const league::Pose robot = team.pose_world(kBlue2);
@@ -307,7 +322,7 @@ TEST(FieldGuardScenario, AChaseAfterABallGoingOutStaysOnTheField) {
     const double y = along(rng);
     const bool left = seed % 2 == 1;
     team.place_robot(kBlue2, {left ? 110.0 : 253.0, y, left ? 180.0 : 0.0});
-    place_ball(team, {left ? 60.0 : 303.0, y});
+    team.place_ball({left ? 60.0 : 303.0, y});
     team.sim().roll_ball({left ? -speed(rng) : speed(rng), 0.0});
     bool out = false;
     Outcome outcome = play(team, 30 * 8, [&] {

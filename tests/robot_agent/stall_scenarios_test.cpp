@@ -11,6 +11,7 @@
 #include "../support/sim_team.hpp"
 
 #include <fourlegs/game_controller/stall_watch.hpp>
+#include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
@@ -19,8 +20,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -83,27 +86,38 @@ StallRun play_watching_stalls(SimTeam& team) {
   return run;
 }
 
-void place_ball(SimTeam& team, league::Point world) {
-  world_sim::ControlRequest place;
-  place.kind = world_sim::ControlRequest::Kind::PlaceBall;
-  place.place = {world.x_cm, world.y_cm, 0.0};
-  team.sim().control(place);
-}
-
 struct Tally {
   int stalled = 0;
   std::uint64_t longest_ms = 0;
   std::uint32_t max_holding_ms = 0;
 };
 
-// The situation of the video: blue 4 (the thesis, the only blue robot: the attacker) on the
-// ball near the touch line at world x = 363 in red's half, facing along the line or out of the
-// field, red 4 (the baseline's chase) about 40 cm away.
-Tally run_touch_line_duels(const char* name, bool right_touch_line) {
+// Plays a scenario with seeds 1..kRuns on a SimTeam of `slots`; `set_up` places the robots and
+// the ball. Prints each run and the tally.
+Tally run_seeds(const char* name, const std::vector<int>& slots,
+                const std::function<void(SimTeam&, std::mt19937&, std::uint32_t)>& set_up) {
   Tally tally;
   for (std::uint32_t seed = 1; seed <= kRuns; ++seed) {
-    SimTeam team(seed, {kBlue4, kRed4});
+    SimTeam team(seed, slots);
     std::mt19937 rng(seed);
+    set_up(team, rng, seed);
+    const StallRun run = play_watching_stalls(team);
+    std::printf("[stall] %s seed %u: longest still ball %.1f s%s, longest hold %u ms\n", name, seed,
+                static_cast<double>(run.longest_ms) / 1000.0, run.ball_out ? " (then out)" : "", run.max_holding_ms);
+    if (run.longest_ms >= game_controller::kStallReportMs) ++tally.stalled;
+    tally.longest_ms = std::max(tally.longest_ms, run.longest_ms);
+    tally.max_holding_ms = std::max(tally.max_holding_ms, run.max_holding_ms);
+  }
+  std::printf("[scenario] %-40s stalled in %d / %d, the longest %.1f s\n", name, tally.stalled, kRuns,
+              static_cast<double>(tally.longest_ms) / 1000.0);
+  return tally;
+}
+
+// The situation of the video: blue 4 (the thesis, the only blue robot: the attacker) on
+// the ball near a touch line in red's half, facing along the line or toward it, red 4 (the
+// baseline's defender, which stands at its position) about 40 cm away.
+Tally run_touch_line_duels(const char* name, bool right_touch_line) {
+  return run_seeds(name, {kBlue4, kRed4}, [&](SimTeam& team, std::mt19937& rng, std::uint32_t) {
     std::uniform_real_distribution<double> along(330.0, 470.0);
     std::uniform_real_distribution<double> off_line(4.0, 14.0);
     std::uniform_real_distribution<double> toward_line(0.0, 1.0);
@@ -115,33 +129,21 @@ Tally run_touch_line_duels(const char* name, bool right_touch_line) {
     // Blue on the ball from the inside, turned toward the touch line by up to 60 degrees.
     const double out_heading = right_touch_line ? 0.0 : 180.0;
     const double heading = 90.0 + (out_heading - 90.0) * toward_line(rng) * 2.0 / 3.0;
-    const double h = heading * 3.14159265358979 / 180.0;
+    const double h = league::deg_to_rad(heading);
     team.place_robot(kBlue4, {ball.x_cm - 22.0 * std::cos(h), ball.y_cm - 22.0 * std::sin(h), heading});
-    place_ball(team, ball);
+    team.place_ball(ball);
     // Red 4 40 cm away, upfield (toward the goal blue attacks), facing the ball.
     team.place_robot(kRed4, {ball.x_cm - side * (20.0 + jitter(rng)), ball.y_cm + 35.0 + jitter(rng), 250.0});
-    const StallRun run = play_watching_stalls(team);
-    std::printf("[stall] %s seed %u: longest still ball %.1f s%s, longest hold %u ms\n", name, seed,
-                static_cast<double>(run.longest_ms) / 1000.0, run.ball_out ? " (then out)" : "", run.max_holding_ms);
-    if (run.longest_ms >= game_controller::kStallReportMs) ++tally.stalled;
-    tally.longest_ms = std::max(tally.longest_ms, run.longest_ms);
-    tally.max_holding_ms = std::max(tally.max_holding_ms, run.max_holding_ms);
-  }
-  std::printf("[scenario] %-40s stalled in %d / %d, the longest %.1f s\n", name, tally.stalled, kRuns,
-              static_cast<double>(tally.longest_ms) / 1000.0);
-  return tally;
+  });
 }
 
 // The freeze of the default match (seed 1, second half, 438 s): blue 3 came to the ball on the
 // left touch line in red's half; red 3 (the baseline's chase) walked into it head on and pinned
 // it with its back on the line; the ball lay 30 cm away on the line, beside blue 3's shoulder.
+// Blue 2 is on the field too, far from the ball: the robot on the line need not be the attacker.
 Tally run_pinned_at_the_touch_line(const char* name, bool right_touch_line) {
-  Tally tally;
-  for (std::uint32_t seed = 1; seed <= kRuns; ++seed) {
-    // Blue 2 is on the field too, far from the ball: blue 4 need not be the attacker.
-    SimTeam team(seed, {kBlue2, kBlue4, kRed3});
+  return run_seeds(name, {kBlue2, kBlue4, kRed3}, [&](SimTeam& team, std::mt19937& rng, std::uint32_t seed) {
     team.place_robot(kBlue2, {181.5, 200.0, 90.0});
-    std::mt19937 rng(seed);
     std::uniform_real_distribution<double> along(330.0, 470.0);
     std::uniform_real_distribution<double> jitter(-5.0, 5.0);
     const double y = along(rng);
@@ -151,17 +153,8 @@ Tally run_pinned_at_the_touch_line(const char* name, bool right_touch_line) {
     // Blue with its back on the line, facing into the field; red nose to nose with it.
     team.place_robot(kBlue4, {line_x - side * 3.0, y, into_field + jitter(rng)});
     team.place_robot(kRed3, {line_x - side * 33.0, y + jitter(rng), into_field + 180.0 + jitter(rng)});
-    place_ball(team, {line_x - side * 1.0, y + (seed % 2 == 0 ? 32.0 : -32.0) + jitter(rng)});
-    const StallRun run = play_watching_stalls(team);
-    std::printf("[stall] %s seed %u: longest still ball %.1f s%s, longest hold %u ms\n", name, seed,
-                static_cast<double>(run.longest_ms) / 1000.0, run.ball_out ? " (then out)" : "", run.max_holding_ms);
-    if (run.longest_ms >= game_controller::kStallReportMs) ++tally.stalled;
-    tally.longest_ms = std::max(tally.longest_ms, run.longest_ms);
-    tally.max_holding_ms = std::max(tally.max_holding_ms, run.max_holding_ms);
-  }
-  std::printf("[scenario] %-40s stalled in %d / %d, the longest %.1f s\n", name, tally.stalled, kRuns,
-              static_cast<double>(tally.longest_ms) / 1000.0);
-  return tally;
+    team.place_ball({line_x - side * 1.0, y + (seed % 2 == 0 ? 32.0 : -32.0) + jitter(rng)});
+  });
 }
 
 TEST(StallScenario, AnAttackerPinnedAtTheLeftTouchLineByAnOpponent) {

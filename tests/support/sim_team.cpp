@@ -153,4 +153,11 @@ void SimTeam::place_robot(int slot, const league::Pose& world_pose) {
   placed.stack->reset_pose(league::world_to_team(world_pose, placed.team));
 }
 
+void SimTeam::place_ball(league::Point world) {
+  world_sim::ControlRequest request;
+  request.kind = world_sim::ControlRequest::Kind::PlaceBall;
+  request.place = {world.x_cm, world.y_cm, 0.0};
+  if (auto error = sim_.control(request)) throw std::invalid_argument(*error);
+}
+
 }  // namespace fourlegs::testing

@@ -56,6 +56,8 @@ class SimTeam {
   league::Pose pose_world(int slot) const;
   // Places a robot and tells its localisation (if it has a stack), as a referee's placement.
   void place_robot(int slot, const league::Pose& world_pose);
+  // Places the ball, at rest on the carpet (world frame).
+  void place_ball(league::Point world);
 
  private:
   world_sim::Simulation sim_;
