@@ -780,19 +780,26 @@ TEST(NoProgressAlternative, AGrabGivesWayToADribbleAndTheRestToAGrabDribble) {
   AttackerAction grab;
   grab.type = AttackerActionType::GrabDribbleToTargetGoal;
   grab.dad_deg = 75.0;
-  const AttackerAction dribble = no_progress_alternative(grab);
-  EXPECT_EQ(dribble.type, AttackerActionType::Dribble);
-  EXPECT_DOUBLE_EQ(dribble.dad_deg, 75.0);
-  EXPECT_DOUBLE_EQ(dribble.activate_distance_cm, auto_activate_distance_cm(AttackerActionType::Dribble));
+  const Point mid_field{181.5, 300.0};
+  const auto dribble = no_progress_alternative(grab, mid_field);
+  ASSERT_TRUE(dribble.has_value());
+  EXPECT_EQ(dribble->type, AttackerActionType::Dribble);
+  EXPECT_DOUBLE_EQ(dribble->dad_deg, 75.0);
+  EXPECT_DOUBLE_EQ(dribble->activate_distance_cm, auto_activate_distance_cm(AttackerActionType::Dribble));
+  EXPECT_FALSE(no_progress_alternative(grab, {20.0, 300.0}).has_value()) << "a dribble by a touch line walks it out";
+  EXPECT_FALSE(no_progress_alternative(grab, {350.0, 200.0}).has_value());
   for (const auto type : {AttackerActionType::Dribble, AttackerActionType::UpennLeft, AttackerActionType::UpennRight,
                           AttackerActionType::AvoidOwnGoal}) {
     AttackerAction stuck;
     stuck.type = type;
     stuck.dad_deg = 300.0;
-    const AttackerAction other = no_progress_alternative(stuck);
-    EXPECT_EQ(other.type, AttackerActionType::GrabDribbleToDad);
-    EXPECT_DOUBLE_EQ(other.dad_deg, 300.0);
-    EXPECT_NE(other.selected_by.find("no progress"), std::string_view::npos);
+    for (const Point ball : {mid_field, Point{20.0, 300.0}}) {
+      const auto other = no_progress_alternative(stuck, ball);
+      ASSERT_TRUE(other.has_value());
+      EXPECT_EQ(other->type, AttackerActionType::GrabDribbleToDad);
+      EXPECT_DOUBLE_EQ(other->dad_deg, 300.0);
+      EXPECT_NE(other->selected_by.find("no progress"), std::string_view::npos);
+    }
   }
 }
 

@@ -541,10 +541,10 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   watch_progress(model, ball);
   if (fallback_action && frame >= fallback_until_frame) fallback_action.reset();
   if (!fallback_action && action && frame - progress_since_frame >= skill::kNoProgressFrames) {
-    fallback_action = skill::no_progress_alternative(*action);
+    fallback_action = skill::no_progress_alternative(*action, ball);
     fallback_until_frame = frame + skill::kNoProgressFallbackFrames;
     progress_since_frame = frame;
-    ++no_progress_reselections;
+    if (fallback_action) ++no_progress_reselections;
   }
   if (fallback_action) action = fallback_action;
   // 6.2.4 action selection, every frame unless one of its exceptions holds.

@@ -96,8 +96,9 @@ AttackerAction select_action(const AttackerSituation& s) {
   return select_in_offensive_third(s);
 }
 
-AttackerAction no_progress_alternative(const AttackerAction& stuck) {
+std::optional<AttackerAction> no_progress_alternative(const AttackerAction& stuck, league::Point ball) {
   if (requires_grab(stuck.type)) {
+    if (ball_near_left_edge(ball) || ball_near_right_edge(ball)) return std::nullopt;
     return make(AttackerActionType::Dribble, stuck.dad_deg, "6.2.4 no progress: dribble instead of a grab");
   }
   return make(AttackerActionType::GrabDribbleToDad, stuck.dad_deg, "6.2.4 no progress: grab dribble instead");

@@ -218,12 +218,14 @@ AttackerAction select_in_edge(const AttackerSituation& s);                      
 // Issue 14, with thesis 6.2.4: an attacker whose action has made no progress with the ball for
 // kNoProgressFrames (the ball within kNoProgressRadiusCm of one spot, the attacker near it, no
 // grab) does something else for kNoProgressFallbackFrames: a grab dribble gives way to a dribble
-// (walking the ball on), a dribble or a swipe to a grab dribble toward the same DAD.
+// (walking the ball on), a dribble or a swipe to a grab dribble toward the same DAD. Near a
+// touch line (ball_near_left_edge / right) a grab keeps its place (nullopt): a dribble there
+// walks the ball out (keep the ball in near an edge: 13 of 20 runs without the dribble, 11 with).
 inline constexpr int kNoProgressFrames = 90;          // 3 s
 inline constexpr int kNoProgressFallbackFrames = 90;  // 3 s
 inline constexpr double kNoProgressRadiusCm = 20.0;
 inline constexpr double kNoProgressBallDistanceCm = 60.0;  // farther away, the robot is still going there
-AttackerAction no_progress_alternative(const AttackerAction& stuck);
+std::optional<AttackerAction> no_progress_alternative(const AttackerAction& stuck, league::Point ball);
 
 // The query of 5.2.1 with the input checks. select() refuses a situation with a non-finite
 // number (nullopt: the caller keeps its last action); contested() evaluates only the criteria
