@@ -222,6 +222,20 @@ Tally run_goalie_clear(const char* name, const std::function<league::Point(std::
   return tally;
 }
 
+// A ball beside the own goal: min..max cm outside a post (the left one for odd seeds), at y in
+// [min_y, max_y) (negative: past the goal line).
+league::Point beside_own_goal(std::uint32_t seed, double min_off_post_cm, double max_off_post_cm, double min_y_cm,
+                              double max_y_cm) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> off_post(min_off_post_cm, max_off_post_cm);
+  std::uniform_real_distribution<double> along(min_y_cm, max_y_cm);
+  const bool left = seed % 2 == 1;
+  const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
+                             : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
+  const double x = left ? post_x - off_post(rng) : post_x + off_post(rng);
+  return league::Point{x, along(rng)};
+}
+
 TEST(GoalieScenario, ClearsABallInItsBox) {
   int left_field = 0;
   const Tally tally = run_goalie_clear(
@@ -246,17 +260,7 @@ TEST(GoalieScenario, ClearsABallByItsGoalLine) {
   int left_field = 0;
   const Tally tally = run_goalie_clear(
       "goalie clears a ball by its goal line",
-      [](std::uint32_t seed) {
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<double> off_post(0.0, 30.0);
-        std::uniform_real_distribution<double> off_line(5.0, 20.0);
-        const bool left = seed % 2 == 1;
-        const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
-                                   : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
-        const double x = left ? post_x - 5.0 - off_post(rng) : post_x + 5.0 + off_post(rng);
-        return league::Point{x, off_line(rng)};
-      },
-      left_field);
+      [](std::uint32_t seed) { return beside_own_goal(seed, 5.0, 35.0, 5.0, 20.0); }, left_field);
   EXPECT_GE(tally.successes, 15);
   EXPECT_EQ(left_field, 0);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
@@ -268,17 +272,7 @@ TEST(GoalieScenario, ClearsABallJustBehindItsGoalLine) {
   int left_field = 0;
   const Tally tally = run_goalie_clear(
       "goalie clears a ball just behind its goal line",
-      [](std::uint32_t seed) {
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<double> off_post(5.0, 40.0);
-        std::uniform_real_distribution<double> past_line(0.0, 4.0);
-        const bool left = seed % 2 == 1;
-        const double post_x = left ? league::kFieldWidthCm / 2.0 - league::kGoalWidthCm / 2.0
-                                   : league::kFieldWidthCm / 2.0 + league::kGoalWidthCm / 2.0;
-        const double x = left ? post_x - off_post(rng) : post_x + off_post(rng);
-        return league::Point{x, -past_line(rng)};
-      },
-      left_field);
+      [](std::uint32_t seed) { return beside_own_goal(seed, 5.0, 40.0, -4.0, 0.0); }, left_field);
   EXPECT_GE(tally.successes, 12);
   EXPECT_EQ(left_field, 0);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
