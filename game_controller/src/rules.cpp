@@ -305,13 +305,40 @@ void Referee::watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms
       }
     }
     last_pose_[index] = robot.pose;
-    const bool on_field = status_.players[code(team_of_slot(slot))][player_of_slot(slot) - 1].penalty == Penalty::None;
-    if (status_.phase != Phase::Playing || !ball_valid || !on_field ||
+    if (status_.phase != Phase::Playing || !ball_valid || !on_field(slot) ||
         !league::is_ball_at_chin(robot.pose, view.ball_cm, view.ball_z_cm)) {
       kept = 0;
       continue;
     }
     if (speed_cm_s_[index] < kKeepingMaxSpeedCmS) kept += dt_ms;
+  }
+}
+
+bool Referee::on_field(int slot) const {
+  return status_.players[code(team_of_slot(slot))][player_of_slot(slot) - 1].penalty == Penalty::None;
+}
+
+void Referee::watch_goalie_pushing(const WorldView& view, uint64_t dt_ms) {
+  std::array<bool, kRobotSlots> touching{};
+  if (status_.phase == Phase::Playing) {
+    for (const Team goalie_team : {Team::Blue, Team::Red}) {
+      const int goalie = slot_of(code(goalie_team), league::kGoaliePlayer);
+      const RobotView& keeper = view.robots[static_cast<size_t>(goalie)];
+      if (!keeper.active || !finite(keeper.pose) || !on_field(goalie)) continue;
+      if (!league::is_in_own_goal_box(league::world_to_team(Point{keeper.pose.x_cm, keeper.pose.y_cm}, goalie_team))) {
+        continue;
+      }
+      for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
+        const int slot = slot_of(code(goalie_team == Team::Blue ? Team::Red : Team::Blue), player);
+        const RobotView& robot = view.robots[static_cast<size_t>(slot)];
+        if (player == league::kGoaliePlayer || !robot.active || !finite(robot.pose) || !on_field(slot)) continue;
+        touching[static_cast<size_t>(slot)] = league::robots_touch(robot.pose, keeper.pose);
+      }
+    }
+  }
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    uint64_t& pushing = pushing_goalie_ms_[static_cast<size_t>(slot)];
+    pushing = touching[static_cast<size_t>(slot)] ? pushing + dt_ms : 0;
   }
 }
 
@@ -322,7 +349,7 @@ void Referee::judge_robots(const WorldView& view) {
     if (!robot.active || !finite(robot.pose)) continue;
     const Team team = team_of_slot(slot);
     const int player = player_of_slot(slot);
-    if (status_.players[code(team)][player - 1].penalty != Penalty::None) continue;
+    if (!on_field(slot)) continue;
     const Point centre_world{robot.pose.x_cm, robot.pose.y_cm};
     // Thesis 4.1: holding the ball over 3 s costs half a minute off the field. The referee sees
     // a ball kept under or before the chin as held, grabbed or not (issue 14).
@@ -336,6 +363,15 @@ void Referee::judge_robots(const WorldView& view) {
                     printf_string("%s kept the ball before its chin %.1f s, at (%.1f, %.1f)", robot_label(slot).c_str(),
                                   static_cast<double>(at_chin_ms_[static_cast<size_t>(slot)]) / 1000.0,
                                   view.ball_cm.x_cm, view.ball_cm.y_cm));
+      continue;
+    }
+    if (pushing_goalie_ms_[static_cast<size_t>(slot)] > config_.goalie_pushing_limit_ms) {
+      const Team other = team == Team::Blue ? Team::Red : Team::Blue;
+      apply_penalty(slot, Penalty::GoaliePushing,
+                    printf_string("%s pushed %s's goalie in its goal box %.1f s, at (%.1f, %.1f)",
+                                  robot_label(slot).c_str(), team_label(code(other)).c_str(),
+                                  static_cast<double>(pushing_goalie_ms_[static_cast<size_t>(slot)]) / 1000.0,
+                                  centre_world.x_cm, centre_world.y_cm));
       continue;
     }
     if (player != league::kGoaliePlayer && league::is_in_own_goal_box(league::world_to_team(centre_world, team))) {
@@ -379,6 +415,7 @@ std::vector<Decision> Referee::update(const WorldView& view) {
   advance_clocks(dt_ms);
   judge_ball(checked, ball_valid);
   watch_chins(checked, ball_valid && std::isfinite(view.ball_z_cm), dt_ms);
+  watch_goalie_pushing(checked, dt_ms);
   judge_robots(checked);
   // Checked after the ball, so a goal at the final whistle still counts.
   if (half_elapsed_ms_ >= half_ms() && status_.phase != Phase::Finished) end_half();
@@ -430,6 +467,7 @@ RefereeSnapshot Referee::snapshot() const {
 void Referee::restore(const RefereeSnapshot& snapshot) {
   status_ = snapshot.status;
   at_chin_ms_.fill(0);
+  pushing_goalie_ms_.fill(0);
   last_pose_.fill(std::nullopt);
   speed_cm_s_.fill(0.0);
   config_.first_kick_off_team = snapshot.first_kick_off_team;

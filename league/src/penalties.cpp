@@ -2,6 +2,8 @@
 
 #include "ascii.hpp"
 
+#include <fourlegs/league/angles.hpp>
+
 #include <cmath>
 
 namespace fourlegs::league {
@@ -45,6 +47,35 @@ bool is_ball_at_chin(const Pose& robot, Point ball, double ball_z_cm) {
   const Point local = global_to_local(robot, ball);  // +x right, +y ahead
   return local.y_cm >= kChinZoneMinAheadCm && local.y_cm <= kChinZoneMaxAheadCm &&
          std::abs(local.x_cm) <= kChinZoneHalfWidthCm;
+}
+
+namespace {
+
+// The footprint's half extent along `axis` (unit vector), for a robot heading `heading_rad`.
+double half_extent_along(double heading_rad, double axis_x, double axis_y) {
+  const double along = std::abs(std::cos(heading_rad) * axis_x + std::sin(heading_rad) * axis_y);
+  const double across = std::abs(-std::sin(heading_rad) * axis_x + std::cos(heading_rad) * axis_y);
+  return along * kRobotFootprintLengthCm / 2.0 + across * kRobotFootprintWidthCm / 2.0;
+}
+
+}  // namespace
+
+// Separating axes of two rectangles: they are apart (by more than the gap) when, along one of
+// the four edge directions, their projections are.
+bool robots_touch(const Pose& a, const Pose& b) {
+  const double ha = deg_to_rad(a.heading_deg);
+  const double hb = deg_to_rad(b.heading_deg);
+  const double dx = b.x_cm - a.x_cm;
+  const double dy = b.y_cm - a.y_cm;
+  for (const double heading : {ha, ha + kPi / 2.0, hb, hb + kPi / 2.0}) {
+    const double axis_x = std::cos(heading);
+    const double axis_y = std::sin(heading);
+    const double distance = std::abs(dx * axis_x + dy * axis_y);
+    if (distance > half_extent_along(ha, axis_x, axis_y) + half_extent_along(hb, axis_x, axis_y) + kRobotContactGapCm) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace fourlegs::league

@@ -604,6 +604,58 @@ TEST_F(RulesTest, ABallBesideOrBehindTheRobotOrInTheAirIsNotAtItsChin) {
   EXPECT_FALSE(league::is_ball_at_chin(robot, {100.0, 119.2}, std::nan(""))) << "no height";
 }
 
+// Issue 14: an attacker and a goalie locked together beside the goal froze a match for 20 s;
+// the 2005 rules call it goalie pushing.
+TEST_F(RulesTest, TouchingTheGoalieInItsGoalBoxOverThreeSecondsIsGoaliePushing) {
+  start_playing();
+  world_.robots[slot(0, 1)].pose = {181.5, 30.0, 90.0};   // blue's goalie in its goal box
+  world_.robots[slot(1, 2)].pose = {181.5, 62.0, 270.0};  // red 2 nose to nose, 2 cm apart
+  run_for(3000);
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty()) << "exactly 3 s is legal";
+  const auto decisions = of_kind(run_for(100), Decision::Penalty);
+  ASSERT_EQ(decisions.size(), 1u);
+  EXPECT_EQ(decisions[0].team, 1);
+  EXPECT_EQ(decisions[0].player, 2);
+  EXPECT_EQ(decisions[0].penalty, static_cast<uint16_t>(Penalty::GoaliePushing));
+  EXPECT_NE(decisions[0].reason.find("red 2 pushed blue's goalie in its goal box 3.0 s"), std::string::npos)
+      << decisions[0].reason;
+}
+
+TEST_F(RulesTest, GoaliePushingNeedsUnbrokenContactWithTheGoalieInItsBoxByAnOpponent) {
+  start_playing();
+  world_.robots[slot(0, 1)].pose = {181.5, 30.0, 90.0};
+  // Contact broken every 2.5 s for a moment: the count starts again.
+  for (int i = 0; i < 4; ++i) {
+    world_.robots[slot(1, 2)].pose = {181.5, 62.0, 270.0};
+    run_for(2500);
+    world_.robots[slot(1, 2)].pose = {181.5, 75.0, 270.0};  // 15 cm apart
+    run_for(200);
+  }
+  // A teammate touching its own goalie (from outside the box: inside it would be an illegal
+  // defender) is no pushing of the goalie.
+  world_.robots[slot(1, 2)].pose = {300.0, 300.0, 90.0};
+  world_.robots[slot(0, 1)].pose = {240.0, 30.0, 90.0};
+  world_.robots[slot(0, 3)].pose = {260.0, 30.0, 90.0};
+  run_for(4000);
+  // The goalie out of its box (y 90: the box is 65 deep) is a field player there.
+  world_.robots[slot(0, 3)].pose = {300.0, 200.0, 90.0};
+  world_.robots[slot(0, 1)].pose = {181.5, 90.0, 90.0};
+  world_.robots[slot(1, 2)].pose = {181.5, 122.0, 270.0};
+  run_for(4000);
+  EXPECT_TRUE(of_kind(all_, Decision::Penalty).empty());
+}
+
+TEST_F(RulesTest, RobotsTouchWhenTheirFootprintsComeWithinThreeCentimetres) {
+  const Pose a{100.0, 100.0, 90.0};  // 30 cm along y, 18 cm along x
+  EXPECT_TRUE(league::robots_touch(a, {100.0, 132.0, 270.0})) << "nose to nose, 2 cm";
+  EXPECT_FALSE(league::robots_touch(a, {100.0, 134.0, 270.0})) << "4 cm";
+  EXPECT_TRUE(league::robots_touch(a, {120.0, 100.0, 90.0})) << "side by side, 2 cm";
+  EXPECT_FALSE(league::robots_touch(a, {122.0, 100.0, 90.0})) << "side by side, 4 cm";
+  EXPECT_TRUE(league::robots_touch(a, {124.0, 100.0, 0.0})) << "its nose against the side";
+  EXPECT_FALSE(league::robots_touch(a, {130.0, 130.0, 45.0})) << "diagonal, clear";
+  EXPECT_TRUE(league::robots_touch(a, a));
+}
+
 TEST_F(RulesTest, AChinCountOnlyRunsInPlaying) {
   step(0);
   world_.robots[slot(0, 2)].pose = {200.0, 300.0, 90.0};

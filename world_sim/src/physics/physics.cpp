@@ -1,6 +1,7 @@
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/kickoff.hpp>
+#include <fourlegs/league/penalties.hpp>
 #include <fourlegs/world_sim/physics.hpp>
 
 #include <ode/ode.h>
@@ -12,6 +13,10 @@
 #include <string>
 
 namespace fourlegs::world_sim {
+
+// The referee judges contact by the league's footprint of a robot: the same box.
+static_assert(world_sim::kRobotLengthCm == league::kRobotFootprintLengthCm);
+static_assert(world_sim::kRobotWidthCm == league::kRobotFootprintWidthCm);
 
 namespace {
 

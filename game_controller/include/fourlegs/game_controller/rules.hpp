@@ -31,8 +31,12 @@
 //   robot hardly moves (its smoothed speed under kKeepingMaxSpeedCmS: a robot standing or
 //   turning over the ball keeps it; one walking it forward pushes it), whether the simulator
 //   counts it grabbed or not (issue 14).
+// - Goalie pushing: a field player touching (league::robots_touch) the other team's goalie
+//   while the goalie's centre is in its own goal box, without a break for longer than
+//   goalie_pushing_limit_ms (issue 14: an attacker and a goalie locked together beside the
+//   goal froze a match for 20 s). The field player is penalised.
 // - Only active, unpenalised robots with finite poses are judged; one penalty per robot at a
-//   time, checked in the order ball holding, illegal defender, leaving.
+//   time, checked in the order ball holding, goalie pushing, illegal defender, leaving.
 // - A penalised robot returns at (W/2 + 60, L/2 - 30) in its team frame facing the target goal
 //   (world: blue (241.5, 241), red (121.5, 301)), in its own half by the halfway line.
 // - Reason strings name the touch lines in the world (blue's) frame: left = x 0, right = x W;
@@ -74,6 +78,7 @@ struct RulesConfig {
   bool auto_advance = true;  // false: the shell drives INITIAL -> READY and SET -> PLAYING
   int penalty_duration_s = league::kPenaltyDurationS;
   uint32_t ball_holding_limit_ms = league::kBallHoldingLimitMs;
+  uint32_t goalie_pushing_limit_ms = league::kGoaliePushingLimitMs;
   league::Team first_kick_off_team = league::Team::Blue;
 };
 
@@ -203,6 +208,8 @@ class Referee {
   void judge_ball(const WorldView& view, bool ball_valid);
   void judge_robots(const WorldView& view);
   void watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms);
+  void watch_goalie_pushing(const WorldView& view, uint64_t dt_ms);
+  bool on_field(int slot) const;
   uint64_t half_ms() const;
   void refresh_secs();
 
@@ -224,6 +231,7 @@ class Referee {
   // break (league::is_ball_at_chin, kKeepingMaxSpeedCmS); each robot's speed over the ground,
   // smoothed, from its last pose. Not journaled: a restart forgets at most one 3 s count.
   std::array<uint64_t, kRobotSlots> at_chin_ms_{};
+  std::array<uint64_t, kRobotSlots> pushing_goalie_ms_{};  // per field player: touching the goalie in its box
   std::array<std::optional<league::Pose>, kRobotSlots> last_pose_{};
   std::array<double, kRobotSlots> speed_cm_s_{};
 };

@@ -72,6 +72,19 @@ inline constexpr double kChinZoneMaxBallHeightCm = 10.0;  // ball centre; a ball
 // `robot` and `ball` in one frame (world or team), the ball's centre height `ball_z_cm`.
 bool is_ball_at_chin(const Pose& robot, Point ball, double ball_z_cm);
 
+// A robot's footprint as the referee sees it: the ERS-7 body, 30 x 18 cm, centred on its pose
+// (the simulator's robot box). Two robots touch when their footprints come within
+// kRobotContactGapCm of each other (legs and head stick out of the box).
+inline constexpr double kRobotFootprintLengthCm = 30.0;
+inline constexpr double kRobotFootprintWidthCm = 18.0;
+inline constexpr double kRobotContactGapCm = 3.0;
+bool robots_touch(const Pose& a, const Pose& b);
+
+// Goalie pushing (2005 penalty 2): a field player of the attacking team touching the goalie
+// while the goalie's centre is in its own goal box, without a break for longer than this (the
+// 3 s of the other rules). Two robots locked together by the goal froze a game for 20 s.
+inline constexpr std::uint32_t kGoaliePushingLimitMs = 3000;
+
 // Where the referee puts a penalised robot back, in its team frame: own half, beside the
 // halfway line, facing the target goal. The controller places it there; the robot's
 // localisation re-seeds there when its penalty ends.
