@@ -316,6 +316,55 @@ TEST(NormalFindingRoutine, ScanSweepsThePan) {
   EXPECT_GE(max_pan, kScanPanLimitDeg - 1e-9);
 }
 
+// A caller that walks the body itself (to a position) gets a head-only search: where the
+// routine would spin, the head sweeps the whole pan range; it never commands the body.
+TEST(NormalFindingRoutine, HeadOnlySearchScansWhereTheRoutineWouldSpin) {
+  TrackOptions head_only;
+  head_only.head_only = true;
+  BallTracker tracker;
+  double min_pan = 0.0;
+  double max_pan = 0.0;
+  for (int lost = 170; lost < 230; ++lost) {
+    TrackResult result;
+    actuation::WalkCommand walk;
+    const ers7::HeadJoints head =
+        head_after(tracker, world_with_ball(lost, 3000 + static_cast<std::uint64_t>(lost)), &result, &walk, head_only);
+    EXPECT_FALSE(result.body_controlled) << lost;
+    EXPECT_EQ(walk, actuation::WalkCommand::stand()) << lost;
+    EXPECT_EQ(result.action, FindAction::Scan) << lost;
+    min_pan = std::min(min_pan, head.pan_deg);
+    max_pan = std::max(max_pan, head.pan_deg);
+  }
+  EXPECT_LE(min_pan, -kScanPanLimitDeg + 1e-9);
+  EXPECT_GE(max_pan, kScanPanLimitDeg - 1e-9);
+  // The same frames without the option spin the body, the head held into the turn.
+  BallTracker spinning;
+  TrackResult result;
+  head_after(spinning, world_with_ball(170, 4000), &result);
+  EXPECT_EQ(result.action, FindAction::Spin);
+  EXPECT_TRUE(result.body_controlled);
+}
+
+TEST(NormalFindingRoutine, HeadOnlySearchLooksAtTheWirelessBallWithoutTurning) {
+  WorldModel world = world_with_ball(66, 2000);
+  world.ball.wireless_valid = true;
+  world.ball.wireless_global = {300.0, 100.0};
+  TrackOptions head_only;
+  head_only.head_only = true;
+  head_only.attacker = false;
+  BallTracker tracker;
+  TrackResult result;
+  actuation::WalkCommand walk;
+  head_after(tracker, world, &result, &walk, head_only);
+  EXPECT_EQ(result.action, FindAction::WirelessBall);
+  EXPECT_FALSE(result.body_controlled);
+  EXPECT_EQ(walk, actuation::WalkCommand::stand());
+  ASSERT_TRUE(result.look_at_local.has_value());
+  // The wireless ball is to the right (negative heading): the head looks right (+x).
+  EXPECT_LT(league::relative_heading_deg(kSelf, world.ball.wireless_global), 0.0);
+  EXPECT_GT(result.look_at_local->x_cm, 0.0);
+}
+
 // 2.2.5: all three criteria, each one missing in turn.
 TEST(NoGreenBackOff, ThreeCriteria) {
   WorldModel world = world_with_ball(20, 500);

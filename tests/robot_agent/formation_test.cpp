@@ -531,6 +531,21 @@ TEST(BallFinding, EachRobotFindsItsOwnPositionAndTheGoalieStays) {
   EXPECT_EQ(ball_finding_position(1, {181.5, 10}, mates), std::nullopt);
 }
 
+TEST(BallFinding, FewerThanThreeFindersMoveOnThroughThePositions) {
+  // Alone with the goalie: position 1, then 2, 3 and 1 again as it looks around in vain.
+  const std::vector<TeammateReport> goalie_only{report(1, {181.5, 10, 90}, 0)};
+  EXPECT_EQ(ball_finders(2, goalie_only), 1);
+  EXPECT_EQ(ball_finding_position(2, {300, 100}, goalie_only, 0), kBallFindingPosition1);
+  EXPECT_EQ(ball_finding_position(2, {300, 100}, goalie_only, 1), kBallFindingPosition2);
+  EXPECT_EQ(ball_finding_position(2, {300, 100}, goalie_only, 2), kBallFindingPosition3);
+  EXPECT_EQ(ball_finding_position(2, {300, 100}, goalie_only, 3), kBallFindingPosition1);
+  // Three finders keep Figure 7.5's positions whatever the rotation.
+  const std::vector<TeammateReport> full{report(1, {181.5, 10, 90}, 0), report(3, {50, 300, 90}, 0),
+                                         report(4, {250, 400, 90}, 0)};
+  EXPECT_EQ(ball_finders(2, full), 3);
+  EXPECT_EQ(ball_finding_position(2, {300, 100}, full, 2), kBallFindingPosition1);
+}
+
 // 7.2.3: the supporter goes no further back than the line while the ball is in the defensive third.
 TEST(MinimumSupporterBackLine, HoldsTheSupporterAtTheLine) {
   role::SupporterPositionInput input;

@@ -570,6 +570,40 @@ TEST(Ball, WeightedVisualBallFavoursTheNewestAndMovesWithOdometry) {
   EXPECT_EQ(ball.lost_frames, 32);
 }
 
+TEST(Ball, AHeldBallIsAtTheChinNotLost) {
+  // Seen, then grabbed: under the chin the camera cannot see it, but the robot holds it. While
+  // held it counts as just seen at the chin; once released the lost frames count from there.
+  WorldModelBuilder builder(league::Team::Blue, 2);
+  builder.reset_pose(Pose{181.5, 100.0, 90.0});
+  std::uint64_t frame = 0;
+  builder.update(ball_at({0.0, 25.0}, ++frame), {}, {}, {});
+  perception::Percepts nothing;
+  nothing.image_valid = true;
+  builder.set_ball_held(true);
+  BodySensors walking;
+  walking.odometry_forward_cm = 1.0;
+  for (int i = 0; i < 90; ++i) {
+    nothing.frame = ++frame;
+    builder.update(nothing, walking, {}, {});
+  }
+  const BallEstimate& ball = builder.model().ball;
+  EXPECT_FALSE(ball.visible);
+  EXPECT_EQ(ball.lost_frames, 0);
+  EXPECT_NEAR(ball.last_visual_local.x_cm, 0.0, 1e-9);
+  EXPECT_NEAR(ball.last_visual_local.y_cm, kHeldBallAheadCm, 1e-9);
+  const Point chin = league::local_to_global(builder.model().self.pose, {0.0, kHeldBallAheadCm});
+  EXPECT_NEAR(ball.visual_global.x_cm, chin.x_cm, 1e-6);
+  EXPECT_NEAR(ball.visual_global.y_cm, chin.y_cm, 1e-6);
+  // Released, and not seen: lost from the release, the chin point moving with the body.
+  builder.set_ball_held(false);
+  for (int i = 0; i < 5; ++i) {
+    nothing.frame = ++frame;
+    builder.update(nothing, walking, {}, {});
+  }
+  EXPECT_EQ(ball.lost_frames, 5);
+  EXPECT_NEAR(ball.last_visual_local.y_cm, kHeldBallAheadCm - 5.0, 1e-6);
+}
+
 TeammateReport teammate(int player, std::uint64_t frame, Point ball, double variance) {
   TeammateReport report;
   report.player = player;

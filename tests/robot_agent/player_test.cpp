@@ -7,6 +7,7 @@
 #include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/player/locomotion.hpp>
 #include <fourlegs/player/player.hpp>
+#include <fourlegs/skill/action_selection.hpp>
 
 #include <gtest/gtest.h>
 
@@ -309,6 +310,64 @@ TEST(PlayerFreezeGuards, AnAttackerWithoutProgressWithTheBallDoesSomethingElse) 
   EXPECT_EQ(player.no_progress_reselections(), 1u);
   EXPECT_NE(player.activity().find("6.2.4 no progress"), std::string::npos) << player.activity();
   EXPECT_NE(player.activity(), first_activity);
+}
+
+TEST(PlayerFreezeGuards, TheNoProgressFallbackEndsAndTheSelectionChoosesAfresh) {
+  // The fallback lasts 2 s; then the attacker's own selection (6.2.4) has 3 s again before the
+  // next fallback (a dribble kept as the action near the ball never ended: it pushed the ball
+  // out of the field).
+  Player player(league::Team::Blue, 3, BehaviourKind::Thesis);
+  const league::Pose self{180.0, 275.0, 90.0};
+  std::uint64_t fallback_frame = 0;
+  std::uint64_t fresh_frame = 0;
+  for (std::uint64_t frame = 1; frame <= 400; ++frame) {
+    step(player, model_at(frame, 3, self, kBall));
+    const bool in_fallback = player.activity().find("6.2.4 no progress") != std::string::npos;
+    if (in_fallback && fallback_frame == 0) fallback_frame = frame;
+    if (!in_fallback && fallback_frame != 0 && fresh_frame == 0) fresh_frame = frame;
+  }
+  ASSERT_GT(fallback_frame, 0u);
+  ASSERT_GT(fresh_frame, 0u) << "the fallback never ended";
+  EXPECT_NEAR(static_cast<double>(fresh_frame - fallback_frame), skill::kNoProgressFallbackFrames, 2.0);
+  // Frames 1..400: a fallback after each 3 s of the own choice, each lasting 2 s: at about 91,
+  // 241 and 391.
+  EXPECT_EQ(player.no_progress_reselections(), 3u);
+}
+
+TEST(PlayerFreezeGuards, TheGrabApproachDodgesARobotBetweenItAndTheBall) {
+  // 6.2.5 dodgy dog on the far phase of the grab approach: a robot 50 cm ahead, in the way to
+  // the ball 100 cm ahead, turns the walk aside; without it the walk goes straight.
+  const league::Pose self{100.0, 340.0, 90.0};
+  const league::Point ball{100.0, 440.0};
+  Player clear(league::Team::Blue, 3, BehaviourKind::Thesis);
+  Player blocked(league::Team::Blue, 3, BehaviourKind::Thesis);
+  actuation::ActuatorOutput straight;
+  actuation::ActuatorOutput dodging;
+  // The visual ball where the world-model ball is (the grab approach reads the percept).
+  const auto seen = [&](std::uint64_t frame) {
+    WorldModel model = model_at(frame, 3, self, ball);
+    model.ball.last_visual.seen = true;
+    model.ball.last_visual.local = model.ball.local;
+    model.ball.last_visual.distance_cm = model.ball.distance_cm;
+    model.ball.last_visual.heading_deg = model.ball.heading_deg;
+    model.ball.last_visual_local = model.ball.local;
+    model.ball.weighted_valid = true;
+    model.ball.weighted_local = model.ball.local;
+    model.ball.weighted_distance_cm = model.ball.distance_cm;
+    model.ball.weighted_heading_deg = model.ball.heading_deg;
+    return model;
+  };
+  for (std::uint64_t frame = 1; frame <= 5; ++frame) {
+    straight = step(clear, seen(frame));
+    WorldModel model = seen(frame);
+    for (double x : {-6.0, -2.0, 2.0, 6.0}) model.visual_obstacles.push_back({{x, 50.0}, false, true});
+    dodging = step(blocked, model);
+  }
+  ASSERT_NE(blocked.activity().find("GRAB_DRIBBLE"), std::string::npos) << blocked.activity();
+  EXPECT_GT(straight.walk.forward_cm_s(), 20.0);
+  EXPECT_NEAR(straight.walk.turn_ccw_deg_s(), 0.0, 1.0);
+  EXPECT_GT(dodging.walk.forward_cm_s(), 20.0);
+  EXPECT_GT(std::abs(dodging.walk.turn_ccw_deg_s()), 5.0) << "turned aside";
 }
 
 TEST(PlayerFreezeGuards, TheActivityAndTheStillnessAreTimed) {

@@ -194,6 +194,13 @@ void WorldModelBuilder::update_ball(const perception::Percepts& percepts, const 
     ball_filter_.update(percepts.ball.local, self);
     visual_balls_.push_back({percepts.frame, percepts.ball.local});
     while (visual_balls_.size() > static_cast<std::size_t>(kWeightedVisualBalls)) visual_balls_.pop_front();
+  } else if (ball_held_) {
+    ball.visible = false;
+    ball.lost_frames = 0;
+    ball.ever_seen = true;
+    ball.last_visual_frame = percepts.frame;
+    ball.last_visual_local = {0.0, kHeldBallAheadCm};
+    ball.visual_global = league::local_to_global(self, ball.last_visual_local);
   } else {
     ball.visible = false;
     // A ball never seen counts as lost since the start, so the finding routine (2.2.4) moves on

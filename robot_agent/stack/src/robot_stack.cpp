@@ -14,6 +14,7 @@ RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind beha
 StackOutput RobotStack::step(const StackInput& input) {
   for (int player : input.teammates_lost) world_model_.forget_teammate(player, input.frame);
   percepts_ = vision_.process(input.image_yuyv, input.image_width, input.image_height, input.body.head, input.frame);
+  world_model_.set_ball_held(player_.holds_ball());
   const localisation::WorldModel& model = world_model_.update(percepts_, input.body, input.new_reports, input.game);
   player_.step(model, actuator_);
   StackOutput output;

@@ -1,6 +1,7 @@
 #include "fourlegs/formation/ball_finding.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include "fourlegs/role/role.hpp"
 
@@ -43,17 +44,37 @@ std::vector<BallFindingAssignment> assign_ball_finding_positions(std::span<const
   return result;
 }
 
+namespace {
+
+bool field_teammate(const TeammateReport& mate, int self_player) {
+  return mate.valid && !mate.penalised && mate.player != role::kGoaliePlayer && mate.player != self_player &&
+         mate.player >= kMinPlayer && mate.player <= kMaxPlayer;
+}
+
+constexpr std::array<league::Point, 3> kBallFindingPositions{kBallFindingPosition1, kBallFindingPosition2,
+                                                             kBallFindingPosition3};
+
+}  // namespace
+
+int ball_finders(int self_player, std::span<const TeammateReport> teammates) {
+  return 1 + static_cast<int>(std::count_if(teammates.begin(), teammates.end(), [&](const TeammateReport& mate) {
+           return field_teammate(mate, self_player);
+         }));
+}
+
 std::optional<league::Point> ball_finding_position(int self_player, league::Point self_position,
-                                                   std::span<const TeammateReport> teammates) {
+                                                   std::span<const TeammateReport> teammates, int rotation) {
   if (self_player == role::kGoaliePlayer) return std::nullopt;
   std::vector<BallFindingPlayer> players{{self_player, self_position}};
   for (const TeammateReport& mate : teammates) {
-    if (!mate.valid || mate.penalised || mate.player == role::kGoaliePlayer || mate.player == self_player) continue;
-    if (mate.player < kMinPlayer || mate.player > kMaxPlayer) continue;
-    players.push_back({mate.player, {mate.pose.x_cm, mate.pose.y_cm}});
+    if (field_teammate(mate, self_player)) players.push_back({mate.player, {mate.pose.x_cm, mate.pose.y_cm}});
   }
   for (const BallFindingAssignment& assignment : assign_ball_finding_positions(players)) {
-    if (assignment.player == self_player) return assignment.target;
+    if (assignment.player != self_player) continue;
+    if (players.size() >= kBallFindingPositions.size() || rotation <= 0) return assignment.target;
+    const auto index =
+        static_cast<std::size_t>(assignment.position_number - 1 + rotation) % kBallFindingPositions.size();
+    return kBallFindingPositions[index];
   }
   return std::nullopt;
 }

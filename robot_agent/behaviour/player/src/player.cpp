@@ -214,6 +214,8 @@ struct Player::State {
   std::optional<Point> active_localisation_beacon;
   int ball_seen_in_row = 0;
   int stuck_frames = 0;
+  int ball_finding_rotation = 0;  // 7.6 with fewer than three finders: positions tried in vain
+  int looking_around_frames = 0;  // at the current 7.6 position
   role::PawBackOff paw_back_off;
   role::NoGreenBackOff no_green_back_off;
   // The role decision's input (7.4), kept so its teammate list is refilled in place each frame;
@@ -240,6 +242,16 @@ struct Player::State {
   void perform_action(const WorldModel& model, actuation::Actuator& actuator);
   void chase(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);
   void chase_walk(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);
+  // Dodgy dog (6.2.5) while the attacker chases the ball: its five criteria for this walk, then
+  // the skill's obstacle check toward the ball. The diversion (deg, positive left) to add to
+  // the heading walked toward; 0 when it does not trigger or finds no clear way.
+  double attacker_dodgy_dog_deg(const WorldModel& model, double forward_cm_s, double left_cm_s,
+                                double ball_distance_cm) const;
+  // The far phase of the grab approach (3.3) is a chase after the ball too (6.2.5: "we usually
+  // specify the ball position for the destination point when the attacker is chasing after the
+  // ball"): its walk gets dodgy dog's diversion (issue 14: an attacker walked into an opponent
+  // between it and the ball for seconds).
+  void dodge_on_the_grab_approach(const WorldModel& model, actuation::Actuator& actuator);
   void position_at(const WorldModel& model, actuation::Actuator& actuator, Point target);
   void goalie(const WorldModel& model, actuation::Actuator& actuator);
   void goalie_clear(const WorldModel& model, actuation::Actuator& actuator);
@@ -314,6 +326,7 @@ void Player::State::decide_role(const WorldModel& model) {
 void Player::State::track_head(const WorldModel& model, actuation::Actuator& actuator, bool attacker_role) {
   skill::TrackOptions options;
   options.attacker = attacker_role;
+  options.head_only = true;  // every caller walks the body itself
   tracker.perform_track_and_find_ball(model, actuator, options);
 }
 
@@ -407,6 +420,33 @@ void Player::State::position_at(const WorldModel& model, actuation::Actuator& ac
   actuator.walk(walk_to_target(model.self.pose, {target, face_ball_deg}));
 }
 
+double Player::State::attacker_dodgy_dog_deg(const WorldModel& model, double forward_cm_s, double left_cm_s,
+                                             double ball_distance_cm) const {
+  if (behaviour != BehaviourKind::Thesis) return 0.0;
+  role::DodgyDogTriggerInput trigger;
+  trigger.has_grabbed_ball = grabber.is_grabbed();
+  trigger.started_grab_motion = grabber.grabbing_counter() > 0;
+  trigger.ball_distance_cm = ball_distance_cm;
+  trigger.grab_activate_distance_cm = action ? action->activate_distance_cm : skill::GRAB_DIST;
+  trigger.forward_cm_s = forward_cm_s;
+  trigger.left_cm_s = left_cm_s;
+  if (!role::should_attacker_dodgy_dog(trigger)) return 0.0;
+  const std::vector<Point> obstacles = obstacles_local(model);
+  return dodgy_dog_diversion_deg(model.ball.local, obstacles).value_or(0.0);
+}
+
+void Player::State::dodge_on_the_grab_approach(const WorldModel& model, actuation::Actuator& actuator) {
+  const actuation::WalkCommand walk = actuator.walk_command();
+  if (walk.walk_type != actuation::WalkType::SkellipticalFast) return;  // the close phases' short steps
+  const double distance = model.ball.visible ? model.ball.weighted_distance_cm : model.ball.distance_cm;
+  const double diversion_deg = attacker_dodgy_dog_deg(model, walk.forward_cm_s(), walk.left_cm_s(), distance);
+  if (diversion_deg == 0.0) return;
+  // The approach steers by the ball's heading (Algorithm 3.3: turn = heading); dodgy dog moves
+  // the heading it steers by.
+  actuator.walk(actuation::WalkCommand::walk(walk.forward_cm_s(), walk.left_cm_s(),
+                                             walk.turn_ccw_deg_s() + diversion_deg, actuation::kAllSpeeds));
+}
+
 void Player::State::chase(const WorldModel& model, actuation::Actuator& actuator, bool kick_when_close) {
   skill::TrackOptions options;
   const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
@@ -431,21 +471,7 @@ void Player::State::chase_walk(const WorldModel& model, actuation::Actuator& act
         (kChaseTurnOnlyHeadingDeg - std::abs(heading)) / (kChaseTurnOnlyHeadingDeg - kChaseFullSpeedHeadingDeg), 0.0,
         1.0);
   }
-  double diversion_deg = 0.0;
-  if (behaviour == BehaviourKind::Thesis) {
-    // Dodgy dog (6.2.5) while chasing: its criteria, then the obstacle check toward the ball.
-    role::DodgyDogTriggerInput trigger;
-    trigger.has_grabbed_ball = grabber.is_grabbed();
-    trigger.started_grab_motion = grabber.grabbing_counter() > 0;
-    trigger.ball_distance_cm = distance;
-    trigger.grab_activate_distance_cm = action ? action->activate_distance_cm : skill::GRAB_DIST;
-    trigger.forward_cm_s = forward;
-    trigger.left_cm_s = 0.0;
-    if (role::should_attacker_dodgy_dog(trigger)) {
-      const std::vector<Point> obstacles = obstacles_local(model);
-      diversion_deg = dodgy_dog_diversion_deg(model.ball.local, obstacles).value_or(0.0);
-    }
-  }
+  const double diversion_deg = attacker_dodgy_dog_deg(model, forward, 0.0, distance);
   actuator.walk(actuation::WalkCommand::walk(
       forward, 0.0, std::clamp(turn + kChaseTurnGain * diversion_deg, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s),
       actuation::kAllSpeeds));
@@ -539,7 +565,14 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   // Issue 14 with 6.2.4: an action that has made no progress with the ball for 3 s gives way
   // to another for 3 s.
   watch_progress(model, ball);
-  if (fallback_action && frame >= fallback_until_frame) fallback_action.reset();
+  if (fallback_action && frame >= fallback_until_frame) {
+    // The fallback's time is over: the selection of 6.2.4 chooses afresh. Kept as the current
+    // action, a dribble near the ball would hold the reselection exception (the ball close)
+    // for ever and push the ball on out of the field. The new choice has its 3 s too.
+    fallback_action.reset();
+    action.reset();
+    progress_since_frame = frame;
+  }
   if (!fallback_action && action && frame - progress_since_frame >= skill::kNoProgressFrames) {
     fallback_action = skill::no_progress_alternative(*action, ball);
     fallback_until_frame = frame + skill::kNoProgressFallbackFrames;
@@ -590,6 +623,7 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
     case skill::AttackerActionType::GrabDribbleToTargetGoal: {
       const skill::GrabStatus status = grabber.perform_grab(model, tracker, actuator);
       if (grabber.grabbing_counter() > 0) last_grab_attempt_frame = frame;
+      dodge_on_the_grab_approach(model, actuator);
       if (status == skill::GrabStatus::Failed) action.reset();
       return;
     }
@@ -716,12 +750,17 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
     const std::vector<formation::TeammateReport>& mates = role_input.teammates;
     const bool lost = formation::has_lost_ball(model.ball.lost_frames);
     if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
-      if (auto target = formation::ball_finding_position(player, self_point(model), mates)) {
+      if (auto target = formation::ball_finding_position(player, self_point(model), mates, ball_finding_rotation)) {
         // At its position the robot looks for the ball (7.6: "to look for the ball quickly"):
         // the finding routine of chapter 2 with its spin, not only the head scan (issue 14: a
         // robot that stood at its position facing away from the ball froze a game).
         if (arrived(model.self.pose, {*target, std::nullopt})) {
           activity = "ball finding (7.6): look around";
+          // Fewer than three finders: after looking around in vain, on to the next position.
+          if (++looking_around_frames >= formation::kLookAroundFrames && formation::ball_finders(player, mates) < 3) {
+            ++ball_finding_rotation;
+            looking_around_frames = 0;
+          }
           skill::TrackOptions options;
           options.attacker = true;
           const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
@@ -729,11 +768,14 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
           return;
         }
         activity = "ball finding (7.6): go to position";
+        looking_around_frames = 0;
         position_at(model, actuator, *target);
         return;
       }
     }
   }
+  ball_finding_rotation = 0;
+  looking_around_frames = 0;
   switch (role) {
     case Role::Goalie: goalie(model, actuator); return;
     case Role::Attacker:
@@ -781,9 +823,9 @@ void Player::State::step(const WorldModel& model, actuation::Actuator& actuator)
     case kStateSet: stand_looking(model, actuator, true); return;
     case kStatePlaying:
       decide_role(model);
-      if (behaviour != BehaviourKind::Thesis || role == Role::Goalie || !escape_pin(model, actuator)) {
-        play(model, actuator);
-      }
+      // A field player pinned (pressed and still for 2 s) walks out first, the baseline's too:
+      // a baseline chaser stuck on a beacon beside the ball hid it from everyone for 40 s.
+      if (role == Role::Goalie || !escape_pin(model, actuator)) play(model, actuator);
       if (behaviour == BehaviourKind::Thesis) {
         // Whatever the role chose, the walk stays on the field and out of the own goal box.
         const actuation::WalkCommand& chosen = actuator.walk_command();
@@ -839,6 +881,8 @@ std::uint64_t Player::grabs() const { return state_->grabs; }
 league::Role Player::role() const { return state_->role; }
 
 const std::string& Player::activity() const { return state_->activity; }
+
+bool Player::holds_ball() const { return state_->grabber.is_grabbed(); }
 
 TeamShare Player::share(const WorldModel& model) const {
   TeamShare share;

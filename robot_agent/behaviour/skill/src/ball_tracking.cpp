@@ -250,7 +250,11 @@ TrackResult BallTracker::find_by_action_hint(const WorldModel& world, actuation:
   TrackResult result;
   switch (running_hint_) {
     case ActionHint::Spin:
-      result = find_by_spin(world, actuator, options);
+      if (options.head_only) {
+        scan_head(actuator);
+      } else {
+        result = find_by_spin(world, actuator, options);
+      }
       result.action = FindAction::ActionHintSpin;
       return result;
     case ActionHint::Follow: {
@@ -261,8 +265,10 @@ TrackResult BallTracker::find_by_action_hint(const WorldModel& world, actuation:
         scan_head(actuator);
         result.action = FindAction::ActionHintFollow;
       }
-      actuator.walk(actuation::WalkCommand::walk(kFollowForwardCmS, 0.0, 0.0));
-      result.body_controlled = true;
+      if (!options.head_only) {
+        actuator.walk(actuation::WalkCommand::walk(kFollowForwardCmS, 0.0, 0.0));
+        result.body_controlled = true;
+      }
       return result;
     }
     case ActionHint::Scan:
@@ -324,7 +330,7 @@ TrackResult BallTracker::find_by_ball_out_signal(const WorldModel& world, actuat
                                                  const TrackOptions& options, bool spinning) {
   const league::Point target = league::global_to_local(world.self.pose, *likely_throw_in_point(world));
   const double heading_deg = league::local_heading_deg(target);
-  const bool turn = std::abs(heading_deg) > kSpinningHeadingClipDeg;
+  const bool turn = !options.head_only && std::abs(heading_deg) > kSpinningHeadingClipDeg;
   TrackResult result = look_at_point(actuator, target, options, spinning || turn, FindAction::BallOutSignal);
   if (turn) {
     actuator.walk(actuation::WalkCommand::turn(heading_deg));
@@ -352,9 +358,13 @@ TrackResult BallTracker::find_by_gps(const WorldModel& world, actuation::Actuato
   return look_at_point(actuator, ball_local_for_search(world), options, spinning, FindAction::Gps);
 }
 
-TrackResult BallTracker::find_by_scan(actuation::Actuator& actuator, bool backing_off) {
+TrackResult BallTracker::find_by_scan(actuation::Actuator& actuator, bool backing_off, bool head_only) {
   scan_head(actuator);
   TrackResult result;
+  if (head_only) {
+    result.action = FindAction::Scan;
+    return result;
+  }
   result.action = backing_off ? FindAction::ScanBackingOff : FindAction::Scan;
   result.body_controlled = true;
   // "Scan its head around on the spot, or back off while scanning its head" (2.2.4 step 3).
@@ -371,6 +381,7 @@ TrackResult BallTracker::find_by_wireless_ball(const WorldModel& world, actuatio
   const double heading_deg = league::local_heading_deg(target);
   TrackResult result =
       look_at_point(actuator, target, options, std::abs(heading_deg) >= kLargeTurnDeg, FindAction::WirelessBall);
+  if (options.head_only) return result;
   actuator.walk(actuation::WalkCommand::turn(heading_deg));
   result.body_controlled = true;
   return result;
@@ -379,6 +390,7 @@ TrackResult BallTracker::find_by_wireless_ball(const WorldModel& world, actuatio
 // 2.2.4 step 5: spin towards the side the ball was last known on, looking ahead into the turn.
 TrackResult BallTracker::find_by_spin(const WorldModel& world, actuation::Actuator& actuator,
                                       const TrackOptions& options) {
+  if (options.head_only) return find_by_scan(actuator, false, true);  // no spin: the head scans
   if (last_action_ != FindAction::Spin && last_action_ != FindAction::ActionHintSpin) {
     const double heading_deg =
         world.ball.gps_valid ? world.ball.heading_deg : league::local_heading_deg(world.ball.last_visual_local);
@@ -440,7 +452,7 @@ TrackResult BallTracker::perform_track_and_find_ball(const WorldModel& world, ac
         result = find_by_ball_hint(world, actuator, options, spinning);
       }
     } else if (effective_lost < LOST_BALL_SCAN && !was_spinning) {
-      result = find_by_scan(actuator, no_green_back_off(world));
+      result = find_by_scan(actuator, no_green_back_off(world), options.head_only);
     } else if (world.ball.wireless_valid && !(options.attacker && effective_lost >= kAttackerSpinAfterLostFrames)) {
       result = find_by_wireless_ball(world, actuator, options);
     } else {

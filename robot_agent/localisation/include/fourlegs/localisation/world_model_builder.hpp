@@ -21,6 +21,9 @@ inline constexpr int kGreenAverageFrames = 30;
 // newest weighing most; balls older than kWeightedVisualMaxAgeFrames no longer count.
 inline constexpr int kWeightedVisualBalls = 5;
 inline constexpr std::uint64_t kWeightedVisualMaxAgeFrames = 30;
+// A ball held under the chin (grabbed, chapter 3) is where the chin is: this far ahead of the
+// body centre, in the middle of the league's chin zone.
+inline constexpr double kHeldBallAheadCm = 16.0;
 
 class WorldModelBuilder {
  public:
@@ -36,6 +39,14 @@ class WorldModelBuilder {
   // kTeammateValidFrames after its last message, and reports of it that arrived by `frame`
   // (already in flight) are ignored. A later message brings it back.
   void forget_teammate(int player, std::uint64_t frame);
+
+  // The behaviour holds the ball under its chin (it has grabbed it) as of its last frame. A held
+  // ball is not seen (it is under the camera) but it is not lost either: while held, the ball
+  // counts as just seen at the chin, so the lost-ball flag of 7.6 stays down and the finding
+  // routine of chapter 2 starts from the chin once the ball is released (issue 14: a robot that
+  // released the ball after a dribble had "lost" it for the whole dribble and walked away to
+  // its ball-finding position with the ball at its feet).
+  void set_ball_held(bool held) { ball_held_ = held; }
 
   const WorldModel& model() const { return model_; }
   // Starts the self estimate from a known pose (kick-off placement, a test's start).
@@ -56,6 +67,7 @@ class WorldModelBuilder {
 
   league::Team team_;
   int player_;
+  bool ball_held_ = false;
   WorldModel model_;
   SelfLocalisation self_;
   BallFilter ball_filter_;

@@ -46,7 +46,17 @@ struct BallFindingAssignment {
 std::vector<BallFindingAssignment> assign_ball_finding_positions(std::span<const BallFindingPlayer> field_players);
 
 // This robot's target among its valid, unpenalised field teammates; none for the goalie.
+// Fewer than three field players leave a position of Figure 7.5 empty; `rotation` (how many
+// times this robot has looked around at its position in vain, ball_finding_rotation) moves it
+// on through the three positions in turn, so one or two finders cover all of them (issue 14: a
+// lone finder spun at position 1 for 30 s while the ball lay in view of position 3).
 std::optional<league::Point> ball_finding_position(int self_player, league::Point self_position,
-                                                   std::span<const TeammateReport> teammates);
+                                                   std::span<const TeammateReport> teammates, int rotation = 0);
+// The field players among whom the positions are shared: this robot and its valid, unpenalised
+// field teammates.
+int ball_finders(int self_player, std::span<const TeammateReport> teammates);
+// A finder looks around this long at its position before it moves on (fewer than three finders):
+// one and a half turns of the 2.2.4 spin.
+inline constexpr int kLookAroundFrames = 90;
 
 }  // namespace fourlegs::formation

@@ -76,6 +76,8 @@ class Player {
   // What the robot did this frame, for status files and debugging: e.g. "attacker:
   // GRAB_DRIBBLE_TARGET_GOAL (Algorithm 5.9 line 13): grab".
   const std::string& activity() const;
+  // The ball is grabbed under the chin (chapter 3) as of the last step.
+  bool holds_ball() const;
   // Frames since the activity last changed, and since the robot's believed position last left
   // a circle of kStillRadiusCm: a frozen robot shows in its status file (issue 14).
   std::uint64_t activity_unchanged_frames() const;

@@ -221,8 +221,10 @@ AttackerAction select_in_edge(const AttackerSituation& s);                      
 // (walking the ball on), a dribble or a swipe to a grab dribble toward the same DAD. Near a
 // touch line (ball_near_left_edge / right) a grab keeps its place (nullopt): a dribble there
 // walks the ball out (keep the ball in near an edge: 13 of 20 runs without the dribble, 11 with).
+// The fallback is shorter than the ball-holding rule's 3 s: a dribble pushes the ball on with
+// the chest, the ball before the chin all the while.
 inline constexpr int kNoProgressFrames = 90;          // 3 s
-inline constexpr int kNoProgressFallbackFrames = 90;  // 3 s
+inline constexpr int kNoProgressFallbackFrames = 60;  // 2 s
 inline constexpr double kNoProgressRadiusCm = 20.0;
 inline constexpr double kNoProgressBallDistanceCm = 60.0;  // farther away, the robot is still going there
 std::optional<AttackerAction> no_progress_alternative(const AttackerAction& stuck, league::Point ball);

@@ -139,6 +139,12 @@ struct TrackOptions {
   bool heading_clip = true;   // 2.2.6; off only for the comparison of 2.4.1
   bool attacker = true;       // spin after kAttackerSpinAfterLostFrames even with a wireless ball
   bool head_forward = false;  // 3.2.4: track with the head placed forward
+  // The caller walks the body (to a position, a back off, an escape): the routine moves the
+  // head only. Where it would turn or spin the body (2.2.4 steps 3-5, the hints of 2.2.8 and
+  // 2.2.9) the head scans, or looks at the wireless ball or the throw-in point, instead: a
+  // head held to the side for a spin the body never makes sees nothing (issue 14: robots
+  // walking to their ball-finding positions passed the ball with the head turned away).
+  bool head_only = false;
 };
 
 struct TrackResult {
@@ -189,7 +195,7 @@ class BallTracker {
                                            const TrackOptions& options, bool spinning);
   TrackResult find_by_gps(const localisation::WorldModel& world, actuation::Actuator& actuator,
                           const TrackOptions& options, bool spinning);
-  TrackResult find_by_scan(actuation::Actuator& actuator, bool backing_off);
+  TrackResult find_by_scan(actuation::Actuator& actuator, bool backing_off, bool head_only = false);
   TrackResult find_by_wireless_ball(const localisation::WorldModel& world, actuation::Actuator& actuator,
                                     const TrackOptions& options);
   TrackResult find_by_spin(const localisation::WorldModel& world, actuation::Actuator& actuator,
