@@ -20,8 +20,12 @@ target_compile_options(skill_scenarios_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(skill_scenarios_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
 # Issue 14: the frozen games' situation (the ball at a touch line, an attacker and an opponent
 # on it), measured with the controller's stall watch.
+# The real referee judges them (tests/support/sim_referee.hpp): throw-ins, penalties.
+add_library(fourlegs_sim_referee STATIC ../support/sim_referee.cpp)
+target_link_libraries(fourlegs_sim_referee PUBLIC fourlegs_sim_team fourlegs_game_controller)
+target_compile_options(fourlegs_sim_referee PRIVATE ${FOURLEGS_WARNINGS})
 add_executable(stall_scenarios_test stall_scenarios_test.cpp)
-target_link_libraries(stall_scenarios_test PRIVATE fourlegs_sim_team fourlegs_game_controller GTest::gtest_main)
+target_link_libraries(stall_scenarios_test PRIVATE fourlegs_sim_referee GTest::gtest_main)
 target_compile_options(stall_scenarios_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(stall_scenarios_test TEST_PREFIX "scenario." PROPERTIES LABELS scenario DISCOVERY_TIMEOUT 30)
 

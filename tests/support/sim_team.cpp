@@ -120,7 +120,7 @@ void SimTeam::step(const std::function<void(const SimRobot&)>& observe) {
     for (const auto& report : inbox[static_cast<int>(robot.team)]) {
       if (report.player != robot.player) input.new_reports.push_back(report);
     }
-    input.game = game_;
+    input.game = game_source_ ? game_source_(robot.team, robot.player) : game_;
     input.game.last_heard_frame = frame_;
     const auto start = std::chrono::steady_clock::now();
     robot.last_output = robot.stack->step(input);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace fourlegs::testing {
@@ -38,8 +39,12 @@ class SimTeam {
   SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::BehaviourKind blue = player::BehaviourKind::Thesis,
           player::BehaviourKind red = player::BehaviourKind::Baseline, const std::vector<int>& stationary = {});
 
-  // Every robot of both teams hears this game state (a PLAYING game by default).
+  // Every robot of both teams hears this game state (a PLAYING game by default) ...
   localisation::GameInfo& game() { return game_; }
+  // ... unless a source gives each robot its own (a referee's: penalties and the ball-out
+  // signal differ by team and player). The frame's last_heard_frame is set by step().
+  using GameSource = std::function<localisation::GameInfo(league::Team team, int player)>;
+  void set_game_source(GameSource source) { game_source_ = std::move(source); }
   // One frame. `observe` (if given) sees each robot right after its stack answered, before
   // the physics moves on: the image, the percepts and the truth are of the same instant.
   void step(const std::function<void(const SimRobot&)>& observe = {});
@@ -63,6 +68,7 @@ class SimTeam {
   world_sim::Simulation sim_;
   std::vector<SimRobot> robots_;
   localisation::GameInfo game_;
+  GameSource game_source_;
   std::uint64_t frame_ = 0;
   std::vector<std::uint8_t> image_;
 };
