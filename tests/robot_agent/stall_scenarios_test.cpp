@@ -168,6 +168,25 @@ Tally run_seeds(const char* name, const std::vector<int>& slots, const SetUp& se
   return tally;
 }
 
+void expect_no_freeze(const Tally& tally) {
+  EXPECT_LE(tally.stalled, kMaxStalledRuns);
+  EXPECT_LT(tally.longest_ms, kLongestStallMs);
+  EXPECT_EQ(tally.refused_requests, 0);
+}
+
+// A pose `distance_cm` from `point` in a random direction, facing anywhere, on the field.
+league::Pose pose_around(league::Point point, double distance_cm, std::mt19937& rng) {
+  std::uniform_real_distribution<double> bearing(0.0, 360.0);
+  std::uniform_real_distribution<double> heading(0.0, 360.0);
+  for (;;) {
+    const double b = league::deg_to_rad(bearing(rng));
+    const league::Point p{point.x_cm + distance_cm * std::cos(b), point.y_cm + distance_cm * std::sin(b)};
+    if (p.x_cm > 5.0 && p.x_cm < league::kFieldWidthCm - 5.0 && p.y_cm > 5.0 && p.y_cm < league::kFieldLengthCm - 5.0) {
+      return league::Pose{p.x_cm, p.y_cm, heading(rng)};
+    }
+  }
+}
+
 // The situation of the video: blue 4 (the thesis, the only blue robot: the attacker) on
 // the ball near a touch line in red's half, facing along the line or toward it, red 4 (the
 // baseline's defender, which stands at its position) about 40 cm away.
@@ -223,20 +242,9 @@ Tally run_after_a_throw_in(const char* name, bool left_side) {
   return run_seeds(
       name, {kBlue3, kBlue4, kRed1, kRed4}, [&](SimTeam& team, SimReferee& referee, std::mt19937& rng, std::uint32_t) {
         const league::Point point = left_side ? league::Point{40.0, 442.0} : league::Point{323.0, 442.0};
-        std::uniform_real_distribution<double> bearing(0.0, 360.0);
-        std::uniform_real_distribution<double> heading(0.0, 360.0);
-        const auto around = [&](double distance_cm) {
-          for (;;) {
-            const double b = league::deg_to_rad(bearing(rng));
-            const league::Point p{point.x_cm + distance_cm * std::cos(b), point.y_cm + distance_cm * std::sin(b)};
-            if (p.x_cm > 5.0 && p.x_cm < league::kFieldWidthCm - 5.0 && p.y_cm < league::kFieldLengthCm - 5.0) {
-              return league::Pose{p.x_cm, p.y_cm, heading(rng)};
-            }
-          }
-        };
-        team.place_robot(kBlue4, around(37.0));
-        team.place_robot(kBlue3, around(48.0));
-        team.place_robot(kRed4, around(78.0));
+        team.place_robot(kBlue4, pose_around(point, 37.0, rng));
+        team.place_robot(kBlue3, pose_around(point, 48.0, rng));
+        team.place_robot(kRed4, pose_around(point, 78.0, rng));
         team.place_robot(kRed1, {181.5, league::kFieldLengthCm - 20.0, 270.0});
         // Red kicked it out over its goal line beside its goal: the referee places it 100 cm from
         // that line on that side and signals the ball out.
@@ -252,77 +260,52 @@ Tally run_beside_the_goal(const char* name, bool left_side) {
   return run_seeds(name, {kBlue3, kRed1}, [&](SimTeam& team, SimReferee&, std::mt19937& rng, std::uint32_t) {
     const double side = left_side ? -1.0 : 1.0;
     const league::Point ball{league::kFieldCentre.x_cm + side * 54.0, league::kFieldLengthCm - 13.0};
-    std::uniform_real_distribution<double> bearing(0.0, 360.0);
-    std::uniform_real_distribution<double> heading(0.0, 360.0);
-    const auto around = [&](double distance_cm) {
-      for (;;) {
-        const double b = league::deg_to_rad(bearing(rng));
-        const league::Point p{ball.x_cm + distance_cm * std::cos(b), ball.y_cm + distance_cm * std::sin(b)};
-        if (p.y_cm < league::kFieldLengthCm - 2.0) return league::Pose{p.x_cm, p.y_cm, heading(rng)};
-      }
-    };
-    team.place_robot(kBlue3, around(24.0));
-    team.place_robot(kRed1, around(29.0));
+    team.place_robot(kBlue3, pose_around(ball, 24.0, rng));
+    team.place_robot(kRed1, pose_around(ball, 29.0, rng));
     team.place_ball(ball);
   });
 }
 
 TEST(StallScenario, AnAttackerAndTheGoalieAtABallBesideTheGoalOnTheRight) {
   const Tally tally = run_beside_the_goal("attacker and goalie beside the goal, right", false);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AnAttackerAndTheGoalieAtABallBesideTheGoalOnTheLeft) {
   const Tally tally = run_beside_the_goal("attacker and goalie beside the goal, left", true);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AfterAThrowInNearTheOpponentsGoalOnTheLeft) {
   const Tally tally = run_after_a_throw_in("throw-in near red's goal, left", true);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AfterAThrowInNearTheOpponentsGoalOnTheRight) {
   const Tally tally = run_after_a_throw_in("throw-in near red's goal, right", false);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AnAttackerPinnedAtTheLeftTouchLineByAnOpponent) {
   const Tally tally = run_pinned_at_the_touch_line("pinned at the left touch line", false);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AnAttackerPinnedAtTheRightTouchLineByAnOpponent) {
   const Tally tally = run_pinned_at_the_touch_line("pinned at the right touch line", true);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
-  EXPECT_EQ(tally.refused_requests, 0);
+  expect_no_freeze(tally);
 }
 
 TEST(StallScenario, AnAttackerOnTheBallAtTheRightTouchLineWithAnOpponentNear) {
   const Tally tally = run_touch_line_duels("right touch line duel", true);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
+  expect_no_freeze(tally);
   EXPECT_LT(tally.max_holding_ms, 3000u);
-  EXPECT_EQ(tally.refused_requests, 0);
 }
 
 TEST(StallScenario, AnAttackerOnTheBallAtTheLeftTouchLineWithAnOpponentNear) {
   const Tally tally = run_touch_line_duels("left touch line duel", false);
-  EXPECT_LE(tally.stalled, kMaxStalledRuns);
-  EXPECT_LT(tally.longest_ms, kLongestStallMs);
+  expect_no_freeze(tally);
   EXPECT_LT(tally.max_holding_ms, 3000u);
-  EXPECT_EQ(tally.refused_requests, 0);
 }
 
 }  // namespace
