@@ -33,7 +33,7 @@
 //   counts it grabbed or not (issue 14).
 // - Goalie pushing: a field player touching (league::robots_touch) the other team's goalie
 //   while the goalie's centre is in its own goal box, without a break for longer than
-//   goalie_pushing_limit_ms (issue 14: an attacker and a goalie locked together beside the
+//   goalie_pushing_limit_ms (an attacker and a goalie locked together beside the
 //   goal froze a match for 20 s). The field player is penalised.
 // - Only active, unpenalised robots with finite poses are judged; one penalty per robot at a
 //   time, checked in the order ball holding, goalie pushing, illegal defender, leaving.

@@ -249,7 +249,7 @@ struct Player::State {
                                 double ball_distance_cm) const;
   // The far phase of the grab approach (3.3) is a chase after the ball too (6.2.5: "we usually
   // specify the ball position for the destination point when the attacker is chasing after the
-  // ball"): its walk gets dodgy dog's diversion (issue 14: an attacker walked into an opponent
+  // ball"): its walk gets dodgy dog's diversion (an attacker walked into an opponent
   // between it and the ball for seconds).
   void dodge_on_the_grab_approach(const WorldModel& model, actuation::Actuator& actuator);
   void position_at(const WorldModel& model, actuation::Actuator& actuator, Point target);

@@ -43,7 +43,7 @@ class WorldModelBuilder {
   // The behaviour holds the ball under its chin (it has grabbed it) as of its last frame. A held
   // ball is not seen (it is under the camera) but it is not lost either: while held, the ball
   // counts as just seen at the chin, so the lost-ball flag of 7.6 stays down and the finding
-  // routine of chapter 2 starts from the chin once the ball is released (issue 14: a robot that
+  // routine of chapter 2 starts from the chin once the ball is released (a robot that
   // released the ball after a dribble had "lost" it for the whole dribble and walked away to
   // its ball-finding position with the ball at its feet).
   void set_ball_held(bool held) { ball_held_ = held; }

@@ -48,7 +48,7 @@ std::vector<BallFindingAssignment> assign_ball_finding_positions(std::span<const
 // This robot's target among its valid, unpenalised field teammates; none for the goalie.
 // Fewer than three field players leave a position of Figure 7.5 empty; `rotation` (how many
 // times this robot has looked around at its position in vain, ball_finding_rotation) moves it
-// on through the three positions in turn, so one or two finders cover all of them (issue 14: a
+// on through the three positions in turn, so one or two finders cover all of them (a
 // lone finder spun at position 1 for 30 s while the ball lay in view of position 3).
 std::optional<league::Point> ball_finding_position(int self_player, league::Point self_position,
                                                    std::span<const TeammateReport> teammates, int rotation = 0);

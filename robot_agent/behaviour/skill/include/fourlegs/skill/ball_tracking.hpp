@@ -142,7 +142,7 @@ struct TrackOptions {
   // The caller walks the body (to a position, a back off, an escape): the routine moves the
   // head only. Where it would turn or spin the body (2.2.4 steps 3-5, the hints of 2.2.8 and
   // 2.2.9) the head scans, or looks at the wireless ball or the throw-in point, instead: a
-  // head held to the side for a spin the body never makes sees nothing (issue 14: robots
+  // head held to the side for a spin the body never makes sees nothing (robots
   // walking to their ball-finding positions passed the ball with the head turned away).
   bool head_only = false;
 };
