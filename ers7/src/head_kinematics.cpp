@@ -65,9 +65,11 @@ double clamp_to(double value_deg, const JointRange& range, bool& limited) {
   return clamped;
 }
 
-// asin of a ratio that exceeds 1 for points inside the neck's (or camera offset's) reach; there
-// the nearest reachable answer is a right angle, not NaN.
-double bounded_asin(double ratio) { return std::asin(std::min(ratio, 1.0)); }
+// asin of a ratio that exceeds 1 for points inside the neck's (or camera offset's) reach, where
+// the routine has no answer: the 2005 routine takes 45 degrees there (a look-at point within
+// 6.5 cm of the neck base), and so does this one, so the head goes where the original's went.
+constexpr double kOriginalAngleOutOfReachRad = league::kPi / 4.0;
+double original_asin(double ratio) { return ratio > 1.0 ? kOriginalAngleOutOfReachRad : std::asin(ratio); }
 
 }  // namespace
 
@@ -95,7 +97,7 @@ LookAtSolution solve_look_at(const Eigen::Vector3d& look_at_point_cm, double sho
   // 2. The total tilt that brings the camera, (neck length - camera offset) off the neck base's
   // line of sight, onto the point.
   const double total_tilt_deg =
-      league::rad_to_deg(std::atan2(y, z) - bounded_asin((kNeckLengthCm - kCameraOffCraneAxisCm) / std::hypot(y, z)));
+      league::rad_to_deg(std::atan2(y, z) - original_asin((kNeckLengthCm - kCameraOffCraneAxisCm) / std::hypot(y, z)));
   // 3. The crane's share, only to find the neck's; step 5 sets the crane itself.
   const double crane_share_deg =
       std::clamp(kCraneShareOfTotalTilt * total_tilt_deg, kCraneShareOfRange * kCraneRangeDeg.min_deg,
@@ -115,7 +117,7 @@ LookAtSolution solve_look_at(const Eigen::Vector3d& look_at_point_cm, double sho
 
   solution.unlimited.pan_deg = league::rad_to_deg(std::atan2(x, pitched_forward));
   solution.unlimited.crane_deg = league::rad_to_deg(std::atan2(along_neck, std::hypot(x, pitched_forward)) +
-                                                    bounded_asin(kCameraOffCraneAxisCm / distance_cm));
+                                                    original_asin(kCameraOffCraneAxisCm / distance_cm));
   // 6. The tilt joint is measured from the body, which is tilted nose down.
   solution.unlimited.tilt_deg = neck_pitch_deg + body_tilt_deg;
   solution.joints = limit_to_joint_ranges(solution.unlimited, solution.limited);

@@ -82,6 +82,16 @@ TEST(HeadKinematics, ReproducesEveryRowOfTable21) {
 
 // The original routine leaves the crane unlimited; at +-110 degrees it asks -22.9, below the
 // crane's -20. What look_at commands is the table with each joint limited to its range.
+// Within 6.5 cm of the neck base (in the up-forward plane) step 2's asin has no answer; the
+// 2005 routine took 45 degrees there, and so does ours (a right angle would tilt the neck 45
+// degrees further down than the original did).
+TEST(HeadKinematics, APointInsideTheNecksReachTakesTheOriginals45Degrees) {
+  const Eigen::Vector3d point = ers7::look_at_point_from_robot_local({44.54, 16.49}, 10.44);
+  const ers7::LookAtSolution s = ers7::solve_look_at(point);
+  ASSERT_FALSE(s.rejected);
+  EXPECT_NEAR(s.unlimited.tilt_deg, -21.68, 0.02);  // a right angle gave -66.68
+}
+
 TEST(HeadKinematics, CommandedJointsAreTable21WithinTheJointRanges) {
   for (const Table21Row& row : kTable21) {
     const ers7::LookAtSolution s = ers7::solve_look_at(table_point(row));
