@@ -3,6 +3,7 @@
 #include <fourlegs/league/formations.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -756,12 +757,12 @@ class Parser {
       next();
     }
     Comparison comparison;
-    comparison.quantity.name = name;
+    comparison.quantity.kind = info->kind;
     ValueType type = info->type;
     switch (info->args) {
       case QuantityArgs::None: break;
       case QuantityArgs::Team:
-        if (name == "score") {
+        if (info->kind == QuantityKind::Score) {
           // `score blue == 2`, `score of blue == 2`, or the score line: `score is 1-0`.
           if (is_word("of")) {
             next();
@@ -981,13 +982,13 @@ std::string value_text(const Value& value) {
 std::string comparison_text(const Comparison& comparison) {
   const Quantity& q = comparison.quantity;
   std::string out;
-  if (q.name == "seconds_remaining") {
+  if (q.kind == QuantityKind::SecondsRemaining) {
     out = "seconds remaining";
-  } else if (q.name == "score") {
+  } else if (q.kind == QuantityKind::Score) {
     out = "score";
     if (q.team) out += " " + team_text(*q.team);
   } else {
-    out = q.name;
+    out = quantity_info(q.kind).name;
     if (q.team) out += " of " + team_text(*q.team);
     if (q.player) out += " " + std::to_string(*q.player);
   }
@@ -1073,25 +1074,47 @@ ParseError make_error(std::string_view file, int line, const Failure& failure) {
 
 }  // namespace
 
+namespace {
+
+using enum QuantityKind;
+// One row per QuantityKind, in its order: a kind without its row does not compile.
+constexpr std::array<QuantityInfo, kQuantityKinds> kQuantities{{
+    {Role, "role", QuantityArgs::Robot, ValueType::Role, "the role a robot announces in its team messages"},
+    {Attackers, "attackers", QuantityArgs::Team, ValueType::Number,
+     "how many robots of a team announce the attacker role"},
+    {Supporters, "supporters", QuantityArgs::Team, ValueType::Number, "how many announce the supporter role"},
+    {Strikers, "strikers", QuantityArgs::Team, ValueType::Number, "how many announce the striker role"},
+    {Defenders, "defenders", QuantityArgs::Team, ValueType::Number, "how many announce the defender role"},
+    {Goalies, "goalies", QuantityArgs::Team, ValueType::Number, "how many announce the goalie role"},
+    {Score, "score", QuantityArgs::Team, ValueType::Number, "a team's goals (without a team: the score line blue-red)"},
+    {Penalty, "penalty", QuantityArgs::Robot, ValueType::Penalty, "a robot's current penalty, or none"},
+    {LostBall, "lost_ball", QuantityArgs::Robot, ValueType::Bool, "a robot's lost-ball flag"},
+    {WirelessDown, "wireless_down", QuantityArgs::Robot, ValueType::Bool, "a robot has taken its wireless-down role"},
+    {Alive, "alive", QuantityArgs::Robot, ValueType::Bool, "a robot is publishing team messages"},
+    {Missing, "missing", QuantityArgs::Robot, ValueType::Robots, "the teammates a robot counts as missing"},
+    {State, "state", QuantityArgs::OptionalRobot, ValueType::State, "the game state (of a robot: as it last heard it)"},
+    {Half, "half", QuantityArgs::None, ValueType::Half, "the half being played"},
+    {SecondsRemaining, "seconds_remaining", QuantityArgs::None, ValueType::Number, "seconds left in the half"},
+    {Kickoff, "kickoff", QuantityArgs::None, ValueType::Team, "the team to kick off"},
+}};
+
+constexpr bool rows_in_kind_order() {
+  for (int i = 0; i < kQuantityKinds; ++i) {
+    if (static_cast<int>(kQuantities[static_cast<std::size_t>(i)].kind) != i ||
+        kQuantities[static_cast<std::size_t>(i)].name.empty()) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(rows_in_kind_order(), "kQuantities: one row per QuantityKind, in its order");
+
+}  // namespace
+
+const QuantityInfo& quantity_info(QuantityKind kind) { return kQuantities.at(static_cast<std::size_t>(kind)); }
+
 const std::vector<QuantityInfo>& quantities() {
-  static const std::vector<QuantityInfo> table{
-      {"role", QuantityArgs::Robot, ValueType::Role, "the role a robot announces in its team messages"},
-      {"attackers", QuantityArgs::Team, ValueType::Number, "how many robots of a team announce the attacker role"},
-      {"supporters", QuantityArgs::Team, ValueType::Number, "how many announce the supporter role"},
-      {"strikers", QuantityArgs::Team, ValueType::Number, "how many announce the striker role"},
-      {"defenders", QuantityArgs::Team, ValueType::Number, "how many announce the defender role"},
-      {"goalies", QuantityArgs::Team, ValueType::Number, "how many announce the goalie role"},
-      {"score", QuantityArgs::Team, ValueType::Number, "a team's goals (without a team: the score line blue-red)"},
-      {"penalty", QuantityArgs::Robot, ValueType::Penalty, "a robot's current penalty, or none"},
-      {"lost_ball", QuantityArgs::Robot, ValueType::Bool, "a robot's lost-ball flag"},
-      {"wireless_down", QuantityArgs::Robot, ValueType::Bool, "a robot has taken its wireless-down role"},
-      {"alive", QuantityArgs::Robot, ValueType::Bool, "a robot is publishing team messages"},
-      {"missing", QuantityArgs::Robot, ValueType::Robots, "the teammates a robot counts as missing"},
-      {"state", QuantityArgs::OptionalRobot, ValueType::State, "the game state (of a robot: as it last heard it)"},
-      {"half", QuantityArgs::None, ValueType::Half, "the half being played"},
-      {"seconds_remaining", QuantityArgs::None, ValueType::Number, "seconds left in the half"},
-      {"kickoff", QuantityArgs::None, ValueType::Team, "the team to kick off"},
-  };
+  static const std::vector<QuantityInfo> table(kQuantities.begin(), kQuantities.end());
   return table;
 }
 

@@ -155,66 +155,86 @@ std::optional<script::Role> role_of_code(uint8_t code) {
   return static_cast<script::Role>(code - 1);
 }
 
+// A robot's fresh team message, if it has one and the quantity names a robot.
+const TeamMessageView* robot_message(const script::Quantity& quantity, const ScriptObservation& observation) {
+  auto slot = slot_of(quantity);
+  return slot ? fresh_message(observation, *slot) : nullptr;
+}
+
+Observed count_announcing(const script::Quantity& quantity, const ScriptObservation& observation, RoleCode code) {
+  if (!quantity.team) return {};
+  return static_cast<double>(robots_announcing(observation, static_cast<int>(*quantity.team), code));
+}
+
 Observed observe(const script::Quantity& quantity, const ScriptObservation& observation) {
-  const std::string& name = quantity.name;
-  if (name == "alive") {
-    auto slot = slot_of(quantity);
-    if (!slot) return {};
-    return fresh_message(observation, *slot) != nullptr;
-  }
-  if (name == "state" && quantity.player) {
-    // As the robot last heard it: a robot that has the game state announces it.
-    auto slot = slot_of(quantity);
-    if (!slot) return {};
-    const auto* message = fresh_message(observation, *slot);
-    if (!message || message->game_state > static_cast<uint8_t>(Phase::Finished)) return {};
-    return static_cast<Phase>(message->game_state);
-  }
-  if (name == "role" || name == "lost_ball" || name == "wireless_down" || name == "missing") {
-    auto slot = slot_of(quantity);
-    if (!slot) return {};
-    const auto* message = fresh_message(observation, *slot);
-    if (!message) return {};
-    if (name == "lost_ball") return message->has_lost_ball;
-    if (name == "wireless_down") return message->wireless_down;
-    if (name == "missing") {
+  using script::QuantityKind;
+  const GameStatus* status = observation.status;
+  switch (quantity.kind) {
+    case QuantityKind::Alive: {
+      auto slot = slot_of(quantity);
+      if (!slot) return {};
+      return fresh_message(observation, *slot) != nullptr;
+    }
+    case QuantityKind::LostBall: {
+      const auto* message = robot_message(quantity, observation);
+      if (!message) return {};
+      return message->has_lost_ball;
+    }
+    case QuantityKind::WirelessDown: {
+      const auto* message = robot_message(quantity, observation);
+      if (!message) return {};
+      return message->wireless_down;
+    }
+    case QuantityKind::Missing: {
+      const auto* message = robot_message(quantity, observation);
+      if (!message) return {};
       std::vector<script::RobotId> missing;
       for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
         if ((message->missing_players & (1u << (player - 1))) != 0) missing.push_back({*quantity.team, player});
       }
       return sorted_robots(std::move(missing));
     }
-    // A penalised robot is off the field and has no role there, whatever it last announced.
-    if (!on_field_message(observation, *slot)) return {};
-    if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
-    if (auto role = role_of_code(message->role)) return *role;
-    return {};
-  }
-  static constexpr std::pair<const char*, RoleCode> kCounts[] = {
-      {"attackers", RoleCode::Attacker}, {"supporters", RoleCode::Supporter}, {"strikers", RoleCode::Striker},
-      {"defenders", RoleCode::Defender}, {"goalies", RoleCode::Goalie},
-  };
-  for (const auto& [count_name, code] : kCounts) {
-    if (name != count_name) continue;
-    if (!quantity.team) return {};
-    return static_cast<double>(robots_announcing(observation, static_cast<int>(*quantity.team), code));
-  }
-  const GameStatus* status = observation.status;
-  if (!status) return {};
-  if (name == "score") {
-    if (quantity.team) return static_cast<double>(status->score[static_cast<size_t>(*quantity.team)]);
-    return script::ScoreLine{status->score[0], status->score[1]};
-  }
-  if (name == "penalty") {
-    if (!quantity.team || !quantity.player || *quantity.player < 1 || *quantity.player > league::kPlayersPerTeam) {
+    case QuantityKind::Role: {
+      const auto* message = robot_message(quantity, observation);
+      if (!message) return {};
+      // A penalised robot is off the field and has no role there, whatever it last announced.
+      if (!on_field_message(observation, *slot_of(quantity))) return {};
+      if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
+      if (auto role = role_of_code(message->role)) return *role;
       return {};
     }
-    return status->players[static_cast<size_t>(*quantity.team)][static_cast<size_t>(*quantity.player - 1)].penalty;
+    case QuantityKind::Attackers: return count_announcing(quantity, observation, RoleCode::Attacker);
+    case QuantityKind::Supporters: return count_announcing(quantity, observation, RoleCode::Supporter);
+    case QuantityKind::Strikers: return count_announcing(quantity, observation, RoleCode::Striker);
+    case QuantityKind::Defenders: return count_announcing(quantity, observation, RoleCode::Defender);
+    case QuantityKind::Goalies: return count_announcing(quantity, observation, RoleCode::Goalie);
+    case QuantityKind::State: {
+      if (quantity.player) {
+        // As the robot last heard it: a robot that has the game state announces it.
+        const auto* message = robot_message(quantity, observation);
+        if (!message || message->game_state > static_cast<uint8_t>(Phase::Finished)) return {};
+        return static_cast<Phase>(message->game_state);
+      }
+      if (!status) return {};
+      return status->phase;
+    }
+    case QuantityKind::Score:
+      if (!status) return {};
+      if (quantity.team) return static_cast<double>(status->score[static_cast<size_t>(*quantity.team)]);
+      return script::ScoreLine{status->score[0], status->score[1]};
+    case QuantityKind::Penalty:
+      if (!status || !slot_of(quantity)) return {};
+      return status->players[static_cast<size_t>(*quantity.team)][static_cast<size_t>(*quantity.player - 1)].penalty;
+    case QuantityKind::Half:
+      if (!status) return {};
+      return status->first_half ? script::Half::First : script::Half::Second;
+    case QuantityKind::SecondsRemaining:
+      if (!status) return {};
+      return static_cast<double>(status->secs_remaining);
+    case QuantityKind::Kickoff:
+      if (!status) return {};
+      return status->kick_off_team == 0 ? league::Team::Blue : league::Team::Red;
   }
-  if (name == "state") return status->phase;
-  if (name == "half") return status->first_half ? script::Half::First : script::Half::Second;
-  if (name == "seconds_remaining") return static_cast<double>(status->secs_remaining);
-  if (name == "kickoff") return status->kick_off_team == 0 ? league::Team::Blue : league::Team::Red;
   return {};
 }
 

@@ -178,7 +178,7 @@ Comparison single(const Condition& condition) {
 
 TEST(ScriptParse, Conditions) {
   auto c = single(parse_as<Expect>("expect role of blue 3 is attacker within 2s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"role", Team::Blue, 3}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::Role, Team::Blue, 3}));
   EXPECT_EQ(c.op, CompareOp::Eq);
   EXPECT_EQ(c.value, Value{Role::Attacker});
 
@@ -191,17 +191,17 @@ TEST(ScriptParse, Conditions) {
                                 CompareOp::Le, CompareOp::Gt, CompareOp::Ge};
   for (int i = 0; i < 6; ++i) {
     c = single(parse_as<Expect>(std::string("expect attackers of blue ") + ops[i] + " 1 within 5s").condition);
-    EXPECT_EQ(c.quantity, (Quantity{"attackers", Team::Blue, std::nullopt}));
+    EXPECT_EQ(c.quantity, (Quantity{QuantityKind::Attackers, Team::Blue, std::nullopt}));
     EXPECT_EQ(c.op, expected[i]);
     EXPECT_EQ(c.value, Value{1.0});
   }
 
   c = single(parse_as<Expect>("expect score blue == 2 within 1s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"score", Team::Blue, std::nullopt}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::Score, Team::Blue, std::nullopt}));
   c = single(parse_as<Expect>("expect score of red >= 1 within 1s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"score", Team::Red, std::nullopt}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::Score, Team::Red, std::nullopt}));
   c = single(parse_as<Expect>("expect score is 1-0 within 1s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"score", std::nullopt, std::nullopt}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::Score, std::nullopt, std::nullopt}));
   EXPECT_EQ(c.value, Value{(ScoreLine{1, 0})});
 
   c = single(parse_as<Expect>("expect penalty of red 2 is ball_holding within 1s").condition);
@@ -211,28 +211,60 @@ TEST(ScriptParse, Conditions) {
 
   c = single(parse_as<Expect>("expect lost_ball of blue 4 within 1s").condition);
   EXPECT_EQ(c.op, CompareOp::Truthy);
-  EXPECT_EQ(c.quantity, (Quantity{"lost_ball", Team::Blue, 4}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::LostBall, Team::Blue, 4}));
   const auto negated = parse_as<Expect>("expect not lost_ball of blue 4 within 1s").condition;
   ASSERT_EQ(negated.kind, Condition::Kind::Not);
-  EXPECT_EQ(negated.operands.at(0).compare.quantity.name, "lost_ball");
+  EXPECT_EQ(negated.operands.at(0).compare.quantity.kind, script::QuantityKind::LostBall);
 
   c = single(parse_as<Expect>("expect state is playing within 1s").condition);
   EXPECT_EQ(c.value, Value{Phase::Playing});
   c = single(parse_as<Expect>("expect state of blue 2 is playing within 1s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"state", Team::Blue, 2}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::State, Team::Blue, 2}));
   c = single(parse_as<Expect>("expect half is second within 1s").condition);
   EXPECT_EQ(c.value, Value{Half::Second});
   c = single(parse_as<Expect>("expect seconds remaining <= 10 within 1s").condition);
-  EXPECT_EQ(c.quantity.name, "seconds_remaining");
+  EXPECT_EQ(c.quantity.kind, script::QuantityKind::SecondsRemaining);
   EXPECT_EQ(c.op, CompareOp::Le);
   c = single(parse_as<Expect>("expect wireless_down of blue 2 within 2s").condition);
-  EXPECT_EQ(c.quantity, (Quantity{"wireless_down", Team::Blue, 2}));
+  EXPECT_EQ(c.quantity, (Quantity{QuantityKind::WirelessDown, Team::Blue, 2}));
   c = single(parse_as<Expect>("expect missing of blue 3 is blue 2 within 2s").condition);
   EXPECT_EQ(c.value, Value{(std::vector<RobotId>{{Team::Blue, 2}})});
   c = single(parse_as<Expect>("expect missing of blue 3 is none within 2s").condition);
   EXPECT_EQ(c.value, Value{std::vector<RobotId>{}});
   c = single(parse_as<Expect>("expect kickoff is red within 2s").condition);
   EXPECT_EQ(c.value, Value{Team::Red});
+}
+
+TEST(ScriptParse, EveryQuantityKindHasItsRowAndParsesBackToItself) {
+  ASSERT_EQ(quantities().size(), static_cast<std::size_t>(kQuantityKinds));
+  for (int k = 0; k < kQuantityKinds; ++k) {
+    const auto kind = static_cast<QuantityKind>(k);
+    const QuantityInfo& info = quantity_info(kind);
+    EXPECT_EQ(info.kind, kind);
+    ASSERT_NE(find_quantity(info.name), nullptr) << info.name;
+    EXPECT_EQ(find_quantity(info.name)->kind, kind) << info.name;
+    // A condition on it, in the form its arguments and type take, parses to this kind.
+    std::string text = info.name == "seconds_remaining" ? "seconds remaining" : std::string(info.name);
+    switch (info.args) {
+      case QuantityArgs::None: break;
+      case QuantityArgs::Team: text += " of blue"; break;
+      case QuantityArgs::Robot:
+      case QuantityArgs::OptionalRobot: text += " of blue 2"; break;
+    }
+    switch (info.type) {
+      case ValueType::Bool: break;
+      case ValueType::Number: text += " >= 0"; break;
+      case ValueType::Role: text += " is attacker"; break;
+      case ValueType::Penalty: text += " is none"; break;
+      case ValueType::State: text += " is playing"; break;
+      case ValueType::Half: text += " is first"; break;
+      case ValueType::Team: text += " is blue"; break;
+      case ValueType::Score: text += " is 0-0"; break;
+      case ValueType::Robots: text += " is none"; break;
+    }
+    const Comparison c = single(parse_as<Expect>("expect " + text + " within 1s").condition);
+    EXPECT_EQ(c.quantity.kind, kind) << text;
+  }
 }
 
 TEST(ScriptParse, ConditionCombinations) {

@@ -124,9 +124,31 @@ using Value = std::variant<std::monostate, double, Role, Penalty, Phase, Half, T
 enum class QuantityArgs : std::uint8_t { None, Team, Robot, OptionalRobot };
 enum class ValueType : std::uint8_t { Bool, Number, Role, Penalty, State, Half, Team, Score, Robots };
 
-// A named quantity of game state or team messages, with its arguments.
+// The quantities a condition can read. Adding one is one enumerator: the compiler then names
+// every switch that must learn it (quantity_info, the printer, the runner's observation).
+enum class QuantityKind : std::uint8_t {
+  Role,
+  Attackers,
+  Supporters,
+  Strikers,
+  Defenders,
+  Goalies,
+  Score,
+  Penalty,
+  LostBall,
+  WirelessDown,
+  Alive,
+  Missing,
+  State,
+  Half,
+  SecondsRemaining,
+  Kickoff,
+};
+inline constexpr int kQuantityKinds = static_cast<int>(QuantityKind::Kickoff) + 1;
+
+// A quantity of game state or team messages, with its arguments.
 struct Quantity {
-  std::string name;  // canonical, e.g. "role", "attackers", "score", "seconds_remaining"
+  QuantityKind kind = QuantityKind::State;
   std::optional<Team> team;
   std::optional<int> player;
   friend bool operator==(const Quantity&, const Quantity&) = default;
@@ -148,12 +170,14 @@ struct Condition {
 };
 
 struct QuantityInfo {
-  std::string_view name;
+  QuantityKind kind;
+  std::string_view name;  // canonical, e.g. "role", "attackers", "score", "seconds_remaining"
   QuantityArgs args;
   ValueType type;
   std::string_view help;
 };
-// The table of known quantities.
+const QuantityInfo& quantity_info(QuantityKind kind);
+// Every quantity, in QuantityKind order.
 const std::vector<QuantityInfo>& quantities();
 const QuantityInfo* find_quantity(std::string_view name);
 
