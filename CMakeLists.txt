@@ -28,6 +28,11 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 # Warnings apply to our own code only; generated IDL code is compiled without them.
 # Designated initialisers leave fields to their defaults on purpose, so that warning is off.
 set(FOURLEGS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers)
+# A warning fails the build (CI builds with the default); -DFOURLEGS_WERROR=OFF to try a newer compiler.
+option(FOURLEGS_WERROR "Treat warnings in fourlegs' own code as errors" ON)
+if(FOURLEGS_WERROR)
+  list(APPEND FOURLEGS_WARNINGS -Werror)
+endif()
 
 enable_testing()
 

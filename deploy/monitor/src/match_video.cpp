@@ -36,7 +36,8 @@ MatchVideo::MatchVideo(std::filesystem::path path, MatchVideoOptions options)
   }
   if (!writer_.isOpened()) {
     if (warning_.empty()) {
-      warning_ = "OpenCV could not open a video writer (XVID or MJPG) for " + path_.string() + "; the match has no video";
+      warning_ =
+          "OpenCV could not open a video writer (XVID or MJPG) for " + path_.string() + "; the match has no video";
     }
     return;
   }

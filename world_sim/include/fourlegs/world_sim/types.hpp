@@ -16,7 +16,7 @@
 
 namespace fourlegs::world_sim {
 
-inline constexpr int kRobotSlots = 8;            // slot = team * 4 + player - 1
+inline constexpr int kRobotSlots = 8;                // slot = team * 4 + player - 1
 inline constexpr double kFrameSeconds = 1.0 / 30.0;  // one vision frame
 
 inline int slot_of(int team, int player) { return team * 4 + player - 1; }
@@ -30,7 +30,7 @@ struct WalkRequest {
   double left = 0;
   double turn_ccw = 0;
   std::string cmd_type = "ssd";
-  int walk_type = 0;        // WalkType below
+  int walk_type = 0;  // WalkType below
   int minor_walk_type = 0;
 };
 
@@ -45,14 +45,14 @@ using HeadJoints = ers7::HeadJoints;
 
 enum class Kick : uint8_t {
   None = 0,
-  PawKick = 1,        // while walking
-  UpennLeft = 2,      // UPenn side swipe with the left leg: the ball goes to the robot's right
-  UpennRight = 3,     // ... with the right leg: the ball goes left (thesis Algorithms 4.8, 5.2)
+  PawKick = 1,     // while walking
+  UpennLeft = 2,   // UPenn side swipe with the left leg: the ball goes to the robot's right
+  UpennRight = 3,  // ... with the right leg: the ball goes left (thesis Algorithms 4.8, 5.2)
   HeadTap = 4,
   NubotForward = 5,
   SoftTap = 6,
   GapKick = 7,
-  Release = 8,        // let go of a held ball (thesis 4.2.7)
+  Release = 8,  // let go of a held ball (thesis 4.2.7)
 };
 
 // The ERS-7 camera (ers7/camera_model.hpp).
@@ -64,8 +64,8 @@ using ers7::kVerticalFovDeg;
 
 // What the camera renderer needs to know of one robot.
 struct RobotAppearance {
-  league::Pose pose;   // world frame, body centre on the ground
-  int team = 0;        // 0 blue, 1 red
+  league::Pose pose;  // world frame, body centre on the ground
+  int team = 0;       // 0 blue, 1 red
   bool on_field = true;
 };
 
