@@ -19,12 +19,13 @@ JournalState to_journal_state(const RefereeSnapshot& snapshot) {
   for (size_t team = 0; team < 2; ++team) {
     state.score[team] = status.score[team];
     state.formation[team] = status.formation[team];
-    for (size_t player = 0; player < 4; ++player) {
+    for (size_t player = 0; player < static_cast<size_t>(league::kPlayersPerTeam); ++player) {
       const auto& from = status.players[team][player];
       auto& to = state.players[team][player];
       to.penalty = static_cast<uint32_t>(from.penalty);
       to.secs_till_unpenalised = from.secs_till_unpenalised;
-      to.penalty_remaining_ms = snapshot.penalty_remaining_ms[team * 4 + player];
+      to.penalty_remaining_ms =
+          snapshot.penalty_remaining_ms[league::slot_of(static_cast<int>(team), static_cast<int>(player) + 1)];
     }
   }
   return state;
@@ -50,12 +51,13 @@ RefereeSnapshot to_referee_snapshot(const JournalState& state, const RulesConfig
   for (size_t team = 0; team < 2; ++team) {
     status.score[team] = static_cast<uint16_t>(state.score[team]);
     status.formation[team] = static_cast<uint8_t>(state.formation[team]);
-    for (size_t player = 0; player < 4; ++player) {
+    for (size_t player = 0; player < static_cast<size_t>(league::kPlayersPerTeam); ++player) {
       const auto& from = state.players[team][player];
       auto& to = status.players[team][player];
       to.penalty = league::penalty_from_code(static_cast<uint16_t>(from.penalty)).value_or(league::Penalty::None);
       to.secs_till_unpenalised = static_cast<uint16_t>(from.secs_till_unpenalised);
-      snapshot.penalty_remaining_ms[team * 4 + player] = from.penalty_remaining_ms;
+      snapshot.penalty_remaining_ms[league::slot_of(static_cast<int>(team), static_cast<int>(player) + 1)] =
+          from.penalty_remaining_ms;
     }
   }
   return snapshot;
@@ -74,7 +76,7 @@ GameControlData to_gc_packet(const GameStatus& status) {
     out.team_number = static_cast<uint32_t>(team + 1);
     out.team_colour = static_cast<uint32_t>(team);
     out.score = status.score[team];
-    for (size_t player = 0; player < 4; ++player) {
+    for (size_t player = 0; player < static_cast<size_t>(league::kPlayersPerTeam); ++player) {
       out.players[player].penalty = static_cast<uint32_t>(status.players[team][player].penalty);
       out.players[player].secs_till_unpenalised = status.players[team][player].secs_till_unpenalised;
     }

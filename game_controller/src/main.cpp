@@ -81,8 +81,8 @@ RulesConfig rules_config(const runtime::MatchConfig& config) {
 }
 
 std::optional<int> slot_of(uint8_t team, uint8_t player) {
-  if (team > 1 || player < 1 || player > 4) return std::nullopt;
-  return team * 4 + player - 1;
+  if (team > 1 || !league::is_player(player)) return std::nullopt;
+  return league::slot_of(team, player);
 }
 
 WorldView to_world_view(const WorldState& world) {

@@ -26,9 +26,9 @@ std::string printf_string(const char* pattern, ...) {
   return buffer;
 }
 
-int slot_of(int team, int player) { return team * league::kPlayersPerTeam + player - 1; }
-Team team_of_slot(int slot) { return slot < league::kPlayersPerTeam ? Team::Blue : Team::Red; }
-int player_of_slot(int slot) { return slot % league::kPlayersPerTeam + 1; }
+using league::player_of_slot;
+using league::slot_of;
+using league::team_of_slot;
 int code(Team team) { return static_cast<int>(team); }
 
 std::string robot_label(int slot) {

@@ -28,7 +28,7 @@ const TeamMessageView* on_field_message(const ScriptObservation& observation, in
 
 int announced_attacker(const ScriptObservation& observation, int team) {
   for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
-    const auto* message = on_field_message(observation, team * league::kPlayersPerTeam + player - 1);
+    const auto* message = on_field_message(observation, league::slot_of(team, player));
     if (message && message->role == static_cast<uint8_t>(RoleCode::Attacker)) return player;
   }
   return 0;
@@ -37,7 +37,7 @@ int announced_attacker(const ScriptObservation& observation, int team) {
 int robots_announcing(const ScriptObservation& observation, int team, RoleCode role) {
   int count = 0;
   for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
-    const auto* message = on_field_message(observation, team * league::kPlayersPerTeam + player - 1);
+    const auto* message = on_field_message(observation, league::slot_of(team, player));
     if (message && message->role == static_cast<uint8_t>(role)) ++count;
   }
   return count;
@@ -145,9 +145,8 @@ void collect_comparisons(const Condition& condition, std::vector<const Compariso
 
 std::optional<int> slot_of(const script::Quantity& quantity) {
   if (!quantity.team || !quantity.player) return std::nullopt;
-  const int player = *quantity.player;
-  if (player < 1 || player > league::kPlayersPerTeam) return std::nullopt;
-  return static_cast<int>(*quantity.team) * league::kPlayersPerTeam + player - 1;
+  if (!league::is_player(*quantity.player)) return std::nullopt;
+  return league::slot_of(*quantity.team, *quantity.player);
 }
 
 std::optional<script::Role> role_of_code(uint8_t code) {

@@ -35,7 +35,8 @@ WorldView calm_world() {
   for (int team = 0; team < 2; ++team) {
     for (int player = 1; player <= 4; ++player) {
       const Pose in_team_frame{60.0 + 60.0 * player, player == 1 ? 30.0 : 150.0, 90.0};
-      view.robots[team * 4 + player - 1] = {true, league::team_to_world(in_team_frame, static_cast<Team>(team))};
+      view.robots[league::slot_of(team, player)] = {true,
+                                                    league::team_to_world(in_team_frame, static_cast<Team>(team))};
     }
   }
   return view;

@@ -33,7 +33,7 @@ RulesConfig short_game() {
   return config;
 }
 
-int slot(int team, int player) { return team * 4 + player - 1; }
+int slot(int team, int player) { return league::slot_of(team, player); }
 
 // Every robot active and legal: in its own half, away from lines and goal boxes.
 WorldView calm_world() {

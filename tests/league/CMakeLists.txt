@@ -3,6 +3,7 @@ add_executable(league_test
   field_test.cpp
   frames_test.cpp
   penalties_test.cpp
+  robot_id_test.cpp
   throw_in_test.cpp
 )
 target_link_libraries(league_test PRIVATE fourlegs_league GTest::gtest_main)

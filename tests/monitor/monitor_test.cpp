@@ -5,6 +5,7 @@
 #include "../support/temp_dir.hpp"
 
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/robot_id.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
 
@@ -45,7 +46,7 @@ WorldState empty_world() {
 }
 
 void place(WorldState& world, int team, int player, float x_cm, float y_cm, float heading_deg) {
-  auto& robot = world.robots()[static_cast<size_t>(team * 4 + player - 1)];
+  auto& robot = world.robots()[static_cast<size_t>(league::slot_of(team, player))];
   robot.active(true);
   robot.pose().x_cm(x_cm);
   robot.pose().y_cm(y_cm);

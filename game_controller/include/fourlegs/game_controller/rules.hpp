@@ -58,7 +58,7 @@
 
 namespace fourlegs::game_controller {
 
-inline constexpr int kRobotSlots = 2 * league::kPlayersPerTeam;  // slot = team * 4 + player - 1
+inline constexpr int kRobotSlots = league::kRobotSlots;  // league::slot_of
 inline constexpr uint8_t kNoDropInTeam = 255;
 // Leaving the field: beyond a field line by more than about a robot's half length.
 inline constexpr double kLeavingMarginCm = league::kLeavingMarginCm;

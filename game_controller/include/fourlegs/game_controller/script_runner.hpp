@@ -64,11 +64,11 @@ struct TeamMessageView {
 
 struct ScriptObservation {
   const GameStatus* status = nullptr;
-  // By slot (team * 4 + player - 1); nullopt = never heard.
+  // By slot (league::slot_of); nullopt = never heard.
   std::array<std::optional<TeamMessageView>, kRobotSlots> team_messages{};
 };
 
-// The newest team message of the robot in `slot` (team * 4 + player - 1) if it is fresh, or
+// The newest team message of the robot in `slot` (league::slot_of) if it is fresh, or
 // nullptr.
 const TeamMessageView* fresh_message(const ScriptObservation& observation, int slot);
 // The same, but nullptr while the referee has the robot penalised: it is off the field, and the

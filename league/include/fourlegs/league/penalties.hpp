@@ -2,6 +2,7 @@
 
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/robot_id.hpp>
 
 #include <array>
 #include <cstdint>
@@ -45,8 +46,6 @@ std::optional<Penalty> penalty_from_code(std::uint16_t code);
 inline constexpr int kPenaltyDurationS = 30;      // default removal from the field
 inline constexpr int kBallHoldingLimitMs = 3000;  // holding longer is BALL_HOLDING
 inline constexpr int kHalfDurationS = 600;
-inline constexpr int kPlayersPerTeam = 4;
-inline constexpr int kGoaliePlayer = 1;  // player numbers run 1..kPlayersPerTeam
 
 // Leaving the field (LEAVING): the body centre beyond a field line by more than about a
 // robot's half length. The referee judges it; tests and the robots' field guard read it here.

@@ -6,6 +6,7 @@
 #include <fourlegs/ers7/camera_model.hpp>
 #include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/robot_id.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -16,12 +17,13 @@
 
 namespace fourlegs::world_sim {
 
-inline constexpr int kRobotSlots = 8;                // slot = team * 4 + player - 1
-inline constexpr double kFrameSeconds = 1.0 / 30.0;  // one vision frame
+inline constexpr int kRobotSlots = league::kRobotSlots;  // league::slot_of
+inline constexpr double kFrameSeconds = 1.0 / 30.0;      // one vision frame
 
-inline int slot_of(int team, int player) { return team * 4 + player - 1; }
-inline int team_of_slot(int slot) { return slot / 4; }
-inline int player_of_slot(int slot) { return slot % 4 + 1; }
+using league::player_of_slot;
+using league::slot_of;
+// The team's colour code (0 blue, 1 red), as the simulator's data keep it.
+constexpr int team_of_slot(int slot) { return league::team_code_of_slot(slot); }
 
 // The walk command of thesis 3.2.3. cmd_type has one letter per component (forward, left,
 // turn): 's' = the value is a speed (cm/s, deg/s), 'd' = a step size (cm or deg per full step).

@@ -7,6 +7,7 @@
 
 #include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/robot_id.hpp>
 #include <fourlegs/perception/percepts.hpp>
 
 #include <array>
@@ -19,7 +20,7 @@ namespace fourlegs::localisation {
 
 // A teammate's data stays valid for 45 frames (reference-facts, "Team wireless message").
 inline constexpr int kTeammateValidFrames = 45;
-inline constexpr int kPlayersPerTeam = 4;
+using league::kPlayersPerTeam;
 
 // The other sensors of one frame, as sim/sensors delivers them.
 struct BodySensors {
