@@ -4,6 +4,7 @@ add_library(fourlegs_league STATIC
   src/angles.cpp
   src/field.cpp
   src/frames.cpp
+  src/game_phase.cpp
   src/penalties.cpp
   src/kickoff.cpp
   src/throw_in.cpp

@@ -5,6 +5,7 @@
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/script.hpp>
+#include <fourlegs/league/game_phase.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
 #include <fourlegs/runtime/shell.hpp>
@@ -36,7 +37,11 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
 constexpr int kConsolePollMs = 50;  // the forwarding thread looks at shutdown this often
 
-const char* kStateNames[] = {"INITIAL", "READY", "SET", "PLAYING", "FINISHED"};
+// The league's name of a game state read off the network ("UNKNOWN" for a bad code).
+std::string_view state_text(int code) {
+  const auto phase = league::game_phase_from_code(code);
+  return phase ? league::game_phase_name(*phase) : std::string_view("UNKNOWN");
+}
 
 constexpr int kVideoFramesPerS = 10;  // of game time
 
@@ -284,7 +289,7 @@ class MatchRunner {
         last_state_ = state;
         const int phase = static_cast<int>(state.state());
         if (phase != last_state || state.first_half() != last_half) {
-          std::cout << "game: " << kStateNames[phase] << (state.first_half() ? " (first half)" : " (second half)")
+          std::cout << "game: " << state_text(phase) << (state.first_half() ? " (first half)" : " (second half)")
                     << ", blue " << state.teams()[0].score() << " - " << state.teams()[1].score() << " red"
                     << std::endl;
           last_state = phase;
@@ -632,7 +637,7 @@ class MatchRunner {
     }
     if (last_state_) {
       result["final_state"] = {
-          {"state", kStateNames[static_cast<int>(last_state_->state())]},
+          {"state", state_text(static_cast<int>(last_state_->state()))},
           {"first_half", last_state_->first_half()},
           {"score", {{"blue", last_state_->teams()[0].score()}, {"red", last_state_->teams()[1].score()}}}};
     }

@@ -2,15 +2,7 @@
 
 namespace fourlegs::game_controller {
 
-const char* phase_name(Phase phase) {
-  switch (phase) {
-    case Phase::Initial: return "INITIAL";
-    case Phase::Ready: return "READY";
-    case Phase::Set: return "SET";
-    case Phase::Playing: return "PLAYING";
-    case Phase::Finished: return "FINISHED";
-  }
-  return "UNKNOWN";
-}
+// The league's names are string literals, so their data is a C string.
+const char* phase_name(Phase phase) { return league::game_phase_name(phase).data(); }
 
 }  // namespace fourlegs::game_controller

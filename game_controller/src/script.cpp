@@ -255,7 +255,11 @@ const std::vector<std::string_view> kCommandWords{"initial", "ready", "set",    
                                                   "measure", "at",    "after"};
 const std::vector<std::string_view> kNetWords{"loss", "duplicate", "delay", "partition", "heal"};
 const std::vector<std::string_view> kRoleNames{"attacker", "supporter", "striker", "defender", "goalie"};
-const std::vector<std::string_view> kStateNames{"initial", "ready", "set", "playing", "finished"};
+const std::vector<std::string_view> kStateNames = [] {
+  std::vector<std::string_view> names;
+  for (int code = 0; code < league::kGamePhases; ++code) names.push_back(league::game_phase_word(Phase(code)));
+  return names;
+}();
 const std::vector<std::string_view> kHalfNames{"first", "second"};
 
 std::vector<std::string_view> penalty_names(bool with_none) {
@@ -275,24 +279,13 @@ std::string join_or(const std::vector<std::string_view>& names) {
   return out;
 }
 
-const char* state_word(Phase phase) {
-  switch (phase) {
-    case Phase::Initial: return "initial";
-    case Phase::Ready: return "ready";
-    case Phase::Set: return "set";
-    case Phase::Playing: return "playing";
-    case Phase::Finished: return "finished";
-  }
-  return "initial";
-}
+std::string state_word(Phase phase) { return std::string(league::game_phase_word(phase)); }
 
+// The league's words, and the commands' "play" and "finish" for the last two.
 std::optional<Phase> state_of(std::string_view word) {
-  if (word == "initial") return Phase::Initial;
-  if (word == "ready") return Phase::Ready;
-  if (word == "set") return Phase::Set;
-  if (word == "playing" || word == "play") return Phase::Playing;
-  if (word == "finished" || word == "finish") return Phase::Finished;
-  return std::nullopt;
+  if (word == "play") return Phase::Playing;
+  if (word == "finish") return Phase::Finished;
+  return league::game_phase_from_word(word);
 }
 
 // ---- Parser ------------------------------------------------------------------------------

@@ -87,16 +87,7 @@ const char* role_name(script::Role role) {
   return "?";
 }
 
-const char* state_name(Phase phase) {
-  switch (phase) {
-    case Phase::Initial: return "initial";
-    case Phase::Ready: return "ready";
-    case Phase::Set: return "set";
-    case Phase::Playing: return "playing";
-    case Phase::Finished: return "finished";
-  }
-  return "?";
-}
+std::string state_name(Phase phase) { return std::string(league::game_phase_word(phase)); }
 
 // What a quantity is now: unknown (monostate), a truth value, or a script value.
 // A set of robots (the `missing` quantity) is kept sorted by team and player, so == compares sets.

@@ -2,6 +2,7 @@ add_executable(league_test
   angles_test.cpp
   field_test.cpp
   frames_test.cpp
+  game_phase_test.cpp
   penalties_test.cpp
   robot_id_test.cpp
   throw_in_test.cpp

@@ -1,6 +1,7 @@
 #include <fourlegs/monitor/top_down.hpp>
 
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/game_phase.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -72,14 +73,8 @@ int text_width(const std::string& text, double scale) {
 }  // namespace
 
 const char* game_phase_name(GamePhase phase) {
-  switch (phase) {
-    case STATE_INITIAL: return "INITIAL";
-    case STATE_READY: return "READY";
-    case STATE_SET: return "SET";
-    case STATE_PLAYING: return "PLAYING";
-    case STATE_FINISHED: return "FINISHED";
-  }
-  return "?";
+  const auto league_phase = league::game_phase_from_code(static_cast<int>(phase));
+  return league_phase ? league::game_phase_name(*league_phase).data() : "?";
 }
 
 TopDownRenderer::TopDownRenderer(double pixels_per_cm) : pixels_per_cm_(pixels_per_cm) {

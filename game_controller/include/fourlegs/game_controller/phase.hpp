@@ -1,12 +1,15 @@
 #pragma once
-// The game states of the 2005 game-controller header.
+// The game states of the 2005 game-controller header: the league's (league/game_phase.hpp).
+
+#include <fourlegs/league/game_phase.hpp>
 
 #include <cstdint>
 
 namespace fourlegs::game_controller {
 
-enum class Phase : uint8_t { Initial = 0, Ready = 1, Set = 2, Playing = 3, Finished = 4 };
+using Phase = league::GamePhase;
 
-const char* phase_name(Phase phase);  // "INITIAL", "READY", ...
+// "INITIAL", "READY", ... (league::game_phase_name), as a C string for the logs' printf.
+const char* phase_name(Phase phase);
 
 }  // namespace fourlegs::game_controller
