@@ -1,6 +1,7 @@
 add_executable(league_test
   angles_test.cpp
   field_test.cpp
+  frame_clock_test.cpp
   frames_test.cpp
   game_phase_test.cpp
   penalties_test.cpp

@@ -1,4 +1,5 @@
 #include "fourlegs/formation/wireless_down.hpp"
+#include <fourlegs/league/frame_clock.hpp>
 
 namespace fourlegs::formation {
 
@@ -37,8 +38,7 @@ WirelessDownInput WirelessDownMonitor::input() const {
   WirelessDownInput input;
   input.frames_since_teammate_message = frames_since_teammate_message_;
   if (frames_since_game_controller_data_) {
-    input.ms_since_game_controller_data =
-        *frames_since_game_controller_data_ * 1000.0 / 30.0;  // exact at whole seconds
+    input.ms_since_game_controller_data = league::frames_to_ms(*frames_since_game_controller_data_);
   }
   return input;
 }

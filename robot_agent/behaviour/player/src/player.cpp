@@ -5,6 +5,7 @@
 #include <fourlegs/formation/wireless_down.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/player/locomotion.hpp>
 #include <fourlegs/player/player.hpp>
@@ -699,8 +700,8 @@ void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuato
   input.ball_visible = model.ball.visible;
   input.ball_global = best_ball(model);
   input.ball_local = model.ball.local;
-  input.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / 30.0,
-                                            model.ball.velocity_local_cm_s.y_cm / 30.0};
+  input.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / league::kFramesPerSecond,
+                                            model.ball.velocity_local_cm_s.y_cm / league::kFramesPerSecond};
   switch (role::decide_goalie_action(input)) {
     case role::GoalieAction::Clear: goalie_clear(model, actuator); return;
     case role::GoalieAction::Block:
@@ -731,8 +732,8 @@ void Player::State::defender(const WorldModel& model, actuation::Actuator& actua
   block.own_goal_visible = model.own_goal.visible;
   block.ball_visible = model.ball.visible;
   block.ball_local = model.ball.local;
-  block.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / 30.0,
-                                            model.ball.velocity_local_cm_s.y_cm / 30.0};
+  block.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / league::kFramesPerSecond,
+                                            model.ball.velocity_local_cm_s.y_cm / league::kFramesPerSecond};
   if (behaviour == BehaviourKind::Thesis && role::should_defender_block(block)) {
     // 6.5.2: step sideways into the ball's path.
     track_head(model, actuator, false);

@@ -3,6 +3,7 @@
 #include <fourlegs/ers7/camera_model.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/throw_in.hpp>
 
 #include <Eigen/Core>
@@ -19,7 +20,7 @@ using localisation::WorldModel;
 // The robot-local frame as a "world" for the camera model: the body at the origin facing +y,
 // so world +x is the robot's right.
 constexpr league::Pose kBodyAtOrigin{0.0, 0.0, 90.0};
-constexpr double kFrameS = 1.0 / 30.0;
+constexpr double kFrameS = league::kFrameSeconds;
 
 bool finite(league::Point p) { return std::isfinite(p.x_cm) && std::isfinite(p.y_cm); }
 

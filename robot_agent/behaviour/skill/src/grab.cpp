@@ -2,6 +2,7 @@
 
 #include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/angles.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -80,7 +81,7 @@ bool Grabber::recently_made_big_turn(std::uint64_t frame) const {
 
 double Grabber::grabbing_timer_ms(std::uint64_t frame) const {
   if (!grab_start_frame_ || frame < *grab_start_frame_) return 0.0;
-  return static_cast<double>(frame - *grab_start_frame_) * 1000.0 / 30.0;  // exact at whole frames
+  return league::frames_to_ms(static_cast<double>(frame - *grab_start_frame_));
 }
 
 void Grabber::release() {

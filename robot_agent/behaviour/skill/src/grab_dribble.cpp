@@ -2,6 +2,7 @@
 
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@ using actuation::Kick;
 using actuation::WalkCommand;
 using localisation::WorldModel;
 
-constexpr double kFrameMs = 1000.0 / 30.0;
+constexpr double kFrameMs = league::kFrameMs;
 
 bool in_range(double value, double min_value, double max_value) { return value >= min_value && value <= max_value; }
 

@@ -22,6 +22,7 @@
 //   4. otherwise, when the actual head closes as in Algorithm 3.2, the grab is tried.
 
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
@@ -116,7 +117,7 @@ inline constexpr double kHeadLiftDropSpeedCmS = 5.0;
 // drawn in from as far as GRAB_DIST during those).
 inline constexpr double kHoldLostDistanceCm = 10.0;
 inline constexpr int kHoldSettleFrames = 10;
-inline constexpr double kFrameMs = 1000.0 / 30.0;
+inline constexpr double kFrameMs = league::kFrameMs;
 
 // ---------------------------------------------------------------------------------------------
 // Kicks (thesis chapter 5 action types, Algorithms 4.8/4.9; lengths from reference-facts).

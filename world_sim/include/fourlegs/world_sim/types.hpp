@@ -5,6 +5,7 @@
 
 #include <fourlegs/ers7/camera_model.hpp>
 #include <fourlegs/ers7/head_kinematics.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/robot_id.hpp>
 
@@ -17,8 +18,8 @@
 
 namespace fourlegs::world_sim {
 
-inline constexpr int kRobotSlots = league::kRobotSlots;  // league::slot_of
-inline constexpr double kFrameSeconds = 1.0 / 30.0;      // one vision frame
+inline constexpr int kRobotSlots = league::kRobotSlots;         // league::slot_of
+inline constexpr double kFrameSeconds = league::kFrameSeconds;  // one vision frame
 
 using league::player_of_slot;
 using league::slot_of;

@@ -6,6 +6,7 @@
 // percept cannot throw the ball across the field while a really moved ball (kicked, or the
 // robot re-localised) is taken after a few frames in a row.
 
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
 
 #include <Eigen/Core>
@@ -13,7 +14,7 @@
 namespace fourlegs::localisation {
 
 // One vision frame (thesis: 30 Hz).
-inline constexpr double kFrameSeconds = 1.0 / 30.0;
+inline constexpr double kFrameSeconds = league::kFrameSeconds;
 
 class BallFilter {
  public:

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <fourlegs/league/frame_clock.hpp>
 #include <optional>
 
 #include "fourlegs/role/role.hpp"
@@ -13,7 +14,7 @@ namespace fourlegs::formation {
 // 2005 code used 60 frames for the teammates (reference-facts); the thesis wins.
 inline constexpr int kWirelessDownTeammateFrames = 45;
 inline constexpr double kWirelessDownGameControllerMs = 2000.0;
-inline constexpr double kVisionFrameMs = 1000.0 / 30.0;
+inline constexpr double kVisionFrameMs = league::kFrameMs;
 
 struct WirelessDownInput {
   std::optional<int> frames_since_teammate_message;     // none: never received one
