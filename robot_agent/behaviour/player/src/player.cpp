@@ -563,8 +563,8 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
     return;
   }
   const Point ball = best_ball(model);
-  // Issue 14 with 6.2.4: an action that has made no progress with the ball for 3 s gives way
-  // to another for 3 s.
+  // 6.2.4 with a freeze guard: an action that has made no progress with the ball for 3 s gives
+  // way to another for 2 s (skill::no_progress_alternative).
   watch_progress(model, ball);
   if (fallback_action && frame >= fallback_until_frame) {
     // The fallback's time is over: the selection of 6.2.4 chooses afresh. Kept as the current
