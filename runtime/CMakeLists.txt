@@ -3,7 +3,8 @@ add_library(fourlegs_runtime STATIC
   src/shutdown.cpp
   src/logging.cpp
   src/config.cpp
-  src/shell.cpp)
+  src/shell.cpp
+  src/input_reader.cpp)
 target_include_directories(fourlegs_runtime PUBLIC include)
 target_link_libraries(fourlegs_runtime PUBLIC fourlegs_comms yaml-cpp spdlog::spdlog CLI11::CLI11
                                               nlohmann_json::nlohmann_json)

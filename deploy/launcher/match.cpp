@@ -4,14 +4,15 @@
 #include "process.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/game_controller/controller_idl.hpp>
 #include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/league/game_phase.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
+#include <fourlegs/runtime/input_reader.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
-#include <poll.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -35,7 +36,6 @@ namespace fs = std::filesystem;
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
-constexpr int kConsolePollMs = 50;  // the forwarding thread looks at shutdown this often
 
 // The league's name of a game state read off the network ("UNKNOWN" for a bad code).
 std::string_view state_text(int code) {
@@ -332,36 +332,31 @@ class MatchRunner {
     std::cerr << "fourlegs match: " << what << std::endl;
   }
 
-  // What the controller announced for us: its reason is the command in script syntax.
+  // What the controller asks of us, typed in gc/event's process request; console answers are
+  // printed for the user who typed the line.
   void carry_out_events() {
     if (events_) {
       for (const auto& event : events_->take_all()) {
-        const std::string reason = event.reason().to_string();
-        if (event.kind() == EVENT_SCRIPT && reason.rfind("console", 0) == 0) {
-          std::cout << reason << std::endl;  // what a user typed at the console, answered
+        if (event.kind() == EVENT_CONSOLE) {
+          std::cout << event.reason().to_string() << std::endl;
           continue;
         }
-        if (event.kind() != EVENT_ROBOT_KILL && event.kind() != EVENT_ROBOT_RESTART && event.kind() != EVENT_SCRIPT) {
+        if (event.process().kind() == PROCESS_NONE) continue;
+        const auto request = game_controller::process_request_of(event);
+        if (!request) {
+          action_failed("cannot carry out the controller's request '" + event.reason().to_string() +
+                        "': it names no process of a match");
           continue;
         }
-        auto parsed = script::parse_timed_command(reason);
-        auto* timed = std::get_if<script::TimedCommand>(&parsed);
-        if (!timed) {
-          if (event.kind() != EVENT_SCRIPT) action_failed("cannot read the controller's request '" + reason + "'");
-          continue;
-        }
-        const auto delay = timed->at && timed->at->kind == script::Time::Kind::After
-                               ? std::chrono::milliseconds(timed->at->value.ms)
-                               : std::chrono::milliseconds(0);
-        const auto* kill = std::get_if<script::Kill>(&timed->command);
-        const auto* restart = std::get_if<script::Restart>(&timed->command);
-        const auto* stall = std::get_if<script::StallSim>(&timed->command);
-        if (kill && event.kind() == EVENT_ROBOT_KILL) {
-          kill_process(process_name(kill->target), reason);
-        } else if (restart && event.kind() == EVENT_ROBOT_RESTART) {
-          pending_restarts_.push_back({process_name(restart->target), Clock::now() + delay});
-        } else if (stall && event.kind() == EVENT_SCRIPT) {
-          stall_sim(std::chrono::milliseconds(stall->duration.ms));
+        const std::string name = process_name(request->target);
+        switch (request->kind) {
+          case game_controller::ProcessRequest::Kind::Kill: kill_process(name, event.reason().to_string()); break;
+          case game_controller::ProcessRequest::Kind::Restart:
+            pending_restarts_.push_back({name, Clock::now() + std::chrono::milliseconds(request->delay_ms)});
+            break;
+          case game_controller::ProcessRequest::Kind::Stall:
+            stall_sim(std::chrono::milliseconds(request->delay_ms));
+            break;
         }
       }
     }
@@ -430,38 +425,30 @@ class MatchRunner {
     sim_control_->write(control);
   }
 
-  // --console: our stdin goes to the controller's, line by line as it comes; end of input
-  // closes the controller's stdin, which ends its console and not the match.
+  // --console: our stdin goes to the controller's as it comes; end of input closes the
+  // controller's stdin, which ends its console and not the match.
   void start_console() {
-    console_thread_ = std::thread([this] {
-      char chunk[1024];
-      while (!console_stop_ && !runtime::shutdown_requested()) {
-        pollfd fd{STDIN_FILENO, POLLIN, 0};
-        const int ready = ::poll(&fd, 1, kConsolePollMs);
-        if (ready == 0 || (ready < 0 && errno == EINTR)) continue;
-        const ssize_t n = ready < 0 ? -1 : ::read(STDIN_FILENO, chunk, sizeof chunk);
-        if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        std::lock_guard lock(console_mutex_);
-        auto* controller = find_process(runtime::kGameControllerName);
-        if (n <= 0) {
+    console_.emplace(
+        STDIN_FILENO, [this](std::string_view chunk) { forward_to_controller(chunk); },
+        [this] {
+          std::lock_guard lock(console_mutex_);
           console_ended_ = true;
-          if (controller) controller->child->close_stdin();
-          return;
-        }
-        // A controller that is down misses what was typed meanwhile (the pipe is gone).
-        const int out = controller ? controller->child->stdin_fd() : -1;
-        if (out >= 0 && ::write(out, chunk, static_cast<size_t>(n)) < 0) {
-          std::cerr << "fourlegs match: console: the controller is not reading (" << std::strerror(errno) << ")"
-                    << std::endl;
-        }
-      }
-    });
+          if (auto* controller = find_process(runtime::kGameControllerName)) controller->child->close_stdin();
+        });
   }
 
-  void stop_console() {
-    console_stop_ = true;
-    if (console_thread_.joinable()) console_thread_.join();
+  // A controller that is down misses what was typed meanwhile (the pipe is gone).
+  void forward_to_controller(std::string_view chunk) {
+    std::lock_guard lock(console_mutex_);
+    auto* controller = find_process(runtime::kGameControllerName);
+    const int out = controller ? controller->child->stdin_fd() : -1;
+    if (out >= 0 && ::write(out, chunk.data(), chunk.size()) < 0) {
+      std::cerr << "fourlegs match: console: the controller is not reading (" << std::strerror(errno) << ")"
+                << std::endl;
+    }
   }
+
+  void stop_console() { console_.reset(); }
 
   // The video encodes on a worker thread of idle priority (MatchVideo). OpenCV would also spread
   // each frame over every core; one is enough at 10 frames per second of game time and leaves
@@ -539,8 +526,8 @@ class MatchRunner {
       return;
     }
     script_ = status["script"];
-    for (const auto& line : script_.value("results", nlohmann::json::array())) {
-      std::cout << "script: " << line.get<std::string>() << std::endl;
+    for (const auto& result : script_.value("results", nlohmann::json::array())) {
+      std::cout << "script: " << result.value("text", std::string("(a result without text)")) << std::endl;
     }
     if (script_.value("failed", true)) failures_.push_back("the script failed: see the FAIL lines above");
     if (!script_.value("finished", false)) failures_.push_back("the script had not finished when the match ended");
@@ -630,7 +617,7 @@ class MatchRunner {
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
     };
     if (hosts_) result["netns"] = netns_;
-    // Issue 14: the controller's stalls (the ball within 20 cm of one spot in PLAYING), on top.
+    // The controller's stalls (the ball within 20 cm of one spot in PLAYING), on top.
     if (processes.contains(runtime::kGameControllerName)) {
       const auto& status = processes[runtime::kGameControllerName]["status"];
       if (status.is_object() && status.contains("stalls")) result["stalls"] = status["stalls"];
@@ -660,8 +647,6 @@ class MatchRunner {
   uint32_t sim_control_revision_ = 0;
   std::vector<PendingRestart> pending_restarts_;
   std::optional<Clock::time_point> stall_until_;
-  std::thread console_thread_;
-  std::atomic<bool> console_stop_{false};
   std::mutex console_mutex_;  // the controller's stdin, shared with the forwarding thread
   bool console_ended_ = false;
   std::optional<WorldState> last_world_;
@@ -669,6 +654,7 @@ class MatchRunner {
   nlohmann::json pictures_ = nlohmann::json::object();
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
+  std::optional<runtime::InputReader> console_;  // last: its thread uses the members above
 };
 
 }  // namespace

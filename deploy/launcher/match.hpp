@@ -2,10 +2,10 @@
 // `fourlegs match`: starts the simulator, the controller and the agents of a match as separate
 // processes, waits until all have discovered each other, runs the game, stops everything and
 // writes the run folder (a log per process, the config used, results.json, the match video and
-// a top-down picture of the end). It also carries out what the controller announces and cannot
-// do itself (gc/event EVENT_ROBOT_KILL / EVENT_ROBOT_RESTART, EVENT_SCRIPT "stall sim D"): kill
-// -9 and restart of a robot, the controller or the simulator with the same arguments, and
-// pausing the simulator on sim/control. A scripted kill is not a crash.
+// a top-down picture of the end). It also carries out what the controller asks and cannot do
+// itself (the process request of a gc/event: kill, restart, stall): kill -9 and restart of a
+// robot, the controller or the simulator with the same arguments, and pausing the simulator on
+// sim/control. A scripted kill is not a crash.
 
 #include <fourlegs/runtime/config.hpp>
 

@@ -289,11 +289,12 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
         record.script = payload["script"].get<std::string>();
         record.line = payload["line"].get<int>();
         for (const auto& outcome : payload["results"]) {
-          if (!outcome.is_string()) {
+          auto typed = script_result_from_json(outcome);
+          if (!typed) {
             decoded = false;
             break;
           }
-          record.results.push_back(outcome.get<std::string>());
+          record.results.push_back(std::move(*typed));
         }
       }
       if (!decoded) {
@@ -580,7 +581,9 @@ void Journal::append_script_lines(const JournalState& state, const std::vector<J
   std::string batch = make_line(next_sequence_, game_time_ms, kStateType, to_json_state(state).dump());
   uint64_t sequence = next_sequence_ + 1;
   for (const auto& line : lines) {
-    const json payload = {{"script", line.script}, {"line", line.line}, {"results", line.results}};
+    json results = json::array();
+    for (const auto& result : line.results) results.push_back(to_json(result));
+    const json payload = {{"script", line.script}, {"line", line.line}, {"results", results}};
     batch +=
         make_line(sequence++, game_time_ms, kScriptType, payload.dump(-1, ' ', false, json::error_handler_t::replace));
   }

@@ -179,7 +179,7 @@ void Referee::end_half() {
   }
   status_.first_half = false;
   half_elapsed_ms_ = 0;
-  // Half time changes kick-off: halves alternate between the two teams (issue 4, item 1).
+  // Half time changes kick-off: halves alternate between the two teams (reference-facts, "Game controller").
   const Team kicker =
       status_.half % 2 == 0 ? config_.first_kick_off_team : league::opponent(config_.first_kick_off_team);
   status_.kick_off_team = static_cast<uint8_t>(kicker);
@@ -352,7 +352,7 @@ void Referee::judge_robots(const WorldView& view) {
     if (!on_field(slot)) continue;
     const Point centre_world{robot.pose.x_cm, robot.pose.y_cm};
     // Thesis 4.1: holding the ball over 3 s costs half a minute off the field. The referee sees
-    // a ball kept under or before the chin as held, grabbed or not (issue 14).
+    // a ball kept under or before the chin as held, grabbed or not (league::ball_held_by).
     if (view.holder_slot == slot && view.holding_ms > config_.ball_holding_limit_ms) {
       apply_penalty(slot, Penalty::BallHolding,
                     printf_string("%s held the ball %.1f s", robot_label(slot).c_str(), view.holding_ms / 1000.0));

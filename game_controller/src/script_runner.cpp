@@ -29,16 +29,16 @@ const TeamMessageView* on_field_message(const ScriptObservation& observation, in
 int announced_attacker(const ScriptObservation& observation, int team) {
   for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
     const auto* message = on_field_message(observation, league::slot_of(team, player));
-    if (message && message->role == static_cast<uint8_t>(RoleCode::Attacker)) return player;
+    if (message && message->role == league::Role::Attacker) return player;
   }
   return 0;
 }
 
-int robots_announcing(const ScriptObservation& observation, int team, RoleCode role) {
+int robots_announcing(const ScriptObservation& observation, int team, league::Role role) {
   int count = 0;
   for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
     const auto* message = on_field_message(observation, league::slot_of(team, player));
-    if (message && message->role == static_cast<uint8_t>(role)) ++count;
+    if (message && message->role == role) ++count;
   }
   return count;
 }
@@ -76,17 +76,6 @@ std::string number_text(double value) {
   return buffer;
 }
 
-const char* role_name(script::Role role) {
-  switch (role) {
-    case script::Role::Attacker: return "attacker";
-    case script::Role::Supporter: return "supporter";
-    case script::Role::Striker: return "striker";
-    case script::Role::Defender: return "defender";
-    case script::Role::Goalie: return "goalie";
-  }
-  return "?";
-}
-
 std::string state_name(Phase phase) { return std::string(league::game_phase_word(phase)); }
 
 // What a quantity is now: unknown (monostate), a truth value, or a script value.
@@ -107,7 +96,7 @@ std::string observed_text(const Observed& value) {
                         [](std::monostate) -> std::string { return "unknown"; },
                         [](bool b) -> std::string { return b ? "true" : "false"; },
                         [](double d) { return number_text(d); },
-                        [](script::Role r) -> std::string { return role_name(r); },
+                        [](script::Role r) { return std::string(league::role_name(r)); },
                         [](league::Penalty p) { return std::string(league::penalty_name(p)); },
                         [](Phase p) -> std::string { return state_name(p); },
                         [](script::Half h) -> std::string { return h == script::Half::First ? "first" : "second"; },
@@ -140,18 +129,13 @@ std::optional<int> slot_of(const script::Quantity& quantity) {
   return league::slot_of(*quantity.team, *quantity.player);
 }
 
-std::optional<script::Role> role_of_code(uint8_t code) {
-  if (code < 1 || code > 5) return std::nullopt;
-  return static_cast<script::Role>(code - 1);
-}
-
 // A robot's fresh team message, if it has one and the quantity names a robot.
 const TeamMessageView* robot_message(const script::Quantity& quantity, const ScriptObservation& observation) {
   auto slot = slot_of(quantity);
   return slot ? fresh_message(observation, *slot) : nullptr;
 }
 
-Observed count_announcing(const script::Quantity& quantity, const ScriptObservation& observation, RoleCode code) {
+Observed count_announcing(const script::Quantity& quantity, const ScriptObservation& observation, league::Role code) {
   if (!quantity.team) return {};
   return static_cast<double>(robots_announcing(observation, static_cast<int>(*quantity.team), code));
 }
@@ -189,21 +173,21 @@ Observed observe(const script::Quantity& quantity, const ScriptObservation& obse
       if (!message) return {};
       // A penalised robot is off the field and has no role there, whatever it last announced.
       if (!on_field_message(observation, *slot_of(quantity))) return {};
-      if (message->role == static_cast<uint8_t>(RoleCode::None)) return {};  // announces no role
-      if (auto role = role_of_code(message->role)) return *role;
-      return {};
+      // A robot that has not decided yet announces none, unknown to a condition.
+      if (!message->role || *message->role == league::Role::None) return {};
+      return *message->role;
     }
-    case QuantityKind::Attackers: return count_announcing(quantity, observation, RoleCode::Attacker);
-    case QuantityKind::Supporters: return count_announcing(quantity, observation, RoleCode::Supporter);
-    case QuantityKind::Strikers: return count_announcing(quantity, observation, RoleCode::Striker);
-    case QuantityKind::Defenders: return count_announcing(quantity, observation, RoleCode::Defender);
-    case QuantityKind::Goalies: return count_announcing(quantity, observation, RoleCode::Goalie);
+    case QuantityKind::Attackers: return count_announcing(quantity, observation, league::Role::Attacker);
+    case QuantityKind::Supporters: return count_announcing(quantity, observation, league::Role::Supporter);
+    case QuantityKind::Strikers: return count_announcing(quantity, observation, league::Role::Striker);
+    case QuantityKind::Defenders: return count_announcing(quantity, observation, league::Role::Defender);
+    case QuantityKind::Goalies: return count_announcing(quantity, observation, league::Role::Goalie);
     case QuantityKind::State: {
       if (quantity.player) {
         // As the robot last heard it: a robot that has the game state announces it.
         const auto* message = robot_message(quantity, observation);
-        if (!message || message->game_state > static_cast<uint8_t>(Phase::Finished)) return {};
-        return static_cast<Phase>(message->game_state);
+        if (!message || !message->game_state) return {};
+        return *message->game_state;
       }
       if (!status) return {};
       return status->phase;
@@ -319,7 +303,7 @@ void ScriptRunner::resume(const std::vector<DoneLine>& done) {
   for (const auto& line : done) {
     resumed_lines_.push_back(line.line);
     for (const auto& result : line.results) {
-      if (result.rfind("FAIL", 0) == 0) failed_ = true;
+      if (result.verdict == Verdict::Fail) failed_ = true;
       results_.push_back(result);
     }
   }
@@ -352,31 +336,37 @@ void ScriptRunner::kill_with_restart(const script::Kill& kill, int line) {
   const script::TimedCommand* next = index_ + 1 < script_.commands.size() ? &script_.commands[index_ + 1] : nullptr;
   const auto* restart = next ? std::get_if<script::Restart>(&next->command) : nullptr;
   if (!restart || restart->target != kill.target || (next->at && next->at->kind != script::Time::Kind::After)) {
-    fail("FAIL line " + std::to_string(line) + ": kill " + name + " must be followed by 'restart " + name +
-         "' (at once or 'after D'): the script runs in the controller on the simulator's clock, so nothing "
-         "after a kill of either could restart it; nothing was killed");
+    fail(line, "FAIL line " + std::to_string(line) + ": kill " + name + " must be followed by 'restart " + name +
+                   "' (at once or 'after D'): the script runs in the controller on the simulator's clock, so nothing "
+                   "after a kill of either could restart it; nothing was killed");
     return;
   }
+  const uint64_t delay_ms = next->at ? static_cast<uint64_t>(std::max<int64_t>(next->at->value.ms, 0)) : 0;
   outside_.push_back(OutsideAction{OutsideAction::Kind::Kill, "kill " + name, line, kill.target});
-  outside_.push_back(OutsideAction{OutsideAction::Kind::Restart, script::to_string(*next), next->line, kill.target});
+  outside_.push_back(
+      OutsideAction{OutsideAction::Kind::Restart, script::to_string(*next), next->line, kill.target, delay_ms});
   paired_restart_ = true;
 }
 
-std::vector<std::string> ScriptRunner::take_new_results() {
-  std::vector<std::string> fresh(results_.begin() + static_cast<std::ptrdiff_t>(results_taken_), results_.end());
+std::vector<ScriptResult> ScriptRunner::take_new_results() {
+  std::vector<ScriptResult> fresh(results_.begin() + static_cast<std::ptrdiff_t>(results_taken_), results_.end());
   results_taken_ = results_.size();
   return fresh;
 }
 
 std::vector<OutsideAction> ScriptRunner::take_outside_actions() { return std::exchange(outside_, {}); }
 
-int ScriptRunner::current_line() const { return finished() ? 0 : script_.commands[index_].line; }
+void ScriptRunner::pass(int line, std::string text) {
+  results_.push_back(ScriptResult{Verdict::Pass, line, std::move(text)});
+}
 
-void ScriptRunner::pass(std::string line) { results_.push_back(std::move(line)); }
-
-void ScriptRunner::fail(std::string line) {
+void ScriptRunner::fail(int line, std::string text) {
   failed_ = true;
-  results_.push_back(std::move(line));
+  results_.push_back(ScriptResult{Verdict::Fail, line, std::move(text)});
+}
+
+void ScriptRunner::measured(int line, std::string text) {
+  results_.push_back(ScriptResult{Verdict::Measure, line, std::move(text)});
 }
 
 bool ScriptRunner::gate_open(const script::TimedCommand& command, uint64_t game_time_ms, uint64_t sim_time_ms) const {
@@ -392,10 +382,12 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
   start_sim_ms_ = sim_time_ms;
   const int line = timed.line;
   auto referee_result = [&](const CommandError& error) {
-    if (error) fail("FAIL line " + std::to_string(line) + ": " + script::to_string(timed.command) + ": " + *error);
+    if (error)
+      fail(line, "FAIL line " + std::to_string(line) + ": " + script::to_string(timed.command) + ": " + *error);
   };
-  auto outside = [&](OutsideAction::Kind kind) {
-    outside_.push_back(OutsideAction{kind, script::to_string(timed.command), line});
+  auto net = [&] {
+    outside_.push_back(
+        OutsideAction{OutsideAction::Kind::Net, script::to_string(timed.command), line, {}, 0, timed.command});
   };
   std::visit(Overloaded{
                  [&](const script::SetState& c) { referee_result(referee.set_phase(c.state)); },
@@ -432,11 +424,11 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                      referee_result(referee.set_formation(static_cast<int>(c.team), static_cast<uint8_t>(*number)));
                    }
                  },
-                 [&](const script::NetLoss&) { outside(OutsideAction::Kind::Net); },
-                 [&](const script::NetDuplicate&) { outside(OutsideAction::Kind::Net); },
-                 [&](const script::NetDelay&) { outside(OutsideAction::Kind::Net); },
-                 [&](const script::NetPartition&) { outside(OutsideAction::Kind::Net); },
-                 [&](const script::NetHeal&) { outside(OutsideAction::Kind::Net); },
+                 [&](const script::NetLoss&) { net(); },
+                 [&](const script::NetDuplicate&) { net(); },
+                 [&](const script::NetDelay&) { net(); },
+                 [&](const script::NetPartition&) { net(); },
+                 [&](const script::NetHeal&) { net(); },
                  [&](const script::Kill& c) {
                    if (c.target.kind == script::ProcessTarget::Kind::Robot) {
                      outside_.push_back(
@@ -449,7 +441,13 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                    outside_.push_back(
                        OutsideAction{OutsideAction::Kind::Restart, script::to_string(timed.command), line, c.target});
                  },
-                 [&](const script::StallSim&) { outside(OutsideAction::Kind::Stall); },
+                 [&](const script::StallSim& c) {
+                   outside_.push_back(OutsideAction{OutsideAction::Kind::Stall,
+                                                    script::to_string(timed.command),
+                                                    line,
+                                                    {},
+                                                    static_cast<uint64_t>(std::max<int64_t>(c.duration.ms, 0))});
+                 },
                  [&](const script::WaitUntil&) {},
                  [&](const script::Expect&) {},
                  [&](const script::Measure& c) {
@@ -470,21 +468,24 @@ bool ScriptRunner::advance(const script::TimedCommand& timed, uint64_t sim_time_
           [&](const script::WaitUntil& c) {
             if (holds(c.condition, observation)) return true;
             if (c.within && elapsed >= static_cast<uint64_t>(c.within->ms)) {
-              fail("FAIL " + at_line + ": " + script::to_string(c.condition) + " not true within " +
-                   seconds_text(static_cast<uint64_t>(c.within->ms)) + " " + was_text(c.condition, observation));
+              fail(timed.line, "FAIL " + at_line + ": " + script::to_string(c.condition) + " not true within " +
+                                   seconds_text(static_cast<uint64_t>(c.within->ms)) + " " +
+                                   was_text(c.condition, observation));
               return true;
             }
             return false;
           },
           [&](const script::Expect& c) {
             if (holds(c.condition, observation)) {
-              pass("PASS " + at_line + " " + label_text(c.label, c.condition) + " after " + seconds_text(elapsed));
+              pass(timed.line,
+                   "PASS " + at_line + " " + label_text(c.label, c.condition) + " after " + seconds_text(elapsed));
               return true;
             }
             if (elapsed >= static_cast<uint64_t>(c.within.ms)) {
-              fail("FAIL " + at_line + (c.label ? " '" + *c.label + "'" : std::string()) + ": " +
-                   script::to_string(c.condition) + " not true within " +
-                   seconds_text(static_cast<uint64_t>(c.within.ms)) + " " + was_text(c.condition, observation));
+              fail(timed.line, "FAIL " + at_line + (c.label ? " '" + *c.label + "'" : std::string()) + ": " +
+                                   script::to_string(c.condition) + " not true within " +
+                                   seconds_text(static_cast<uint64_t>(c.within.ms)) + " " +
+                                   was_text(c.condition, observation));
               return true;
             }
             return false;
@@ -506,12 +507,12 @@ bool ScriptRunner::advance(const script::TimedCommand& timed, uint64_t sim_time_
               char min[32];
               std::snprintf(min, sizeof min, "%.3f", *c.min_fraction);
               if (fraction < *c.min_fraction) {
-                fail("FAIL " + text + " (min " + min + ")");
+                fail(timed.line, "FAIL " + text + " (min " + min + ")");
               } else {
-                pass("PASS " + text + " (min " + min + ")");
+                pass(timed.line, "PASS " + text + " (min " + min + ")");
               }
             } else {
-              pass("MEASURE " + text);
+              measured(timed.line, "MEASURE " + text);
             }
             return true;
           },

@@ -11,7 +11,7 @@ void TeamStatistics::add_play(const ScriptObservation& observation, Phase phase,
   if (phase != Phase::Playing || dt_ms == 0) return;
   playing_ms_ += dt_ms;
   for (int team = 0; team < 2; ++team) {
-    const int attackers = robots_announcing(observation, team, RoleCode::Attacker);
+    const int attackers = robots_announcing(observation, team, league::Role::Attacker);
     attackers_ms_[static_cast<std::size_t>(team)][static_cast<std::size_t>(std::min(attackers, 2))] += dt_ms;
   }
 }

@@ -80,11 +80,18 @@ Invalid validate(const GameState& msg) {
 Invalid validate(const GameEvent& msg) {
   Checker check;
   check.header(msg.header())
-      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_JOURNAL))
+      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_CONSOLE))
       .in_range("penalty", msg.penalty(), 0, kMaxPenaltyCode)
+      .in_range("verdict", static_cast<unsigned>(msg.verdict()), 0, static_cast<unsigned>(VERDICT_MEASURE))
+      .in_range("process.kind", static_cast<unsigned>(msg.process().kind()), 0, static_cast<unsigned>(PROCESS_STALL))
+      .in_range("process.target", static_cast<unsigned>(msg.process().target()), 0,
+                static_cast<unsigned>(TARGET_SIMULATOR))
       .pose("place", msg.place());
   if (msg.team() != kNobody) check.team("team", msg.team());
   if (msg.player() != 0) check.player("player", msg.player());
+  if (msg.process().kind() != PROCESS_NONE && msg.process().target() == TARGET_ROBOT) {
+    check.robot(msg.process().team(), msg.process().player());
+  }
   return check.result();
 }
 

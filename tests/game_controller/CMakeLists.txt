@@ -27,3 +27,9 @@ add_executable(stall_watch_test stall_watch_test.cpp)
 target_link_libraries(stall_watch_test PRIVATE fourlegs_game_controller GTest::gtest_main)
 target_compile_options(stall_watch_test PRIVATE ${FOURLEGS_WARNINGS})
 gtest_discover_tests(stall_watch_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)
+
+# The controller's orchestration without DDS, and its IDL conversions.
+add_executable(controller_test controller_test.cpp controller_idl_test.cpp)
+target_link_libraries(controller_test PRIVATE fourlegs_controller_idl GTest::gtest_main)
+target_compile_options(controller_test PRIVATE ${FOURLEGS_WARNINGS})
+gtest_discover_tests(controller_test TEST_PREFIX "game_controller." PROPERTIES LABELS unit)

@@ -285,8 +285,10 @@ TEST_F(JournalTest, ASnapshotThatDoesNotDecodeIsDamage) {
 // A script line is journaled with the state it left, in one write; replay hands every one back
 // in order, and a reopened journal goes on after them.
 TEST_F(JournalTest, ScriptLinesReplayInOrderWithTheirResults) {
-  const std::vector<JournalScriptLine> first = {{"0badf00d", 1, {}}, {"0badf00d", 3, {"PASS line 3 'x' after 0 s"}}};
-  const std::vector<JournalScriptLine> second = {{"0badf00d", 4, {"FAIL line 4: \"q\"\ttab\nnewline"}}};
+  const std::vector<JournalScriptLine> first = {
+      {"0badf00d", 1, {}}, {"0badf00d", 3, {ScriptResult{Verdict::Pass, 3, "PASS line 3 'x' after 0 s"}}}};
+  const std::vector<JournalScriptLine> second = {
+      {"0badf00d", 4, {ScriptResult{Verdict::Fail, 4, "FAIL line 4: \"q\"\ttab\nnewline"}}}};
   {
     auto journal = Journal::open(path_);
     journal.append_script_lines(state_at(1), first, 100);
@@ -316,11 +318,14 @@ TEST_F(JournalTest, AScriptRecordThatDoesNotDecodeIsDamage) {
   std::string content = read_file(path_);
   content += forged_line("9\t100\tscript\t{\"line\":\"two\",\"results\":[],\"script\":\"x\"}");
   content += forged_line("10\t100\tscript\t{\"line\":2,\"results\":[5],\"script\":\"x\"}");
-  content += forged_line("11\t100\tscript\t{\"line\":2,\"results\":[],\"script\":\"x\"}");
+  content += forged_line(
+      "11\t100\tscript\t{\"line\":2,\"results\":[{\"verdict\":\"maybe\",\"line\":2,\"text\":\"t\"}],\"script\":\"x\"}");
+  content += forged_line("12\t100\tscript\t{\"line\":2,\"results\":[],\"script\":\"x\"}");
   write_file(path_, content);
   const auto result = replay_journal(path_);
   ASSERT_TRUE(result.damage.has_value());
-  EXPECT_EQ(*result.damage, "line 4: invalid script record; line 5: invalid script record");
+  EXPECT_EQ(*result.damage,
+            "line 4: invalid script record; line 5: invalid script record; line 6: invalid script record");
   ASSERT_EQ(result.script_lines.size(), 1u);
   EXPECT_EQ(result.script_lines[0], (JournalScriptLine{"x", 2, {}}));
 }

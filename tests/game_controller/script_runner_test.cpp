@@ -40,10 +40,10 @@ struct Harness {
     referee.take_decisions();
   }
 
-  void message(league::Team team, int player, RoleCode role, bool lost_ball = false, uint64_t age_ms = 0,
+  void message(league::Team team, int player, league::Role role, bool lost_ball = false, uint64_t age_ms = 0,
                bool wireless_down = false, uint8_t missing_players = 0) {
     observation.team_messages[static_cast<size_t>(team) * 4 + static_cast<size_t>(player) - 1] =
-        TeamMessageView{static_cast<uint8_t>(role), lost_ball, wireless_down, missing_players, age_ms};
+        TeamMessageView{role, lost_ball, wireless_down, missing_players, age_ms};
   }
 
   Referee referee{manual_config()};
@@ -82,7 +82,7 @@ TEST(ScriptRunner, GoalChangesTheScore) {
   EXPECT_EQ(h.referee.status().score[0], 1);
   EXPECT_EQ(h.referee.status().score[1], 0);
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 3 'score is 1-0 and score blue == 1' after 0 s");
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 3 'score is 1-0 and score blue == 1' after 0 s");
   EXPECT_TRUE(h.runner.finished());
   EXPECT_FALSE(h.runner.failed());
 }
@@ -102,25 +102,26 @@ TEST(ScriptRunner, PenaliseAndUnpenalise) {
 
 TEST(ScriptRunner, ExpectPassesWhenTheConditionBecomesTrueInTime) {
   Harness h("expect \"one attacker\" attackers of blue == 1 within 5s\nready\n");
-  h.message(league::Team::Blue, 2, RoleCode::Attacker);
-  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.message(league::Team::Blue, 2, league::Role::Attacker);
+  h.message(league::Team::Blue, 3, league::Role::Attacker);
   h.step(0, 100);
   h.step(0, 1000);
   EXPECT_FALSE(h.runner.finished());
   EXPECT_EQ(h.referee.status().phase, Phase::Initial);  // blocked behind the expect
-  h.message(league::Team::Blue, 3, RoleCode::Supporter);
+  h.message(league::Team::Blue, 3, league::Role::Supporter);
   h.step(0, 1300);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'one attacker' after 1.2 s");
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 1 'one attacker' after 1.2 s");
+  EXPECT_EQ(h.runner.results()[0].verdict, Verdict::Pass);
   EXPECT_FALSE(h.runner.failed());
 }
 
 TEST(ScriptRunner, ExpectFailsAtTheDeadlineWithTheValue) {
   Harness h("expect attackers of blue == 1 within 5s\nready\n");
-  h.message(league::Team::Blue, 2, RoleCode::Attacker);
-  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.message(league::Team::Blue, 2, league::Role::Attacker);
+  h.message(league::Team::Blue, 3, league::Role::Attacker);
   h.step(0, 0);
   h.step(0, 4999);
   EXPECT_FALSE(h.runner.finished());
@@ -128,7 +129,9 @@ TEST(ScriptRunner, ExpectFailsAtTheDeadlineWithTheValue) {
   EXPECT_TRUE(h.runner.finished());
   EXPECT_TRUE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: attackers of blue == 1 not true within 5 s (was 2)");
+  EXPECT_EQ(h.runner.results()[0].text, "FAIL line 1: attackers of blue == 1 not true within 5 s (was 2)");
+  EXPECT_EQ(h.runner.results()[0].verdict, Verdict::Fail);
+  EXPECT_EQ(h.runner.results()[0].line, 1);
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);  // a failure does not stop the script
 }
 
@@ -136,17 +139,18 @@ TEST(ScriptRunner, OldOrMissingMessagesAreUnknown) {
   Harness h(
       "expect role of blue 3 is attacker within 1s\nexpect not lost_ball of blue 4 within 1s\n"
       "expect role of blue 2 is not attacker within 1s\n");
-  h.message(league::Team::Blue, 3, RoleCode::Attacker, false, 1501);  // too old
-  h.message(league::Team::Blue, 4, RoleCode::Defender, true, 0);
+  h.message(league::Team::Blue, 3, league::Role::Attacker, false, 1501);  // too old
+  h.message(league::Team::Blue, 4, league::Role::Defender, true, 0);
   h.step(0, 0);
   h.step(0, 1000);
   h.step(0, 2000);
   h.step(0, 3000);
   ASSERT_EQ(h.runner.results().size(), 3u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: role of blue 3 is attacker not true within 1 s (was unknown)");
-  EXPECT_EQ(h.runner.results()[1], "FAIL line 2: not lost_ball of blue 4 not true within 1 s (was true)");
+  EXPECT_EQ(h.runner.results()[0].text, "FAIL line 1: role of blue 3 is attacker not true within 1 s (was unknown)");
+  EXPECT_EQ(h.runner.results()[1].text, "FAIL line 2: not lost_ball of blue 4 not true within 1 s (was true)");
   // blue 2 never sent a message: unknown, so even `is not` is false.
-  EXPECT_EQ(h.runner.results()[2], "FAIL line 3: role of blue 2 is not attacker not true within 1 s (was unknown)");
+  EXPECT_EQ(h.runner.results()[2].text,
+            "FAIL line 3: role of blue 2 is not attacker not true within 1 s (was unknown)");
 }
 
 // Issue 7's "a new attacker within 1 s when the attacker is penalised": the script penalises
@@ -155,28 +159,29 @@ TEST(ScriptRunner, PenaliseTheAttackerPicksTheRobotAnnouncingIt) {
   Harness h(
       "play\npenalise blue attacker ball_holding\n"
       "expect \"a new attacker\" attackers of blue == 1 within 1s\n");
-  h.message(league::Team::Blue, 2, RoleCode::Supporter);
-  h.message(league::Team::Blue, 3, RoleCode::Attacker);
+  h.message(league::Team::Blue, 2, league::Role::Supporter);
+  h.message(league::Team::Blue, 3, league::Role::Attacker);
   h.step(0, 0);
   EXPECT_EQ(h.referee.status().players[0][2].penalty, league::Penalty::BallHolding);
   EXPECT_EQ(h.referee.status().players[0][1].penalty, league::Penalty::None);
   // Blue 3's last message still says attacker, but it is off the field: no attacker yet.
   EXPECT_FALSE(h.runner.finished());
-  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.message(league::Team::Blue, 2, league::Role::Attacker);
   h.step(0, 500);
   EXPECT_TRUE(h.runner.finished());
-  EXPECT_FALSE(h.runner.failed()) << h.runner.results().front();
+  EXPECT_FALSE(h.runner.failed()) << h.runner.results().front().text;
 }
 
 TEST(ScriptRunner, PenaliseTheAttackerWithoutOneFailsAndPenalisesNobody) {
   Harness h("play\npenalise red attacker ball_holding\n");
-  h.message(league::Team::Red, 2, RoleCode::Defender);
-  h.message(league::Team::Blue, 2, RoleCode::Attacker);
+  h.message(league::Team::Red, 2, league::Role::Defender);
+  h.message(league::Team::Blue, 2, league::Role::Attacker);
   h.step(0, 0);
   EXPECT_TRUE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_NE(h.runner.results()[0].find("no robot of red on the field announces the attacker role"), std::string::npos)
-      << h.runner.results()[0];
+  EXPECT_NE(h.runner.results()[0].text.find("no robot of red on the field announces the attacker role"),
+            std::string::npos)
+      << h.runner.results()[0].text;
   for (const auto& team : h.referee.status().players) {
     for (const auto& player : team) EXPECT_EQ(player.penalty, league::Penalty::None);
   }
@@ -184,18 +189,18 @@ TEST(ScriptRunner, PenaliseTheAttackerWithoutOneFailsAndPenalisesNobody) {
 
 TEST(ScriptRunner, APenalisedRobotHasNoRoleOnTheField) {
   Harness h("play\npenalise blue 4 ball_holding\nexpect role of blue 4 is defender within 1s\n");
-  h.message(league::Team::Blue, 4, RoleCode::Defender);
+  h.message(league::Team::Blue, 4, league::Role::Defender);
   h.step(0, 0);
   h.step(0, 1000);
   EXPECT_TRUE(h.runner.failed());
-  EXPECT_EQ(robots_announcing(h.observation, 0, RoleCode::Defender), 0);
+  EXPECT_EQ(robots_announcing(h.observation, 0, league::Role::Defender), 0);
   EXPECT_EQ(announced_attacker(h.observation, 0), 0);
 }
 
 TEST(ScriptRunner, RolesOfFreshMessages) {
   Harness h("expect role of blue 1 is goalie and defenders of red == 1 and lost_ball of red 2 within 1s\n");
-  h.message(league::Team::Blue, 1, RoleCode::Goalie, false, 1500);
-  h.message(league::Team::Red, 2, RoleCode::Defender, true);
+  h.message(league::Team::Blue, 1, league::Role::Goalie, false, 1500);
+  h.message(league::Team::Red, 2, league::Role::Defender, true);
   h.step(0, 0);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_FALSE(h.runner.failed());
@@ -229,7 +234,7 @@ TEST(ScriptRunner, WaitUntilFailsAtItsDeadline) {
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
   EXPECT_TRUE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 1: state is playing not true within 2 s (was initial)");
+  EXPECT_EQ(h.runner.results()[0].text, "FAIL line 1: state is playing not true within 2 s (was initial)");
 }
 
 TEST(ScriptRunner, RefereeErrorBecomesAFail) {
@@ -239,7 +244,7 @@ TEST(ScriptRunner, RefereeErrorBecomesAFail) {
   EXPECT_TRUE(h.runner.finished());
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "FAIL line 2: unpenalise blue 3: blue 3 is not penalised");
+  EXPECT_EQ(h.runner.results()[0].text, "FAIL line 2: unpenalise blue 3: blue 3 is not penalised");
 }
 
 TEST(ScriptRunner, FormationKickoffBallOutAndPlacement) {
@@ -252,7 +257,7 @@ TEST(ScriptRunner, FormationKickoffBallOutAndPlacement) {
   EXPECT_TRUE(h.runner.finished());
   EXPECT_FALSE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 6 'kickoff is red' after 0 s");
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 6 'kickoff is red' after 0 s");
   EXPECT_EQ(h.referee.status().formation[0], static_cast<uint8_t>(league::Formation::SupporterDefender));
 }
 
@@ -273,17 +278,17 @@ TEST(ScriptRunner, AliveIsATeamMessageWithinTheLastSecondAndAHalf) {
   Harness h("expect \"up\" alive of blue 2 within 5s\nexpect \"down\" not alive of blue 2 within 5s\n");
   h.step(0, 0);
   EXPECT_TRUE(h.runner.results().empty()) << "never heard is not alive";
-  h.message(league::Team::Blue, 2, RoleCode::None, false, 0);
+  h.message(league::Team::Blue, 2, league::Role::None, false, 0);
   h.step(0, 100);
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'up' after 0.1 s");
-  h.message(league::Team::Blue, 2, RoleCode::None, false, kTeamMessageFreshMs);
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 1 'up' after 0.1 s");
+  h.message(league::Team::Blue, 2, league::Role::None, false, kTeamMessageFreshMs);
   h.step(0, 200);
   EXPECT_EQ(h.runner.results().size(), 1u) << "a message 1.5 s old still counts";
-  h.message(league::Team::Blue, 2, RoleCode::None, false, kTeamMessageFreshMs + 1);
+  h.message(league::Team::Blue, 2, league::Role::None, false, kTeamMessageFreshMs + 1);
   h.step(0, 300);
   ASSERT_EQ(h.runner.results().size(), 2u);
-  EXPECT_EQ(h.runner.results()[1], "PASS line 2 'down' after 0.2 s");
+  EXPECT_EQ(h.runner.results()[1].text, "PASS line 2 'down' after 0.2 s");
 }
 
 // The script runs in the controller on the simulator's clock: the restart of either must go
@@ -305,6 +310,8 @@ TEST(ScriptRunner, KillingTheControllerOrTheSimulatorTakesTheRestartWithIt) {
   EXPECT_EQ(actions[1].line, 3);
   ASSERT_TRUE(actions[1].target);
   EXPECT_EQ(actions[1].target->kind, script::ProcessTarget::Kind::Controller);
+  EXPECT_EQ(actions[1].delay_ms, 2000u) << "the launcher counts the restart's `after` in wall time";
+  EXPECT_EQ(actions[0].delay_ms, 0u);
   EXPECT_EQ(actions[2].text, "kill sim");
   EXPECT_EQ(actions[3].text, "restart sim");
   EXPECT_EQ(h.referee.status().score[0], 1);
@@ -320,9 +327,10 @@ TEST(ScriptRunner, AKillOfTheControllerWithoutItsRestartFailsAndKillsNothing) {
   h.step(0, 0);
   EXPECT_TRUE(h.runner.failed());
   ASSERT_EQ(h.runner.results().size(), 2u);
-  EXPECT_EQ(h.runner.results()[0].rfind("FAIL line 1: kill controller must be followed by 'restart controller'", 0), 0u)
-      << h.runner.results()[0];
-  EXPECT_EQ(h.runner.results()[1].rfind("FAIL line 3: kill sim must be followed by 'restart sim'", 0), 0u);
+  EXPECT_EQ(
+      h.runner.results()[0].text.rfind("FAIL line 1: kill controller must be followed by 'restart controller'", 0), 0u)
+      << h.runner.results()[0].text;
+  EXPECT_EQ(h.runner.results()[1].text.rfind("FAIL line 3: kill sim must be followed by 'restart sim'", 0), 0u);
   EXPECT_TRUE(h.runner.take_outside_actions().empty());
 }
 
@@ -341,7 +349,7 @@ TEST(ScriptRunner, ResumeSkipsTheLinesThatRanAndKeepsTheirResults) {
   }
   ASSERT_EQ(done.size(), 4u);
   EXPECT_EQ(done[1], (DoneLine{2, {}}));
-  EXPECT_EQ(done[2], (DoneLine{3, {"PASS line 3 'one' after 0 s"}}));
+  EXPECT_EQ(done[2], (DoneLine{3, {ScriptResult{Verdict::Pass, 3, "PASS line 3 'one' after 0 s"}}}));
   EXPECT_EQ(done[3].results.size(), 1u);
 
   Harness second(text);
@@ -357,7 +365,7 @@ TEST(ScriptRunner, ResumeSkipsTheLinesThatRanAndKeepsTheirResults) {
   EXPECT_EQ(second.referee.status().score[1], 1);
   EXPECT_TRUE(second.runner.finished());
   ASSERT_EQ(second.runner.results().size(), 3u);
-  EXPECT_EQ(second.runner.results()[2], "PASS line 6 'score is 1-1' after 0 s");
+  EXPECT_EQ(second.runner.results()[2].text, "PASS line 6 'score is 1-1' after 0 s");
 }
 
 // The console: one runner whose script grows a line at a time.
@@ -391,14 +399,21 @@ TEST(ScriptRunner, OutsideActionsAreReported) {
   EXPECT_EQ(actions[0].text,
             script::to_string(
                 std::get<script::Script>(script::parse_script("net loss 0.3 team blue", "")).commands[0].command));
+  ASSERT_TRUE(actions[0].net);
+  EXPECT_TRUE(std::holds_alternative<script::NetLoss>(*actions[0].net)) << "the net command itself, typed";
   EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Kill);
   EXPECT_EQ(actions[1].text, "kill blue 2");
+  ASSERT_TRUE(actions[1].target);
+  EXPECT_EQ(actions[1].target->kind, script::ProcessTarget::Kind::Robot);
+  EXPECT_EQ(actions[1].target->robot.team, league::Team::Blue);
+  EXPECT_EQ(actions[1].target->robot.player, 2);
   EXPECT_TRUE(h.runner.take_outside_actions().empty());
   h.step(0, 1000);
   actions = h.runner.take_outside_actions();
   ASSERT_EQ(actions.size(), 3u);
   EXPECT_EQ(actions[0].kind, OutsideAction::Kind::Restart);
   EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Stall);
+  EXPECT_EQ(actions[1].delay_ms, 1000u) << "how long the simulator stops";
   EXPECT_EQ(actions[2].kind, OutsideAction::Kind::Net);
   EXPECT_EQ(actions[2].text, "net heal");
   EXPECT_STREQ(outside_action_kind_name(actions[1].kind), "stall");
@@ -414,23 +429,24 @@ TEST(ScriptRunner, MeasureComputesTheFraction) {
   // Held for 0-3 s and 6-10 s: 7 of 10 s.
   for (uint64_t t = 0; t <= 10000; t += 100) {
     const bool one = t < 3000 || t >= 6000;
-    h.message(league::Team::Blue, 2, one ? RoleCode::Attacker : RoleCode::Supporter);
+    h.message(league::Team::Blue, 2, one ? league::Role::Attacker : league::Role::Supporter);
     h.step(0, t);
   }
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'one attacker' held 0.700 of 10 s (min 0.500)");
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 1 'one attacker' held 0.700 of 10 s (min 0.500)");
   // The second measure: held all the time but the first 2 s.
   for (uint64_t t = 10000; t <= 20000; t += 100) {
-    h.message(league::Team::Blue, 2, t < 12000 ? RoleCode::Supporter : RoleCode::Attacker);
+    h.message(league::Team::Blue, 2, t < 12000 ? league::Role::Supporter : league::Role::Attacker);
     h.step(0, t);
   }
   ASSERT_EQ(h.runner.results().size(), 2u);
-  EXPECT_EQ(h.runner.results()[1], "FAIL line 2 'low' held 0.800 of 10 s (min 0.900)");
+  EXPECT_EQ(h.runner.results()[1].text, "FAIL line 2 'low' held 0.800 of 10 s (min 0.900)");
   EXPECT_TRUE(h.runner.failed());
   h.step(0, 20500);
   h.step(0, 21000);
   ASSERT_EQ(h.runner.results().size(), 3u);
-  EXPECT_EQ(h.runner.results()[2], "MEASURE line 3 'plain' held 1.000 of 1 s");
+  EXPECT_EQ(h.runner.results()[2].text, "MEASURE line 3 'plain' held 1.000 of 1 s");
+  EXPECT_EQ(h.runner.results()[2].verdict, Verdict::Measure);
   EXPECT_TRUE(h.runner.finished());
 }
 
@@ -438,22 +454,22 @@ TEST(ScriptRunner, MeasureComputesTheFraction) {
 // it last heard from the controller.
 TEST(ScriptRunner, TheStateOfARobotIsWhatItLastHeard) {
   Harness h("expect \"heard\" state of blue 2 is playing within 2s\nready\n");
-  TeamMessageView view{static_cast<uint8_t>(RoleCode::Attacker), false, false, 0, 0};
+  TeamMessageView view{league::Role::Attacker, false, false, 0, 0};
   h.observation.team_messages[1] = view;  // blue 2, never heard the controller
   h.step(0, 0);
   EXPECT_FALSE(h.runner.finished()) << "a robot that heard nothing has no state";
-  view.game_state = static_cast<uint8_t>(Phase::Set);
+  view.game_state = Phase::Set;
   h.observation.team_messages[1] = view;
   h.step(0, 500);
   EXPECT_FALSE(h.runner.finished());
-  view.game_state = static_cast<uint8_t>(Phase::Playing);
+  view.game_state = Phase::Playing;
   h.observation.team_messages[1] = view;
   h.step(0, 1000);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_FALSE(h.runner.failed());
   EXPECT_EQ(h.referee.status().phase, Phase::Ready);
   ASSERT_EQ(h.runner.results().size(), 1u);
-  EXPECT_EQ(h.runner.results()[0], "PASS line 1 'heard' after 1 s");
+  EXPECT_EQ(h.runner.results()[0].text, "PASS line 1 'heard' after 1 s");
 }
 
 TEST(ScriptRunner, WirelessDownAndMissingAreWhatTheRobotAnnounces) {
@@ -461,19 +477,19 @@ TEST(ScriptRunner, WirelessDownAndMissingAreWhatTheRobotAnnounces) {
       "expect \"down\" wireless_down of blue 2 within 2s\n"
       "expect \"misses 3\" missing of blue 2 is blue 3 within 2s\n"
       "expect \"back\" not wireless_down of blue 2 and missing of blue 2 is none within 2s\n");
-  h.message(league::Team::Blue, 2, RoleCode::Attacker, false, 0, false, 0);
+  h.message(league::Team::Blue, 2, league::Role::Attacker, false, 0, false, 0);
   h.step(0, 0);
   EXPECT_TRUE(h.runner.results().empty());
-  h.message(league::Team::Blue, 2, RoleCode::Attacker, false, 0, true, 0b0100);  // player 3's bit
+  h.message(league::Team::Blue, 2, league::Role::Attacker, false, 0, true, 0b0100);  // player 3's bit
   h.step(100, 100);
   h.step(200, 200);
   ASSERT_GE(h.runner.results().size(), 2u);
-  EXPECT_EQ(h.runner.results()[0].rfind("PASS", 0), 0u) << h.runner.results()[0];
-  EXPECT_EQ(h.runner.results()[1].rfind("PASS", 0), 0u) << h.runner.results()[1];
-  h.message(league::Team::Blue, 2, RoleCode::Supporter, false, 0, false, 0);
+  EXPECT_EQ(h.runner.results()[0].text.rfind("PASS", 0), 0u) << h.runner.results()[0].text;
+  EXPECT_EQ(h.runner.results()[1].text.rfind("PASS", 0), 0u) << h.runner.results()[1].text;
+  h.message(league::Team::Blue, 2, league::Role::Supporter, false, 0, false, 0);
   h.step(300, 300);
   ASSERT_EQ(h.runner.results().size(), 3u);
-  EXPECT_EQ(h.runner.results()[2].rfind("PASS", 0), 0u) << h.runner.results()[2];
+  EXPECT_EQ(h.runner.results()[2].text.rfind("PASS", 0), 0u) << h.runner.results()[2].text;
   EXPECT_FALSE(h.runner.failed());
 }
 

@@ -8,8 +8,8 @@ namespace {
 ScriptObservation with_attackers(int blue_attackers, int red_attackers, uint64_t age_ms = 100) {
   ScriptObservation observation;
   for (int player = 1; player <= 4; ++player) {
-    const uint8_t blue_role = static_cast<uint8_t>(player <= blue_attackers ? RoleCode::Attacker : RoleCode::Defender);
-    const uint8_t red_role = static_cast<uint8_t>(player <= red_attackers ? RoleCode::Attacker : RoleCode::Supporter);
+    const league::Role blue_role = player <= blue_attackers ? league::Role::Attacker : league::Role::Defender;
+    const league::Role red_role = player <= red_attackers ? league::Role::Attacker : league::Role::Supporter;
     observation.team_messages[static_cast<size_t>(player - 1)] = TeamMessageView{blue_role, false, false, 0, age_ms};
     observation.team_messages[static_cast<size_t>(4 + player - 1)] = TeamMessageView{red_role, false, false, 0, age_ms};
   }

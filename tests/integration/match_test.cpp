@@ -468,7 +468,10 @@ TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
   EXPECT_EQ(console_status["last_error"].get<std::string>().rfind("console:3:6: expected a team", 0), 0u)
       << console_status.dump();
   ASSERT_EQ(console_status["results"].size(), 1u);
-  EXPECT_EQ(console_status["results"][0].get<std::string>().rfind("PASS line 5", 0), 0u) << console_status.dump();
+  EXPECT_EQ(console_status["results"][0]["text"].get<std::string>().rfind("PASS line 5", 0), 0u)
+      << console_status.dump();
+  EXPECT_EQ(console_status["results"][0]["verdict"], "pass");
+  EXPECT_EQ(console_status["results"][0]["line"], 5);
   const std::string out = read_text(temp.path() / "out.txt");
   EXPECT_NE(out.find("console:3:6"), std::string::npos) << "the launcher shows the error to the user:\n" << out;
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
@@ -654,8 +657,10 @@ TEST(ScriptedMatch, AKilledControllerGoesOnWithTheScriptWhereItWas) {
   EXPECT_EQ(controller["status"]["resumed_from_journal"], true);
   EXPECT_EQ(controller["status"]["script"]["lines_resumed_from_journal"], 4) << controller.dump();
   ASSERT_EQ(results["script"]["results"].size(), 3u) << results["script"].dump();
-  EXPECT_EQ(results["script"]["results"][0].get<std::string>().rfind("PASS line 2 'one goal'", 0), 0u);
-  EXPECT_EQ(results["script"]["results"][1].get<std::string>().rfind("PASS line 5 'still one goal'", 0), 0u);
+  EXPECT_EQ(results["script"]["results"][0]["text"].get<std::string>().rfind("PASS line 2 'one goal'", 0), 0u);
+  EXPECT_EQ(results["script"]["results"][0]["verdict"], "pass");
+  EXPECT_EQ(results["script"]["results"][0]["line"], 2);
+  EXPECT_EQ(results["script"]["results"][1]["text"].get<std::string>().rfind("PASS line 5 'still one goal'", 0), 0u);
   EXPECT_EQ(results["script"]["failed"], false);
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }

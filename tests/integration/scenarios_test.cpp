@@ -37,7 +37,9 @@ json play(const std::string& name, std::size_t results_expected) {
   const json& results = match.results;
   std::cout << "scenario " << name << ":\n";
   if (results.is_object()) {
-    for (const auto& line : results["script"]["results"]) std::cout << "  " << line.get<std::string>() << "\n";
+    for (const auto& result : results["script"]["results"]) {
+      std::cout << "  " << result.value("text", std::string("(no text)")) << "\n";
+    }
   }
   EXPECT_EQ(match.exit_code, 0) << match.output;
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());

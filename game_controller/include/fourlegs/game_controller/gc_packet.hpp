@@ -1,5 +1,5 @@
 #pragma once
-// The 2005 RoboCupGameControlData (issue 4, item 9), broadcast so a tool of that time can follow
+// The 2005 RoboCupGameControlData (reference-facts, "Game controller"), broadcast so a tool of that time can follow
 // the game: struct version 4, header "RGme", UDP port 3838, every field a uint32
 // (spec/reference-facts.md).
 //

@@ -1,7 +1,7 @@
 #pragma once
-// The game controller's journal (issue 4, item 8): every change of the game state is appended
-// to a text file, so a restarted controller replays it and goes on with the same score, half,
-// time and penalties.
+// The game controller's journal (DESIGN.md "Faults": a restarted process goes on): every change of the game state is
+// appended to a text file, so a restarted controller replays it and goes on with the same score, half, time and
+// penalties.
 //
 // Format: one record per line, five fields separated by a tab:
 //
@@ -57,6 +57,8 @@
 // - A missing, unreadable or foreign file (line 1 is not the header) or a journal of another
 //   format version is an error: JournalError, whose message names the path and the fix.
 
+#include <fourlegs/game_controller/script_result.hpp>
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -102,11 +104,11 @@ struct JournalState {
   bool operator==(const JournalState&) const = default;
 };
 
-// One script line that was done, with the results (PASS/FAIL lines) it produced.
+// One script line that was done, with the results it produced.
 struct JournalScriptLine {
   std::string script;  // the script's id: CRC-32 of its text, 8 hex digits
   int line = 0;
-  std::vector<std::string> results;
+  std::vector<ScriptResult> results;
 
   bool operator==(const JournalScriptLine&) const = default;
 };

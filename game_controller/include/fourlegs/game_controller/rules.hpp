@@ -1,5 +1,5 @@
 #pragma once
-// The referee's rules as pure logic (issue 4, items 1-5; DESIGN.md "The game controller"):
+// The referee's rules as pure logic (DESIGN.md "The game controller"; reference-facts):
 // the 2005 game state machine, goals, the ball-out rule and the penalties of reference-facts
 // ("Game controller", "Ball out and throw-in points"), decided from the simulator's ground
 // truth. No DDS, no threads, no wall clock: the output depends only on the sequence of
@@ -30,7 +30,7 @@
 //   kept under the robot's chin (league::is_ball_at_chin) that long without a break while the
 //   robot hardly moves (its smoothed speed under kKeepingMaxSpeedCmS: a robot standing or
 //   turning over the ball keeps it; one walking it forward pushes it), whether the simulator
-//   counts it grabbed or not (issue 14).
+//   counts it grabbed or not (league::ball_held_by).
 // - Goalie pushing: a field player touching (league::robots_touch) the other team's goalie
 //   while the goalie's centre is in its own goal box, without a break for longer than
 //   goalie_pushing_limit_ms (an attacker and a goalie locked together beside the
@@ -145,8 +145,8 @@ struct SimRequest {
 
 using CommandError = std::optional<std::string>;  // nothing = done
 
-// Everything the referee's future depends on, so a restarted controller (the journal, issue 4
-// item 8) goes on with the same score, half, time and penalties.
+// Everything the referee's future depends on, so a restarted controller (the journal,
+// journal.hpp) goes on with the same score, half, time and penalties.
 struct RefereeSnapshot {
   GameStatus status;
   league::Team first_kick_off_team = league::Team::Blue;

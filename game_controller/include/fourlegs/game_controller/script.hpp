@@ -1,5 +1,5 @@
 #pragma once
-// The game controller's script language (issue 4, items 6 and 7; issue 8 scenarios): a lexer
+// The game controller's script language (docs/scripts.md; the scenarios of docs/scenarios.md): a lexer
 // and parser into a typed AST. Pure library: nothing here runs a command. The console takes
 // the same commands, one per line (parse_command); a script file is parsed whole
 // (parse_script) and nothing of it may run unless it parses. docs/scripts.md has the full
@@ -46,6 +46,7 @@
 #include <fourlegs/game_controller/phase.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/penalties.hpp>
+#include <fourlegs/league/roles.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -106,7 +107,9 @@ struct LinkSelector {
 
 // ---- Conditions --------------------------------------------------------------------------
 
-enum class Role : std::uint8_t { Attacker, Supporter, Striker, Defender, Goalie };
+// The roles a script names are the league's (`none`, a robot that has not decided yet, is not
+// one a script can ask for).
+using league::Role;
 enum class Half : std::uint8_t { First, Second };
 
 enum class CompareOp : std::uint8_t { Truthy, Eq, Ne, Lt, Le, Gt, Ge };
@@ -295,7 +298,7 @@ struct Expect {
   int line = 0;
   friend bool operator==(const Expect&, const Expect&) = default;
 };
-// Records the fraction of game time over `duration` during which the condition holds (issue 8
+// Records the fraction of game time over `duration` during which the condition holds (docs/scenarios.md
 // scenario a); with `min`, the script fails when the fraction is lower.
 struct Measure {
   std::string label;

@@ -1,5 +1,5 @@
 #pragma once
-// The script executor (issue 4, items 6 and 7; issue 8 scenarios): runs a parsed script
+// The script executor (docs/scripts.md, "Executor"; docs/scenarios.md): runs a parsed script
 // (script.hpp) against the referee (rules.hpp). Pure logic: no DDS, no threads, no wall clock;
 // the process calls step() every loop iteration with the game time, the simulator time and
 // what it has observed. docs/scripts.md, section "Executor", describes the semantics.
@@ -31,6 +31,7 @@
 
 #include <fourlegs/game_controller/rules.hpp>
 #include <fourlegs/game_controller/script.hpp>
+#include <fourlegs/game_controller/script_result.hpp>
 
 #include <algorithm>
 #include <array>
@@ -43,23 +44,17 @@
 
 namespace fourlegs::game_controller {
 
-// The role codes a robot announces in its team messages: the league's table.
-using RoleCode = league::Role;
-
-// TeamMessage.game_state of a robot that has not heard the controller yet.
-inline constexpr uint8_t kGameStateNotHeard = 255;
-
 // A team message older than this counts as unknown: comparisons on it are false.
 inline constexpr uint64_t kTeamMessageFreshMs = 1500;
 
 // The newest team message of one robot, as the executor needs it.
 struct TeamMessageView {
-  uint8_t role = 0;  // RoleCode
+  std::optional<league::Role> role;  // nothing: its role octet is no role code
   bool has_lost_ball = false;
-  bool wireless_down = false;               // it took its fixed wireless-down role (thesis 7.5)
-  uint8_t missing_players = 0;              // bit p-1: it counts teammate p as missing
-  uint64_t age_ms = 0;                      // how long ago it arrived
-  uint8_t game_state = kGameStateNotHeard;  // the Phase it last heard from the controller
+  bool wireless_down = false;       // it took its fixed wireless-down role (thesis 7.5)
+  uint8_t missing_players = 0;      // bit p-1: it counts teammate p as missing
+  uint64_t age_ms = 0;              // how long ago it arrived
+  std::optional<Phase> game_state;  // the phase it last heard from the controller; nothing: none yet
 };
 
 struct ScriptObservation {
@@ -75,18 +70,24 @@ const TeamMessageView* fresh_message(const ScriptObservation& observation, int s
 // last message it sent before the penalty (it sends none while penalised) is not its play.
 const TeamMessageView* on_field_message(const ScriptObservation& observation, int slot);
 // How many robots of `team` on the field announce `role` (`attackers of blue`, statistics).
-int robots_announcing(const ScriptObservation& observation, int team, RoleCode role);
+int robots_announcing(const ScriptObservation& observation, int team, league::Role role);
 // The lowest-numbered robot of `team` on the field announcing the attacker role, or 0
 // (`penalise blue attacker ...`).
 int announced_attacker(const ScriptObservation& observation, int team);
 
-// A command the referee cannot carry out: for the process (net faults) or the launcher.
+// A command the referee cannot carry out: for the process (net faults) or the launcher (kill,
+// restart, stall). Typed: nobody parses the text again; it is the command as script::to_string
+// prints it, for the log.
 struct OutsideAction {
   enum class Kind : uint8_t { Net, Kill, Restart, Stall };
   Kind kind = Kind::Net;
-  std::string text;  // the command, as script::to_string prints it; parse_timed_command reads it back
+  std::string text;
   int line = 0;
   std::optional<script::ProcessTarget> target;  // Kill and Restart
+  // Restart of the controller or the simulator: the wall time the launcher waits first (the
+  // script's `after D`, which the stopped clock cannot count); Stall: how long the simulator stops.
+  uint64_t delay_ms = 0;
+  std::optional<script::Command> net;  // Net: the net command
   friend bool operator==(const OutsideAction&, const OutsideAction&) = default;
 };
 
@@ -95,7 +96,7 @@ const char* outside_action_kind_name(OutsideAction::Kind kind);  // "net", "kill
 // A command that is done, and the results it produced: what the journal keeps of a script.
 struct DoneLine {
   int line = 0;
-  std::vector<std::string> results;
+  std::vector<ScriptResult> results;
   friend bool operator==(const DoneLine&, const DoneLine&) = default;
 };
 
@@ -115,17 +116,15 @@ class ScriptRunner {
 
   bool finished() const { return index_ >= script_.commands.size(); }
   bool failed() const { return failed_; }
-  // One line per expect, measure and failure, in order:
+  // One result per expect, measure and failure, in order; their texts read
   // "PASS line 12 'one attacker' after 1.2 s",
   // "FAIL line 12: attackers of blue == 1 not true within 5 s (was 2)".
-  std::vector<std::string> results() const { return results_; }
+  const std::vector<ScriptResult>& results() const { return results_; }
   // The results added since the last call.
-  std::vector<std::string> take_new_results();
+  std::vector<ScriptResult> take_new_results();
   std::vector<OutsideAction> take_outside_actions();
   // The commands done since the last call, in order.
   std::vector<DoneLine> take_done_lines();
-  // The line of the command being run or waited for; 0 when finished.
-  int current_line() const;
 
  private:
   bool gate_open(const script::TimedCommand& command, uint64_t game_time_ms, uint64_t sim_time_ms) const;
@@ -133,8 +132,9 @@ class ScriptRunner {
              const ScriptObservation& observation);
   // Whether the (blocking) current command is done.
   bool advance(const script::TimedCommand& command, uint64_t sim_time_ms, const ScriptObservation& observation);
-  void pass(std::string line);
-  void fail(std::string line);
+  void pass(int line, std::string text);
+  void fail(int line, std::string text);
+  void measured(int line, std::string text);
   void done(int line);
   void skip_resumed();
   // kill controller / kill sim: the restart on the next line, or an error.
@@ -150,7 +150,7 @@ class ScriptRunner {
   uint64_t held_ms_ = 0;
   uint64_t last_sample_sim_ms_ = 0;
   bool last_value_ = false;
-  std::vector<std::string> results_;
+  std::vector<ScriptResult> results_;
   size_t results_taken_ = 0;
   std::vector<OutsideAction> outside_;
   std::vector<DoneLine> done_;

@@ -1,5 +1,5 @@
 #pragma once
-// Stalls (issue 14): PLAYING time during which the ball stays within kStallRadiusCm of one
+// Stalls (docs/evaluation.md): PLAYING time during which the ball stays within kStallRadiusCm of one
 // spot. A game whose ball does not move is frozen, whatever its score says; the controller
 // measures every stall, names one in its log when it passes kStallReportMs (with the robots
 // near the ball, their roles and activities), and writes them into its status file, so into

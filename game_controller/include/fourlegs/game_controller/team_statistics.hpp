@@ -1,5 +1,5 @@
 #pragma once
-// What the controller measures of the teams' play (issue 7's evaluation), from the team
+// What the controller measures of the teams' play (docs/evaluation.md), from the team
 // messages it monitors and its own decisions: for each team the playing time with no, exactly
 // one and two or more robots announcing the attacker role, and the penalties called per code.
 // Written into the controller's status file, and so into results.json.

@@ -55,7 +55,7 @@ inline constexpr bool is_leaving_field(Point centre) {
          centre.y_cm < -kLeavingMarginCm || centre.y_cm > kFieldLengthCm + kLeavingMarginCm;
 }
 
-// Ball holding as the referee sees it (issue 14): the ball kept under the chin, trapped
+// Ball holding as the referee sees it (reference-facts, "Game controller"): the ball kept under the chin, trapped
 // against the chest between the front legs: its centre ahead of the body centre by
 // kChinZoneMinAheadCm..kChinZoneMaxAheadCm (the chest front is 15 cm ahead; a ball touching it
 // is at 19.2 cm, as a grabbed ball is) and within kChinZoneHalfWidthCm of the centre line (the

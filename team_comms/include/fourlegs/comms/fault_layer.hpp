@@ -1,5 +1,5 @@
 #pragma once
-// The network fault layer beneath DDS (issue 8, thesis 7.5: behaviours must live with bad
+// The network fault layer beneath DDS (docs/faults.md, thesis 7.5: behaviours must live with bad
 // wireless). It judges every RTPS message a participant receives by its sender, so loss,
 // delay, duplication and partitions meet reliability, heartbeats and liveliness as a real
 // bad network would. docs/faults.md describes the design.

@@ -1,0 +1,216 @@
+#pragma once
+// The game controller, shaped like the robot's RobotStack: the process shell
+// (game_controller/src/main.cpp) converts what it heard on DDS into a ControllerInput
+// (controller_idl.hpp), calls step() once per loop turn and sends what the ControllerOutput
+// says. Everything between is here and runs without DDS, threads or files other than the
+// journal:
+//
+// - the referee (rules.hpp) judges each new ground-truth frame;
+// - the script and the console (script_runner.hpp; the console is a second runner whose
+//   script grows one line at a time) run on the referee, on the simulator's clock;
+// - what the referee cannot do goes out typed: net faults change the plan in force
+//   (net_plan.hpp) and go out on net/faults with an EVENT_NETWORK_FAULT; kill, restart and
+//   stall become ProcessRequests for the launcher;
+// - every decision and every second of game time is journaled, every script line that is done
+//   with the state it left, so a restarted controller goes on with the same game and script;
+// - the team statistics and the stall watch measure the play for the status file.
+//
+// Simulator time is made monotonic here: a restarted simulator starts its clock at 0 again, and
+// the game, the script and the ages of team messages go on from where they were.
+
+#include <fourlegs/idl/net_faults.h>
+#include <fourlegs/game_controller/journal.hpp>
+#include <fourlegs/game_controller/net_plan.hpp>
+#include <fourlegs/game_controller/rules.hpp>
+#include <fourlegs/game_controller/script.hpp>
+#include <fourlegs/game_controller/script_result.hpp>
+#include <fourlegs/game_controller/script_runner.hpp>
+#include <fourlegs/game_controller/stall_watch.hpp>
+#include <fourlegs/game_controller/team_statistics.hpp>
+#include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/penalties.hpp>
+#include <fourlegs/league/robot_id.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace fourlegs::game_controller {
+
+// A parsed script and its id: the CRC-32 of its text, which names the script's records in the
+// journal.
+struct LoadedScript {
+  script::Script script;
+  std::string id;
+};
+
+// Reads and parses a script file: the script, or every error (file:line:column: message).
+std::variant<LoadedScript, std::vector<std::string>> load_script(const std::string& path);
+
+// A team message the controller heard, in its own terms (controller_idl.hpp converts it).
+struct HeardTeamMessage {
+  int slot = 0;                 // league::slot_of
+  TeamMessageView view;         // age_ms is the controller's to fill in
+  league::Pose believed_world;  // where the robot thought it was, world frame (for the log)
+  std::string activity;         // what it said it was doing (for the log)
+};
+
+struct ControllerInput {
+  std::optional<WorldView> world;               // the newest ground truth since the last step
+  std::vector<HeardTeamMessage> team_messages;  // since the last step, in arrival order
+  std::vector<std::string> console_lines;       // since the last step
+  bool console_ended = false;                   // the console's input has ended
+  // Wall clock: only for how long a `kill controller` waits for the launcher's kill.
+  std::chrono::steady_clock::time_point now;
+};
+
+// What the launcher must do; the IDL's ProcessRequest.
+struct ProcessRequest {
+  enum class Kind : std::uint8_t { Kill, Restart, Stall };
+  Kind kind = Kind::Kill;
+  script::ProcessTarget target;  // Stall: the simulator
+  std::uint64_t delay_ms = 0;    // Restart: wall time to wait first; Stall: how long
+  friend bool operator==(const ProcessRequest&, const ProcessRequest&) = default;
+};
+
+// The kinds of gc/event, in the IDL's GameEventKind order.
+enum class EventKind : std::uint8_t {
+  StateChange,
+  Goal,
+  BallOut,
+  Penalty,
+  Unpenalise,
+  Formation,
+  NetworkFault,
+  RobotKill,
+  RobotRestart,
+  Script,
+  KickOff,
+  BallPlaced,
+  Journal,
+  SimStall,
+  Console,
+};
+
+EventKind event_kind_of(Decision::Kind kind);
+
+// One gc/event.
+struct ControllerEvent {
+  EventKind kind = EventKind::Script;
+  std::uint32_t revision = 0;
+  std::uint64_t game_time_ms = 0;
+  std::optional<league::Team> team;
+  int player = 0;  // 1..4, 0 when the event concerns no single player
+  league::Penalty penalty = league::Penalty::None;
+  league::Pose place;
+  std::optional<ScriptResult> result;     // Script and Console: a result
+  std::optional<ProcessRequest> process;  // RobotKill, RobotRestart, SimStall
+  int line = 0;                           // the script or console line, 0 if none
+  std::string reason;
+};
+
+struct ControllerOutput {
+  std::vector<ControllerEvent> events;       // gc/event, in order
+  std::vector<SimRequest> sim_requests;      // sim/control, in order
+  std::vector<NetFaults> net_faults;         // net/faults: each new plan, in order (each is a revision)
+  bool state_changed = false;                // a decision or a second of game time: gc/state now
+  bool status_changed = false;               // something the status file shows changed
+  std::vector<std::string> console_answers;  // console results, for stdout
+  std::vector<std::string> console_errors;   // console lines that did not parse, for stderr
+};
+
+struct ControllerOptions {
+  RulesConfig rules;
+  std::uint32_t seed = 0;                // the match's seed: the net faults' dice
+  std::uint32_t first_net_revision = 1;  // first_revision_from_clock() in a process
+  std::optional<LoadedScript> script;    // --script
+  std::string journal_path;              // --journal; empty: no journal
+  bool console = false;                  // run console lines
+};
+
+class Controller {
+ public:
+  // Opens and replays the journal (a damaged one is reported and moved aside; a journal that
+  // cannot be opened throws JournalError) and resumes the game and the script from it.
+  explicit Controller(ControllerOptions options);
+
+  ControllerOutput step(const ControllerInput& input);
+  // The end of the process: the last state into the journal.
+  void finish();
+
+  const GameStatus& status() const { return referee_.status(); }
+  // The controller's part of the status file: game, decisions, journal, statistics, stalls,
+  // net faults, script and console.
+  nlohmann::json status_json() const;
+
+ private:
+  struct Heard {
+    TeamMessageView view;
+    std::uint64_t arrival_sim_ms = 0;
+    league::Pose believed_world;
+    std::string activity;
+  };
+
+  void open_journal(const std::string& path);
+  std::uint64_t monotonic_sim_time(std::uint64_t raw_ms);
+  void hear(const std::vector<HeardTeamMessage>& messages);
+  void judge(WorldView view, ControllerOutput& out);
+  ScriptObservation observe() const;
+  void step_script(ControllerOutput& out);
+  void read_console(const ControllerInput& input, ControllerOutput& out);
+  void step_console(ControllerOutput& out);
+  // Decisions and simulator requests the referee made since the last call.
+  void collect_referee(ControllerOutput& out);
+  // Kill, restart and stall go to the launcher; net faults change the plan. Returns whether
+  // there was anything.
+  bool carry_out(const std::vector<OutsideAction>& actions, const char* source, ControllerOutput& out);
+  void apply_net(const OutsideAction& action, ControllerOutput& out);
+  void announce(const Decision& decision, ControllerOutput& out);
+  void announce_result(EventKind kind, const ScriptResult& result, ControllerOutput& out) const;
+  ControllerEvent event(EventKind kind, std::string reason) const;
+  // Whether a stall was named now.
+  bool watch_stalls(const WorldView& view, Phase phase, std::uint64_t dt_ms);
+  std::string penalised_role_note(const Decision& decision) const;
+  void journal_state();
+  void journal_script_lines(const std::vector<DoneLine>& done);
+  void journal_event(const Decision& decision);
+  void journaled(const std::function<void(Journal&)>& write);
+
+  Referee referee_;
+  std::optional<Journal> journal_;
+  NetPlan net_plan_;
+  TeamStatistics team_statistics_;
+  StallWatch stall_watch_;
+  std::optional<ScriptRunner> runner_;
+  std::string script_id_;
+  std::optional<ScriptRunner> console_runner_;
+  std::vector<ControllerEvent> pending_events_;  // the journal's news, out with the first step
+
+  std::array<std::optional<Heard>, kRobotSlots> newest_messages_{};  // by slot
+  std::optional<std::uint64_t> sim_time_ms_;                         // of the newest world frame
+  std::optional<std::uint64_t> last_raw_sim_ms_;
+  std::uint64_t sim_offset_ms_ = 0;
+  std::chrono::steady_clock::time_point now_;  // the input's wall clock
+  std::optional<std::chrono::steady_clock::time_point> own_kill_announced_;
+
+  bool resumed_ = false;
+  std::string journal_damage_;
+  std::uint64_t journal_failures_ = 0;
+  std::uint64_t decisions_ = 0;
+  std::uint64_t net_errors_ = 0;
+  std::size_t script_lines_resumed_ = 0;
+  std::uint64_t console_lines_ = 0;
+  std::uint64_t console_commands_ = 0;
+  std::uint64_t console_errors_ = 0;
+  std::string console_last_error_;
+  bool console_ended_ = false;
+};
+
+}  // namespace fourlegs::game_controller

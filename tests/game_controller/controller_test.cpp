@@ -1,0 +1,314 @@
+// The game controller's orchestration (controller.hpp) without DDS: ground truth and console
+// lines in, typed events, simulator requests, net plans and launcher requests out; the journal
+// on a real file.
+
+#include <fourlegs/game_controller/controller.hpp>
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <variant>
+
+namespace fourlegs::game_controller {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+LoadedScript script_of(const std::string& text) {
+  auto parsed = script::parse_script(text, "test.gcs");
+  if (auto* errors = std::get_if<std::vector<script::ParseError>>(&parsed)) {
+    ADD_FAILURE() << errors->front().to_string();
+    return {};
+  }
+  return LoadedScript{std::get<script::Script>(std::move(parsed)), "0badf00d"};
+}
+
+ControllerOptions manual_options() {
+  ControllerOptions options;
+  options.rules.auto_advance = false;
+  options.rules.ready_limit_s = 0;
+  options.seed = 7;
+  return options;
+}
+
+// One loop turn with a world frame at `sim_ms` (raw simulator time) and the wall clock at
+// `wall_ms` after a fixed origin.
+ControllerInput frame(uint64_t sim_ms, uint64_t wall_ms = 0) {
+  ControllerInput input;
+  WorldView world;
+  world.sim_time_ms = sim_ms;
+  input.world = world;
+  input.now = Clock::time_point{} + std::chrono::hours(1) + std::chrono::milliseconds(wall_ms);
+  return input;
+}
+
+std::vector<const ControllerEvent*> events_of(const ControllerOutput& out, EventKind kind) {
+  std::vector<const ControllerEvent*> found;
+  for (const auto& event : out.events) {
+    if (event.kind == kind) found.push_back(&event);
+  }
+  return found;
+}
+
+class TempJournal {
+ public:
+  TempJournal() : dir_(fs::temp_directory_path() / ("fourlegs-controller-" + std::to_string(::getpid()))) {
+    fs::create_directories(dir_);
+  }
+  ~TempJournal() { fs::remove_all(dir_); }
+  TempJournal(const TempJournal&) = delete;
+  TempJournal& operator=(const TempJournal&) = delete;
+  std::string path() const { return (dir_ / "game.journal").string(); }
+
+ private:
+  fs::path dir_;
+};
+
+TEST(Controller, AScriptedGoalIsADecisionAndTheExpectIsATypedResult) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("play\ngoal blue\nexpect \"one goal\" score is 1-0 within 1s\n");
+  Controller controller(std::move(options));
+  const ControllerOutput out = controller.step(frame(0));
+  EXPECT_TRUE(out.state_changed);
+  EXPECT_TRUE(out.status_changed);
+  ASSERT_EQ(events_of(out, EventKind::Goal).size(), 1u);
+  EXPECT_EQ(events_of(out, EventKind::Goal)[0]->team, league::Team::Blue);
+  const auto results = events_of(out, EventKind::Script);
+  ASSERT_GE(results.size(), 1u);
+  ASSERT_TRUE(results[0]->result);
+  EXPECT_EQ(results[0]->result->verdict, Verdict::Pass);
+  EXPECT_EQ(results[0]->result->line, 3);
+  EXPECT_EQ(results[0]->line, 3);
+  EXPECT_EQ(results[0]->reason, "PASS line 3 'one goal' after 0 s");
+  EXPECT_EQ(controller.status().score[0], 1);
+  const auto status = controller.status_json();
+  EXPECT_EQ(status["script"]["finished"], true);
+  EXPECT_EQ(status["script"]["failed"], false);
+  ASSERT_EQ(status["script"]["results"].size(), 1u);
+  EXPECT_EQ(status["script"]["results"][0]["verdict"], "pass");
+  EXPECT_EQ(status["script"]["results"][0]["line"], 3);
+}
+
+TEST(Controller, TheScriptWaitsForTheFirstWorldFrame) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("play\n");
+  Controller controller(std::move(options));
+  ControllerInput no_world;
+  EXPECT_TRUE(controller.step(no_world).events.empty());
+  EXPECT_EQ(controller.status().phase, Phase::Initial);
+  controller.step(frame(0));
+  EXPECT_EQ(controller.status().phase, Phase::Playing);
+}
+
+TEST(Controller, KillRestartAndStallAreTypedRequestsForTheLauncher) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("kill blue 2\nrestart blue 2\nstall sim 2s\nkill sim\nafter 3s restart sim\n");
+  Controller controller(std::move(options));
+  const ControllerOutput out = controller.step(frame(0));
+  const auto kills = events_of(out, EventKind::RobotKill);
+  const auto restarts = events_of(out, EventKind::RobotRestart);
+  const auto stalls = events_of(out, EventKind::SimStall);
+  ASSERT_EQ(kills.size(), 2u);
+  ASSERT_EQ(restarts.size(), 2u);
+  ASSERT_EQ(stalls.size(), 1u);
+  ASSERT_TRUE(kills[0]->process);
+  EXPECT_EQ(kills[0]->process->kind, ProcessRequest::Kind::Kill);
+  EXPECT_EQ(kills[0]->process->target.kind, script::ProcessTarget::Kind::Robot);
+  EXPECT_EQ(kills[0]->process->target.robot, (script::RobotId{league::Team::Blue, 2}));
+  EXPECT_EQ(kills[0]->team, league::Team::Blue);
+  EXPECT_EQ(kills[0]->player, 2);
+  EXPECT_EQ(kills[0]->line, 1);
+  EXPECT_EQ(kills[0]->reason, "kill blue 2");
+  ASSERT_TRUE(stalls[0]->process);
+  EXPECT_EQ(stalls[0]->process->kind, ProcessRequest::Kind::Stall);
+  EXPECT_EQ(stalls[0]->process->delay_ms, 2000u);
+  EXPECT_EQ(kills[1]->process->target.kind, script::ProcessTarget::Kind::Simulator);
+  ASSERT_TRUE(restarts[1]->process);
+  EXPECT_EQ(restarts[1]->process->target.kind, script::ProcessTarget::Kind::Simulator);
+  EXPECT_EQ(restarts[1]->process->delay_ms, 3000u) << "the launcher counts `after` in wall time";
+}
+
+TEST(Controller, ANetCommandPublishesThePlanAndANetworkFaultEvent) {
+  ControllerOptions options = manual_options();
+  options.first_net_revision = 40;
+  options.script = script_of("net loss 0.5 team blue\nnet heal\n");
+  Controller controller(std::move(options));
+  const ControllerOutput out = controller.step(frame(0));
+  ASSERT_EQ(out.net_faults.size(), 2u) << "every plan goes out, each with its own revision";
+  EXPECT_GT(out.net_faults[0].revision(), 40u);
+  EXPECT_GT(out.net_faults[1].revision(), out.net_faults[0].revision());
+  EXPECT_EQ(out.net_faults[0].seed(), 7u);
+  EXPECT_FALSE(out.net_faults[0].links().empty());
+  EXPECT_TRUE(out.net_faults[1].links().empty()) << "healed";
+  const auto faults = events_of(out, EventKind::NetworkFault);
+  ASSERT_EQ(faults.size(), 2u);
+  EXPECT_EQ(faults[0]->reason.rfind("net: net loss 0.5", 0), 0u) << faults[0]->reason;
+  EXPECT_EQ(faults[0]->line, 1);
+  EXPECT_EQ(faults[1]->reason, "net: net heal");
+  EXPECT_EQ(controller.status_json()["net_faults"]["links"], 0);
+}
+
+TEST(Controller, ConsoleLinesRunAtOnceAndABadLineIsReportedWithItsPlace) {
+  ControllerOptions options = manual_options();
+  options.console = true;
+  Controller controller(std::move(options));
+  ControllerInput input = frame(0);
+  input.console_lines = {"play", "# a comment", "goal purple", "goal red", "expect score is 0-1 within 1s"};
+  const ControllerOutput out = controller.step(input);
+  EXPECT_EQ(controller.status().score[1], 1);
+  ASSERT_EQ(out.console_errors.size(), 1u);
+  EXPECT_EQ(out.console_errors[0].rfind("console:3:6:", 0), 0u) << out.console_errors[0];
+  ASSERT_EQ(out.console_answers.size(), 1u);
+  EXPECT_EQ(out.console_answers[0].rfind("console: PASS line 5", 0), 0u) << out.console_answers[0];
+  const auto console_events = events_of(out, EventKind::Console);
+  ASSERT_EQ(console_events.size(), 2u);
+  EXPECT_FALSE(console_events[0]->result) << "a parse error is no result";
+  EXPECT_EQ(console_events[0]->line, 3);
+  ASSERT_TRUE(console_events[1]->result);
+  EXPECT_EQ(console_events[1]->result->verdict, Verdict::Pass);
+  const auto status = controller.status_json();
+  EXPECT_EQ(status["console"]["lines"], 5);
+  EXPECT_EQ(status["console"]["commands"], 3);
+  EXPECT_EQ(status["console"]["errors"], 1);
+  EXPECT_EQ(status["console"]["end_of_input"], false);
+  ControllerInput ended = frame(100);
+  ended.console_ended = true;
+  EXPECT_TRUE(controller.step(ended).status_changed);
+  EXPECT_EQ(controller.status_json()["console"]["end_of_input"], true);
+}
+
+TEST(Controller, ARestartedSimulatorsClockGoesOnFromWhereItWas) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("play\nafter 10s goal blue\n");
+  Controller controller(std::move(options));
+  controller.step(frame(0));
+  controller.step(frame(6000));
+  controller.step(frame(100));   // the simulator restarted: its clock is near 0 again
+  controller.step(frame(3000));  // 6000 + 33 + 2900 ms after the start
+  EXPECT_EQ(controller.status().score[0], 0);
+  controller.step(frame(4100));  // 10033 ms after the start
+  EXPECT_EQ(controller.status().score[0], 1) << "the script counted on across the restart";
+}
+
+TEST(Controller, TeamMessagesFeedTheScriptsConditionsWithTheirAge) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("expect \"one attacker\" attackers of blue == 1 within 5s\n");
+  Controller controller(std::move(options));
+  ControllerInput input = frame(0);
+  HeardTeamMessage message;
+  message.slot = league::slot_of(league::Team::Blue, 3);
+  message.view.role = league::Role::Attacker;
+  input.team_messages.push_back(message);
+  HeardTeamMessage bad = message;
+  bad.slot = 99;  // names no robot: ignored
+  input.team_messages.push_back(bad);
+  const auto out = controller.step(input);
+  const auto results = events_of(out, EventKind::Script);
+  ASSERT_FALSE(results.empty());
+  ASSERT_TRUE(results[0]->result);
+  EXPECT_EQ(results[0]->result->verdict, Verdict::Pass);
+}
+
+TEST(Controller, AnOldTeamMessageIsNotFresh) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("wait until alive of blue 3 within 10s\nexpect not alive of blue 3 within 5s\n");
+  Controller controller(std::move(options));
+  ControllerInput input = frame(0);
+  HeardTeamMessage message;
+  message.slot = league::slot_of(league::Team::Blue, 3);
+  input.team_messages.push_back(message);
+  controller.step(frame(0));
+  controller.step(input);  // heard at simulator time 0
+  EXPECT_FALSE(controller.status_json()["script"]["finished"]);
+  controller.step(frame(2000));  // 2 s later it is no longer alive
+  EXPECT_EQ(controller.status_json()["script"]["finished"], true);
+  EXPECT_EQ(controller.status_json()["script"]["failed"], false) << controller.status_json().dump();
+}
+
+TEST(Controller, KillingItselfWaitsForTheLauncherBeforeGoingOn) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("play\nkill controller\nrestart controller\ngoal blue\n");
+  Controller controller(std::move(options));
+  const auto out = controller.step(frame(0, 0));
+  ASSERT_EQ(events_of(out, EventKind::RobotKill).size(), 1u);
+  controller.step(frame(100, 1000));
+  EXPECT_EQ(controller.status().score[0], 0) << "waiting for the kill -9";
+  controller.step(frame(200, 6000));
+  EXPECT_EQ(controller.status().score[0], 1) << "nobody killed it: the script goes on";
+}
+
+TEST(Controller, ARestartedControllerResumesTheGameAndTheScriptFromItsJournal) {
+  TempJournal journal;
+  const std::string text = "play\ngoal blue\nexpect \"one\" score is 1-0 within 1s\nafter 1s goal red\n";
+  {
+    ControllerOptions options = manual_options();
+    options.journal_path = journal.path();
+    options.script = script_of(text);
+    Controller controller(std::move(options));
+    const auto first = controller.step(frame(0));
+    EXPECT_TRUE(events_of(first, EventKind::Journal).empty()) << "a new journal resumes nothing";
+    controller.step(frame(100));
+    controller.finish();
+  }
+  ControllerOptions options = manual_options();
+  options.journal_path = journal.path();
+  options.script = script_of(text);
+  Controller restarted(std::move(options));
+  EXPECT_EQ(restarted.status().score[0], 1);
+  EXPECT_EQ(restarted.status().phase, Phase::Ready) << "after the goal, READY for the kick-off";
+  const auto out = restarted.step(frame(5000));
+  const auto journal_events = events_of(out, EventKind::Journal);
+  ASSERT_EQ(journal_events.size(), 1u);
+  EXPECT_EQ(journal_events[0]->reason, "resumed from the journal");
+  EXPECT_TRUE(events_of(out, EventKind::Goal).empty()) << "the goal of line 2 is not scored again";
+  const auto status = restarted.status_json();
+  EXPECT_EQ(status["resumed_from_journal"], true);
+  EXPECT_EQ(status["script"]["lines_resumed_from_journal"], 3);
+  ASSERT_EQ(status["script"]["results"].size(), 1u) << "the resumed line's result counts";
+  EXPECT_EQ(status["script"]["results"][0]["text"], "PASS line 3 'one' after 0 s");
+  restarted.step(frame(6100));
+  EXPECT_EQ(restarted.status().score[1], 1) << "line 4 runs after the restart";
+}
+
+TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
+  const fs::path path = fs::temp_directory_path() / ("fourlegs-bad-" + std::to_string(::getpid()) + ".gcs");
+  {
+    std::FILE* file = std::fopen(path.c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fputs("play\ngoal purple\nexpect score is within\n", file);
+    std::fclose(file);
+  }
+  auto loaded = load_script(path.string());
+  fs::remove(path);
+  auto* errors = std::get_if<std::vector<std::string>>(&loaded);
+  ASSERT_NE(errors, nullptr);
+  ASSERT_EQ(errors->size(), 2u);
+  EXPECT_NE((*errors)[0].find(":2:6:"), std::string::npos) << (*errors)[0];
+  auto missing = load_script("/nonexistent/script.gcs");
+  ASSERT_TRUE(std::holds_alternative<std::vector<std::string>>(missing));
+  EXPECT_NE(std::get<std::vector<std::string>>(missing)[0].find("cannot read script"), std::string::npos);
+}
+
+TEST(Controller, TheSameScriptTextHasTheSameId) {
+  const fs::path path = fs::temp_directory_path() / ("fourlegs-ok-" + std::to_string(::getpid()) + ".gcs");
+  {
+    std::FILE* file = std::fopen(path.c_str(), "w");
+    ASSERT_NE(file, nullptr);
+    std::fputs("play\n", file);
+    std::fclose(file);
+  }
+  auto first = load_script(path.string());
+  auto second = load_script(path.string());
+  fs::remove(path);
+  ASSERT_TRUE(std::holds_alternative<LoadedScript>(first));
+  EXPECT_EQ(std::get<LoadedScript>(first).id, std::get<LoadedScript>(second).id);
+  EXPECT_EQ(std::get<LoadedScript>(first).id.size(), 8u);
+}
+
+}  // namespace
+}  // namespace fourlegs::game_controller
