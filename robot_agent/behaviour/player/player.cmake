@@ -1,6 +1,7 @@
 # The robot's top level: locomotion (walk to a target, dodgy dog), the role behaviours of
 # chapter 6 built from the skills, the game phases, and the Player that runs one frame.
 add_library(fourlegs_player STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/src/behaviour_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/locomotion.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/player.cpp
 )

@@ -7,6 +7,7 @@
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/kickoff.hpp>
+#include <fourlegs/player/behaviour_inputs.hpp>
 #include <fourlegs/player/locomotion.hpp>
 #include <fourlegs/player/player.hpp>
 #include <fourlegs/role/attacker.hpp>
@@ -48,11 +49,6 @@ constexpr int kStuckFrames = 10;
 // Active localisation (6.2.3): look at the beacon for this many frames, then scan back.
 constexpr int kActiveLocalisationFrames = 8;
 constexpr double kBeaconLookHeightCm = 20.0;
-// The rear-leg PWM of 5.2.5 (threshold 800) from the simulator's 0..1 effort.
-constexpr double kRearLegPwmPerEffort = 1000.0;
-// Contested-ball corridors (5.2.5): the GPS obstacles counted between robot and ball and
-// behind the robot.
-constexpr double kContestedCorridorWidthCm = skill::kContestedCorridorWidthCm;
 // Avoid-own-goal action: get this far behind the ball, off the line to the own goal.
 constexpr double kAvoidOwnGoalBehindCm = 35.0;
 constexpr double kAvoidOwnGoalSideCm = 25.0;
@@ -112,8 +108,6 @@ std::vector<Point> obstacles_local(const WorldModel& model) {
   return points;
 }
 
-Point self_point(const WorldModel& model) { return {model.self.pose.x_cm, model.self.pose.y_cm}; }
-
 // The pose the field guard judges by (issue 14): the believed pose, moved by what a near ball in
 // sight says of its error. The ball in play is on the field, at most a radius past a line; seen
 // near, it is placed by the pose, so a ball believed further out than that shows the pose that
@@ -130,35 +124,6 @@ league::Pose guard_pose(const WorldModel& model) {
   pose.x_cm += on_field.x_cm - ball.x_cm;
   pose.y_cm += on_field.y_cm - ball.y_cm;
   return pose;
-}
-
-// The ball the behaviours position by: the world-model ball once the filter has one, else the
-// wireless ball, else the field centre.
-Point best_ball(const WorldModel& model) {
-  if (model.ball.gps_valid) return model.ball.global;
-  if (model.ball.wireless_valid) return model.ball.wireless_global;
-  return league::kFieldCentre;
-}
-
-// This frame's teammates as the role decision (7.4) and ball finding (7.6) read them, into
-// `reports` (cleared first; its capacity is kept, so a frame allocates nothing).
-void fill_teammate_reports(const WorldModel& model, std::vector<formation::TeammateReport>& reports) {
-  reports.clear();
-  for (const auto& mate : model.teammates) {
-    if (!mate) continue;
-    formation::TeammateReport report;
-    report.player = mate->player;
-    report.pose = mate->pose;
-    report.time_to_reach_ball_ms = mate->time_to_reach_ball_ms;
-    report.has_grabbed_ball = mate->has_grabbed_ball;
-    report.has_lost_ball = mate->has_lost_ball;
-    report.role = league::role_from_code(static_cast<std::uint8_t>(mate->role)).value_or(Role::None);
-    // A penalised robot stops sending, so its last message still says what it did on the field;
-    // the controller's word (gc/state) takes it out of the team at once.
-    report.penalised = mate->penalised || teammate_penalised(model.game, mate->player);
-    report.valid = true;
-    reports.push_back(report);
-  }
 }
 
 }  // namespace
@@ -285,15 +250,8 @@ void Player::State::observe(const WorldModel& model) {
 }
 
 void Player::State::compute_time_to_reach_ball(const WorldModel& model) {
-  formation::TimeToReachBallInput input;
-  input.self = model.self.pose;
-  input.ball = best_ball(model);
-  input.dad_deg = skill::desired_attack_direction_deg(input.ball);
-  input.obstacle_points_to_ball = model.gps_obstacles_between(self_point(model), input.ball, kDodgyDogCorridorWidthCm);
-  input.was_attacker_last_frame = role == Role::Attacker;
-  input.has_grabbed_ball = grabber.is_grabbed();
-  input.lost_ball_frames = model.ball.lost_frames;
-  time_to_reach_ball = formation::time_to_reach_ball(input);
+  time_to_reach_ball =
+      formation::time_to_reach_ball(time_to_reach_ball_input(model, role == Role::Attacker, grabber.is_grabbed()));
 }
 
 void Player::State::decide_role(const WorldModel& model) {
@@ -304,16 +262,9 @@ void Player::State::decide_role(const WorldModel& model) {
     // The baseline's fixed roles, like the thesis's wireless-down roles (7.5): 2 and 3 attack.
     next = formation::wireless_down_role(player).value_or(Role::Attacker);
   } else {
-    formation::RoleDecisionInput& input = role_input;
-    input.formation = formation::formation_from_signal(static_cast<std::uint8_t>(model.game.formation))
-                          .value_or(formation::Formation::SupporterDefender);
-    input.self_player = player;
-    input.self_pose = model.self.pose;
-    input.self_time_to_reach_ball_ms = time_to_reach_ball.total_ms;
-    input.self_has_grabbed_ball = grabber.is_grabbed();
-    input.ball = best_ball(model);
-    input.wireless_down = wireless_down;
-    next = formation::decide_role(input).role;
+    fill_role_decision_input(model, {player, time_to_reach_ball.total_ms, grabber.is_grabbed(), wireless_down},
+                             role_input);
+    next = formation::decide_role(role_input).role;
   }
   if (next != role) {
     role = next;
@@ -590,26 +541,8 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   reselect.has_grabbed_ball = grabber.is_grabbed();
   reselect.started_kicking = actuator.kick_busy();
   if (!fallback_action && role::should_reselect_action(reselect)) {
-    skill::ContestedBallInputs contested;
-    const Point self = self_point(model);
-    const double ball_distance = std::max(1.0, league::distance_cm(self, ball));
-    const double beyond = (ball_distance + skill::kContestedCorridorBeyondBallCm) / ball_distance;
-    const Point past_ball{self.x_cm + (ball.x_cm - self.x_cm) * beyond, self.y_cm + (ball.y_cm - self.y_cm) * beyond};
-    contested.gps_obstacles_between_robot_and_ball =
-        model.gps_obstacles_between(self, past_ball, kContestedCorridorWidthCm);
-    const Point behind = league::local_to_global(model.self.pose, {0.0, -skill::kContestedBehindRobotCm});
-    contested.gps_obstacles_behind_robot = model.gps_obstacles_between(self, behind, kContestedCorridorWidthCm);
-    contested.left_rear_rotator_max_step_pwm = kRearLegPwmPerEffort * model.body.rear_leg_effort;
-    contested.right_rear_rotator_max_step_pwm = kRearLegPwmPerEffort * model.body.rear_leg_effort;
-    contested.left_front_paw_hit = model.body.paw_left;
-    contested.right_front_paw_hit = model.body.paw_right;
-    skill::AttackerSituation situation;
-    situation.self_heading_deg = model.self.pose.heading_deg;
-    situation.ball = ball;
-    situation.ball_heading_deg = model.ball.heading_deg;
-    situation.grabbed = grabber.is_grabbed();
-    situation.contested = skill::is_ball_contested(contested).contested;
-    situation.own_goal_visible = model.own_goal.visible;
+    const skill::AttackerSituation situation = attacker_situation(
+        model, grabber.is_grabbed(), skill::is_ball_contested(contested_ball_inputs(model)).contested);
     if (!skill::validate(situation)) action = skill::select_action(situation);
   }
   if (!action) {
@@ -695,13 +628,7 @@ void Player::State::goalie_clear(const WorldModel& model, actuation::Actuator& a
 }
 
 void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuator) {
-  role::GoalieInput input;
-  input.self = model.self.pose;
-  input.ball_visible = model.ball.visible;
-  input.ball_global = best_ball(model);
-  input.ball_local = model.ball.local;
-  input.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / league::kFramesPerSecond,
-                                            model.ball.velocity_local_cm_s.y_cm / league::kFramesPerSecond};
+  const role::GoalieInput input = goalie_input(model);
   switch (role::decide_goalie_action(input)) {
     case role::GoalieAction::Clear: goalie_clear(model, actuator); return;
     case role::GoalieAction::Block:
@@ -726,15 +653,7 @@ void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuato
 
 void Player::State::defender(const WorldModel& model, actuation::Actuator& actuator) {
   const Point spot = role::defender_position(best_ball(model));
-  role::BallBlockInput block;
-  block.self = model.self.pose;
-  block.defending_position = spot;
-  block.own_goal_visible = model.own_goal.visible;
-  block.ball_visible = model.ball.visible;
-  block.ball_local = model.ball.local;
-  block.ball_velocity_local_cm_per_frame = {model.ball.velocity_local_cm_s.x_cm / league::kFramesPerSecond,
-                                            model.ball.velocity_local_cm_s.y_cm / league::kFramesPerSecond};
-  if (behaviour == BehaviourKind::Thesis && role::should_defender_block(block)) {
+  if (behaviour == BehaviourKind::Thesis && role::should_defender_block(defender_block_input(model, spot))) {
     // 6.5.2: step sideways into the ball's path.
     track_head(model, actuator, false);
     const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);
@@ -786,18 +705,10 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
         attacker(model, actuator);
       }
       return;
-    case Role::Supporter: {
-      role::SupporterPositionInput input;
-      input.ball = best_ball(model);
-      input.can_see_ball = model.ball.visible;
-      for (const auto& mate : model.teammates) {
-        if (mate && league::role_from_code(static_cast<std::uint8_t>(mate->role)) == Role::Attacker) {
-          input.attacker_mate = role::AttackerMate{{mate->pose.x_cm, mate->pose.y_cm}, mate->has_grabbed_ball};
-        }
-      }
-      position_at(model, actuator, role::adjusted_supporter_position(input));
+    case Role::Supporter:
+      position_at(model, actuator,
+                  role::adjusted_supporter_position(supporter_position_input(model, role_input.teammates)));
       return;
-    }
     case Role::Striker: position_at(model, actuator, role::striker_position(best_ball(model))); return;
     case Role::Defender: defender(model, actuator); return;
     case Role::None: stand_looking(model, actuator, true); return;
