@@ -9,7 +9,11 @@
 #include <sstream>
 #include <streambuf>
 #include <string>
+#include <string_view>
 
+#include "fourlegs/actuation/actuator.hpp"
+#include "fourlegs/localisation/world_model.hpp"
+#include "fourlegs/player/player.hpp"
 #include "fourlegs/probe/probe.hpp"
 
 namespace fourlegs::probe {
@@ -22,7 +26,10 @@ constexpr double kW = 363.0;
 constexpr double kL = 542.0;
 constexpr double kTol = 1e-6;
 
-json ask(const json& request) { return json::parse(answer_probe_line(request.dump())); }
+// Each helper asks in a session of its own; the tests of the counts keep one session.
+std::string answer_line(std::string_view line) { return ProbeSession().answer_line(line); }
+
+json ask(const json& request) { return json::parse(answer_line(request.dump())); }
 
 json result_of(const std::string& query, const json& world) {
   const json answer = ask({{"query", query}, {"world", world}});
@@ -31,7 +38,7 @@ json result_of(const std::string& query, const json& world) {
 }
 
 std::string error_of(const std::string& line) {
-  const json answer = json::parse(answer_probe_line(line));
+  const json answer = json::parse(answer_line(line));
   EXPECT_FALSE(answer.at("ok").get<bool>()) << line;
   return answer.value("error", "");
 }
@@ -247,18 +254,53 @@ TEST(Probe, TimeToReachBallHasEveryTerm) {
   EXPECT_EQ(r["dad_source"], "world");
 }
 
-// Without a DAD the probe uses the attacker action's; obstacles in the 50 cm corridor to the
-// ball are counted (6 points: 60 ms; the one off the corridor is not).
+// Without a DAD the probe uses the Player's: 5.2.3's DAD of the ball's region (the attacker
+// action's DAD is shown beside it). Obstacles are counted as the Player counts them, in dodgy
+// dog's 40 cm corridor to the ball (6 points: 60 ms; the one 22 cm off the line, inside 5.2.5's
+// 50 cm corridor but not this one, and the one 40 cm off are not).
 TEST(Probe, TimeToReachBallDerivesDadAndObstacles) {
   json obstacles = json::array();
   for (int i = 0; i < 6; ++i) obstacles.push_back({{"x", kW / 2 + 10}, {"y", 120 + 10 * i}});
+  obstacles.push_back({{"x", kW / 2 + 22}, {"y", 150}});
   obstacles.push_back({{"x", kW / 2 + 40}, {"y", 150}});
-  const json r = result_of("time_to_reach_ball", {{"self", {{"x", kW / 2}, {"y", 100}, {"heading", 90}}},
-                                                  {"ball", {{"x", kW / 2}, {"y", 200}}},
-                                                  {"obstacles", obstacles}});
+  const json world = {{"self", {{"x", kW / 2}, {"y", 100}, {"heading", 90}}},
+                      {"ball", {{"x", kW / 2}, {"y", 200}}},
+                      {"obstacles", obstacles}};
+  const json r = result_of("time_to_reach_ball", world);
   EXPECT_EQ(r["obstacle_points_to_ball"], 6);
   EXPECT_NEAR(r["obstacle_delay_ms"].get<double>(), 60.0, kTol);
-  EXPECT_NE(r["dad_source"].get<std::string>().find("attacker_action"), std::string::npos);
+  EXPECT_EQ(r["dad_source"], "ball_region");
+  const json action = result_of("attacker_action", world);
+  EXPECT_NEAR(r["dad_deg"].get<double>(), action["region_dad_deg"].get<double>(), kTol);
+  EXPECT_EQ(r["selected_action"], action["action"]);
+  EXPECT_NEAR(r["selected_action_dad_deg"].get<double>(), action["dad_deg"].get<double>(), kTol);
+}
+
+// The probe's inputs are the Player's (player/behaviour_inputs.hpp): the time to reach ball a
+// Player computes from a world model and sends its teammates is the probe's for the same world.
+// The ball lies in the offensive third off the centre, where the region's DAD is not 90.
+TEST(Probe, TimeToReachBallIsWhatThePlayerSends) {
+  localisation::WorldModel model;
+  model.frame = 1;
+  model.player = 3;
+  model.self.pose = {80.0, 150.0, 30.0};
+  model.ball.gps_valid = true;
+  model.ball.visible = true;
+  model.ball.global = {300.0, 450.0};
+  model.ball.lost_frames = 20;
+  model.gps_obstacles = {{{150.0, 250.0}, 1.0}, {{190.0, 300.0}, 1.0}};
+  player::Player robot(league::Team::Blue, 3, player::BehaviourKind::Thesis);
+  actuation::Actuator actuator;
+  robot.step(model, actuator);
+  const double sent_ms = robot.share(model).time_to_reach_ball_ms;
+  const json r = result_of("time_to_reach_ball", {{"player", 3},
+                                                  {"self", {{"x", 80}, {"y", 150}, {"heading", 30}}},
+                                                  {"ball", {{"x", 300}, {"y", 450}}},
+                                                  {"lost_ball_frames", 20},
+                                                  {"obstacles", {{{"x", 150}, {"y", 250}}, {{"x", 190}, {"y", 300}}}}});
+  EXPECT_EQ(r["obstacle_points_to_ball"], 2);
+  EXPECT_NE(r["dad_deg"].get<double>(), 90.0);
+  EXPECT_NEAR(r["total_ms"].get<double>(), sent_ms, 1e-5);
 }
 
 // Algorithm 7.1: the robot nearest the ball attacks; the rest of the assignment has one robot
@@ -375,21 +417,30 @@ TEST(Probe, IdIsEchoedAndDefaultsAreUsed) {
   EXPECT_EQ(answer["query"], "striker_position");
   // The default ball is the centre spot: striker Zone 2 (271 <= 271).
   EXPECT_EQ(answer["result"]["zone"], 2);
-  EXPECT_EQ(answer_probe_line(R"({"query":"role"})").find('\n'), std::string::npos);
+  EXPECT_EQ(answer_line(R"({"query":"role"})").find('\n'), std::string::npos);
 }
 
 TEST(Probe, MalformedJsonIsAnErrorAndCounted) {
-  const std::uint64_t before = probe_errors();
-  EXPECT_NE(error_of("{not json").find("line is not JSON"), std::string::npos);
-  EXPECT_NE(error_of(R"({"query": "role", "world": {"ball": {"x": NaN}}})").find("line is not JSON"),
+  ProbeSession session;
+  const auto error_in_session = [&](const std::string& line) {
+    const json answer = json::parse(session.answer_line(line));
+    EXPECT_FALSE(answer.at("ok").get<bool>()) << line;
+    return answer.value("error", "");
+  };
+  EXPECT_NE(error_in_session("{not json").find("line is not JSON"), std::string::npos);
+  EXPECT_NE(error_in_session(R"({"query": "role", "world": {"ball": {"x": NaN}}})").find("line is not JSON"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"query": "role", "world": {"ball": {"x": 1e999}}})").find("line is not JSON"),
+  EXPECT_NE(error_in_session(R"({"query": "role", "world": {"ball": {"x": 1e999}}})").find("line is not JSON"),
             std::string::npos);
-  EXPECT_NE(error_of("[1, 2]").find("must be a JSON object"), std::string::npos);
-  EXPECT_NE(error_of("\"role\"").find("must be a JSON object"), std::string::npos);
-  EXPECT_EQ(probe_errors(), before + 5);
-  const json answer = json::parse(answer_probe_line("{oops"));
-  EXPECT_EQ(answer["errors"].get<std::uint64_t>(), probe_errors());
+  EXPECT_NE(error_in_session("[1, 2]").find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(error_in_session("\"role\"").find("must be a JSON object"), std::string::npos);
+  EXPECT_EQ(session.errors(), 5u);
+  EXPECT_EQ(session.expect_failures(), 0u);
+  const json answer = json::parse(session.answer_line("{oops"));
+  EXPECT_EQ(answer["errors"].get<std::uint64_t>(), 6u);
+  EXPECT_EQ(session.errors(), 6u);
+  // The counts are the session's own: another session starts from none.
+  EXPECT_EQ(json::parse(ProbeSession().answer_line("{oops"))["errors"].get<std::uint64_t>(), 1u);
 }
 
 TEST(Probe, UnknownKeysAreNamedWithTheAllowedOnes) {
@@ -404,7 +455,7 @@ TEST(Probe, UnknownKeysAreNamedWithTheAllowedOnes) {
   EXPECT_NE(e.find("unknown key \"wrold\" in the request"), std::string::npos) << e;
   e = error_of(R"({"query": "supporter", "id": 3})");
   EXPECT_NE(e.find("unknown query \"supporter\"; one of: supporter_position"), std::string::npos) << e;
-  EXPECT_EQ(json::parse(answer_probe_line(R"({"query": "supporter", "id": 3})"))["id"], 3);
+  EXPECT_EQ(json::parse(answer_line(R"({"query": "supporter", "id": 3})"))["id"], 3);
   e = error_of(R"({"world": {}})");
   EXPECT_NE(e.find("needs \"query\""), std::string::npos) << e;
 }
@@ -448,16 +499,18 @@ TEST(Probe, FormationByNameOrNumberAndRoleByNameOrCode) {
 }
 
 TEST(Probe, ExpectReportsMismatches) {
-  const std::uint64_t before = probe_expect_failures();
-  const json answer = ask({{"query", "striker_position"},
-                           {"world", {{"ball", {{"x", 250}, {"y", 500}}}}},
-                           {"expect", {{"zone", 1}, {"position", {{"x_cm", 181.5}, {"y_cm", 400}}}, {"nope", 1}}}});
+  ProbeSession session;
+  const json answer =
+      session.answer_request({{"query", "striker_position"},
+                              {"world", {{"ball", {{"x", 250}, {"y", 500}}}}},
+                              {"expect", {{"zone", 1}, {"position", {{"x_cm", 181.5}, {"y_cm", 400}}}, {"nope", 1}}}});
   ASSERT_TRUE(answer["ok"].get<bool>());
   EXPECT_FALSE(answer["expect"]["met"].get<bool>());
   ASSERT_EQ(answer["expect"]["mismatches"].size(), 2u) << answer.dump();
   EXPECT_EQ(answer["expect"]["mismatches"][0]["key"], "nope");
   EXPECT_EQ(answer["expect"]["mismatches"][1]["key"], "position.y_cm");
-  EXPECT_EQ(probe_expect_failures(), before + 1);
+  EXPECT_EQ(session.expect_failures(), 1u);
+  EXPECT_EQ(session.errors(), 0u);
   const json tolerant = ask({{"query", "striker_position"},
                              {"world", {{"ball", {{"x", 250}, {"y", 500}}}}},
                              {"tolerance", 0.5},

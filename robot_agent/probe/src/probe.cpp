@@ -1,7 +1,6 @@
 #include "fourlegs/probe/probe.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -14,6 +13,7 @@
 #include "fourlegs/formation/team_report.hpp"
 #include "fourlegs/formation/time_to_reach.hpp"
 #include "fourlegs/formation/wireless_down.hpp"
+#include "fourlegs/player/behaviour_inputs.hpp"
 #include "fourlegs/role/bird_of_prey.hpp"
 #include "fourlegs/role/defender.hpp"
 #include "fourlegs/role/goalie.hpp"
@@ -26,9 +26,6 @@ namespace fourlegs::probe {
 using nlohmann::json;
 
 namespace {
-
-std::atomic<std::uint64_t> g_errors{0};
-std::atomic<std::uint64_t> g_expect_failures{0};
 
 // Answers carry 6 decimals: enough for a micrometre or a microdegree, and readable.
 inline constexpr double kAnswerResolution = 1e6;
@@ -70,18 +67,14 @@ json bird_of_prey_json(const ProbeWorld& world, league::Point destination) {
   return {{"target", point_json(target.target)}, {"swooping", target.swooping}};
 }
 
-json supporter_position(const ProbeWorld& world) {
-  role::SupporterPositionInput input;
-  input.ball = world.ball;
-  input.can_see_ball = world.ball_seen;
-  // Algorithm 6.2 reads the teammate playing attacker: the first valid, unpenalised one.
+json supporter_position(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const std::vector<formation::TeammateReport> reports = teammate_reports(world);
+  const role::SupporterPositionInput input = player::supporter_position_input(model, reports);
   json attacker = nullptr;
-  for (const ProbeTeammate& mate : world.teammates) {
-    if (mate.role != role::Role::Attacker || !mate.valid || mate.penalised) continue;
-    input.attacker_mate = role::AttackerMate{{mate.pose.x_cm, mate.pose.y_cm}, mate.grabbed};
-    attacker = {
-        {"player", mate.player}, {"position", point_json(input.attacker_mate->position)}, {"grabbed", mate.grabbed}};
-    break;
+  if (const formation::TeammateReport* mate = player::attacker_mate(reports)) {
+    attacker = {{"player", mate->player},
+                {"position", point_json(input.attacker_mate->position)},
+                {"grabbed", mate->has_grabbed_ball}};
   }
   const role::SupporterBasePosition base = role::get_supporter_pos(world.ball);
   const league::Point adjusted = role::adjusted_supporter_position(input);
@@ -99,22 +92,16 @@ json supporter_position(const ProbeWorld& world) {
           {"bird_of_prey", bird_of_prey_json(world, position)}};
 }
 
-json striker_position(const ProbeWorld& world) {
+json striker_position(const ProbeWorld& world, const localisation::WorldModel&) {
   const league::Point position = role::striker_position(world.ball);
   return {{"zone", static_cast<int>(role::striker_zone(world.ball.y_cm))},
           {"position", point_json(position)},
           {"bird_of_prey", bird_of_prey_json(world, position)}};
 }
 
-json defender_position(const ProbeWorld& world) {
-  const league::Point position = role::defender_position(world.ball);
-  role::BallBlockInput block;
-  block.self = world.self;
-  block.defending_position = position;
-  block.own_goal_visible = world.own_goal_visible;
-  block.ball_visible = world.ball_seen;
-  block.ball_local = ball_local(world);
-  block.ball_velocity_local_cm_per_frame = velocity_local(world);
+json defender_position(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const league::Point position = role::defender_position(player::best_ball(model));
+  const role::BallBlockInput block = player::defender_block_input(model, position);
   return {{"zone", static_cast<int>(role::defender_zone(world.ball.y_cm))},
           {"position", point_json(position)},
           {"in_position_cm", rounded(league::distance_cm({world.self.x_cm, world.self.y_cm}, position))},
@@ -151,18 +138,13 @@ std::string goalie_clear_kick_name(role::GoalieClearKick kick) {
   return "paw_kick";
 }
 
-json goalie_position(const ProbeWorld& world) {
-  role::GoalieInput input;
-  input.self = world.self;
-  input.ball_visible = world.ball_seen;
-  input.ball_global = world.ball;
-  input.ball_local = ball_local(world);
-  input.ball_velocity_local_cm_per_frame = velocity_local(world);
-  return {{"position", pose_json(role::goalie_position(world.ball))},
+json goalie_position(const ProbeWorld&, const localisation::WorldModel& model) {
+  const role::GoalieInput input = player::goalie_input(model);
+  return {{"position", pose_json(role::goalie_position(input.ball_global))},
           {"action", goalie_action_name(role::decide_goalie_action(input))},
           {"block", role::should_goalie_block(input)},
           {"clear", role::should_goalie_clear(input)},
-          {"clear_plan", clear_plan_json(role::goalie_clear(world.ball))}};
+          {"clear_plan", clear_plan_json(role::goalie_clear(input.ball_global))}};
 }
 
 std::string field_third_name(skill::FieldThird third) {
@@ -174,8 +156,8 @@ std::string field_third_name(skill::FieldThird third) {
   return "offensive";
 }
 
-json contested_json(const ProbeWorld& world) {
-  const skill::ContestedBallInputs inputs = contested_inputs(world);
+json contested_json(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const skill::ContestedBallInputs inputs = contested_inputs(world, model);
   const skill::ContestedBall criteria = skill::is_ball_contested(inputs);
   return {{"contested", world.contested.contested.value_or(criteria.contested)},
           {"source", world.contested.contested ? "given" : "criteria"},
@@ -187,15 +169,15 @@ json contested_json(const ProbeWorld& world) {
 }
 
 // Algorithm 5.1 through the selector, which refuses what validate() refuses.
-skill::AttackerAction select_attacker_action(const ProbeWorld& world) {
+skill::AttackerAction select_attacker_action(const ProbeWorld& world, const localisation::WorldModel& model) {
   skill::AttackerActionSelector selector;
-  const auto action = selector.select(attacker_situation(world));
+  const auto action = selector.select(attacker_situation(world, model));
   if (!action) throw ProbeError("attacker action: " + selector.last_error());
   return *action;
 }
 
-json attacker_action(const ProbeWorld& world) {
-  const skill::AttackerAction action = select_attacker_action(world);
+json attacker_action(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const skill::AttackerAction action = select_attacker_action(world, model);
   return {{"action", std::string(skill::attacker_action_name(action.type))},
           {"dad_deg", rounded(action.dad_deg)},
           {"activate_distance_cm", rounded(action.activate_distance_cm)},
@@ -207,43 +189,36 @@ json attacker_action(const ProbeWorld& world) {
           {"ball_in_top_corner", skill::ball_in_top_corner(world.ball)},
           {"region_dad_deg", rounded(skill::desired_attack_direction_deg(world.ball))},
           {"ball_heading_deg", rounded(world.ball_heading_deg)},
-          {"contested", contested_json(world)}};
+          {"contested", contested_json(world, model)}};
 }
 
 struct TimeToReach {
   formation::TimeToReachBall terms;
-  double dad_deg = 0.0;
+  formation::TimeToReachBallInput input;
   std::string dad_source;
-  int obstacle_points = 0;
 };
 
-// 7.4.1 with the DAD chapter 5 would pick for this situation, unless the request gives one.
-TimeToReach compute_time_to_reach_ball(const ProbeWorld& world) {
+// 7.4.1 with the Player's inputs (the DAD of the ball's region, the obstacle points in dodgy
+// dog's corridor), unless the request gives the DAD or the obstacle points.
+TimeToReach compute_time_to_reach_ball(const ProbeWorld& world, const localisation::WorldModel& model) {
   TimeToReach result;
+  result.input = player::time_to_reach_ball_input(model, world.attacker_last_frame, world.grabbed);
+  result.dad_source = "ball_region";
   if (world.dad_deg) {
-    result.dad_deg = *world.dad_deg;
+    result.input.dad_deg = *world.dad_deg;
     result.dad_source = "world";
-  } else {
-    const skill::AttackerAction action = select_attacker_action(world);
-    result.dad_deg = action.dad_deg;
-    result.dad_source = "attacker_action " + std::string(skill::attacker_action_name(action.type));
   }
-  result.obstacle_points = obstacle_points_to_ball(world);
-  formation::TimeToReachBallInput input;
-  input.self = world.self;
-  input.ball = world.ball;
-  input.dad_deg = result.dad_deg;
-  input.obstacle_points_to_ball = result.obstacle_points;
-  input.was_attacker_last_frame = world.attacker_last_frame;
-  input.has_grabbed_ball = world.grabbed;
-  input.lost_ball_frames = world.lost_ball_frames;
-  result.terms = formation::time_to_reach_ball(input);
+  if (world.obstacle_points_to_ball) result.input.obstacle_points_to_ball = *world.obstacle_points_to_ball;
+  result.terms = formation::time_to_reach_ball(result.input);
   if (!result.terms.valid) throw ProbeError(result.terms.error);
   return result;
 }
 
-json time_to_reach_ball(const ProbeWorld& world) {
-  const TimeToReach t = compute_time_to_reach_ball(world);
+json time_to_reach_ball(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const TimeToReach t = compute_time_to_reach_ball(world, model);
+  // The action the attacker would select here has a DAD of its own (chapter 5), which 7.4.1 does
+  // not read: shown beside the DAD used.
+  const skill::AttackerAction action = select_attacker_action(world, model);
   return {{"time_to_walk_to_ball_ms", rounded(t.terms.time_to_walk_to_ball_ms)},
           {"time_to_turn_towards_ball_ms", rounded(t.terms.time_to_turn_towards_ball_ms)},
           {"time_to_turn_to_dad_ms", rounded(t.terms.time_to_turn_to_dad_ms)},
@@ -252,31 +227,32 @@ json time_to_reach_ball(const ProbeWorld& world) {
           {"grabbing_bonus_ms", rounded(t.terms.grabbing_bonus_ms)},
           {"lost_ball_delay_ms", rounded(t.terms.lost_ball_delay_ms)},
           {"total_ms", rounded(t.terms.total_ms)},
-          {"dad_deg", rounded(t.dad_deg)},
+          {"dad_deg", rounded(t.input.dad_deg)},
           {"dad_source", t.dad_source},
-          {"obstacle_points_to_ball", t.obstacle_points}};
+          {"selected_action", std::string(skill::attacker_action_name(action.type))},
+          {"selected_action_dad_deg", rounded(action.dad_deg)},
+          {"obstacle_points_to_ball", t.input.obstacle_points_to_ball}};
 }
 
 formation::WirelessDownInput wireless_input(const ProbeWorld& world) {
   return {world.frames_since_teammate_message, world.ms_since_game_controller};
 }
 
-json role_decision(const ProbeWorld& world) {
-  formation::RoleDecisionInput input;
-  input.formation = world.formation;
-  input.self_player = world.player;
-  input.self_pose = world.self;
-  input.self_has_grabbed_ball = world.grabbed;
-  input.ball = world.ball;
-  input.wireless_down = formation::is_wireless_down(wireless_input(world));
-  input.teammates = teammate_reports(world);
+json role_decision(const ProbeWorld& world, const localisation::WorldModel& model) {
+  player::RoleDecisionSelf self;
+  self.player = world.player;
+  self.has_grabbed_ball = world.grabbed;
+  self.wireless_down = formation::is_wireless_down(wireless_input(world));
   std::string time_source = "world";
   if (world.time_to_reach_ball_ms) {
-    input.self_time_to_reach_ball_ms = *world.time_to_reach_ball_ms;
+    self.time_to_reach_ball_ms = *world.time_to_reach_ball_ms;
   } else if (world.player != role::kGoaliePlayer) {
-    input.self_time_to_reach_ball_ms = compute_time_to_reach_ball(world).terms.total_ms;
+    self.time_to_reach_ball_ms = compute_time_to_reach_ball(world, model).terms.total_ms;
     time_source = "time_to_reach_ball";
   }
+  formation::RoleDecisionInput input;
+  player::fill_role_decision_input(model, self, input);
+  input.teammates = teammate_reports(world);
   const formation::RoleDecision decision = formation::decide_role(input);
   json team = json::array();
   for (const formation::PlayerRole& entry : decision.team) {
@@ -310,7 +286,7 @@ json head_joints_json(const ers7::HeadJoints& joints) {
           {"crane_deg", rounded(joints.crane_deg)}};
 }
 
-json head_angles(const ProbeWorld& world) {
+json head_angles(const ProbeWorld& world, const localisation::WorldModel&) {
   // Without a look-at point the head looks at the ball's centre, as ball tracking does (2.2.6).
   LookAtPoint point;
   std::string source = "world";
@@ -335,7 +311,7 @@ json head_angles(const ProbeWorld& world) {
           {"limited", solution.limited}};
 }
 
-json wireless_down(const ProbeWorld& world) {
+json wireless_down(const ProbeWorld& world, const localisation::WorldModel&) {
   const bool down = formation::is_wireless_down(wireless_input(world));
   const auto fixed = formation::wireless_down_role(world.player);
   json frames = world.frames_since_teammate_message ? json(*world.frames_since_teammate_message) : json(nullptr);
@@ -346,7 +322,7 @@ json wireless_down(const ProbeWorld& world) {
           {"fixed_role", fixed ? json(role_string(*fixed)) : json(nullptr)}};
 }
 
-json ball_finding(const ProbeWorld& world) {
+json ball_finding(const ProbeWorld& world, const localisation::WorldModel&) {
   const std::vector<formation::TeammateReport> reports = teammate_reports(world);
   const bool self_lost = formation::has_lost_ball(world.lost_ball_frames);
   const bool trigger = formation::should_start_distributed_ball_finding(self_lost, reports);
@@ -375,7 +351,8 @@ json ball_finding(const ProbeWorld& world) {
           {"assignment", assignment}};
 }
 
-using QueryFunction = json (*)(const ProbeWorld&);
+// Every query reads the request's world and the world model the Player would read in it.
+using QueryFunction = json (*)(const ProbeWorld&, const localisation::WorldModel&);
 
 struct Query {
   std::string_view name;
@@ -437,14 +414,15 @@ void compare_expected(const json& expected, const json& actual, const std::strin
   if (!equal) mismatches.push_back({{"key", path}, {"expected", expected}, {"actual", actual}});
 }
 
-json error_answer(const json& id, const json& query, const std::string& message) {
-  const std::uint64_t count = ++g_errors;
-  json answer = {{"ok", false}, {"id", id}, {"error", message}, {"errors", count}};
+}  // namespace
+
+json ProbeSession::error_answer(const json& id, const json& query, const std::string& message) {
+  json answer = {{"ok", false}, {"id", id}, {"error", message}, {"errors", ++errors_}};
   if (!query.is_null()) answer["query"] = query;
   return answer;
 }
 
-json answer_checked(const json& request) {
+json ProbeSession::answer_checked(const json& request) {
   const json id = request.contains("id") ? request["id"] : json(nullptr);
   const json query = request.contains("query") ? request["query"] : json(nullptr);
   try {
@@ -475,12 +453,12 @@ json answer_checked(const json& request) {
                        std::string(request["expect"].type_name()));
     }
     const ProbeWorld world = parse_world(request.contains("world") ? request["world"] : json(nullptr));
-    json answer = {{"ok", true}, {"id", id}, {"query", name}, {"result", found->answer(world)}};
+    json answer = {{"ok", true}, {"id", id}, {"query", name}, {"result", found->answer(world, world_model(world))}};
     if (request.contains("expect")) {
       json mismatches = json::array();
       compare_expected(request["expect"], answer["result"], "", tolerance, mismatches);
       const bool met = mismatches.empty();
-      if (!met) ++g_expect_failures;
+      if (!met) ++expect_failures_;
       answer["expect"] = {{"met", met}, {"mismatches", mismatches}};
     }
     return answer;
@@ -491,9 +469,7 @@ json answer_checked(const json& request) {
   }
 }
 
-}  // namespace
-
-json answer_probe_request(const json& request) {
+json ProbeSession::answer_request(const json& request) {
   if (!request.is_object()) {
     return error_answer(nullptr, nullptr,
                         "the request must be a JSON object {\"query\": ..., \"world\": {...}}, got " +
@@ -502,10 +478,10 @@ json answer_probe_request(const json& request) {
   return answer_checked(request);
 }
 
-std::string answer_probe_line(std::string_view line) {
+std::string ProbeSession::answer_line(std::string_view line) {
   json answer;
   try {
-    answer = answer_probe_request(json::parse(line));
+    answer = answer_request(json::parse(line));
   } catch (const json::exception& error) {
     // Syntax errors and numbers out of double's range (1e999) alike.
     answer = error_answer(nullptr, nullptr,
@@ -518,23 +494,19 @@ std::string answer_probe_line(std::string_view line) {
 }
 
 int run_probe(std::istream& in, std::ostream& out, std::ostream& err) {
-  const std::uint64_t errors_before = probe_errors();
-  const std::uint64_t failures_before = probe_expect_failures();
+  ProbeSession session;
   std::uint64_t lines = 0;
   std::string line;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (std::all_of(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); })) continue;
     ++lines;
-    out << answer_probe_line(line) << '\n' << std::flush;
+    out << session.answer_line(line) << '\n' << std::flush;
   }
-  err << "probe: " << lines << " requests, " << probe_errors() - errors_before << " errors, "
-      << probe_expect_failures() - failures_before << " unmet expectations\n"
+  err << "probe: " << lines << " requests, " << session.errors() << " errors, " << session.expect_failures()
+      << " unmet expectations\n"
       << std::flush;
   return 0;
 }
-
-std::uint64_t probe_errors() { return g_errors.load(); }
-std::uint64_t probe_expect_failures() { return g_expect_failures.load(); }
 
 }  // namespace fourlegs::probe

@@ -6,7 +6,9 @@
 
 #include "fourlegs/league/angles.hpp"
 #include "fourlegs/league/formations.hpp"
+#include "fourlegs/league/frame_clock.hpp"
 #include "fourlegs/league/roles.hpp"
+#include "fourlegs/player/behaviour_inputs.hpp"
 
 namespace fourlegs::probe {
 
@@ -192,24 +194,6 @@ void parse_look_at(const json& value, ProbeWorld& world) {
   world.look_at = point;
 }
 
-// Counts the obstacles within half_width_cm of the segment from `from` to `to`, beside the
-// segment itself only (as the world model counts its GPS obstacles "between" two points).
-int obstacles_in_corridor(const std::vector<league::Point>& obstacles, league::Point from, league::Point to,
-                          double width_cm) {
-  const double dx = to.x_cm - from.x_cm;
-  const double dy = to.y_cm - from.y_cm;
-  const double length_sq = dx * dx + dy * dy;
-  int count = 0;
-  for (const league::Point& obstacle : obstacles) {
-    const double along =
-        length_sq > 0.0 ? ((obstacle.x_cm - from.x_cm) * dx + (obstacle.y_cm - from.y_cm) * dy) / length_sq : 0.0;
-    if (along < 0.0 || along > 1.0) continue;
-    const league::Point closest{from.x_cm + along * dx, from.y_cm + along * dy};
-    if (league::distance_cm(closest, obstacle) <= width_cm / 2.0) ++count;
-  }
-  return count;
-}
-
 league::Point self_point(const ProbeWorld& world) { return {world.self.x_cm, world.self.y_cm}; }
 
 }  // namespace
@@ -290,55 +274,49 @@ league::Point velocity_local(const ProbeWorld& world) {
   return league::global_to_local({0.0, 0.0, world.self.heading_deg}, world.ball_velocity_cm_per_frame);
 }
 
-int gps_obstacles_between_robot_and_ball(const ProbeWorld& world) {
-  if (world.contested.gps_obstacles_between) return *world.contested.gps_obstacles_between;
-  // 5.2.5's corridor runs from the robot to kContestedCorridorBeyondBallCm beyond the ball.
-  const league::Point self = self_point(world);
-  const double distance = league::distance_cm(self, world.ball);
-  league::Point end = world.ball;
-  if (distance > 0.0) {
-    const double scale = (distance + skill::kContestedCorridorBeyondBallCm) / distance;
-    end = {self.x_cm + (world.ball.x_cm - self.x_cm) * scale, self.y_cm + (world.ball.y_cm - self.y_cm) * scale};
-  }
-  return obstacles_in_corridor(world.obstacles, self, end, skill::kContestedCorridorWidthCm);
+localisation::WorldModel world_model(const ProbeWorld& world) {
+  localisation::WorldModel model;
+  model.team = static_cast<int>(world.team);
+  model.player = world.player;
+  model.self.pose = world.self;
+  model.self.position_variance_cm2 = world.position_variance_cm2;
+  model.self.heading_variance_deg2 = world.heading_variance_deg2;
+  localisation::BallEstimate& ball = model.ball;
+  ball.gps_valid = true;
+  ball.visible = world.ball_seen;
+  ball.lost_frames = world.lost_ball_frames;
+  ball.global = world.ball;
+  ball.local = ball_local(world);
+  ball.distance_cm = world.ball_distance_cm;
+  ball.heading_deg = world.ball_heading_deg;
+  const league::Point velocity_local_cm_per_frame = velocity_local(world);
+  ball.velocity_global_cm_s = {world.ball_velocity_cm_per_frame.x_cm * league::kFramesPerSecond,
+                               world.ball_velocity_cm_per_frame.y_cm * league::kFramesPerSecond};
+  ball.velocity_local_cm_s = {velocity_local_cm_per_frame.x_cm * league::kFramesPerSecond,
+                              velocity_local_cm_per_frame.y_cm * league::kFramesPerSecond};
+  model.own_goal.visible = world.own_goal_visible;
+  model.target_goal.visible = world.target_goal_visible;
+  for (const league::Point& obstacle : world.obstacles) model.gps_obstacles.push_back({obstacle, 1.0});
+  model.body.paw_left = world.contested.paw_left;
+  model.body.paw_right = world.contested.paw_right;
+  model.game.formation = static_cast<int>(world.formation);
+  return model;
 }
 
-int gps_obstacles_behind_robot(const ProbeWorld& world) {
-  if (world.contested.gps_obstacles_behind) return *world.contested.gps_obstacles_behind;
-  const league::Point self = self_point(world);
-  const double heading_rad = league::deg_to_rad(world.self.heading_deg);
-  const league::Point behind{self.x_cm - skill::kContestedBehindRobotCm * std::cos(heading_rad),
-                             self.y_cm - skill::kContestedBehindRobotCm * std::sin(heading_rad)};
-  return obstacles_in_corridor(world.obstacles, behind, self, skill::kContestedCorridorWidthCm);
-}
-
-int obstacle_points_to_ball(const ProbeWorld& world) {
-  if (world.obstacle_points_to_ball) return *world.obstacle_points_to_ball;
-  // 7.4.1 counts the points "between the robot and the ball": the contested corridor's width,
-  // up to the ball itself.
-  return obstacles_in_corridor(world.obstacles, self_point(world), world.ball, skill::kContestedCorridorWidthCm);
-}
-
-skill::ContestedBallInputs contested_inputs(const ProbeWorld& world) {
-  skill::ContestedBallInputs inputs;
-  inputs.gps_obstacles_between_robot_and_ball = gps_obstacles_between_robot_and_ball(world);
-  inputs.gps_obstacles_behind_robot = gps_obstacles_behind_robot(world);
-  inputs.left_rear_rotator_max_step_pwm = world.contested.rear_leg_effort_left;
-  inputs.right_rear_rotator_max_step_pwm = world.contested.rear_leg_effort_right;
-  inputs.left_front_paw_hit = world.contested.paw_left;
-  inputs.right_front_paw_hit = world.contested.paw_right;
+skill::ContestedBallInputs contested_inputs(const ProbeWorld& world, const localisation::WorldModel& model) {
+  skill::ContestedBallInputs inputs = player::contested_ball_inputs(model);
+  const ProbeContested& given = world.contested;
+  if (given.gps_obstacles_between) inputs.gps_obstacles_between_robot_and_ball = *given.gps_obstacles_between;
+  if (given.gps_obstacles_behind) inputs.gps_obstacles_behind_robot = *given.gps_obstacles_behind;
+  inputs.left_rear_rotator_max_step_pwm = given.rear_leg_effort_left;
+  inputs.right_rear_rotator_max_step_pwm = given.rear_leg_effort_right;
   return inputs;
 }
 
-skill::AttackerSituation attacker_situation(const ProbeWorld& world) {
-  skill::AttackerSituation situation;
-  situation.self_heading_deg = world.self.heading_deg;
-  situation.ball = world.ball;
-  situation.ball_heading_deg = world.ball_heading_deg;
-  situation.grabbed = world.grabbed;
-  situation.contested = world.contested.contested.value_or(skill::is_ball_contested(contested_inputs(world)).contested);
-  situation.own_goal_visible = world.own_goal_visible;
-  return situation;
+skill::AttackerSituation attacker_situation(const ProbeWorld& world, const localisation::WorldModel& model) {
+  const bool contested =
+      world.contested.contested.value_or(skill::is_ball_contested(contested_inputs(world, model)).contested);
+  return player::attacker_situation(model, world.grabbed, contested);
 }
 
 }  // namespace fourlegs::probe

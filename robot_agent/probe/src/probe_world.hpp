@@ -13,6 +13,7 @@
 #include "fourlegs/formation/formation.hpp"
 #include "fourlegs/league/field.hpp"
 #include "fourlegs/league/frames.hpp"
+#include "fourlegs/localisation/world_model.hpp"
 #include "fourlegs/role/role.hpp"
 #include "fourlegs/skill/action_selection.hpp"
 
@@ -99,13 +100,20 @@ league::Point ball_local(const ProbeWorld& world);
 // A global vector (the ball velocity) in the robot-local frame.
 league::Point velocity_local(const ProbeWorld& world);
 
-// The GPS obstacle points of 5.2.5's counting areas and of 7.4.1's obstacle delay, counted over
-// world.obstacles unless the request gave the counts.
-int gps_obstacles_between_robot_and_ball(const ProbeWorld& world);
-int gps_obstacles_behind_robot(const ProbeWorld& world);
-int obstacle_points_to_ball(const ProbeWorld& world);
+// The world model the Player would read in this world, for the one path from world model to
+// behaviour inputs (player/behaviour_inputs.hpp): the pose; the ball as the world-model ball
+// (seen or not) with its distance, heading, robot-local position and velocity; the goals'
+// visibility; the obstacles as GPS obstacles at full confidence; the paws; the lost-ball frames;
+// the formation signal. The teammates stay in the probe's list (formation reports): a request
+// may hold reports a world model never keeps (invalid ones, duplicates, this robot's number),
+// and the role decision counts those.
+localisation::WorldModel world_model(const ProbeWorld& world);
 
-skill::ContestedBallInputs contested_inputs(const ProbeWorld& world);
-skill::AttackerSituation attacker_situation(const ProbeWorld& world);
+// 5.2.5's inputs as the Player builds them from `model`; the counts the request gives replace
+// the counted ones, and its rear-leg max step PWMs (per side) replace the one effort the world
+// model holds.
+skill::ContestedBallInputs contested_inputs(const ProbeWorld& world, const localisation::WorldModel& model);
+// Algorithm 5.1's situation as the Player builds it; a given "contested" replaces 5.2.5.
+skill::AttackerSituation attacker_situation(const ProbeWorld& world, const localisation::WorldModel& model);
 
 }  // namespace fourlegs::probe

@@ -28,21 +28,34 @@ inline constexpr std::string_view kQueryNames[] = {
     "ball_finding",
 };
 
-// Answers one request. Never throws: a bad request gets {"ok": false, "error": ...} naming the
-// key and the fix, and counts as an error. A request with an "expect" object is also checked
-// against its own answer ("expect": {"met": ..., "mismatches": [...]}).
-nlohmann::json answer_probe_request(const nlohmann::json& request);
-// The same for one line of text: one JSON object out, without a newline.
-std::string answer_probe_line(std::string_view line);
+// One probe session, e.g. one run of `robot_agent probe`: it answers requests and counts its
+// error answers and unmet expectations (the counts are the session's own, DESIGN.md: state
+// lives in the object that owns it). One thread at a time.
+class ProbeSession {
+ public:
+  // Answers one request. Never throws: a bad request gets {"ok": false, "error": ...} naming
+  // the key and the fix, and counts as an error. A request with an "expect" object is also
+  // checked against its own answer ("expect": {"met": ..., "mismatches": [...]}).
+  nlohmann::json answer_request(const nlohmann::json& request);
+  // The same for one line of text: one JSON object out, without a newline.
+  std::string answer_line(std::string_view line);
 
-// Reads requests a line from `in` until EOF and writes each answer as a line on `out`, flushed
-// at once so a caller can talk to it interactively. Blank lines are skipped. At EOF it writes a
-// one-line summary (lines, errors, unmet expectations) to `err` and returns 0: bad input never
-// ends the loop.
+  // Error answers and unmet "expect" objects of this session so far.
+  std::uint64_t errors() const { return errors_; }
+  std::uint64_t expect_failures() const { return expect_failures_; }
+
+ private:
+  nlohmann::json answer_checked(const nlohmann::json& request);
+  nlohmann::json error_answer(const nlohmann::json& id, const nlohmann::json& query, const std::string& message);
+
+  std::uint64_t errors_ = 0;
+  std::uint64_t expect_failures_ = 0;
+};
+
+// Reads requests a line from `in` until EOF in one session and writes each answer as a line on
+// `out`, flushed at once so a caller can talk to it interactively. Blank lines are skipped. At
+// EOF it writes a one-line summary (lines, errors, unmet expectations) to `err` and returns 0:
+// bad input never ends the loop.
 int run_probe(std::istream& in, std::ostream& out, std::ostream& err);
-
-// Error answers and unmet "expect" objects since the process started (all threads).
-std::uint64_t probe_errors();
-std::uint64_t probe_expect_failures();
 
 }  // namespace fourlegs::probe
