@@ -1,0 +1,84 @@
+// The goalie (role/goalie.hpp; the thesis leaves it out): block, clear, or keep its position
+// in the box, looking for a lost ball only with moves on the spot.
+#include <fourlegs/league/angles.hpp>
+#include <fourlegs/player/behaviour_inputs.hpp>
+#include <fourlegs/player/locomotion.hpp>
+#include <fourlegs/role/goalie.hpp>
+#include "player_state.hpp"
+
+#include <cmath>
+
+namespace fourlegs::player {
+
+namespace {
+
+using league::Point;
+using league::Pose;
+using localisation::WorldModel;
+
+// The goalie's clear (role::goalie_clear): lined up when it faces the kick's way within this,
+// and the ball is ahead of it on that line, within this lateral offset and distance.
+constexpr double kGoalieLinedUpHeadingDeg = 25.0;
+constexpr double kGoalieLinedUpLateralCm = 8.0;
+constexpr double kGoalieLinedUpMaxAheadCm = 45.0;
+
+}  // namespace
+
+void Player::State::goalie_clear(const WorldModel& model, actuation::Actuator& actuator) {
+  const Point ball = best_ball(model);
+  const role::GoalieClear clear = role::goalie_clear(ball);
+  const Pose& self = model.self.pose;
+  // Where the ball is from the robot: seen, when it is (a few cm of pose error near the goal
+  // line would otherwise keep it lining up); else from the world model.
+  const Point local = model.ball.visible ? model.ball.local : league::global_to_local(self, ball);  // +y ahead
+  const bool lined_up =
+      std::abs(league::normaliseAngle_180(clear.stand.heading_deg - self.heading_deg)) <= kGoalieLinedUpHeadingDeg &&
+      local.y_cm > 0.0 && local.y_cm <= kGoalieLinedUpMaxAheadCm && std::abs(local.x_cm) <= kGoalieLinedUpLateralCm;
+  if (!lined_up && !actuator.kick_busy()) {
+    activity = "goalie: clear: line up";
+    track_head(model, actuator, false);
+    actuator.walk(walk_to_target(self, {{clear.stand.x_cm, clear.stand.y_cm}, clear.stand.heading_deg}));
+    return;
+  }
+  switch (clear.kick) {
+    case role::GoalieClearKick::PawKick:
+      activity = "goalie: clear: paw kick";
+      chase(model, actuator, true);
+      return;
+    case role::GoalieClearKick::SwipeToTheRight:
+    case role::GoalieClearKick::SwipeToTheLeft:
+      activity = "goalie: clear: side swipe";
+      // The leg on the far side from where the ball should go (UPenn left sends it right).
+      swipe(model, actuator,
+            clear.kick == role::GoalieClearKick::SwipeToTheRight ? actuation::Kick::UpennLeft
+                                                                 : actuation::Kick::UpennRight,
+            skill::kUpennKickActivateDistanceCm);
+      return;
+  }
+}
+
+void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuator) {
+  const role::GoalieInput input = goalie_input(model);
+  switch (role::decide_goalie_action(input)) {
+    case role::GoalieAction::Clear: goalie_clear(model, actuator); return;
+    case role::GoalieAction::Block:
+    case role::GoalieAction::Position: {
+      // A lost ball is looked for with chapter 2's finding routine, but only with its moves on
+      // the spot (scan, turn to the wireless ball, spin): the goalie keeps its place in the box.
+      skill::TrackOptions options;
+      options.attacker = false;
+      const skill::TrackResult track = tracker.perform_track_and_find_ball(model, actuator, options);
+      if (track.body_controlled &&
+          (track.action == skill::FindAction::Scan || track.action == skill::FindAction::WirelessBall ||
+           track.action == skill::FindAction::Spin)) {
+        activity = "goalie: find ball";
+        return;
+      }
+      const Pose spot = role::goalie_position(input.ball_global);
+      actuator.walk(walk_to_target(model.self.pose, {{spot.x_cm, spot.y_cm}, spot.heading_deg}));
+      return;
+    }
+  }
+}
+
+}  // namespace fourlegs::player
