@@ -1,7 +1,10 @@
-# The ERS-7 platform (reference-facts, "Head"): camera model and head kinematics. Shared by the
-# simulator, which renders from the camera pose of the actual joints, and by the robot, which
-# projects what it sees through the same model and aims its head with the inverse kinematics.
-add_library(fourlegs_ers7 STATIC src/camera_model.cpp src/head_kinematics.cpp)
+# The ERS-7 platform (DESIGN.md, "House style": robot platform facts have one home): camera model
+# and head kinematics (reference-facts, "Head"), the walk types and their limits, the kick
+# catalogue, and the body with the grab's reach. Shared by the simulator, which renders from the
+# camera pose of the actual joints and moves, grabs and kicks by these facts, and by the robot,
+# which projects what it sees through the same model, aims its head with the inverse kinematics
+# and plans its walks, grabs and kicks by the same facts.
+add_library(fourlegs_ers7 STATIC src/camera_model.cpp src/head_kinematics.cpp src/walk.cpp)
 target_include_directories(fourlegs_ers7 PUBLIC include)
 target_link_libraries(fourlegs_ers7 PUBLIC fourlegs_league Eigen3::Eigen)
 target_compile_options(fourlegs_ers7 PRIVATE ${FOURLEGS_WARNINGS})

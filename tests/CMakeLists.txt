@@ -2,6 +2,7 @@ include(GoogleTest)
 # Labels: "unit" runs in seconds within one process; "multiprocess" starts real processes
 # over real DDS. `ctest -L unit` is the fast loop; CI runs everything.
 add_subdirectory(league)
+add_subdirectory(ers7)
 add_subdirectory(team_comms)
 add_subdirectory(runtime)
 add_subdirectory(world_sim)

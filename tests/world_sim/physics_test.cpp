@@ -3,11 +3,8 @@
 
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
-#include <fourlegs/world_sim/physics.hpp>
-#if __has_include(<fourlegs/world_sim/ball_handling.hpp>)
 #include <fourlegs/world_sim/ball_handling.hpp>
-#define FOURLEGS_HAS_BALL_HANDLING 1
-#endif
+#include <fourlegs/world_sim/physics.hpp>
 
 #include <gtest/gtest.h>
 
@@ -19,11 +16,6 @@
 
 namespace fourlegs::world_sim {
 namespace {
-
-#ifdef FOURLEGS_HAS_BALL_HANDLING
-// The ball handling's geometry assumes the physics' chest (the body box's front face).
-static_assert(kRobotChestFrontCm == kChestFrontForwardCm);
-#endif
 
 constexpr double kCentreX = league::kFieldCentre.x_cm;
 constexpr double kCentreY = league::kFieldCentre.y_cm;

@@ -14,62 +14,79 @@ namespace {
 using Action = BallHandlingOutput::Action;
 using Event = BallHandlingOutput::Event;
 
-// The kick motions. Regions are ballX / ballY of the ball centre from the grab origin (a ball
+// How the simulator strikes the ball in a kick; the motion (length, strike frame, direction) is
+// the ERS-7 kick catalogue's (ers7/kicks.hpp).
+struct KickStrike {
+  double min_x_cm = 0, max_x_cm = 0;
+  double min_y_cm = 0, max_y_cm = 0;
+  bool either_side = false;
+  bool strikes_free_ball = true;
+  bool strikes_held_ball = true;
+  double speed_cm_s = 0;
+  double speed_noise_fraction = 0;
+  double direction_noise_deg = 0;
+};
+
+constexpr KickSpec kick_spec_of(Kick kick, const KickStrike& strike) {
+  const ers7::KickMotion& motion = ers7::kick_motion(kick);
+  return {motion.kick,
+          motion.name,
+          motion.length_frames,
+          motion.strike_frame,
+          strike.min_x_cm,
+          strike.max_x_cm,
+          strike.min_y_cm,
+          strike.max_y_cm,
+          strike.either_side,
+          strike.strikes_free_ball,
+          strike.strikes_held_ball,
+          strike.speed_cm_s,
+          strike.speed_noise_fraction,
+          motion.direction_deg,
+          strike.direction_noise_deg};
+}
+
+// The kicks' strikes. Regions are ballX / ballY of the ball centre from the grab origin (a ball
 // touching the chest has ballY = BALL_AGAINST_CHEST_DIST = 5.6, a held ball sits there at
 // ballX = 0). "From a grab": thesis 4.2.6-4.2.7, Algorithms 4.8/4.9 choose these kicks while the
 // ball is under the chin, so their region is the chin region and they strike a held ball.
 //
 // UPenn side swipes (thesis 5.2.1 "it can swipe the ball in both left and right directions"):
-// named after the swiping leg, which sweeps the ball across to the OTHER side. The thesis picks
-// UPENN_RIGHT when the target is to the robot's left: Algorithm 4.8 line 9-10 (best gap on the
-// left, gap heading >= 45 -> UPENN_RIGHT) and Algorithms 5.2/5.3/5.7/5.8/5.10 (selfH2dad < 0,
-// i.e. the DAD lies CCW of the robot's heading -> UPENN_RIGHT). It does so when 45 <=
-// |selfH2dad| < 60, so the swipe turns the ball by about 50 degrees (the original code's
-// UPENN_OFFSET_ANGLE 50). Hence UpennLeft sends the ball to the robot's right (-50 degrees) and
-// UpennRight to its left (+50). Regions after isUpennLeftOk / isUpennRightOk of sUpennKick.py:
-// the ball within 4.5 ball radii ahead and biased towards the swiping leg (-5..3 cm for the left
-// leg in our +x-right frame, -3..5 for the right).
+// named after the swiping leg, which sweeps the ball across to the OTHER side, by
+// ers7::UPENN_OFFSET_ANGLE. Regions after isUpennLeftOk / isUpennRightOk of sUpennKick.py: the
+// ball within 4.5 ball radii ahead and biased towards the swiping leg (-5..3 cm for the left leg
+// in our +x-right frame, -3..5 for the right).
 constexpr double kUpennReachCm = 4.5 * kBallRadiusCm;  // 18.9
-constexpr double kUpennOffsetAngleDeg = 50.0;
 
 // clang-format off
 constexpr std::array<KickSpec, 9> kKickSpecs{{
-    // kick, name, length, strike, x range, y range, either_side, free, held, speed, noise, dir, dir noise
-    {Kick::None, "none", 0, 0, 0, 0, 0, 0, false, false, false, 0, 0, 0, 0},
+    // kick, {x range, y range, either_side, free, held, speed, speed noise, direction noise}
+    kick_spec_of(Kick::None, {0, 0, 0, 0, false, false, false, 0, 0, 0}),
     // Paw kick (thesis 5.2.1: "kicks the ball with its paw while walking"; sPawKick.py lines the
-    // ball up 7 cm beside the centre line, in front of one paw, and charges at full speed). One
-    // full step of the default walk: 2 x 22 joint frames x 8 ms = 352 ms = 11 vision frames; the
-    // paw drives forward in the second half-step, frame 6. Ball in front of either paw: |ballX|
-    // 2.5..11 (paw at ~7, +- ball radius), ballY up to 12 (a paw's reach past the chest).
-    // Non-directional forward push, 100 cm/s +- 20%, 0 +- 12 deg; not from a grab (a held ball
-    // sits between the paws).
-    {Kick::PawKick, "paw kick", 11, 6, 2.5, 11.0, 3.0, 12.0, true, true, false, 100.0, 0.2, 0.0, 12.0},
-    {Kick::UpennLeft, "UPenn left side swipe", 15, 8, -5.0, 3.0, 3.0, kUpennReachCm, false, true, true,
-     120.0, 0.15, -kUpennOffsetAngleDeg, 8.0},
-    {Kick::UpennRight, "UPenn right side swipe", 15, 8, -3.0, 5.0, 3.0, kUpennReachCm, false, true, true,
-     120.0, 0.15, kUpennOffsetAngleDeg, 8.0},
+    // ball up 7 cm beside the centre line, in front of one paw, and charges at full speed). Ball
+    // in front of either paw: |ballX| 2.5..11 (paw at ~7, +- ball radius), ballY up to 12 (a
+    // paw's reach past the chest). Non-directional forward push, 100 cm/s +- 20%, 0 +- 12 deg;
+    // not from a grab (a held ball sits between the paws).
+    kick_spec_of(Kick::PawKick, {2.5, 11.0, 3.0, 12.0, true, true, false, 100.0, 0.2, 12.0}),
+    kick_spec_of(Kick::UpennLeft, {-5.0, 3.0, 3.0, kUpennReachCm, false, true, true, 120.0, 0.15, 8.0}),
+    kick_spec_of(Kick::UpennRight, {-3.0, 5.0, 3.0, kUpennReachCm, false, true, true, 120.0, 0.15, 8.0}),
     // Head tap (Algorithm 4.8: the shot when lined up with the best gap of the target goal): the
-    // head swings down and forward onto the ball under the chin, mid-motion (frame 12 of 28). A
-    // shot, and an accurate one: 160 cm/s +- 15%, 0 +- 5 deg.
-    {Kick::HeadTap, "head tap", 28, 12, -5.0, 5.0, 3.0, 12.0, false, true, true, 160.0, 0.15, 0.0, 5.0},
+    // head swings down and forward onto the ball under the chin. A shot, and an accurate one:
+    // 160 cm/s +- 15%, 0 +- 5 deg.
+    kick_spec_of(Kick::HeadTap, {-5.0, 5.0, 3.0, 12.0, false, true, true, 160.0, 0.15, 5.0}),
     // NUBot forward kick (Algorithm 4.9: the clearing kick of the defensive third): the strong
-    // forward kick, both front legs driving the ball from the chin, frame 14 of 24: 250 cm/s
-    // +- 15%, 0 +- 8 deg.
-    {Kick::NubotForward, "NUBot forward kick", 24, 14, -5.0, 5.0, 3.0, 12.0, false, true, true, 250.0, 0.15, 0.0,
-     8.0},
-    // Soft tap: a gentle forward push of the ball from the chin, frame 10 of 22: 60 cm/s +- 20%,
-    // 0 +- 10 deg.
-    {Kick::SoftTap, "soft tap", 22, 10, -5.0, 5.0, 3.0, 12.0, false, true, true, 60.0, 0.2, 0.0, 10.0},
+    // forward kick, both front legs driving the ball from the chin: 250 cm/s +- 15%, 0 +- 8 deg.
+    kick_spec_of(Kick::NubotForward, {-5.0, 5.0, 3.0, 12.0, false, true, true, 250.0, 0.15, 8.0}),
+    // Soft tap: a gentle forward push of the ball from the chin: 60 cm/s +- 20%, 0 +- 10 deg.
+    kick_spec_of(Kick::SoftTap, {-5.0, 5.0, 3.0, 12.0, false, true, true, 60.0, 0.2, 10.0}),
     // Gap kick (Algorithm 4.9: "kick the ball through the gap between obstacles"), aimed straight
-    // ahead, so it is the most accurate: a medium-strong forward kick, 20 frames (between the
-    // soft tap and the NUBot kick, which it resembles), strike at frame 10: 200 cm/s +- 10%,
-    // 0 +- 4 deg.
-    {Kick::GapKick, "gap kick", 20, 10, -5.0, 5.0, 3.0, 12.0, false, true, true, 200.0, 0.1, 0.0, 4.0},
+    // ahead, so it is the most accurate: a medium-strong forward kick like the NUBot kick,
+    // 200 cm/s +- 10%, 0 +- 4 deg.
+    kick_spec_of(Kick::GapKick, {-5.0, 5.0, 3.0, 12.0, false, true, true, 200.0, 0.1, 4.0}),
     // Release (thesis 4.2.7: "roll the ball forward and still allow the robot to continue walking
-    // towards it without stopping"): the mouth opens and the head lifts off the ball at frame 3
-    // of 90; the ball rolls ahead at 40 cm/s +- 20% more than the robot's own velocity (so the robot,
-    // walking on, follows it), 0 +- 10 deg. Only a held ball.
-    {Kick::Release, "release", 90, 3, -5.0, 5.0, 3.0, 12.0, false, false, true, 40.0, 0.2, 0.0, 10.0},
+    // towards it without stopping"): the ball rolls ahead at 40 cm/s +- 20% more than the robot's
+    // own velocity (so the robot, walking on, follows it), 0 +- 10 deg. Only a held ball.
+    kick_spec_of(Kick::Release, {-5.0, 5.0, 3.0, 12.0, false, false, true, 40.0, 0.2, 10.0}),
 }};
 // clang-format on
 
@@ -80,7 +97,7 @@ bool valid(const BallHandlingInput& in) {
   return finite(in.robot_pose.x_cm) && finite(in.robot_pose.y_cm) && finite(in.robot_pose.heading_deg) &&
          in.robot_velocity_cm_s.allFinite() && finite(in.robot_turn_deg_s) && finite(h.tilt_deg) && finite(h.pan_deg) &&
          finite(h.crane_deg) && finite(h.mouth_deg) && in.ball_cm.allFinite() && in.ball_velocity_cm_s.allFinite() &&
-         static_cast<uint8_t>(in.kick_request) <= static_cast<uint8_t>(Kick::Release);
+         static_cast<uint8_t>(in.kick_request) <= ers7::kLastKickCode;
 }
 
 Eigen::Vector3d with_z(const Eigen::Vector2d& v, double z) { return {v.x(), v.y(), z}; }

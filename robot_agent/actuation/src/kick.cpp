@@ -2,40 +2,11 @@
 
 namespace fourlegs::actuation {
 
-std::optional<Kick> kick_from_code(std::uint8_t code) {
-  if (code > kLastKickCode) return std::nullopt;
-  return static_cast<Kick>(code);
-}
-
 std::string_view kick_name(Kick kick) {
-  switch (kick) {
-    case Kick::None: return "none";
-    case Kick::PawKick: return "paw kick";
-    case Kick::UpennLeft: return "UPenn left side swipe";
-    case Kick::UpennRight: return "UPenn right side swipe";
-    case Kick::HeadTap: return "head tap";
-    case Kick::NubotForward: return "NUBot forward kick";
-    case Kick::SoftTap: return "soft tap";
-    case Kick::GapKick: return "gap kick";
-    case Kick::Release: return "release";
-  }
-  return "unknown";
+  return kick_from_code(static_cast<int>(kick)) ? ers7::kick_motion(kick).name : "unknown";
 }
 
-int kick_duration_frames(Kick kick) {
-  switch (kick) {
-    case Kick::None: return 0;
-    case Kick::PawKick: return kPawKickFrames;
-    case Kick::UpennLeft:
-    case Kick::UpennRight: return kUpennSideSwipeFrames;
-    case Kick::HeadTap: return kHeadTapFrames;
-    case Kick::NubotForward: return kNubotForwardKickFrames;
-    case Kick::SoftTap: return kSoftTapFrames;
-    case Kick::GapKick: return kGapKickFrames;
-    case Kick::Release: return kReleaseFrames;
-  }
-  return 0;
-}
+int kick_duration_frames(Kick kick) { return ers7::kick_motion(kick).length_frames; }
 
 KickVerdict KickExecutor::request(Kick kick) {
   if (kick == Kick::None) return KickVerdict::NoKick;

@@ -27,15 +27,6 @@ double clamp_speed(double speed, double below, double above, const char* compone
 
 }  // namespace
 
-std::optional<WalkType> walk_type_from_code(std::uint8_t code) {
-  switch (code) {
-    case static_cast<std::uint8_t>(WalkType::SkellipticalFast): return WalkType::SkellipticalFast;
-    case static_cast<std::uint8_t>(WalkType::GrabDribble): return WalkType::GrabDribble;
-    case static_cast<std::uint8_t>(WalkType::ShortStep): return WalkType::ShortStep;
-    default: return std::nullopt;
-  }
-}
-
 std::string_view walk_type_name(WalkType walk_type) {
   switch (walk_type) {
     case WalkType::SkellipticalFast: return "skelliptical fast forward";
@@ -43,21 +34,6 @@ std::string_view walk_type_name(WalkType walk_type) {
     case WalkType::ShortStep: return "short step";
   }
   return "unknown";
-}
-
-int half_step_period_joint_frames(WalkType walk_type) {
-  switch (walk_type) {
-    case WalkType::SkellipticalFast: return 22;
-    case WalkType::GrabDribble: return 18;
-    case WalkType::ShortStep: return 11;
-  }
-  return 22;
-}
-
-double full_step_ms(WalkType walk_type) { return 2.0 * half_step_period_joint_frames(walk_type) * kJointFrameMs; }
-
-const WalkSpeedLimits& walk_speed_limits(WalkType walk_type) {
-  return walk_type == WalkType::GrabDribble ? kGrabDribbleLimits : kSkellipticalFastLimits;
 }
 
 std::string CmdType::to_string() const {
@@ -137,14 +113,9 @@ LimitedWalk limit_walk(const WalkCommand& command) {
       clamp_speed(command.forward_cm_s(), limits.back_cm_s, limits.forward_cm_s, "forward", out.problem);
   const double left_cm_s = clamp_speed(command.left_cm_s(), limits.right_cm_s, limits.left_cm_s, "left", out.problem);
 
-  const double forward_limit_cm_s = forward_cm_s >= 0 ? limits.forward_cm_s : limits.back_cm_s;
-  const double fast_fraction = forward_limit_cm_s > 0 ? std::abs(forward_cm_s) / forward_limit_cm_s : 0.0;
-  const auto turn_limit_deg_s = [fast_fraction](double standing_limit_deg_s) {
-    return std::min(standing_limit_deg_s,
-                    standing_limit_deg_s + (kTurnWhileWalkingFastDegS - standing_limit_deg_s) * fast_fraction);
-  };
-  const double turn_deg_s = clamp_speed(command.turn_ccw_deg_s(), turn_limit_deg_s(limits.turn_cw_deg_s),
-                                        turn_limit_deg_s(limits.turn_ccw_deg_s), "turn", out.problem);
+  const ers7::TurnLimits turn_limits = ers7::turn_limits_while_walking(limits, forward_cm_s);
+  const double turn_deg_s =
+      clamp_speed(command.turn_ccw_deg_s(), turn_limits.cw_deg_s, turn_limits.ccw_deg_s, "turn", out.problem);
 
   // Only a clamped component is rewritten, so an accepted value comes back bit for bit.
   if (forward_cm_s != command.forward_cm_s()) {

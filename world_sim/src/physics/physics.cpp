@@ -14,10 +14,6 @@
 
 namespace fourlegs::world_sim {
 
-// The referee judges contact by the league's footprint of a robot: the same box.
-static_assert(world_sim::kRobotLengthCm == league::kRobotFootprintLengthCm);
-static_assert(world_sim::kRobotWidthCm == league::kRobotFootprintWidthCm);
-
 namespace {
 
 constexpr double kMetresPerCm = 0.01;

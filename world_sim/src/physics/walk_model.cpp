@@ -7,9 +7,6 @@ namespace fourlegs::world_sim {
 
 namespace {
 
-constexpr WalkSpeedLimits kSkellipticalLimits{40.6, 29.0, 19.9, 19.5, 212.0, 221.0};
-constexpr WalkSpeedLimits kGrabDribbleLimits{33.2, 0.0, 21.2, 22.3, 209.0, 222.0};
-
 // Limits value to [-below, above]; reports whether it had to.
 double clamp_reporting(double value, double below, double above, bool& clamped) {
   const double limited = std::clamp(value, -below, above);
@@ -20,21 +17,7 @@ double clamp_reporting(double value, double below, double above, bool& clamped) 
 }  // namespace
 
 WalkTypeParameters walk_type_parameters(WalkType walk_type) {
-  switch (walk_type) {
-    case WalkType::SkellipticalFast: return {22, kSkellipticalLimits};
-    case WalkType::GrabDribble: return {18, kGrabDribbleLimits};
-    case WalkType::ShortStep: return {11, kSkellipticalLimits};
-  }
-  return {22, kSkellipticalLimits};
-}
-
-std::optional<WalkType> walk_type_from_code(int walk_type_code) {
-  switch (walk_type_code) {
-    case static_cast<int>(WalkType::SkellipticalFast): return WalkType::SkellipticalFast;
-    case static_cast<int>(WalkType::GrabDribble): return WalkType::GrabDribble;
-    case static_cast<int>(WalkType::ShortStep): return WalkType::ShortStep;
-    default: return std::nullopt;
-  }
+  return {ers7::half_step_period_joint_frames(walk_type), ers7::walk_speed_limits(walk_type)};
 }
 
 ConvertedWalk convert_walk_request(const WalkRequest& request) {
@@ -65,15 +48,9 @@ ConvertedWalk convert_walk_request(const WalkRequest& request) {
   velocity.left_cm_s =
       clamp_reporting(speed_of(cmd_type[1], request.left), limits.right_cm_s, limits.left_cm_s, clamped);
 
-  const double forward_limit_cm_s = velocity.forward_cm_s >= 0 ? limits.forward_cm_s : limits.back_cm_s;
-  const double fast_fraction = forward_limit_cm_s > 0 ? std::abs(velocity.forward_cm_s) / forward_limit_cm_s : 0.0;
-  const auto turn_limit = [fast_fraction](double standing_limit_deg_s) {
-    const double walking_limit =
-        standing_limit_deg_s + (kTurnWhileWalkingFastDegS - standing_limit_deg_s) * fast_fraction;
-    return std::min(standing_limit_deg_s, walking_limit);
-  };
-  velocity.turn_ccw_deg_s = clamp_reporting(speed_of(cmd_type[2], request.turn_ccw), turn_limit(limits.turn_cw_deg_s),
-                                            turn_limit(limits.turn_ccw_deg_s), clamped);
+  const ers7::TurnLimits turn_limits = ers7::turn_limits_while_walking(limits, velocity.forward_cm_s);
+  velocity.turn_ccw_deg_s =
+      clamp_reporting(speed_of(cmd_type[2], request.turn_ccw), turn_limits.cw_deg_s, turn_limits.ccw_deg_s, clamped);
 
   return {{velocity, *walk_type}, clamped ? CommandVerdict::Clamped : CommandVerdict::Accepted};
 }

@@ -4,6 +4,7 @@
 // robot's image from camera_pose_from_head of the actual joints; the robot projects its image
 // through the same function of the joint angles its sensors report.
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/ers7/camera_model.hpp>
 #include <fourlegs/league/frames.hpp>
 
@@ -37,8 +38,10 @@ inline constexpr double kNeckLengthCm = 8.0;
 inline constexpr double kCameraOffCraneAxisCm = 1.46;  // below the crane axis
 // Where the neck base (the shoulders) is, ahead of the body centre (the centre of the robot's
 // 30 cm footprint): the ERS-7's neck stands on the front of its trunk, 1.5 cm behind the chest
-// plate (15 cm ahead of the centre), so the camera looks down over a grabbed ball.
-inline constexpr double kNeckBaseForwardOfCentreCm = 13.5;
+// plate (kChestFrontForwardCm, 15 cm ahead of the centre), so the camera looks down over a
+// grabbed ball.
+inline constexpr double kNeckBaseBehindChestCm = 1.5;
+inline constexpr double kNeckBaseForwardOfCentreCm = kChestFrontForwardCm - kNeckBaseBehindChestCm;  // 13.5
 
 double neck_base_height_cm();
 

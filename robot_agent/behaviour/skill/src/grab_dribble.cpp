@@ -44,30 +44,9 @@ std::optional<Kick> kick_of(TimeElapsedAction action) {
   return std::nullopt;
 }
 
-// Where a kick sends the ball, relative to the robot's heading (the simulator's kick
-// directions: UPENN_LEFT to the robot's right, UPENN_RIGHT to its left, the rest ahead).
-double kick_direction_deg(Kick kick) {
-  if (kick == Kick::UpennLeft) return -50.0;
-  if (kick == Kick::UpennRight) return 50.0;
-  return 0.0;
-}
-
 }  // namespace
 
-int kick_ball_free_frame(Kick kick) {
-  switch (kick) {
-    case Kick::None: return 0;
-    case Kick::PawKick: return 6;
-    case Kick::UpennLeft:
-    case Kick::UpennRight: return 8;
-    case Kick::HeadTap: return 12;
-    case Kick::NubotForward: return 14;
-    case Kick::SoftTap: return 10;
-    case Kick::GapKick: return 10;
-    case Kick::Release: return 3;
-  }
-  return 0;
-}
+int kick_ball_free_frame(Kick kick) { return ers7::kick_motion(kick).strike_frame; }
 
 std::string_view time_elapsed_action_name(TimeElapsedAction action) {
   switch (action) {
@@ -297,7 +276,7 @@ void GrabDribbler::send_kick(Kick kick, const WorldModel& world, actuation::Actu
   sent_kick_ = kick;
   kick_sent_frame_ = world.frame;
   ball_free_frame_ = world.frame + static_cast<std::uint64_t>(kick_ball_free_frame(kick));
-  const double direction_rad = league::deg_to_rad(kick_direction_deg(kick));
+  const double direction_rad = league::deg_to_rad(ers7::kick_motion(kick).direction_deg);
   kick_hint_global_ = league::local_to_global(
       world.self.pose, {-kKickHintDistanceCm * std::sin(direction_rad), kKickHintDistanceCm * std::cos(direction_rad)});
 }

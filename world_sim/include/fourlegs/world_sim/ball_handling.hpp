@@ -8,11 +8,10 @@
 // (the robot's league::Pose), +x to the right, +y forward, z up; a relative heading is
 // positive to the left.
 //
-// The thesis measures the ball from a point near the chest, not from the body centre: the
-// original code reads BALL_AGAINST_CHEST_DIST 5.6 cm for a ball touching the chest, and
-// GRAB_DIST 17 is measured from the same point. That point is the "grab origin" below, at
-// kGrabOriginForwardCm in front of the body centre. ballX / ballY in the comments are the
-// ball centre relative to it (+x right, +y forward), the thesis's local ball position.
+// The ball is measured from the grab origin of ers7/body.hpp (kGrabOriginForwardCm in front of
+// the body centre, where the thesis's BALL_AGAINST_CHEST_DIST and GRAB_DIST start); ballX /
+// ballY in the comments are the ball centre relative to it (+x right, +y forward), the thesis's
+// local ball position.
 //
 // Per frame, in this order (see BallHandler::update):
 //   1. a kick request starts a kick motion, or is rejected when one runs (busy);
@@ -21,6 +20,7 @@
 //   3. otherwise a held ball stays under the chin or slips out (turn, push, head lifted);
 //   4. otherwise, when the actual head closes as in Algorithm 3.2, the grab is tried.
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
@@ -35,25 +35,23 @@
 namespace fourlegs::world_sim {
 
 // ---------------------------------------------------------------------------------------------
-// Geometry. It must agree with the physics' robot body (physics.hpp): an ERS-7-sized box of
-// kRobotLengthCm = 30 cm centred on the body centre, whose front face (where the chest IR ray
-// starts) is the chest. Change both together.
+// Geometry and the grab's reach: the ERS-7's body (ers7/body.hpp), which the physics' robot box
+// (physics.hpp) is made of too.
 // ---------------------------------------------------------------------------------------------
+using ers7::BALL_AGAINST_CHEST_DIST;
+using ers7::GRAB_DIST;
+using ers7::kChestFrontForwardCm;
+using ers7::kGrabOriginForwardCm;
+using ers7::kGrabReachMaxForwardCm;
+using ers7::kGrabReachMaxHeightCm;
+using ers7::kGrabReachMaxSideCm;
+using ers7::kGrabReachMinForwardCm;
+using ers7::kHeldBallForwardCm;
 using league::kBallRadiusCm;  // 4.2, reference-facts "Field"
-// The chest front, forward of the body centre: half the physics' 30 cm body box.
-inline constexpr double kChestFrontForwardCm = 15.0;
-// sGrab.py of the original code: "Perceived ball dist when touching" the chest.
-inline constexpr double BALL_AGAINST_CHEST_DIST = 5.6;
-// The thesis's local ball origin (see above): a ball touching the chest is 5.6 cm from it.
-inline constexpr double kGrabOriginForwardCm = kChestFrontForwardCm + kBallRadiusCm - BALL_AGAINST_CHEST_DIST;  // 13.6
-// Where the physics keeps a held ball (its centre), robot-local: on the centre line, against the
-// chest (ballY = BALL_AGAINST_CHEST_DIST), on the ground, under the chin between the front legs.
-inline constexpr double kHeldBallForwardCm = kGrabOriginForwardCm + BALL_AGAINST_CHEST_DIST;  // 19.2
 
 // ---------------------------------------------------------------------------------------------
 // Grab (thesis 3.2.7, 3.3.2 Algorithm 3.2, 3.1.4; reference-facts "Grab, approach and dribble").
 // ---------------------------------------------------------------------------------------------
-inline constexpr double GRAB_DIST = 17.0;  // reference-facts; the far edge of the reach window
 // Algorithm 3.2 sets tilt -25 / crane 30 in its first phase (GRAB_FORWARD_TIME), then tilt -45
 // / crane 50 and tilt -50 / crane 40: the head has closed over the ball once the ACTUAL tilt is
 // below -40 and the crane above 35, i.e. past the first phase and into the second.
@@ -66,14 +64,6 @@ inline constexpr double kGrabRearmTiltDeg = -30.0;
 // A held ball falls out once the actual tilt is above this: well above every grab and dribble
 // pose (-45..-50) and above the algorithm's first phase (-25), which never holds a ball.
 inline constexpr double kHeadLiftTiltDeg = -20.0;
-// The reach window at the moment the head closes (ball centre, from the grab origin):
-// forward between the chest (ballY 5.6, less a little for the physics' contact slop) and
-// GRAB_DIST; sideways within 5 cm, so the ball (radius 4.2) still passes between the front legs
-// (the paws are about 7 cm either side of the centre line, PAW_KICK_X_OFFSET of sPawKick.py).
-inline constexpr double kGrabReachMinForwardCm = 4.5;
-inline constexpr double kGrabReachMaxForwardCm = GRAB_DIST;
-inline constexpr double kGrabReachMaxSideCm = 5.0;
-inline constexpr double kGrabReachMaxHeightCm = kBallRadiusCm + 3.0;  // a bouncing ball escapes
 // Where a closing head lands on the ball even though it cannot trap it: half a head width
 // (about 4.5 cm) plus a ball radius to the side, a ball radius past the reach window ahead.
 inline constexpr double kHeadFootprintMaxSideCm = 4.5 + kBallRadiusCm;
@@ -120,7 +110,9 @@ inline constexpr int kHoldSettleFrames = 10;
 inline constexpr double kFrameMs = league::kFrameMs;
 
 // ---------------------------------------------------------------------------------------------
-// Kicks (thesis chapter 5 action types, Algorithms 4.8/4.9; lengths from reference-facts).
+// Kicks (thesis chapter 5 action types, Algorithms 4.8/4.9). The motion (name, length, strike
+// frame, direction) is the ERS-7 kick catalogue's (ers7/kicks.hpp); the rest is how the
+// simulator strikes the ball.
 // ---------------------------------------------------------------------------------------------
 // A kick is a motion of length_frames updates, starting with the update that accepts it. On its
 // strike_frame-th update (1-based) it strikes: a free ball whose centre is in the strike region
@@ -130,9 +122,9 @@ inline constexpr double kFrameMs = league::kFrameMs;
 // and a held ball is released by it. direction_deg is a relative heading (0 ahead, +90 left).
 struct KickSpec {
   Kick kick = Kick::None;
-  const char* name = "";
-  int length_frames = 0;
-  int strike_frame = 0;               // 1..length_frames
+  const char* name = "";              // ers7::KickMotion
+  int length_frames = 0;              // ers7::KickMotion
+  int strike_frame = 0;               // ers7::KickMotion: 1..length_frames
   double min_x_cm = 0, max_x_cm = 0;  // ballX range; for PawKick, |ballX| (either paw)
   double min_y_cm = 0, max_y_cm = 0;  // ballY range
   bool either_side = false;           // region mirrored about the centre line (paw kick)
@@ -140,8 +132,8 @@ struct KickSpec {
   bool strikes_held_ball = true;
   double speed_cm_s = 0;
   double speed_noise_fraction = 0;  // speed uniform in speed * [1 - f, 1 + f]
-  double direction_deg = 0;
-  double direction_noise_deg = 0;  // direction uniform in direction +- noise
+  double direction_deg = 0;         // ers7::KickMotion
+  double direction_noise_deg = 0;   // direction uniform in direction +- noise
 };
 
 // The table (ball_handling.cpp documents each row). kick_spec(Kick::None) has length 0.

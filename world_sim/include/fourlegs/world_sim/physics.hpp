@@ -14,6 +14,7 @@
 //   100 cm/s -> 70 cm, 200 cm/s -> 199 cm, 300 cm/s -> 349 cm (at rest after 1.6 / 2.5 / 3.1 s),
 // so a hard kick crosses most of the 542 cm field and a soft tap stays near the robot.
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/world_sim/head_model.hpp>
 #include <fourlegs/world_sim/types.hpp>
@@ -34,12 +35,12 @@ namespace fourlegs::world_sim {
 inline constexpr int kSubstepsPerFrame = 6;
 inline constexpr double kSubstepSeconds = kFrameSeconds / kSubstepsPerFrame;
 
-// ERS-7 sized robot: one box of 30 x 18 cm, legs and trunk up to 20 cm, 1.6 kg, its pose the
-// centre of that footprint. Its front face is the chest (where the chest IR looks out and a
-// grabbed ball rests, ball_handling.hpp's kChestFrontForwardCm).
-inline constexpr double kRobotLengthCm = 30.0;
-inline constexpr double kRobotWidthCm = 18.0;
-inline constexpr double kRobotChestFrontCm = kRobotLengthCm / 2.0;  // ahead of the pose
+// ERS-7 sized robot: one box of the ERS-7's footprint (ers7/body.hpp, 30 x 18 cm), legs and trunk
+// up to 20 cm, 1.6 kg, its pose the centre of that footprint. Its front face is the chest (where
+// the chest IR looks out and a grabbed ball rests, ers7::kChestFrontForwardCm).
+inline constexpr double kRobotLengthCm = ers7::kBodyLengthCm;
+inline constexpr double kRobotWidthCm = ers7::kBodyWidthCm;
+inline constexpr double kRobotChestFrontCm = ers7::kChestFrontForwardCm;  // ahead of the pose
 inline constexpr double kRobotBottomCm = 1.0;
 inline constexpr double kRobotTopCm = 20.0;
 inline constexpr double kRobotMassKg = 1.6;

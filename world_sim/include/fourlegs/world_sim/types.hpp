@@ -5,6 +5,8 @@
 
 #include <fourlegs/ers7/camera_model.hpp>
 #include <fourlegs/ers7/head_kinematics.hpp>
+#include <fourlegs/ers7/kicks.hpp>
+#include <fourlegs/ers7/walk.hpp>
 #include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/robot_id.hpp>
@@ -37,26 +39,14 @@ struct WalkRequest {
   int minor_walk_type = 0;
 };
 
-enum class WalkType : int {
-  SkellipticalFast = 0,  // the default fast forward walk, period 22 (reference-facts)
-  GrabDribble = 1,       // thesis 4.2.1, period 18
-  ShortStep = 2,         // thesis 3.2.1: the default walk with smaller half steps
-};
+// The walk types (ers7/walk.hpp): 0 skelliptical fast forward, 1 grab dribble, 2 short step.
+using ers7::WalkType;
 
 // Head joint targets or actual angles (ers7/head_kinematics.hpp).
 using HeadJoints = ers7::HeadJoints;
 
-enum class Kick : uint8_t {
-  None = 0,
-  PawKick = 1,     // while walking
-  UpennLeft = 2,   // UPenn side swipe with the left leg: the ball goes to the robot's right
-  UpennRight = 3,  // ... with the right leg: the ball goes left (thesis Algorithms 4.8, 5.2)
-  HeadTap = 4,
-  NubotForward = 5,
-  SoftTap = 6,
-  GapKick = 7,
-  Release = 8,  // let go of a held ball (thesis 4.2.7)
-};
+// The kicks (ers7/kicks.hpp: codes, lengths, strike frames, directions).
+using ers7::Kick;
 
 // The ERS-7 camera (ers7/camera_model.hpp).
 using CameraPose = ers7::CameraPose;

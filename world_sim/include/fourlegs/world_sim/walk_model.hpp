@@ -14,21 +14,12 @@ namespace fourlegs::world_sim {
 
 // One locus point of the walk takes a joint frame of 8 ms (thesis 3.2.1); a walk's "period"
 // counts the locus points of one half step, so a full step lasts period x 16 ms.
-inline constexpr double kJointFrameSeconds = 0.008;
+inline constexpr double kJointFrameSeconds = ers7::kJointFrameMs / 1000.0;
 
-// Turning while walking fast is limited to about 85 deg/s (reference-facts). The limit is
-// blended linearly from the walk's full turn speed when standing to this value at the walk's
-// maximum forward (or backward) speed.
-inline constexpr double kTurnWhileWalkingFastDegS = 85.0;
-
-struct WalkSpeedLimits {
-  double forward_cm_s = 0;
-  double back_cm_s = 0;
-  double left_cm_s = 0;
-  double right_cm_s = 0;
-  double turn_ccw_deg_s = 0;
-  double turn_cw_deg_s = 0;
-};
+// The speed limits and the turn limit while walking fast are the ERS-7's (ers7/walk.hpp), which
+// the robot limits its commands to.
+using ers7::kTurnWhileWalkingFastDegS;
+using ers7::WalkSpeedLimits;
 
 struct WalkTypeParameters {
   int half_step_period_joint_frames = 0;  // the thesis's "half step period"
@@ -38,12 +29,12 @@ struct WalkTypeParameters {
   double full_step_s() const { return 2.0 * half_step_s(); }
 };
 
-// Skelliptical fast forward: period 22; grab dribble: period 18 (reference-facts). The short
+// ers7's periods and limits: skelliptical fast forward period 22, grab dribble 18; the short
 // step walk (thesis 3.2.1) is the default walk with half steps of half the period (11), so it
 // answers commands twice as fast; its speed limits are the default walk's.
 WalkTypeParameters walk_type_parameters(WalkType walk_type);
 // The walk type for a command's walk_type number; nullopt when it names no walk.
-std::optional<WalkType> walk_type_from_code(int walk_type_code);
+using ers7::walk_type_from_code;
 
 // What the walk engine does for one command: velocities in the robot frame (+y forward, +x
 // right, so left_cm_s is -x), turn positive counter-clockwise.

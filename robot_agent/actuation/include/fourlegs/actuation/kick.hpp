@@ -2,42 +2,25 @@
 // Kicks (thesis 5.2.1 action types; Algorithms 4.8 and 4.9 choose the kicks from a grab) and the
 // executor that owns an ongoing kick, so behaviour knows when the motion ends.
 
+#include <fourlegs/ers7/kicks.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
 namespace fourlegs::actuation {
 
-// Codes are the IDL's ActuatorCommand.kick, shared with the simulator's Kick enum.
-enum class Kick : std::uint8_t {
-  None = 0,
-  PawKick = 1,       // thesis 5.2.1: with the paw while walking
-  UpennLeft = 2,     // UPenn side swipe with the left leg: the ball goes to the robot's right
-  UpennRight = 3,    // ... with the right leg: the ball goes left (Algorithms 4.8, 5.2)
-  HeadTap = 4,       // Algorithm 4.8: the shot when lined up with the best gap
-  NubotForward = 5,  // Algorithm 4.9: the clearing kick of the defensive third
-  SoftTap = 6,
-  GapKick = 7,  // Algorithm 4.9: through the gap between obstacles
-  Release = 8,  // thesis 4.2.7: let the ball roll ahead and walk on after it
-};
-inline constexpr std::uint8_t kLastKickCode = static_cast<std::uint8_t>(Kick::Release);
-
-// nullopt for a code that names no kick.
-std::optional<Kick> kick_from_code(std::uint8_t code);
+// The kicks, their codes and lengths are the ERS-7's kick catalogue (ers7/kicks.hpp), which the
+// simulator's ball handling reads too.
+using ers7::Kick;
+using ers7::kick_from_code;
+using ers7::kLastKickCode;
+// "unknown" for a code that names no kick.
 std::string_view kick_name(Kick kick);
 
-// How many vision frames the motion lasts (reference-facts, "Grab, approach and dribble
-// constants": head tap 28, NUBot forward kick 24, soft tap 22, UPenn side swipe 15, release 90).
-// Reference-facts gives no length for the paw kick and the gap kick; these are the simulator's
-// (world_sim ball_handling.cpp): the paw kick is one full step of the default walk (2 x 22 x 8 ms
-// = 352 ms, 11 frames), the gap kick 20 frames. None lasts 0.
-inline constexpr int kPawKickFrames = 11;
-inline constexpr int kUpennSideSwipeFrames = 15;
-inline constexpr int kHeadTapFrames = 28;
-inline constexpr int kNubotForwardKickFrames = 24;
-inline constexpr int kSoftTapFrames = 22;
-inline constexpr int kGapKickFrames = 20;
-inline constexpr int kReleaseFrames = 90;
+// How many vision frames the motion lasts (ers7::kick_motion); None lasts 0.
+inline constexpr int kUpennSideSwipeFrames = ers7::kick_motion(Kick::UpennLeft).length_frames;
+inline constexpr int kHeadTapFrames = ers7::kick_motion(Kick::HeadTap).length_frames;
 int kick_duration_frames(Kick kick);
 
 enum class KickVerdict : std::uint8_t {

@@ -9,6 +9,8 @@
 // deg per full step) and the walk uses its maximum speed. The values carry no unit suffix
 // because cmdType decides their unit, as in the thesis and the IDL's WalkCommand.
 
+#include <fourlegs/ers7/walk.hpp>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -17,42 +19,22 @@
 
 namespace fourlegs::actuation {
 
-// Codes are the IDL's WalkCommand.walk_type, shared with the simulator's walk model.
-enum class WalkType : std::uint8_t {
-  SkellipticalFast = 0,  // the thesis's SkellipticalWalkWT, the 2005 default (3.2.1), period 22
-  GrabDribble = 1,       // thesis 4.2.1: front feet forward to keep the ball under the chin, period 18
-  ShortStep = 2,         // thesis 3.2.1: the default walk in half steps of half its period (11)
-};
-std::optional<WalkType> walk_type_from_code(std::uint8_t code);
+// The walk types, their periods and speed limits are the ERS-7's (ers7/walk.hpp), which the
+// simulator's walk model reads too.
+using ers7::full_step_ms;                   // period x 16 ms
+using ers7::half_step_period_joint_frames;  // 22, 18, 11
+using ers7::kGrabDribbleLimits;
+using ers7::kJointFrameMs;
+using ers7::kSkellipticalFastLimits;
+using ers7::kTurnWhileWalkingFastDegS;
+using ers7::walk_speed_limits;
+using ers7::walk_type_from_code;
+using ers7::WalkSpeedLimits;
+using ers7::WalkType;
 std::string_view walk_type_name(WalkType walk_type);
 
 // The thesis's DefaultMWT; no other minor walk type is specified, so others are rejected.
 inline constexpr std::uint8_t kDefaultMinorWalkType = 0;
-
-// One locus point of the walk takes a joint frame of 8 ms (thesis 3.2.1); a walk's period counts
-// the locus points of one half step, so a full step lasts period x 16 ms (reference-facts).
-inline constexpr double kJointFrameMs = 8.0;
-
-struct WalkSpeedLimits {
-  double forward_cm_s = 0;
-  double back_cm_s = 0;
-  double left_cm_s = 0;
-  double right_cm_s = 0;
-  double turn_ccw_deg_s = 0;
-  double turn_cw_deg_s = 0;
-};
-
-// Reference-facts, "Walk types". Turning while walking fast is limited to about 85 deg/s: the
-// turn limit falls linearly from the walk's full turn speed when not moving forward to this at
-// the walk's maximum forward (or backward) speed, as the simulator's walk model does.
-inline constexpr WalkSpeedLimits kSkellipticalFastLimits{40.6, 29.0, 19.9, 19.5, 212.0, 221.0};
-inline constexpr WalkSpeedLimits kGrabDribbleLimits{33.2, 0.0, 21.2, 22.3, 209.0, 222.0};
-inline constexpr double kTurnWhileWalkingFastDegS = 85.0;
-
-int half_step_period_joint_frames(WalkType walk_type);  // 22, 18, 11
-double full_step_ms(WalkType walk_type);                // period x 16 ms
-// The short step walk moves at the default walk's speeds, in smaller steps (thesis 3.2.1).
-const WalkSpeedLimits& walk_speed_limits(WalkType walk_type);
 
 enum class CmdLetter : char { Speed = 's', StepSize = 'd' };
 
@@ -120,9 +102,9 @@ struct LimitedWalk {
   std::string problem;  // what was clamped or rejected, for the log; empty when accepted
 };
 
-// The command limited to its walk type's speeds (reference-facts, "Walk types"). Each
-// component keeps its cmdType letter: a step size is limited to the step the speed limit allows
-// in one full step.
+// The command limited to its walk type's speeds (reference-facts, "Walk types"), turning at most
+// ers7::turn_limits_while_walking. Each component keeps its cmdType letter: a step size is limited to the step the
+// speed limit allows in one full step.
 LimitedWalk limit_walk(const WalkCommand& command);
 
 }  // namespace fourlegs::actuation

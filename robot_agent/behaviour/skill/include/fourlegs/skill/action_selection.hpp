@@ -6,6 +6,7 @@
 // (W/2, L), headings CCW from +x (90 faces the target goal); a relative heading is positive to
 // the left. Every reading of an unclear point is listed in docs/traceability_chapter5.md.
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/frames.hpp>
 
 #include <cstdint>
@@ -39,8 +40,8 @@ bool requires_grab(AttackerActionType type);
 // The grab fires within GRAB_DIST (3.2.7, reference-facts); a side swipe hits only a ball in
 // reach, as close as a grab; dribble and own goal avoidance take over from the approach at
 // ApproachBall's CLOSE_DISTANCE (3.3, reference-facts), where the robot starts lining up.
-inline constexpr double kGrabActivateDistanceCm = 17.0;          // GRAB_DIST
-inline constexpr double kUpennKickActivateDistanceCm = 17.0;     // GRAB_DIST
+inline constexpr double kGrabActivateDistanceCm = ers7::GRAB_DIST;
+inline constexpr double kUpennKickActivateDistanceCm = ers7::GRAB_DIST;
 inline constexpr double kDribbleActivateDistanceCm = 40.0;       // CLOSE_DISTANCE
 inline constexpr double kAvoidOwnGoalActivateDistanceCm = 40.0;  // CLOSE_DISTANCE
 double auto_activate_distance_cm(AttackerActionType type);

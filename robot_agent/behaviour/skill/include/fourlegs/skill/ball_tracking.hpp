@@ -70,7 +70,7 @@ inline constexpr double kSpinLookDistanceCm = 100.0;
 
 // The follow action hint (2.2.8): walk straight forward, looking at the world-model ball for
 // the first frames, then scanning.
-inline constexpr double kFollowForwardCmS = 40.6;
+inline constexpr double kFollowForwardCmS = ers7::kSkellipticalFastLimits.forward_cm_s;  // 40.6, full speed
 inline constexpr int kFollowLookFrames = 10;
 // The spin hint (2.2.8) spins once around: 360 degrees at kSpinTurnDegS.
 inline constexpr int kSpinHintFrames = static_cast<int>(360.0 / kSpinTurnDegS * 30.0);

@@ -10,6 +10,7 @@
 // centre, so this module moves them forward by ers7::kNeckBaseForwardOfCentreCm.
 
 #include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/localisation/world_model.hpp>
 #include <fourlegs/skill/ball_tracking.hpp>
@@ -20,8 +21,9 @@
 
 namespace fourlegs::skill {
 
-// Reference-facts, "Grab, approach and dribble constants".
-inline constexpr double GRAB_DIST = 17.0;
+// Reference-facts, "Grab, approach and dribble constants". GRAB_DIST is the ERS-7's reach
+// (ers7/body.hpp), which the simulator's grab reads too.
+using ers7::GRAB_DIST;
 inline constexpr double CLOSE_DISTANCE = 40.0;
 inline constexpr double REALLY_CLOSE_DISTANCE = 17.0;
 inline constexpr int GRAB_FORWARD_TIME = 7;
@@ -61,7 +63,7 @@ inline constexpr GrabHeadPose kGrabbedHead{0.0, -45.0, 50.0};
 // after it grabs the ball"); the close phases use the short step walk (3.2.1) in step sizes at
 // maximum speed ("ddd", 3.2.3).
 inline constexpr double kGrabWalkForwardCmS = 10.0;
-inline constexpr double kApproachForwardCmS = 40.6;
+inline constexpr double kApproachForwardCmS = ers7::kSkellipticalFastLimits.forward_cm_s;  // 40.6
 inline constexpr double kApproachSlowTurnHeadingDeg = 30.0;  // beyond it, walk at half speed
 inline constexpr double kApproachCloseForwardCmS = 25.0;     // phase 2, within CLOSE_DISTANCE
 inline constexpr double kSideStepStepPerCm = 1.0;            // step size (cm) per cm off the line

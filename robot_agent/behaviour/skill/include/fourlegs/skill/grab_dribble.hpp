@@ -44,8 +44,8 @@ inline constexpr double kTurnedWithBallMinDegS = 30.0;
 // timing in the simulator (its lagging head closes later than commanded, never earlier).
 inline constexpr int kBallHoldingLimitFrames = 90;
 inline constexpr int kBallHoldingMarginFrames = 2;
-// The motion frame (1 = the frame the kick is sent) in which each kick lets the ball go: the
-// simulator's strike frames (world_sim/src/ball_handling.cpp, kKickSpecs).
+// The motion frame (1 = the frame the kick is sent) in which each kick lets the ball go: its
+// strike frame (ers7::kick_motion), where the simulator strikes the ball too.
 int kick_ball_free_frame(actuation::Kick kick);
 
 // 4.2.4: the dodge box (robot-local) and the obstacle features that trigger a dodge.
@@ -83,7 +83,7 @@ inline constexpr double kGapKickMinGapDeg = 20.0;
 
 // The walks (4.2.1: the grab dribble walk; it cannot walk backwards, so the backward moves use
 // the default walk).
-inline constexpr double kDribbleForwardCmS = 33.2;
+inline constexpr double kDribbleForwardCmS = ers7::kGrabDribbleLimits.forward_cm_s;  // 33.2, full speed
 inline constexpr double kDribbleMaxTurnStepDeg = 30.0;  // per full step: 104 deg/s, below the slip limit
 inline constexpr double kDribbleSlowHeadingDeg = 45.0;  // beyond it, dribble at half speed
 inline constexpr double kDodgeForwardCmS = 20.0;
