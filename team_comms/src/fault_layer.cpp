@@ -1,4 +1,5 @@
 #include <fourlegs/comms/fault_layer.hpp>
+#include <fourlegs/league/robot_id.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -11,7 +12,6 @@ namespace {
 constexpr std::string_view kAgentPrefix = "robot_agent/";
 constexpr std::string_view kControllerName = "game_controller";       // runtime's kGameControllerName
 constexpr std::string_view kMonitorName = "game_controller/monitor";  // runtime's kGameControllerMonitorName
-constexpr int kPlayersPerTeam = 4;
 
 uint64_t fnv1a(std::string_view text) {
   uint64_t hash = 14695981039346656037ull;
@@ -54,7 +54,7 @@ FaultEndpoint endpoint_of(std::string_view name) {
   }
   int player = 0;
   const auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), player);
-  if (ec != std::errc() || ptr != number.data() + number.size() || player < 1 || player > kPlayersPerTeam) return {};
+  if (ec != std::errc() || ptr != number.data() + number.size() || !league::is_player(player)) return {};
   return {.robot = true, .team = team, .player = static_cast<uint8_t>(player)};
 }
 

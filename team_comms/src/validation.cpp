@@ -1,4 +1,5 @@
 #include <fourlegs/comms/validation.hpp>
+#include <fourlegs/league/robot_id.hpp>
 
 #include <cmath>
 #include <initializer_list>
@@ -35,7 +36,9 @@ class Checker {
     return *this;
   }
   Checker& team(std::string_view field, unsigned team) { return in_range(field, team, 0, 1); }
-  Checker& player(std::string_view field, unsigned player) { return in_range(field, player, 1, 4); }
+  Checker& player(std::string_view field, unsigned player) {
+    return in_range(field, player, 1, league::kPlayersPerTeam);
+  }
   Checker& robot(unsigned team_value, unsigned player_value) {
     return team("team", team_value).player("player", player_value);
   }

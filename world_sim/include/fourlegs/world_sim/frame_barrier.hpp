@@ -15,7 +15,7 @@ namespace fourlegs::world_sim {
 
 class FrameBarrier {
  public:
-  // robot_count robots with slot indices 0..robot_count-1 (team * 4 + player - 1).
+  // robot_count robots with slot indices 0..robot_count-1 (league::slot_of).
   explicit FrameBarrier(int slot_count);
 
   void set_active(int slot, bool active);
