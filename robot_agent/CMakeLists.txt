@@ -14,7 +14,7 @@ include(behaviour/behaviour.cmake OPTIONAL)
 include(probe/probe.cmake OPTIONAL)
 include(stack/stack.cmake OPTIONAL)
 
-add_executable(robot_agent src/main.cpp src/messages.cpp)
+add_executable(robot_agent src/main.cpp)
 target_link_libraries(robot_agent PRIVATE fourlegs_comms fourlegs_league fourlegs_runtime fourlegs_stack
-                                          fourlegs_actuation_idl fourlegs_probe)
+                                          fourlegs_robot_idl fourlegs_probe)
 target_compile_options(robot_agent PRIVATE ${FOURLEGS_WARNINGS})

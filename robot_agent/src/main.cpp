@@ -3,9 +3,6 @@
 // back as the frame's command; every 5 frames (reference-facts: the 2005 rate) it shares its
 // team message, never while penalised.
 
-#include "messages.hpp"
-
-#include <fourlegs/actuation/actuator_command_idl.hpp>
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/penalties.hpp>
@@ -13,6 +10,7 @@
 #include <fourlegs/probe/probe.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
+#include <fourlegs/stack/robot_idl.hpp>
 #include <fourlegs/stack/robot_stack.hpp>
 
 #include <spdlog/spdlog.h>
@@ -72,15 +70,6 @@ class RobotAgent {
   }
 
  private:
-  Header header(uint32_t frame) const {
-    Header h;
-    h.frame(frame);
-    h.sender().kind(PROCESS_ROBOT_AGENT);
-    h.sender().team(team_);
-    h.sender().player(player_);
-    return h;
-  }
-
   static player::BehaviourKind behaviour_of(const runtime::MatchConfig& config, league::Team team) {
     for (const auto& entry : config.teams) {
       if (entry.colour == league::team_name(team)) {
@@ -94,12 +83,7 @@ class RobotAgent {
     ++frames_;
     last_frame_ = frame.header().frame();
     drain_inboxes();
-    stack::StackInput input;
-    input.frame = last_frame_;
-    input.image_yuyv = std::span<const std::uint8_t>(frame.image_yuv422().data(), frame.image_yuv422().size());
-    input.image_width = frame.image_width();
-    input.image_height = frame.image_height();
-    input.body = agent::body_sensors_from(frame);
+    stack::StackInput input = stack::stack_input_from(frame);
     input.new_reports = std::move(pending_reports_);
     pending_reports_.clear();
     input.game = game_info_;
@@ -111,32 +95,20 @@ class RobotAgent {
     teammates_lost_ += input.teammates_lost.size();
     const stack::StackOutput output = stack_.step(input);
 
-    ActuatorCommand command;
-    actuation::fill_actuator_command(output.command, command);
-    command.team(team_);
-    command.player(player_);
-    command.header(header(last_frame_));
-    command.answers_frame(last_frame_);
-    commands_.write(command);
-    if (last_frame_ % kTeamMessageEveryFrames == 0 && !output.share.penalised) send_team_message(output.share);
-  }
-
-  void send_team_message(const player::TeamShare& share) {
-    TeamMessage message = agent::team_message_from(share);
-    message.team(team_);
-    message.player(player_);
-    message.header(header(last_frame_));
-    team_outbox_.write(message);
+    commands_.write(stack::actuator_command_from(output.command, team_enum_, player_, last_frame_));
+    if (last_frame_ % kTeamMessageEveryFrames == 0 && !output.share.penalised) {
+      team_outbox_.write(stack::team_message_from(output.share, team_enum_, player_, last_frame_));
+    }
   }
 
   void drain_inboxes() {
     for (const auto& state : game_state_.take_all()) {
       ++game_states_;
       last_game_state_ = static_cast<int>(state.state());
-      game_info_ = agent::game_info_from(state, team_enum_, player_, last_frame_);
+      game_info_ = stack::game_info_from(state, team_enum_, player_, last_frame_);
     }
     for (const auto& message : team_inbox_.take_all()) {
-      auto report = agent::teammate_report_from(message, team_enum_, player_, last_frame_);
+      auto report = stack::teammate_report_from(message, team_enum_, player_, last_frame_);
       if (!report) continue;  // our own message, looped back
       ++teammates_heard_[std::to_string(message.player())];
       pending_reports_.push_back(*report);
@@ -239,7 +211,9 @@ int main(int argc, char** argv) {
   std::string colour_table = perception::default_colour_table_path().string();
   app.add_option("--colour-table", colour_table, "the colour calibration (docs/perception.md)");
   app.add_option("--team", team_text, "blue or red")->required()->check(CLI::IsMember({"blue", "red"}));
-  app.add_option("--player", player, "player number 1-4 (1 is the goalie)")->required()->check(CLI::Range(1, 4));
+  app.add_option("--player", player, "player number 1-4 (1 is the goalie)")
+      ->required()
+      ->check(CLI::Range(1, league::kPlayersPerTeam));
   return runtime::run_shell(
       app, options, argc, argv, [&] { return runtime::agent_name(team_text, player); },
       [&](const runtime::MatchConfig& config) {

@@ -6,6 +6,7 @@ include(action_selection_tests.cmake OPTIONAL)
 include(skills_tests.cmake OPTIONAL)
 include(team_play_tests.cmake OPTIONAL)
 include(stack_tests.cmake OPTIONAL)
+include(robot_idl_tests.cmake OPTIONAL)
 include(player_tests.cmake OPTIONAL)
 include(probe_tests.cmake OPTIONAL)
 

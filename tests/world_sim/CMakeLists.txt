@@ -7,6 +7,7 @@ gtest_discover_tests(world_sim_test TEST_PREFIX "world_sim." PROPERTIES LABELS u
 include(camera_tests.cmake OPTIONAL)
 include(physics_tests.cmake OPTIONAL)
 include(ball_handling_tests.cmake OPTIONAL)
+include(sim_idl_tests.cmake OPTIONAL)
 
 add_executable(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE fourlegs_world_sim GTest::gtest_main)

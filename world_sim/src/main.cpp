@@ -7,6 +7,7 @@
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 #include <fourlegs/world_sim/frame_barrier.hpp>
+#include <fourlegs/world_sim/sim_idl.hpp>
 #include <fourlegs/world_sim/simulation.hpp>
 
 #include <spdlog/spdlog.h>
@@ -20,56 +21,18 @@ namespace {
 using namespace fourlegs;
 using Clock = std::chrono::steady_clock;
 using world_sim::kRobotSlots;
-using world_sim::slot_of;
 
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 constexpr auto kPausedPeriod = std::chrono::milliseconds(33);
-constexpr uint8_t kNobody = 255;
 
 std::vector<int> match_slots(const runtime::MatchConfig& config) {
   std::vector<int> slots;
   for (const auto& team : config.teams) {
     const int colour = team.colour == "blue" ? 0 : 1;
-    for (int player = 1; player <= team.robots; ++player) slots.push_back(slot_of(colour, player));
+    for (int player = 1; player <= team.robots; ++player) slots.push_back(world_sim::slot_of(colour, player));
   }
   std::sort(slots.begin(), slots.end());
   return slots;
-}
-
-world_sim::RobotCommand to_robot_command(const ActuatorCommand& command) {
-  world_sim::RobotCommand out;
-  const auto& walk = command.walk();
-  out.walk = {walk.forward(),   walk.left(),           walk.turn_ccw(), walk.cmd_type().to_string(),
-              walk.walk_type(), walk.minor_walk_type()};
-  out.head = {command.head().tilt_deg(), command.head().pan_deg(), command.head().crane_deg(),
-              command.head().mouth_deg()};
-  out.kick = command.kick() <= static_cast<uint8_t>(world_sim::Kick::Release)
-                 ? static_cast<world_sim::Kick>(command.kick())
-                 : world_sim::Kick::None;
-  return out;
-}
-
-std::optional<world_sim::ControlRequest> to_control_request(const SimControl& control) {
-  using Kind = world_sim::ControlRequest::Kind;
-  world_sim::ControlRequest request;
-  request.slot = control.team() <= 1 && control.player() >= 1 && control.player() <= 4
-                     ? slot_of(control.team(), control.player())
-                     : -1;
-  request.place = {control.place().x_cm(), control.place().y_cm(), control.place().heading_deg()};
-  switch (control.command()) {
-    case SIM_PLACE_BALL: request.kind = Kind::PlaceBall; break;
-    case SIM_PLACE_ROBOT: request.kind = Kind::PlaceRobot; break;
-    case SIM_REMOVE_ROBOT: request.kind = Kind::RemoveRobot; break;
-    case SIM_RETURN_ROBOT: request.kind = Kind::ReturnRobot; break;
-    case SIM_PAUSE: request.kind = Kind::Pause; break;
-    case SIM_RESUME: request.kind = Kind::Resume; break;
-    case SIM_RESET_KICKOFF:
-      request.kind = Kind::ResetKickoff;
-      request.kicking_off = static_cast<league::Team>(control.team());
-      break;
-    default: return std::nullopt;
-  }
-  return request;
 }
 
 class WorldSim {
@@ -148,16 +111,16 @@ class WorldSim {
 
   // DDS thread: keep the newest command per robot; the main thread applies it before a step.
   void on_command(const ActuatorCommand& command) {
-    const int slot = slot_of(command.team(), command.player());
-    if (!sim_.takes_part(slot)) {
+    const std::optional<int> slot = world_sim::slot_of_robot(command.team(), command.player());
+    if (!slot || !sim_.takes_part(*slot)) {
       ++commands_from_strangers_;
       return;
     }
     {
       std::lock_guard lock(commands_mutex_);
-      pending_commands_[static_cast<size_t>(slot)] = command;
+      pending_commands_[static_cast<size_t>(*slot)] = command;
     }
-    barrier_.answered(slot, command.answers_frame());
+    barrier_.answered(*slot, command.answers_frame());
   }
 
   void apply_commands() {
@@ -167,14 +130,15 @@ class WorldSim {
       pending.swap(pending_commands_);
     }
     for (int slot : sim_.slots()) {
-      if (const auto& command = pending[static_cast<size_t>(slot)]) sim_.command(slot, to_robot_command(*command));
+      if (const auto& command = pending[static_cast<size_t>(slot)])
+        sim_.command(slot, world_sim::robot_command_from(*command));
     }
   }
 
   void apply_control() {
     for (const auto& control : control_.take_all()) {
       last_control_revision_ = control.revision();
-      const auto request = to_control_request(control);
+      const auto request = world_sim::control_request_from(control);
       std::optional<std::string> error =
           request ? sim_.control(*request) : std::optional<std::string>("unknown sim/control command");
       last_control_error_ = error.value_or("");
@@ -185,87 +149,20 @@ class WorldSim {
     }
   }
 
-  Header header() const {
-    Header h;
-    h.frame(frame_);
-    h.sender().kind(PROCESS_WORLD_SIM);
-    return h;
-  }
-
   void publish_frame() {
     SensorFrame sensor;
-    sensor.header(header());
-    sensor.sim_time_ms(sim_.physics().sim_time_ms());
-    sensor.image_width(CAMERA_WIDTH);
-    sensor.image_height(CAMERA_HEIGHT);
     for (int slot : sim_.slots()) {
-      const auto state = sim_.robot(slot);
       sim_.render_camera(slot, image_);
-      sensor.team(static_cast<uint8_t>(world_sim::team_of_slot(slot)));
-      sensor.player(static_cast<uint8_t>(world_sim::player_of_slot(slot)));
-      sensor.active(state.on_field);
-      sensor.image_yuv422(image_);
-      sensor.head().tilt_deg(static_cast<float>(state.head.tilt_deg));
-      sensor.head().pan_deg(static_cast<float>(state.head.pan_deg));
-      sensor.head().crane_deg(static_cast<float>(state.head.crane_deg));
-      sensor.head().mouth_deg(static_cast<float>(state.head.mouth_deg));
-      sensor.paw_left(state.paw_left);
-      sensor.paw_right(state.paw_right);
-      sensor.chest_ir_cm(static_cast<float>(state.chest_ir_cm));
-      sensor.rear_leg_effort(static_cast<float>(state.rear_leg_effort));
-      sensor.odometry().forward_cm(static_cast<float>(state.odometry_since_last_frame.forward_cm));
-      sensor.odometry().left_cm(static_cast<float>(state.odometry_since_last_frame.left_cm));
-      sensor.odometry().turn_ccw_deg(static_cast<float>(state.odometry_since_last_frame.turn_ccw_deg));
+      world_sim::fill_sensor_frame(world_sim::sim_header(frame_), sim_.physics().sim_time_ms(), slot, sim_.robot(slot),
+                                   image_, sensor);
       sensors_[static_cast<size_t>(slot)]->write(sensor);
     }
     publish_world();
   }
 
   void publish_world() {
-    const auto& physics = sim_.physics();
-    WorldState world;
-    world.header(header());
-    world.sim_time_ms(physics.sim_time_ms());
-    const auto ball = physics.ball_position_cm();
-    const auto ball_velocity = physics.ball_velocity_cm_s();
-    world.ball().x_cm(static_cast<float>(ball.x()));
-    world.ball().y_cm(static_cast<float>(ball.y()));
-    world.ball().z_cm(static_cast<float>(ball.z()));
-    world.ball().vx_cm_s(static_cast<float>(ball_velocity.x()));
-    world.ball().vy_cm_s(static_cast<float>(ball_velocity.y()));
-    world.ball().vz_cm_s(static_cast<float>(ball_velocity.z()));
-    for (int slot = 0; slot < kRobotSlots; ++slot) {
-      auto& truth = world.robots()[static_cast<size_t>(slot)];
-      truth.team(static_cast<uint8_t>(world_sim::team_of_slot(slot)));
-      truth.player(static_cast<uint8_t>(world_sim::player_of_slot(slot)));
-      const auto state = physics.robot(slot);
-      truth.active(sim_.takes_part(slot) && state.on_field);
-      truth.pose().x_cm(static_cast<float>(state.pose.x_cm));
-      truth.pose().y_cm(static_cast<float>(state.pose.y_cm));
-      truth.pose().heading_deg(static_cast<float>(state.pose.heading_deg));
-    }
-    const auto set_robot = [](std::optional<int> slot, auto set_team, auto set_player) {
-      set_team(slot ? static_cast<uint8_t>(world_sim::team_of_slot(*slot)) : kNobody);
-      set_player(slot ? static_cast<uint8_t>(world_sim::player_of_slot(*slot)) : uint8_t{0});
-    };
-    set_robot(
-        physics.last_touch(), [&](uint8_t t) { world.last_touch_team(t); },
-        [&](uint8_t p) { world.last_touch_player(p); });
-    set_robot(
-        physics.ball_holder(), [&](uint8_t t) { world.holder_team(t); }, [&](uint8_t p) { world.holder_player(p); });
-    world.holding_ms(physics.holding_ms());
-    for (const auto& contact : physics.contacts()) {
-      if (world.contacts().size() >= 28) break;
-      RobotContact out;
-      out.team_a(static_cast<uint8_t>(world_sim::team_of_slot(contact.first_slot)));
-      out.player_a(static_cast<uint8_t>(world_sim::player_of_slot(contact.first_slot)));
-      out.team_b(static_cast<uint8_t>(world_sim::team_of_slot(contact.second_slot)));
-      out.player_b(static_cast<uint8_t>(world_sim::player_of_slot(contact.second_slot)));
-      world.contacts().push_back(out);
-    }
-    world.control_revision(last_control_revision_);
-    world.control_error(last_control_error_.substr(0, 128));
-    world_.write(world);
+    world_.write(
+        world_sim::world_state_from(sim_, world_sim::sim_header(frame_), last_control_revision_, last_control_error_));
   }
 
   void maybe_write_status() {

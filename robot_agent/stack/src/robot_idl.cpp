@@ -1,14 +1,20 @@
-#include "messages.hpp"
+#include <fourlegs/actuation/actuator_command_idl.hpp>
+#include <fourlegs/stack/robot_idl.hpp>
 
 #include <algorithm>
 
-namespace fourlegs::agent {
+namespace fourlegs::stack {
 
-namespace {
-constexpr std::size_t kActivityLimit = 64;  // string<64> in team_message.idl
-}  // namespace
+::fourlegs::Header robot_header(league::Team team, int player, std::uint32_t frame) {
+  ::fourlegs::Header header;
+  header.frame(frame);
+  header.sender().kind(PROCESS_ROBOT_AGENT);
+  header.sender().team(static_cast<std::uint8_t>(team));
+  header.sender().player(static_cast<std::uint8_t>(player));
+  return header;
+}
 
-localisation::BodySensors body_sensors_from(const SensorFrame& frame) {
+localisation::BodySensors body_sensors_from(const ::fourlegs::SensorFrame& frame) {
   localisation::BodySensors body;
   body.head.tilt_deg = frame.head().tilt_deg();
   body.head.pan_deg = frame.head().pan_deg();
@@ -24,11 +30,22 @@ localisation::BodySensors body_sensors_from(const SensorFrame& frame) {
   return body;
 }
 
-localisation::GameInfo game_info_from(const GameState& state, league::Team team, int player, std::uint64_t frame) {
+StackInput stack_input_from(const ::fourlegs::SensorFrame& frame) {
+  StackInput input;
+  input.frame = frame.header().frame();
+  input.image_yuyv = std::span<const std::uint8_t>(frame.image_yuv422().data(), frame.image_yuv422().size());
+  input.image_width = frame.image_width();
+  input.image_height = frame.image_height();
+  input.body = body_sensors_from(frame);
+  return input;
+}
+
+localisation::GameInfo game_info_from(const ::fourlegs::GameState& state, league::Team team, int player,
+                                      std::uint64_t frame) {
   const auto own = static_cast<std::size_t>(team);
   const auto other = static_cast<std::size_t>(league::opponent(team));
-  const TeamInfo& own_team = state.teams()[own];
-  const PlayerInfo& me = own_team.players()[static_cast<std::size_t>(player - 1)];
+  const ::fourlegs::TeamInfo& own_team = state.teams()[own];
+  const ::fourlegs::PlayerInfo& me = own_team.players()[static_cast<std::size_t>(player - 1)];
   localisation::GameInfo info;
   info.heard = true;
   info.last_heard_frame = frame;
@@ -49,8 +66,8 @@ localisation::GameInfo game_info_from(const GameState& state, league::Team team,
   return info;
 }
 
-std::optional<localisation::TeammateReport> teammate_report_from(const TeamMessage& message, league::Team team,
-                                                                 int player, std::uint64_t frame) {
+std::optional<localisation::TeammateReport> teammate_report_from(const ::fourlegs::TeamMessage& message,
+                                                                 league::Team team, int player, std::uint64_t frame) {
   if (message.team() != static_cast<std::uint8_t>(team) || message.player() == player) return std::nullopt;
   localisation::TeammateReport report;
   report.player = message.player();
@@ -71,8 +88,12 @@ std::optional<localisation::TeammateReport> teammate_report_from(const TeamMessa
   return report;
 }
 
-TeamMessage team_message_from(const player::TeamShare& share) {
-  TeamMessage message;
+::fourlegs::TeamMessage team_message_from(const player::TeamShare& share, league::Team team, int player,
+                                          std::uint32_t frame) {
+  ::fourlegs::TeamMessage message;
+  message.team(static_cast<std::uint8_t>(team));
+  message.player(static_cast<std::uint8_t>(player));
+  message.header(robot_header(team, player, frame));
   message.self().pose().x_cm(static_cast<float>(share.pose.x_cm));
   message.self().pose().y_cm(static_cast<float>(share.pose.y_cm));
   message.self().pose().heading_deg(static_cast<float>(share.pose.heading_deg));
@@ -100,7 +121,7 @@ TeamMessage team_message_from(const player::TeamShare& share) {
   message.ball().variance(static_cast<float>(share.ball_variance_cm2));
   for (const auto& obstacle : share.obstacles) {
     if (message.obstacles().size() >= player::kSharedObstacleCells) break;
-    ObstacleCell cell;
+    ::fourlegs::ObstacleCell cell;
     cell.x_cm(static_cast<float>(obstacle.global.x_cm));
     cell.y_cm(static_cast<float>(obstacle.global.y_cm));
     cell.weight(static_cast<std::uint16_t>(std::clamp(obstacle.weight * 1000.0, 0.0, 65535.0)));
@@ -110,4 +131,15 @@ TeamMessage team_message_from(const player::TeamShare& share) {
   return message;
 }
 
-}  // namespace fourlegs::agent
+::fourlegs::ActuatorCommand actuator_command_from(const actuation::ActuatorOutput& output, league::Team team,
+                                                  int player, std::uint32_t frame) {
+  ::fourlegs::ActuatorCommand command;
+  actuation::fill_actuator_command(output, command);
+  command.team(static_cast<std::uint8_t>(team));
+  command.player(static_cast<std::uint8_t>(player));
+  command.header(robot_header(team, player, frame));
+  command.answers_frame(frame);
+  return command;
+}
+
+}  // namespace fourlegs::stack
