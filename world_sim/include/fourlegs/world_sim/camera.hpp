@@ -60,9 +60,6 @@ class CameraRenderer {
   // robot whose camera it is, whose body is not drawn; -1 draws every robot on the field.
   void render(const CameraPose& camera, const Scene& scene, int self_slot, std::vector<std::uint8_t>& yuyv_out);
 
-  void set_noise(bool noise) { noise_ = noise; }
-  bool noise() const { return noise_; }
-
   // The colour classes of the last render, before packing and noise (CV_8UC1, values are
   // PaletteColour): the ground truth a vision test can compare its classification with.
   const cv::Mat& last_classes() const { return classes_; }

@@ -84,7 +84,6 @@ class WalkModel {
   void reset();
 
   const WalkTarget& active() const { return active_; }
-  const std::optional<WalkTarget>& pending() const { return pending_; }
   double time_into_half_step_s() const { return time_into_half_step_s_; }
   double half_step_s() const { return walk_type_parameters(active_.walk_type).half_step_s(); }
   uint64_t half_steps_completed() const { return half_steps_completed_; }
