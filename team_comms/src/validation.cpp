@@ -101,9 +101,6 @@ Invalid validate(const TeamMessage& msg) {
       .coordinate("ball.x_cm", msg.ball().x_cm())
       .coordinate("ball.y_cm", msg.ball().y_cm())
       .finite("ball.variance", msg.ball().variance());
-  for (const auto& cell : msg.obstacles()) {
-    check.coordinate("obstacles[].x_cm", cell.x_cm()).coordinate("obstacles[].y_cm", cell.y_cm());
-  }
   return check.result();
 }
 

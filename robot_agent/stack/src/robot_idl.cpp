@@ -119,14 +119,6 @@ std::optional<localisation::TeammateReport> teammate_report_from(const ::fourleg
   message.ball().x_cm(static_cast<float>(share.ball.x_cm));
   message.ball().y_cm(static_cast<float>(share.ball.y_cm));
   message.ball().variance(static_cast<float>(share.ball_variance_cm2));
-  for (const auto& obstacle : share.obstacles) {
-    if (message.obstacles().size() >= player::kSharedObstacleCells) break;
-    ::fourlegs::ObstacleCell cell;
-    cell.x_cm(static_cast<float>(obstacle.global.x_cm));
-    cell.y_cm(static_cast<float>(obstacle.global.y_cm));
-    cell.weight(static_cast<std::uint16_t>(std::clamp(obstacle.weight * 1000.0, 0.0, 65535.0)));
-    message.obstacles().push_back(cell);
-  }
   message.activity(share.activity.substr(0, kActivityLimit));
   return message;
 }
