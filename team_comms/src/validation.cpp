@@ -1,4 +1,5 @@
 #include <fourlegs/comms/validation.hpp>
+#include <fourlegs/league/robot_id.hpp>
 
 #include <cmath>
 #include <initializer_list>
@@ -35,7 +36,9 @@ class Checker {
     return *this;
   }
   Checker& team(std::string_view field, unsigned team) { return in_range(field, team, 0, 1); }
-  Checker& player(std::string_view field, unsigned player) { return in_range(field, player, 1, 4); }
+  Checker& player(std::string_view field, unsigned player) {
+    return in_range(field, player, 1, league::kPlayersPerTeam);
+  }
   Checker& robot(unsigned team_value, unsigned player_value) {
     return team("team", team_value).player("player", player_value);
   }
@@ -105,9 +108,6 @@ Invalid validate(const TeamMessage& msg) {
       .coordinate("ball.x_cm", msg.ball().x_cm())
       .coordinate("ball.y_cm", msg.ball().y_cm())
       .finite("ball.variance", msg.ball().variance());
-  for (const auto& cell : msg.obstacles()) {
-    check.coordinate("obstacles[].x_cm", cell.x_cm()).coordinate("obstacles[].y_cm", cell.y_cm());
-  }
   return check.result();
 }
 
