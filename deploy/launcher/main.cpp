@@ -71,20 +71,25 @@ int main(int argc, char** argv) {
     if (!config_path.empty()) options.config = runtime::load_match_config(config_path);
     auto& config = options.config;
     if (domain) config.domain_id = domain;
-    if (clock) config.clock = *clock;
+    if (clock) config.clock = comms::parse_clock_mode(*clock).value_or(config.clock);
     if (seed) config.seed = *seed;
     if (half_secs) config.half_duration_s = *half_secs;
     if (halves) config.halves = *halves;
     if (only_team) {
-      std::erase_if(config.teams, [&](const runtime::TeamConfig& team) { return team.colour != *only_team; });
-      if (config.teams.empty()) config.teams.push_back({*only_team, 4, *only_team == "blue" ? "thesis" : "baseline"});
+      const league::Team team_colour = league::parse_team(*only_team).value_or(league::Team::Blue);
+      std::erase_if(config.teams, [&](const runtime::TeamConfig& team) { return team.colour != team_colour; });
+      if (config.teams.empty()) {
+        config.teams.push_back(
+            {team_colour, 4,
+             team_colour == league::Team::Blue ? league::Behaviour::Thesis : league::Behaviour::Baseline});
+      }
     }
     if (robots) {
       for (auto& team : config.teams) team.robots = *robots;
     }
-    if (netns) config.hosts = "netns";
+    if (netns) config.hosts = runtime::HostsMode::Netns;
     runtime::check_match_config(config, config_path.empty() ? "command line" : config_path);
-    if (config.hosts == "netns") {
+    if (config.hosts == runtime::HostsMode::Netns) {
       // Refused before anything starts: nothing to clean up, and the user learns the fix.
       if (const auto why = launcher::netns_unavailable()) throw runtime::ConfigError(*why);
       if (!config.peer_hosts.empty()) {

@@ -100,14 +100,14 @@ class MatchRunner {
     if (!config.domain_id) config.domain_id = comms::pick_free_domain(config.seed ^ static_cast<uint32_t>(getpid()));
     if (options_.run_dir.empty()) options_.run_dir = default_run_dir(*config.domain_id);
     fs::create_directories(options_.run_dir);
-    if (config.hosts == "netns") make_hosts();
+    if (config.hosts == runtime::HostsMode::Netns) make_hosts();
     const fs::path config_path = options_.run_dir / "config.yaml";
     if (!options_.script.empty())
       fs::copy_file(options_.script, options_.run_dir / "script.gcs", fs::copy_options::overwrite_existing);
     std::ofstream(config_path) << runtime::to_yaml(config);
 
-    std::cout << "fourlegs match: domain " << *config.domain_id << ", " << config.clock << " clock, seed "
-              << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
+    std::cout << "fourlegs match: domain " << *config.domain_id << ", " << comms::clock_mode_name(config.clock)
+              << " clock, seed " << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
 
     // Our own participant follows the game; it is not one of the match's processes. With
     // separate hosts it lives in the field namespace, beside the controller and the simulator.
@@ -319,8 +319,7 @@ class MatchRunner {
 
   static std::string process_name(const script::ProcessTarget& target) {
     switch (target.kind) {
-      case script::ProcessTarget::Kind::Robot:
-        return runtime::agent_name(target.robot.team == script::Team::Blue ? "blue" : "red", target.robot.player);
+      case script::ProcessTarget::Kind::Robot: return runtime::agent_name(target.robot.team, target.robot.player);
       case script::ProcessTarget::Kind::Controller: return runtime::kGameControllerName;
       case script::ProcessTarget::Kind::Simulator: return runtime::kWorldSimName;
     }
@@ -605,8 +604,8 @@ class MatchRunner {
                                                            : "failed"},
         {"ok", outcome == MatchOutcome::Finished},
         {"domain_id", *options_.config.domain_id},
-        {"clock", options_.config.clock},
-        {"hosts", options_.config.hosts},
+        {"clock", comms::clock_mode_name(options_.config.clock)},
+        {"hosts", runtime::hosts_mode_name(options_.config.hosts)},
         {"seed", options_.config.seed},
         {"discovery_s", discovery_s_},
         {"wall_s", seconds_since(start_)},

@@ -183,7 +183,9 @@ void remove_leftovers() {
   }
 }
 
-std::string short_name(const std::string& colour, int player) { return colour.substr(0, 1) + std::to_string(player); }
+std::string short_name(league::Team team, int player) {
+  return std::string(league::team_name(team).substr(0, 1)) + std::to_string(player);
+}
 
 // The rules of one directed link. A lossy link first counts every packet it carries
 // (lossy_seen, no verdict), so dropped_loss / lossy_seen is the loss actually applied.
@@ -232,7 +234,7 @@ void NetnsHosts::create(const runtime::MatchConfig& config) {
     throw std::runtime_error(std::string("cannot open /proc/thread-self/ns/net: ") + strerror(errno));
   hosts_.push_back({"field", prefix_ + "field", kSubnet + std::to_string(kFieldHostByte), {}});
   for (const auto& team : config.teams) {
-    const uint8_t team_index = team.colour == "blue" ? 0 : 1;
+    const auto team_index = static_cast<uint8_t>(team.colour);
     const int base = team_index == 0 ? kBlueHostByte : kRedHostByte;
     for (int player = 1; player <= team.robots; ++player) {
       hosts_.push_back({runtime::agent_name(team.colour, player),

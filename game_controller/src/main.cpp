@@ -55,8 +55,7 @@ class GameControllerShell {
         monitor_participant_(runtime::participant_options(config, runtime::kGameControllerMonitorName)),
         state_writer_(participant_),
         event_writer_(participant_),
-        world_(participant_, {.clock = *comms::parse_clock_mode(config.clock)},
-               [this](const WorldState& w) { on_world(w); }),
+        world_(participant_, {.clock = config.clock}, [this](const WorldState& w) { on_world(w); }),
         team_messages_(monitor_participant_),
         faults_writer_(monitor_participant_),
         control_writer_(participant_) {
@@ -87,7 +86,7 @@ class GameControllerShell {
     ControllerInput in;
     in.now = Clock::now();
     for (const auto& message : team_messages_.take_all()) {
-      ++heard_[runtime::agent_name(message.team() == 0 ? "blue" : "red", message.player())];
+      ++heard_[runtime::agent_name(message.team() == 0 ? league::Team::Blue : league::Team::Red, message.player())];
       if (auto heard = to_heard_message(message)) in.team_messages.push_back(std::move(*heard));
     }
     if (auto world = take_world()) in.world = to_world_view(*world);

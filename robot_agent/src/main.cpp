@@ -37,9 +37,9 @@ class RobotAgent {
         team_enum_(team),
         team_(static_cast<uint8_t>(team)),
         player_(static_cast<uint8_t>(player)),
-        name_(runtime::agent_name(std::string(league::team_name(team)), player)),
+        name_(runtime::agent_name(team, player)),
         status_file_(status_file),
-        clock_(*comms::parse_clock_mode(config.clock)),
+        clock_(config.clock),
         participant_(runtime::participant_options(config, name_)),
         sensors_(participant_, {.clock = clock_, .team = team_, .player = player_}),
         commands_(participant_, {.clock = clock_}),
@@ -52,7 +52,7 @@ class RobotAgent {
     // teammate is forgotten at once rather than 45 frames after its last message (7.5).
     runtime::watch_peers(participant_, status_dirty_, [this](const std::string& peer) {
       for (int mate = 1; mate <= league::kPlayersPerTeam; ++mate) {
-        if (mate != player_ && peer == runtime::agent_name(std::string(league::team_name(team_enum_)), mate)) {
+        if (mate != player_ && peer == runtime::agent_name(team_enum_, mate)) {
           const std::lock_guard lock(lost_mutex_);
           lost_teammates_.push_back(mate);
         }
@@ -70,13 +70,9 @@ class RobotAgent {
   }
 
  private:
-  static player::BehaviourKind behaviour_of(const runtime::MatchConfig& config, league::Team team) {
-    for (const auto& entry : config.teams) {
-      if (entry.colour == league::team_name(team)) {
-        return player::behaviour_from_name(entry.behaviour).value_or(player::BehaviourKind::Thesis);
-      }
-    }
-    return player::BehaviourKind::Thesis;
+  static league::Behaviour behaviour_of(const runtime::MatchConfig& config, league::Team team) {
+    const runtime::TeamConfig* entry = runtime::find_team(config, team);
+    return entry ? entry->behaviour : league::Behaviour::Thesis;
   }
 
   void on_frame(const SensorFrame& frame) {
@@ -215,7 +211,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(1, league::kPlayersPerTeam));
   return runtime::run_shell(
-      app, options, argc, argv, [&] { return runtime::agent_name(team_text, player); },
+      app, options, argc, argv, [&] { return runtime::agent_name(*league::parse_team(team_text), player); },
       [&](const runtime::MatchConfig& config) {
         RobotAgent(config, *league::parse_team(team_text), player, options.status_file, colour_table).run();
       });

@@ -1,3 +1,4 @@
+#include <fourlegs/league/robot_id.hpp>
 #include <fourlegs/runtime/config.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -6,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -55,23 +57,47 @@ void read_section(const YAML::Node& section, const std::string& source, const st
   }
 }
 
+// A scalar that must be one of a few words, parsed into its enum by `parse`.
+template <class T, class Parse>
+T read_word(const YAML::Node& node, const std::string& source, const std::string& key, const std::string& expected,
+            Parse parse) {
+  const std::string word = read_scalar<std::string>(node, source, key, expected);
+  const std::optional<T> value = parse(word);
+  if (!value) fail(source, key, "is '" + word + "', expected " + expected);
+  return *value;
+}
+
 std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& source) {
   if (!node.IsMap()) fail(source, "teams", "must map a colour (blue, red) to its settings");
   std::vector<TeamConfig> teams;
+  std::set<league::Team> seen;
   for (const auto& entry : node) {
+    const std::string colour = entry.first.as<std::string>();
+    const std::string prefix = "teams." + colour;
+    const auto team_colour = league::parse_team(colour);
+    if (!team_colour || colour != league::team_name(*team_colour)) {
+      fail(source, prefix, "is not a team colour: use blue or red");
+    }
+    if (!seen.insert(*team_colour).second) fail(source, prefix, "appears twice");
     TeamConfig team;
-    team.colour = entry.first.as<std::string>();
-    team.behaviour = team.colour == "blue" ? "thesis" : "baseline";
-    const std::string prefix = "teams." + team.colour;
+    team.colour = *team_colour;
+    team.behaviour = team.colour == league::Team::Blue ? league::Behaviour::Thesis : league::Behaviour::Baseline;
     read_section(
         entry.second, source, prefix,
         {{"robots", [&](const YAML::Node& n, const std::string& k) { team.robots = read_int(n, source, k, 1, 4); }},
          {"behaviour", [&](const YAML::Node& n, const std::string& k) {
-            team.behaviour = read_scalar<std::string>(n, source, k, "thesis or baseline");
+            team.behaviour = read_word<league::Behaviour>(
+                n, source, k, "thesis or baseline", [](std::string_view w) { return league::behaviour_from_name(w); });
           }}});
     teams.push_back(team);
   }
   return teams;
+}
+
+std::optional<HostsMode> hosts_mode_from_name(std::string_view name) {
+  if (name == "loopback") return HostsMode::Loopback;
+  if (name == "netns") return HostsMode::Netns;
+  return std::nullopt;
 }
 
 // match.hosts: netns gives every robot its own network namespace and the net commands act in
@@ -79,13 +105,7 @@ std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& so
 // exclusive. (peer_hosts is the launcher's to fill in then; it checks that itself, since the
 // config it writes for the processes has them.)
 void check_hosts(const MatchConfig& config, const std::string& source) {
-  if (config.hosts != "loopback" && config.hosts != "netns") {
-    fail(source, "match.hosts",
-         "is '" + config.hosts +
-             "', expected loopback (every process on this host's loopback, the default) or netns (every robot in "
-             "its own network namespace; needs root)");
-  }
-  if (config.hosts != "netns") return;
+  if (config.hosts != HostsMode::Netns) return;
   if (config.fault_injection) {
     fail(source, "match.fault_injection",
          "cannot be true with match.hosts: netns (the net commands then act in nftables between the namespaces); "
@@ -120,7 +140,9 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 [&](const YAML::Node& n, const std::string& k) { config.domain_id = read_int(n, source, k, 0, 232); }},
                {"clock",
                 [&](const YAML::Node& n, const std::string& k) {
-                  config.clock = read_scalar<std::string>(n, source, k, "lockstep or realtime");
+                  config.clock =
+                      read_word<comms::ClockMode>(n, source, k, "lockstep or realtime",
+                                                  [](std::string_view w) { return comms::parse_clock_mode(w); });
                 }},
                {"seed",
                 [&](const YAML::Node& n, const std::string& k) {
@@ -140,7 +162,11 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 }},
                {"hosts",
                 [&](const YAML::Node& n, const std::string& k) {
-                  config.hosts = read_scalar<std::string>(n, source, k, "loopback or netns");
+                  config.hosts = read_word<HostsMode>(
+                      n, source, k,
+                      "loopback (every process on this host's loopback, the default) or netns (every robot in its "
+                      "own network namespace; needs root)",
+                      hosts_mode_from_name);
                 }},
                {"peer_hosts",
                 [&](const YAML::Node& n, const std::string& k) {
@@ -175,9 +201,6 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
 }
 
 void check_match_config(const MatchConfig& config, const std::string& source) {
-  if (config.clock != "lockstep" && config.clock != "realtime") {
-    fail(source, "match.clock", "is '" + config.clock + "', expected lockstep or realtime");
-  }
   static const std::set<std::string> levels{"trace", "debug", "info", "warn", "error"};
   if (!levels.contains(config.log_level)) {
     fail(source, "match.log_level", "is '" + config.log_level + "', expected trace, debug, info, warn or error");
@@ -199,16 +222,11 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     fail(source, "match.peer_hosts",
          "needs match.loopback_only: false (peers on other hosts are unreachable over loopback)");
   }
-  std::set<std::string> seen;
+  std::set<league::Team> seen;
   for (const auto& team : config.teams) {
-    if (team.colour != "blue" && team.colour != "red") {
-      fail(source, "teams." + team.colour, "is not a team colour: use blue or red");
-    }
-    if (!seen.insert(team.colour).second) fail(source, "teams." + team.colour, "appears twice");
-    if (team.robots < 1 || team.robots > 4) fail(source, "teams." + team.colour + ".robots", "must be 1 to 4");
-    if (team.behaviour != "thesis" && team.behaviour != "baseline") {
-      fail(source, "teams." + team.colour + ".behaviour", "is '" + team.behaviour + "', expected thesis or baseline");
-    }
+    const std::string prefix = "teams." + std::string(league::team_name(team.colour));
+    if (!seen.insert(team.colour).second) fail(source, prefix, "appears twice");
+    if (team.robots < 1 || team.robots > league::kPlayersPerTeam) fail(source, prefix + ".robots", "must be 1 to 4");
   }
 }
 
@@ -225,21 +243,21 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::BeginMap;
   out << YAML::Key << "match" << YAML::Value << YAML::BeginMap;
   if (config.domain_id) out << YAML::Key << "domain_id" << YAML::Value << *config.domain_id;
-  out << YAML::Key << "clock" << YAML::Value << config.clock;
+  out << YAML::Key << "clock" << YAML::Value << std::string(comms::clock_mode_name(config.clock));
   out << YAML::Key << "seed" << YAML::Value << config.seed;
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
   out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
   out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
-  out << YAML::Key << "hosts" << YAML::Value << config.hosts;
+  out << YAML::Key << "hosts" << YAML::Value << std::string(hosts_mode_name(config.hosts));
   if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
   out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;
   out << YAML::EndMap;
   out << YAML::Key << "teams" << YAML::Value << YAML::BeginMap;
   for (const auto& team : config.teams) {
-    out << YAML::Key << team.colour << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << std::string(league::team_name(team.colour)) << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "robots" << YAML::Value << team.robots;
-    out << YAML::Key << "behaviour" << YAML::Value << team.behaviour;
+    out << YAML::Key << "behaviour" << YAML::Value << std::string(league::behaviour_name(team.behaviour));
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -259,7 +277,9 @@ std::string to_yaml(const MatchConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
-const TeamConfig* find_team(const MatchConfig& config, const std::string& colour) {
+std::string_view hosts_mode_name(HostsMode mode) { return mode == HostsMode::Netns ? "netns" : "loopback"; }
+
+const TeamConfig* find_team(const MatchConfig& config, league::Team colour) {
   for (const auto& team : config.teams) {
     if (team.colour == colour) return &team;
   }

@@ -25,14 +25,14 @@ MatchConfig load_config(const ShellOptions& options) {
   MatchConfig config;
   if (!options.config_path.empty()) config = load_match_config(options.config_path);
   if (options.domain_id) config.domain_id = options.domain_id;
-  if (options.clock) config.clock = *options.clock;
+  if (options.clock) config.clock = comms::parse_clock_mode(*options.clock).value_or(config.clock);
   if (options.seed) config.seed = *options.seed;
   check_match_config(config, options.config_path.empty() ? "command line" : options.config_path);
   return config;
 }
 
-std::string agent_name(const std::string& colour, int player) {
-  return "robot_agent/" + colour + "/" + std::to_string(player);
+std::string agent_name(league::Team team, int player) {
+  return "robot_agent/" + std::string(league::team_name(team)) + "/" + std::to_string(player);
 }
 
 std::string file_stem(const std::string& process_name) {
@@ -88,7 +88,8 @@ int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const
   exit_with_parent();
   init_logging(name, config.log_level);
   try {
-    spdlog::info("running on domain {} in {} mode", comms::resolve_domain_id(config.domain_id), config.clock);
+    spdlog::info("running on domain {} in {} mode", comms::resolve_domain_id(config.domain_id),
+                 comms::clock_mode_name(config.clock));
     body(config);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

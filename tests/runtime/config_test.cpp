@@ -19,7 +19,7 @@ std::string error_of(const std::string& yaml) {
 
 TEST(MatchConfig, EmptyFileGivesTheDefault4v4Match) {
   const auto config = parse_match_config("", "match.yaml");
-  EXPECT_EQ(config.clock, "lockstep");
+  EXPECT_EQ(config.clock, comms::ClockMode::Lockstep);
   ASSERT_EQ(config.teams.size(), 2u);
   EXPECT_EQ(config.teams[0].robots, 4);
   EXPECT_EQ(config.half_duration_s, 600);
@@ -35,12 +35,12 @@ TEST(MatchConfig, FileOverridesWhatItNames) {
       "sim: {frame_timeout_ms: 500}\n",
       "match.yaml");
   EXPECT_EQ(config.domain_id, 12);
-  EXPECT_EQ(config.clock, "realtime");
+  EXPECT_EQ(config.clock, comms::ClockMode::Realtime);
   EXPECT_EQ(config.seed, 9u);
   ASSERT_EQ(config.teams.size(), 1u);
-  EXPECT_EQ(config.teams[0].colour, "red");
+  EXPECT_EQ(config.teams[0].colour, league::Team::Red);
   EXPECT_EQ(config.teams[0].robots, 2);
-  EXPECT_EQ(config.teams[0].behaviour, "baseline");
+  EXPECT_EQ(config.teams[0].behaviour, league::Behaviour::Baseline);
   EXPECT_EQ(config.half_duration_s, 30);
   EXPECT_EQ(config.frame_timeout_ms, 500);
 }
@@ -63,6 +63,35 @@ TEST(MatchConfig, BadValuesNameTheKeyAndTheRange) {
 TEST(MatchConfig, BrokenYamlReportsLineAndColumn) {
   const auto error = error_of("game:\n  halves: [1,\n");
   EXPECT_NE(error.find("line"), std::string::npos) << error;
+}
+
+// Config words are parsed into enums once, with the key and the choices in the error.
+TEST(MatchConfig, WordsBecomeEnumsWhenTheFileIsRead) {
+  const auto config = parse_match_config(
+      "match: {hosts: netns, clock: realtime}\nteams: {red: {behaviour: thesis}, blue: {behaviour: baseline}}\n",
+      "m.yaml");
+  EXPECT_EQ(config.hosts, HostsMode::Netns);
+  EXPECT_EQ(config.clock, comms::ClockMode::Realtime);
+  ASSERT_EQ(config.teams.size(), 2u);
+  EXPECT_EQ(config.teams[0].colour, league::Team::Red);
+  EXPECT_EQ(config.teams[0].behaviour, league::Behaviour::Thesis);
+  EXPECT_EQ(config.teams[1].behaviour, league::Behaviour::Baseline);
+  ASSERT_NE(find_team(config, league::Team::Blue), nullptr);
+  EXPECT_EQ(find_team(config, league::Team::Blue)->behaviour, league::Behaviour::Baseline);
+  const auto again = parse_match_config(to_yaml(config), "again.yaml");
+  EXPECT_EQ(again.hosts, HostsMode::Netns);
+  EXPECT_EQ(again.clock, comms::ClockMode::Realtime);
+  EXPECT_EQ(again.teams[0].behaviour, league::Behaviour::Thesis);
+  EXPECT_EQ(parse_match_config("", "m.yaml").hosts, HostsMode::Loopback);
+  const auto hosts = error_of("match: {hosts: cloud}");
+  EXPECT_NE(hosts.find("match.hosts"), std::string::npos) << hosts;
+  EXPECT_NE(hosts.find("'cloud'"), std::string::npos) << hosts;
+  EXPECT_NE(hosts.find("loopback"), std::string::npos) << hosts;
+  const auto behaviour = error_of("teams: {blue: {behaviour: clever}}");
+  EXPECT_NE(behaviour.find("teams.blue.behaviour"), std::string::npos) << behaviour;
+  EXPECT_NE(behaviour.find("thesis or baseline"), std::string::npos) << behaviour;
+  EXPECT_NE(error_of("teams: {Blue: {robots: 2}}").find("blue or red"), std::string::npos)
+      << "colours are lower case, as everywhere in the config";
 }
 
 TEST(MatchConfig, RoundTripsThroughYaml) {

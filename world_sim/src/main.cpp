@@ -28,7 +28,7 @@ constexpr auto kPausedPeriod = std::chrono::milliseconds(33);
 std::vector<int> match_slots(const runtime::MatchConfig& config) {
   std::vector<int> slots;
   for (const auto& team : config.teams) {
-    const int colour = team.colour == "blue" ? 0 : 1;
+    const int colour = static_cast<int>(team.colour);
     for (int player = 1; player <= team.robots; ++player) slots.push_back(world_sim::slot_of(colour, player));
   }
   std::sort(slots.begin(), slots.end());
@@ -39,7 +39,7 @@ class WorldSim {
  public:
   WorldSim(const runtime::MatchConfig& config, const std::string& status_file)
       : config_(config),
-        clock_(*comms::parse_clock_mode(config.clock)),
+        clock_(config.clock),
         status_file_(status_file),
         sim_(config.seed, match_slots(config)),
         participant_(runtime::participant_options(config, runtime::kWorldSimName)),
@@ -180,7 +180,7 @@ class WorldSim {
     runtime::write_status_file(status_file_,
                                {
                                    {"process", runtime::kWorldSimName},
-                                   {"clock", config_.clock},
+                                   {"clock", comms::clock_mode_name(config_.clock)},
                                    {"frame", frame_},
                                    {"sim_time_ms", sim_.physics().sim_time_ms()},
                                    {"paused", sim_.paused()},

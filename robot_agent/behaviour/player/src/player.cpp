@@ -66,12 +66,6 @@ league::Pose guard_pose(const WorldModel& model) {
 
 }  // namespace
 
-std::optional<BehaviourKind> behaviour_from_name(std::string_view name) {
-  if (name == "thesis") return BehaviourKind::Thesis;
-  if (name == "baseline") return BehaviourKind::Baseline;
-  return std::nullopt;
-}
-
 void Player::State::observe(const WorldModel& model) {
   bool teammate_heard = false;
   for (const auto& mate : model.teammates) {
@@ -296,10 +290,6 @@ TeamShare Player::share(const WorldModel& model) const {
   share.ball = model.ball.global;
   share.ball_variance_cm2 = model.ball.variance_cm2;
   share.activity = state_->activity;
-  for (const auto& obstacle : model.gps_obstacles) {
-    if (share.obstacles.size() >= kSharedObstacleCells) break;
-    share.obstacles.push_back({obstacle.global, obstacle.confidence});
-  }
   return share;
 }
 

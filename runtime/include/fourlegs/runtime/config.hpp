@@ -3,10 +3,15 @@
 // Defaults live here in code; the file overrides what it names. Unknown keys are errors,
 // so a typo never silently falls back to a default.
 
+#include <fourlegs/comms/qos.hpp>
+#include <fourlegs/league/behaviour.hpp>
+#include <fourlegs/league/frames.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fourlegs::runtime {
@@ -16,15 +21,22 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Where the processes run (docs/faults.md "Separate hosts"): all in this network namespace, or
+// each robot in its own network namespace behind a bridge, with the net commands carried out by
+// nftables (needs root; the launcher then sets loopback_only and peer_hosts itself).
+enum class HostsMode : std::uint8_t { Loopback, Netns };
+std::string_view hosts_mode_name(HostsMode mode);  // "loopback", "netns"
+
+// Config values are parsed into these once, when the file is read; nothing re-parses them.
 struct TeamConfig {
-  std::string colour;     // "blue" or "red"
-  int robots = 4;         // players 1..robots take part
-  std::string behaviour;  // "thesis" or "baseline"
+  league::Team colour = league::Team::Blue;
+  int robots = 4;  // players 1..robots take part
+  league::Behaviour behaviour = league::Behaviour::Thesis;
 };
 
 struct MatchConfig {
-  std::optional<int> domain_id;    // none: the launcher picks a free one
-  std::string clock = "lockstep";  // lockstep | realtime
+  std::optional<int> domain_id;  // none: the launcher picks a free one
+  comms::ClockMode clock = comms::ClockMode::Lockstep;
   uint32_t seed = 1;
   // DESIGN.md: loopback only by default. A robot on another host: loopback_only false and
   // the other hosts' addresses in peer_hosts, on every host of the match.
@@ -33,12 +45,9 @@ struct MatchConfig {
   // The fault layer beneath DDS (docs/faults.md): every participant follows net/faults. Off by
   // default, so the normal transport path is untouched.
   bool fault_injection = false;
-  // Where the processes run (docs/faults.md "Separate hosts"): "loopback", all in this network
-  // namespace; or "netns", each robot in its own network namespace behind a bridge, with the
-  // net commands carried out by nftables. netns needs root; the launcher then sets
-  // loopback_only and peer_hosts itself.
-  std::string hosts = "loopback";
-  std::vector<TeamConfig> teams{{"blue", 4, "thesis"}, {"red", 4, "baseline"}};
+  HostsMode hosts = HostsMode::Loopback;
+  std::vector<TeamConfig> teams{{league::Team::Blue, 4, league::Behaviour::Thesis},
+                                {league::Team::Red, 4, league::Behaviour::Baseline}};
 
   // game controller
   int half_duration_s = 600;
@@ -66,6 +75,6 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
 void check_match_config(const MatchConfig& config, const std::string& source_name);
 std::string to_yaml(const MatchConfig& config);
 
-const TeamConfig* find_team(const MatchConfig& config, const std::string& colour);
+const TeamConfig* find_team(const MatchConfig& config, league::Team colour);
 
 }  // namespace fourlegs::runtime

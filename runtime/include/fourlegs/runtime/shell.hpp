@@ -39,7 +39,7 @@ inline constexpr const char* kGameControllerName = "game_controller";
 // it has cut off, and every robot hears the fault plan change (a heal always arrives).
 inline constexpr const char* kGameControllerMonitorName = "game_controller/monitor";
 inline constexpr const char* kLauncherName = "fourlegs";
-std::string agent_name(const std::string& colour, int player);
+std::string agent_name(league::Team team, int player);
 // File-system friendly form: "robot_agent_blue_2".
 std::string file_stem(const std::string& process_name);
 // Every process a match with this config runs, in start order.

@@ -6,6 +6,7 @@
 
 #include <fourlegs/idl/game_state.h>
 #include <fourlegs/idl/world_state.h>
+#include <fourlegs/league/penalties.hpp>
 
 #include <opencv2/core.hpp>
 
@@ -31,8 +32,8 @@ inline const cv::Scalar kHolderRingColour{0, 255, 255};
 inline const cv::Scalar kOverlayColour{40, 40, 40};
 
 // The AIBO ERS-7's footprint seen from above, drawn as a rotated rectangle about the pose.
-inline constexpr double kRobotLengthCm = 30.0;
-inline constexpr double kRobotWidthCm = 18.0;
+inline constexpr double kRobotLengthCm = league::kRobotFootprintLengthCm;
+inline constexpr double kRobotWidthCm = league::kRobotFootprintWidthCm;
 // The heading marker runs from the pose this far forward, beyond the body's nose.
 inline constexpr double kHeadingMarkerCm = 26.0;
 inline constexpr double kHolderRingRadiusCm = 22.0;

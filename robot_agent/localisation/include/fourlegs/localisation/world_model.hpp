@@ -75,7 +75,7 @@ struct GameInfo {
 
 // Whether gc/state says own-team `player` (1..4) is penalised; false for other numbers.
 inline bool teammate_penalised(const GameInfo& game, int player) {
-  return player >= 1 && player <= 4 && game.player_penalised[static_cast<std::size_t>(player - 1)];
+  return league::is_player(player) && game.player_penalised[static_cast<std::size_t>(player - 1)];
 }
 
 struct SelfEstimate {

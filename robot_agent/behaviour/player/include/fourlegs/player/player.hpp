@@ -6,6 +6,7 @@
 // what the robot tells its teammates.
 
 #include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/league/behaviour.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/roles.hpp>
 #include <fourlegs/localisation/world_model.hpp>
@@ -20,20 +21,12 @@
 
 namespace fourlegs::player {
 
-// Which team plays: the thesis's, or the baseline opponent of issue 7 (a plain ball-chasing
-// team with fixed roles and no grabbing, like pre-2005 play).
-enum class BehaviourKind : std::uint8_t { Thesis, Baseline };
-std::optional<BehaviourKind> behaviour_from_name(std::string_view name);  // "thesis", "baseline"
+// Which team plays (league/behaviour.hpp): the thesis's, or the baseline opponent of the
+// evaluation (a plain ball-chasing team with fixed roles and no grabbing, like pre-2005 play).
+using BehaviourKind = league::Behaviour;
 
-// Reference-facts' 2005 team message: up to 24 obstacle cells.
-inline constexpr std::size_t kSharedObstacleCells = 24;
 // A robot has lost the ball once it has not seen it for more than this (thesis 7.6).
 inline constexpr int kLostBallFrames = 66;
-
-struct SharedObstacle {
-  league::Point global;
-  double weight = 0.0;
-};
 
 // What this robot tells its teammates (team/message), in its team frame.
 struct TeamShare {
@@ -54,8 +47,7 @@ struct TeamShare {
   bool ball_valid = false;                  // only when seen and well localised
   league::Point ball;
   double ball_variance_cm2 = 0.0;
-  std::vector<SharedObstacle> obstacles;  // at most kSharedObstacleCells
-  std::string activity;                   // Player::activity(), for the controller's log
+  std::string activity;  // Player::activity(), for the controller's log
 };
 
 inline constexpr double kStillRadiusCm = 20.0;

@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 
+#include "fourlegs/ers7/walk.hpp"
 #include "fourlegs/league/field.hpp"
 #include "fourlegs/league/frames.hpp"
 
@@ -101,7 +102,7 @@ bool reselection_exception_holds(const ActionReselectionInput& input);
 bool should_reselect_action(const ActionReselectionInput& input);
 
 // 6.2.5 criterion 5: half of the maximum forward speed (Skelliptical fast forward, 40.6 cm/s).
-inline constexpr double kDefaultMaxForwardCmS = 40.6;
+inline constexpr double kDefaultMaxForwardCmS = ers7::kSkellipticalFastLimits.forward_cm_s;
 
 struct DodgyDogTriggerInput {
   bool has_grabbed_ball = false;
