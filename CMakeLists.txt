@@ -34,6 +34,19 @@ if(FOURLEGS_WERROR)
   list(APPEND FOURLEGS_WARNINGS -Werror)
 endif()
 
+# Sanitizers (deploy/sanitize.sh): -DFOURLEGS_SANITIZE=address,undefined or =thread instruments
+# every target of this project, compile and link; the Debian libraries stay as they are
+# (deploy/sanitizers/ says what that costs). UBSan stops at its first finding like ASan does.
+set(FOURLEGS_SANITIZE "" CACHE STRING "Sanitizers for fourlegs' own targets: address,undefined or thread")
+if(FOURLEGS_SANITIZE)
+  set(sanitize_flags -fsanitize=${FOURLEGS_SANITIZE} -fno-omit-frame-pointer)
+  if(FOURLEGS_SANITIZE MATCHES "undefined")
+    list(APPEND sanitize_flags -fno-sanitize-recover=all)
+  endif()
+  add_compile_options(${sanitize_flags})
+  add_link_options(${sanitize_flags})
+endif()
+
 enable_testing()
 
 add_subdirectory(idl)
