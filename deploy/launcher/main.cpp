@@ -25,6 +25,8 @@ std::filesystem::path own_bin_dir() {
 
 }  // namespace
 
+// Only setup errors (CLI11 construction, allocation) can escape here; std::terminate with its message is
+// the right end for both. NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   CLI::App app{"fourlegs: the 2005 four-legged-league team as a distributed system"};
   app.require_subcommand(1);

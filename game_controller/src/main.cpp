@@ -796,6 +796,8 @@ class GameController {
 
 }  // namespace
 
+// Only CLI11 setup errors and allocation can escape here; std::terminate with its message is
+// the right end for both. NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   CLI::App app{"game_controller: the 2005 referee of a fourlegs match"};
   runtime::ShellOptions options;

@@ -228,6 +228,8 @@ class RobotAgent {
 
 }  // namespace
 
+// Only CLI11 setup errors and allocation can escape here; std::terminate with its message is
+// the right end for both. NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   // `robot_agent probe`: the behaviour probe of DESIGN.md (docs/probe.md), no DDS.
   if (argc >= 2 && std::string_view(argv[1]) == "probe") return probe::run_probe(std::cin, std::cout, std::cerr);

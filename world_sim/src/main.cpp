@@ -14,6 +14,7 @@
 #include <array>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 namespace {
 
@@ -74,10 +75,10 @@ std::optional<world_sim::ControlRequest> to_control_request(const SimControl& co
 
 class WorldSim {
  public:
-  WorldSim(const runtime::MatchConfig& config, const std::string& status_file)
+  WorldSim(const runtime::MatchConfig& config, std::string status_file)
       : config_(config),
         clock_(*comms::parse_clock_mode(config.clock)),
-        status_file_(status_file),
+        status_file_(std::move(status_file)),
         sim_(config.seed, match_slots(config)),
         participant_(runtime::participant_options(config, runtime::kWorldSimName)),
         world_(participant_, {.clock = clock_}),
@@ -337,6 +338,8 @@ class WorldSim {
 
 }  // namespace
 
+// Only CLI11 setup errors and allocation can escape here; std::terminate with its message is
+// the right end for both. NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   CLI::App app{"world_sim: the fourlegs field, ball and robots; owns the match clock"};
   runtime::ShellOptions options;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace fourlegs::world_sim {
 
@@ -20,7 +21,7 @@ bool in_contact(const std::vector<RobotContact>& contacts, int slot) {
 
 }  // namespace
 
-Simulation::Simulation(uint32_t seed, const std::vector<int>& slots) : physics_(seed), slots_(slots) {
+Simulation::Simulation(uint32_t seed, std::vector<int> slots) : physics_(seed), slots_(std::move(slots)) {
   for (int slot : slots_) {
     if (slot < 0 || slot >= kRobotSlots)
       throw std::invalid_argument("robot slot " + std::to_string(slot) + " does not exist");

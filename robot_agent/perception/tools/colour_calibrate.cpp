@@ -51,6 +51,8 @@ struct Moments {
 
 }  // namespace
 
+// Only CLI11 setup errors and allocation can escape here; std::terminate with its message is
+// the right end for both. NOLINTNEXTLINE(bugprone-exception-escape)
 int main(int argc, char** argv) {
   namespace perception = fourlegs::perception;
   namespace world_sim = fourlegs::world_sim;

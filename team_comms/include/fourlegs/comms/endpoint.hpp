@@ -59,7 +59,7 @@ void report_rejected(std::string_view topic, const std::string& reason, uint64_t
 template <class T>
 class Writer {
  public:
-  Writer(Participant& participant, EndpointOptions options = {})
+  Writer(Participant& participant, const EndpointOptions& options = {})
       : participant_(participant), type_(new typename TopicTraits<T>::PubSubType()) {
     constexpr TopicKind kind = TopicTraits<T>::kind;
     auto* dp = participant_.raw();
@@ -117,7 +117,7 @@ class Reader {
   using Callback = std::function<void(const T&)>;
   static constexpr size_t kQueueLimit = 256;
 
-  Reader(Participant& participant, EndpointOptions options = {}, Callback callback = {})
+  Reader(Participant& participant, const EndpointOptions& options = {}, Callback callback = {})
       : participant_(participant),
         type_(new typename TopicTraits<T>::PubSubType()),
         callback_(std::move(callback)),

@@ -35,7 +35,7 @@ struct ControlRequest {
 class Simulation {
  public:
   // `slots`: the robots that take part in the match; the others stay off the field.
-  Simulation(uint32_t seed, const std::vector<int>& slots);
+  Simulation(uint32_t seed, std::vector<int> slots);
 
   bool takes_part(int slot) const;
   const std::vector<int>& slots() const { return slots_; }
