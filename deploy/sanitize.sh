@@ -6,9 +6,12 @@
 #               processes (DDS callbacks into process state, the frame barrier, the video
 #               encoder, the controller's console reader, the launcher's threads, shutdown).
 # The multiprocess tests start the processes of the same build folder, which inherit the
-# sanitizer options below. Every report, from a test or from a process it started, is written
-# to <build>/sanitizer-reports/ and fails this script, which prints it. Suppressions for the
-# uninstrumented Debian libraries: deploy/sanitizers/.
+# sanitizer options below. Every ASan, LSan and TSan report, from a test or from a process it
+# started, is written to <build>/sanitizer-reports/ and fails this script, which prints it.
+# UBSan's runtime (GCC 12, with ASan) writes its report to stderr whatever log_path says; as
+# every check is fatal (-fno-sanitize-recover=all), the process ends with exit code 1 at once:
+# the test fails, or the launcher names the crashed process. Suppressions for the uninstrumented
+# Debian libraries: deploy/sanitizers/.
 #
 # usage: deploy/sanitize.sh [asan|tsan]...   (default: both)
 set -euo pipefail
@@ -68,7 +71,7 @@ asan() {
   fresh_reports "$reports"
   ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:abort_on_error=0:exitcode=1:detect_stack_use_after_return=0" \
   LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
-  UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1:exitcode=1" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     run_tests "$dir" "$reports" -L "unit|multiprocess"
 }
 
