@@ -54,11 +54,8 @@ league::Point adjusted_supporter_position(const SupporterPositionInput& input) {
     supY = supY - kSupporterBallUnseenDropBackCm;
     offsetX = offsetX * kSupporterBallUnseenOffsetFactor;
   }
-  if (near_touch_line(supX)) {
-    supX = towards_inside(supX, offsetX);
-  } else if (base.zone == SupporterZone::Zone1) {
-    supX = towards_inside(supX, offsetX);
-  } else if (input.attacker_mate && input.attacker_mate->has_grabbed_ball) {
+  const bool attacker_has_ball = input.attacker_mate && input.attacker_mate->has_grabbed_ball;
+  if (near_touch_line(supX) || base.zone == SupporterZone::Zone1 || attacker_has_ball) {
     supX = towards_inside(supX, offsetX);
   } else if (input.attacker_mate && input.attacker_mate->position.x_cm < input.ball.x_cm) {
     supX = supX + offsetX;  // the attacker is left of the ball: back up on its right
