@@ -69,7 +69,11 @@ asan() {
   local dir="$root/build-asan" reports="$root/build-asan/sanitizer-reports"
   build "$dir" address,undefined
   fresh_reports "$reports"
-  ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:abort_on_error=0:exitcode=1:detect_stack_use_after_return=0" \
+  # new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsWriterImpl (88
+  # bytes) through a 56-byte base in RTPSWriter::~RTPSWriter, so every process aborted when it
+  # deleted its first DataWriter (the whole stack inside libfastrtps.so.2.9). ASan cannot
+  # suppress that report by library; switching it off loses this one check for our code too.
+  ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:exitcode=1:new_delete_type_mismatch=0" \
   LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     run_tests "$dir" "$reports" -L "unit|multiprocess"
