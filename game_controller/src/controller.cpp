@@ -455,6 +455,7 @@ void Controller::journal_state() {
 void Controller::journal_script_lines(const std::vector<DoneLine>& done) {
   if (done.empty()) return;
   std::vector<JournalScriptLine> records;
+  records.reserve(done.size());
   for (const auto& line : done) records.push_back(JournalScriptLine{script_id_, line.line, line.results});
   journaled([&](Journal& journal) {
     journal.append_script_lines(to_journal_state(referee_.snapshot()), records, referee_.status().game_time_ms);

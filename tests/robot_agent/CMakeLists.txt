@@ -23,7 +23,8 @@ gtest_discover_tests(skill_scenarios_test TEST_PREFIX "scenario." PROPERTIES LAB
 # on it), measured with the controller's stall watch.
 # The real referee judges them (tests/support/sim_referee.hpp): throw-ins, penalties.
 add_library(fourlegs_sim_referee STATIC ../support/sim_referee.cpp)
-target_link_libraries(fourlegs_sim_referee PUBLIC fourlegs_sim_team fourlegs_game_controller)
+target_link_libraries(fourlegs_sim_referee PUBLIC fourlegs_sim_team fourlegs_game_controller fourlegs_controller_idl
+                                                  fourlegs_robot_idl fourlegs_sim_idl)
 target_compile_options(fourlegs_sim_referee PRIVATE ${FOURLEGS_WARNINGS})
 add_executable(stall_scenarios_test stall_scenarios_test.cpp)
 target_link_libraries(stall_scenarios_test PRIVATE fourlegs_sim_referee GTest::gtest_main)

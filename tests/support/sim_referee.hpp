@@ -4,7 +4,7 @@
 // throw-in placement, ball holding, goalie pushing, illegal defender, leaving), its requests
 // (placing the ball, removing and returning robots) go to the simulator, and every robot hears
 // its game state (its own penalty, the team's, the ball-out signal) as from gc/state. Scenarios
-// of frozen games (issue 14) play on it, so the rules that end a freeze take part.
+// of frozen games (docs/evaluation.md) play on it, so the rules that end a freeze take part.
 
 #include "sim_team.hpp"
 
@@ -17,8 +17,8 @@ namespace fourlegs::testing {
 // A referee's game for scenarios: PLAYING from the start, one long half.
 game_controller::RulesConfig scenario_rules();
 
-// The controller's state as one robot hears it (robot_agent's game_info_from, from the
-// referee's status rather than the IDL message).
+// The controller's state as one robot hears it: the referee's status as gc/state, read with the
+// robot's own game_info_from.
 localisation::GameInfo game_info_of(const game_controller::GameStatus& status, league::Team team, int player);
 
 class SimReferee {
