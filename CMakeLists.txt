@@ -25,14 +25,10 @@ find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
-# Warnings apply to our own code only; generated IDL code is compiled without them.
-# Designated initialisers leave fields to their defaults on purpose, so that warning is off.
-set(FOURLEGS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers)
-# A warning fails the build (CI builds with the default); -DFOURLEGS_WERROR=OFF to try a newer compiler.
-option(FOURLEGS_WERROR "Treat warnings in fourlegs' own code as errors" ON)
-if(FOURLEGS_WERROR)
-  list(APPEND FOURLEGS_WARNINGS -Werror)
-endif()
+# Every target is declared through the helpers of cmake/FourlegsTargets.cmake: one folder, one
+# CMakeLists.txt, one target, with the warnings (errors by default) and the test labels applied there.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(FourlegsTargets)
 
 # Sanitizers (deploy/sanitize.sh): -DFOURLEGS_SANITIZE=address,undefined or =thread instruments
 # every target of this project, compile and link; the Debian libraries stay as they are

@@ -26,12 +26,12 @@ readonly processes=(fourlegs world_sim game_controller robot_agent)
 # video's encoder thread (monitor), and in whole processes: robot and simulator state filled
 # from DDS callbacks, the peer watch and the SIGTERM/SIGINT shutdown (runtime), the controller's
 # console reader and the launcher's console forwarding thread.
-readonly tsan_targets=(team_comms_test fault_layer_test world_sim_test monitor_test match_test "${processes[@]}")
-readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|integration\.(Match\.(EveryAgentHearsTheControllerAndEveryTeammate|InterruptStopsEverythingAndLeavesNothingBehind)|ProcessShell\.EachProcessExitsWithinASecondOfSigterm|Console\.|ScriptedMatch\.AKilledRobotIsRestartedByTheLauncher))'
+readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test integration_test "${processes[@]}")
+readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.|integration\.(Match\.(EveryAgentHearsTheControllerAndEveryTeammate|InterruptStopsEverythingAndLeavesNothingBehind)|ProcessShell\.EachProcessExitsWithinASecondOfSigterm|Console\.|ScriptedMatch\.AKilledRobotIsRestartedByTheLauncher))'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal
 # build's, -g1 gives the reports file and line at a fraction of -g's compile time.
-# With no targets it builds everything (every unit and multiprocess test is then there to run).
+# With no targets it builds everything.
 build() {
   local dir=$1 sanitize=$2
   shift 2
@@ -67,7 +67,7 @@ fresh_reports() {
 
 asan() {
   local dir="$root/build-asan" reports="$root/build-asan/sanitizer-reports"
-  build "$dir" address,undefined
+  build "$dir" address,undefined fourlegs_tests_unit fourlegs_tests_multiprocess
   fresh_reports "$reports"
   # new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes its StatisticsWriterImpl (88
   # bytes) through a 56-byte base in RTPSWriter::~RTPSWriter, so every process aborted when it

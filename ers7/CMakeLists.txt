@@ -4,7 +4,6 @@
 # camera pose of the actual joints and moves, grabs and kicks by these facts, and by the robot,
 # which projects what it sees through the same model, aims its head with the inverse kinematics
 # and plans its walks, grabs and kicks by the same facts.
-add_library(fourlegs_ers7 STATIC src/camera_model.cpp src/head_kinematics.cpp src/walk.cpp)
-target_include_directories(fourlegs_ers7 PUBLIC include)
-target_link_libraries(fourlegs_ers7 PUBLIC fourlegs_league Eigen3::Eigen)
-target_compile_options(fourlegs_ers7 PRIVATE ${FOURLEGS_WARNINGS})
+fourlegs_add_module(fourlegs_ers7
+  SOURCES src/camera_model.cpp src/head_kinematics.cpp src/walk.cpp
+  PUBLIC fourlegs_league Eigen3::Eigen)

@@ -1,20 +1,14 @@
-add_library(fourlegs_game_controller STATIC src/phase.cpp src/bridge.cpp src/controller.cpp)
-target_include_directories(fourlegs_game_controller PUBLIC include)
-target_link_libraries(fourlegs_game_controller PUBLIC fourlegs_runtime fourlegs_league)
-target_compile_options(fourlegs_game_controller PRIVATE ${FOURLEGS_WARNINGS})
+# The controller as a library (controller.hpp): the referee's rules (rules.hpp, pure and
+# deterministic), the script language (lexer, parser, printer) and its runner, the network plan
+# of net/faults, stall watch, team statistics, the journal (replay after a restart) and the
+# 2005 RoboCupGameControlData broadcast. No DDS: its IDL types appear as plain values.
+fourlegs_add_module(fourlegs_game_controller
+  SOURCES src/phase.cpp src/bridge.cpp src/controller.cpp src/rules.cpp src/script.cpp src/script_lexer.cpp
+          src/script_parser.cpp src/script_printer.cpp src/script_runner.cpp src/script_result.cpp
+          src/net_plan.cpp src/team_statistics.cpp src/stall_watch.cpp src/journal.cpp src/crc32.cpp
+          src/gc_packet.cpp
+  PUBLIC fourlegs_league fourlegs_idl nlohmann_json::nlohmann_json
+  PRIVATE spdlog::spdlog)
 
-# Each module of the controller declares its sources in its own file.
-include(rules.cmake OPTIONAL)
-include(script.cmake OPTIONAL)
-include(journal.cmake OPTIONAL)
-include(runner.cmake OPTIONAL)
-
-# The controller's conversions to and from the IDL messages (controller_idl.hpp).
-add_library(fourlegs_controller_idl STATIC src/controller_idl.cpp)
-target_link_libraries(fourlegs_controller_idl PUBLIC fourlegs_game_controller fourlegs_idl)
-target_compile_options(fourlegs_controller_idl PRIVATE ${FOURLEGS_WARNINGS})
-
-add_executable(game_controller src/main.cpp)
-target_link_libraries(game_controller PRIVATE fourlegs_game_controller fourlegs_controller_idl fourlegs_comms
-                                              fourlegs_runtime)
-target_compile_options(game_controller PRIVATE ${FOURLEGS_WARNINGS})
+add_subdirectory(idl)
+add_subdirectory(shell)

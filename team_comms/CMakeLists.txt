@@ -1,11 +1,7 @@
-add_library(fourlegs_comms STATIC
-  src/topics.cpp
-  src/qos.cpp
-  src/validation.cpp
-  src/participant.cpp
-  src/endpoint.cpp
-  src/fault_layer.cpp
-  src/fault_transport.cpp)
-target_include_directories(fourlegs_comms PUBLIC include)
-target_link_libraries(fourlegs_comms PUBLIC fourlegs_idl fastrtps spdlog::spdlog PRIVATE fourlegs_league)
-target_compile_options(fourlegs_comms PRIVATE ${FOURLEGS_WARNINGS})
+# DDS participants, QoS profiles, typed endpoints, validation at the boundary and the fault
+# layer beneath DDS (docs/faults.md).
+fourlegs_add_module(fourlegs_comms
+  SOURCES src/topics.cpp src/qos.cpp src/validation.cpp src/participant.cpp src/endpoint.cpp src/fault_layer.cpp
+          src/fault_transport.cpp
+  PUBLIC fourlegs_idl fastrtps spdlog::spdlog
+  PRIVATE fourlegs_league)

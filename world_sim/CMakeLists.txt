@@ -1,14 +1,11 @@
-add_library(fourlegs_world_sim STATIC src/frame_barrier.cpp src/simulation.cpp)
-target_include_directories(fourlegs_world_sim PUBLIC include)
-target_link_libraries(fourlegs_world_sim PUBLIC fourlegs_league fourlegs_ers7 Eigen3::Eigen)
-target_compile_options(fourlegs_world_sim PRIVATE ${FOURLEGS_WARNINGS})
+# The simulator (DESIGN.md, "The simulator"): the lock-step frame barrier, the simulation that
+# owns the ODE physics (with the pure walk-engine and head models), ball handling (grab, hold,
+# slip, release and kicks, called once per robot per vision frame) and the camera renderer.
+fourlegs_add_module(fourlegs_world_sim
+  SOURCES src/frame_barrier.cpp src/simulation.cpp src/physics/walk_model.cpp src/physics/head_model.cpp
+          src/physics/physics.cpp src/ball_handling.cpp src/camera.cpp src/camera_renderer.cpp
+  PUBLIC fourlegs_league fourlegs_ers7 Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc PkgConfig::ODE)
 
-# Each module of the simulator declares its sources in its own file.
-include(camera.cmake OPTIONAL)
-include(physics.cmake OPTIONAL)
-include(ball_handling.cmake OPTIONAL)
-include(sim_idl.cmake OPTIONAL)
-
-add_executable(world_sim src/main.cpp)
-target_link_libraries(world_sim PRIVATE fourlegs_world_sim fourlegs_sim_idl fourlegs_comms fourlegs_league fourlegs_runtime)
-target_compile_options(world_sim PRIVATE ${FOURLEGS_WARNINGS})
+add_subdirectory(idl)
+add_subdirectory(shell)

@@ -1,4 +1,4 @@
-# Issue 8 c: kill -9 of a robot, then its restart (kill_agent.gcs).
+# Scenario (docs/scenarios.md): kill -9 of a robot, then its restart (kill_agent.gcs).
 match: {clock: realtime, seed: 13, fault_injection: true}
 teams:
   blue: {robots: 4, behaviour: thesis}

@@ -1,4 +1,4 @@
-# Issue 8 d: kill -9 of the game controller, then its restart from the journal
+# Scenario (docs/scenarios.md): kill -9 of the game controller, then its restart from the journal
 # (kill_controller.gcs).
 match: {clock: realtime, seed: 17, fault_injection: true}
 teams:

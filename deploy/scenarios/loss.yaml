@@ -1,4 +1,4 @@
-# Issue 8 a: team-message loss of 0, 10, 30 and 50 % (loss.gcs), beneath DDS.
+# Scenario (docs/scenarios.md): team-message loss of 0, 10, 30 and 50 % (loss.gcs), beneath DDS.
 match: {clock: realtime, seed: 11, fault_injection: true}
 teams:
   blue: {robots: 4, behaviour: thesis}

@@ -1,4 +1,4 @@
-# Issue 8 e: the simulator stalls for 1 s of wall time (sim_stall.gcs).
+# Scenario (docs/scenarios.md): the simulator stalls for 1 s of wall time (sim_stall.gcs).
 match: {clock: realtime, seed: 19, fault_injection: true}
 teams:
   blue: {robots: 4, behaviour: thesis}

@@ -1,4 +1,4 @@
-# Issue 7 and issue 8 b: team play checked by the controller's expects (team_play.gcs).
+# Scenario (docs/scenarios.md): team play and a robot cut off from its team, checked by the controller's expects (team_play.gcs).
 # The thesis's team (blue) against the baseline (red), 4 v 4, on the real-time clock: the
 # network's clocks (leases, discovery) are wall time, so the script's deadlines are too.
 match: {clock: realtime, seed: 7, fault_injection: true}

@@ -11,7 +11,7 @@
 // within 150 cm detected in at least 95 % of frames; fewer than one false ball per minute;
 // vision + localisation median at most 0.5 ms a frame. Exit status 1 when a target is missed.
 
-#include "../support/accuracy_harness.hpp"
+#include "support/accuracy_harness.hpp"
 
 #include <fourlegs/world_sim/types.hpp>
 

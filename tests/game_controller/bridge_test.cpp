@@ -1,7 +1,7 @@
 // The referee's game through the journal (a restarted controller goes on with the same
 // game) and into the 2005 RGme packet.
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <fourlegs/game_controller/bridge.hpp>
 

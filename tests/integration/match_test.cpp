@@ -2,8 +2,8 @@
 // real Fast DDS on loopback. Every check reads what the processes report (results.json and
 // their status files), never their log text.
 
-#include "../support/launch.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/launch.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -4,8 +4,8 @@
 // (CAP_NET_ADMIN, CAP_SYS_ADMIN) and the ip and nft commands; without them they skip and say why.
 // The launch helpers are tests/support/launch.hpp's.
 
-#include "../support/launch.hpp"
-#include "../support/temp_dir.hpp"
+#include "support/launch.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

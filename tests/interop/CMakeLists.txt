@@ -38,3 +38,5 @@ add_test(NAME interop.cyclone_reads_match
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh
                  $<TARGET_FILE_DIR:world_sim> $<TARGET_FILE:fourlegs_interop_reader>)
 set_tests_properties(interop.cyclone_reads_match PROPERTIES LABELS multiprocess TIMEOUT 120)
+add_dependencies(fourlegs_interop_reader fourlegs_processes)
+add_dependencies(fourlegs_tests_multiprocess fourlegs_interop_reader)

@@ -1,4 +1,1 @@
-add_executable(monitor_test monitor_test.cpp)
-target_link_libraries(monitor_test PRIVATE fourlegs_monitor GTest::gtest_main)
-target_compile_options(monitor_test PRIVATE ${FOURLEGS_WARNINGS})
-gtest_discover_tests(monitor_test TEST_PREFIX "monitor." PROPERTIES LABELS unit)
+fourlegs_add_test(monitor_test PREFIX monitor LABEL unit SOURCES monitor_test.cpp LINK fourlegs_monitor)

@@ -2,7 +2,7 @@
 // an overlay that follows the game, the same picture for the same input, and a video in game
 // time that OpenCV reads back.
 
-#include "../support/temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/robot_id.hpp>

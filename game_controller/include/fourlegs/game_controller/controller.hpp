@@ -1,6 +1,6 @@
 #pragma once
 // The game controller, shaped like the robot's RobotStack: the process shell
-// (game_controller/src/main.cpp) converts what it heard on DDS into a ControllerInput
+// (game_controller/shell/main.cpp) converts what it heard on DDS into a ControllerInput
 // (controller_idl.hpp), calls step() once per loop turn and sends what the ControllerOutput
 // says. Everything between is here and runs without DDS, threads or files other than the
 // journal:

@@ -1,6 +1,0 @@
-if(TARGET fourlegs_player)
-  add_executable(player_test locomotion_test.cpp player_test.cpp)
-  target_link_libraries(player_test PRIVATE fourlegs_player GTest::gtest_main)
-  target_compile_options(player_test PRIVATE ${FOURLEGS_WARNINGS})
-  gtest_discover_tests(player_test TEST_PREFIX "player." PROPERTIES LABELS unit)
-endif()
