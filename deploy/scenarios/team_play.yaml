@@ -5,4 +5,5 @@ match: {clock: realtime, seed: 7, fault_injection: true}
 teams:
   blue: {robots: 4, behaviour: thesis}
   red: {robots: 4, behaviour: baseline}
-game: {half_duration_s: 120, halves: 1, initial_s: 0, ready_s: 2, set_s: 1}
+# The half is long enough for the script's longest waits; its `finish` ends the game.
+game: {half_duration_s: 240, halves: 1, initial_s: 0, ready_s: 2, set_s: 1}
