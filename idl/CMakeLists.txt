@@ -17,11 +17,14 @@ set(idl_files "")
 foreach(name IN LISTS FOURLEGS_IDLS)
   set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${name}.idl)
   list(APPEND idl_files ${idl})
+  # One temp folder per file: fastddsgen writes the preprocessed IDL there under fixed names, so
+  # two runs of a parallel build sharing one folder overwrote each other's common.idl.
+  file(MAKE_DIRECTORY ${gen_temp_dir}/${name})
   set(outputs ${gen_dir}/${name}.h ${gen_dir}/${name}.cxx
               ${gen_dir}/${name}PubSubTypes.h ${gen_dir}/${name}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ${FASTDDSGEN} -cs -replace -t ${gen_temp_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
+    COMMAND ${FASTDDSGEN} -cs -replace -t ${gen_temp_dir}/${name} -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
     DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/common.idl
     WORKING_DIRECTORY ${gen_dir}
     COMMENT "fastddsgen ${name}.idl"
