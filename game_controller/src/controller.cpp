@@ -36,16 +36,11 @@ bool blank_or_comment(const std::string& line) {
   return first == std::string::npos || line[first] == '#';
 }
 
-bool is_net_command(const script::Command& command) {
-  return std::visit(
-      [](const auto& c) {
-        using T = std::decay_t<decltype(c)>;
-        return std::is_same_v<T, script::NetLoss> || std::is_same_v<T, script::NetDuplicate> ||
-               std::is_same_v<T, script::NetDelay> || std::is_same_v<T, script::NetPartition> ||
-               std::is_same_v<T, script::NetHeal>;
-      },
-      command);
-}
+// The commands the network plan carries out (docs/faults.md); the one list of them.
+template <typename T>
+constexpr bool kIsNetCommand = std::is_same_v<T, script::NetLoss> || std::is_same_v<T, script::NetDuplicate> ||
+                               std::is_same_v<T, script::NetDelay> || std::is_same_v<T, script::NetPartition> ||
+                               std::is_same_v<T, script::NetHeal>;
 
 std::optional<ProcessRequest> process_request_of(const OutsideAction& action) {
   switch (action.kind) {
@@ -293,23 +288,15 @@ bool Controller::carry_out(const std::vector<OutsideAction>& actions, const char
 // A `net` command: the plan in force changes and goes out on net/faults, where every participant
 // of a match with match.fault_injection applies it beneath DDS.
 void Controller::apply_net(const OutsideAction& action, ControllerOutput& out) {
-  std::optional<std::string> error;
-  if (!action.net || !is_net_command(*action.net)) {
-    error = "not a net command";
-  } else {
-    error = std::visit(
-        [&](const auto& c) -> std::optional<std::string> {
-          using T = std::decay_t<decltype(c)>;
-          if constexpr (std::is_same_v<T, script::NetLoss> || std::is_same_v<T, script::NetDuplicate> ||
-                        std::is_same_v<T, script::NetDelay> || std::is_same_v<T, script::NetPartition> ||
-                        std::is_same_v<T, script::NetHeal>) {
-            return net_plan_.apply(c);
-          } else {
-            return std::string("not a net command");
-          }
-        },
-        *action.net);
-  }
+  const auto apply = [&](const auto& command) -> std::optional<std::string> {
+    if constexpr (kIsNetCommand<std::decay_t<decltype(command)>>) {
+      return net_plan_.apply(command);
+    } else {
+      return std::string("not a net command");
+    }
+  };
+  const std::optional<std::string> error =
+      action.net ? std::visit(apply, *action.net) : std::optional<std::string>("not a net command");
   if (error) {
     ++net_errors_;
     spdlog::error("line {}: {}: {}", action.line, action.text, *error);
