@@ -521,15 +521,15 @@ class MatchRunner {
     if (options_.script.empty()) return;
     const auto status = read_json(options_.run_dir / "game_controller.status.json");
     if (!status.is_object() || !status.contains("script")) {
-      failures_.push_back("the controller reported no script results (see game_controller.log)");
+      failures_.emplace_back("the controller reported no script results (see game_controller.log)");
       return;
     }
     script_ = status["script"];
     for (const auto& result : script_.value("results", nlohmann::json::array())) {
       std::cout << "script: " << result.value("text", std::string("(a result without text)")) << std::endl;
     }
-    if (script_.value("failed", true)) failures_.push_back("the script failed: see the FAIL lines above");
-    if (!script_.value("finished", false)) failures_.push_back("the script had not finished when the match ended");
+    if (script_.value("failed", true)) failures_.emplace_back("the script failed: see the FAIL lines above");
+    if (!script_.value("finished", false)) failures_.emplace_back("the script had not finished when the match ended");
   }
 
   void stop_process(MatchProcess& process) {

@@ -4,7 +4,6 @@
 
 #include <fcntl.h>
 #include <sched.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -51,7 +51,7 @@ std::string find_tool(const std::string& name) {
   std::stringstream folders(path);
   for (std::string folder; std::getline(folders, folder, ':');) {
     if (folder.empty()) continue;
-    const std::string candidate = folder + "/" + name;
+    std::string candidate = folder + "/" + name;
     if (::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return "";
@@ -85,6 +85,7 @@ ToolResult run_tool(const std::vector<std::string>& argv, int netns_fd = -1, con
   }
   std::vector<std::string> copy = argv;
   std::vector<char*> args;
+  args.reserve(copy.size() + 1);
   for (auto& arg : copy) args.push_back(arg.data());
   args.push_back(nullptr);
   const pid_t pid = fork();
@@ -294,9 +295,11 @@ void NetnsHosts::destroy() {
   }
   if (switch_fd_ >= 0) ::close(switch_fd_);
   switch_fd_ = -1;
-  for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
-    const auto result = run_tool({find_tool("ip"), "netns", "delete", *it});
-    if (result.code != 0) std::cerr << "fourlegs match: warning: could not delete " << *it << ": " << result.output;
+  // Deleted in the reverse order of their creation.
+  for (std::size_t i = created_.size(); i-- > 0;) {
+    const std::string& name = created_[i];
+    const auto result = run_tool({find_tool("ip"), "netns", "delete", name});
+    if (result.code != 0) std::cerr << "fourlegs match: warning: could not delete " << name << ": " << result.output;
   }
   created_.clear();
 }

@@ -314,8 +314,9 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
   // The state is the last snapshot that decodes. A line with a good checksum is exactly what a
   // writer wrote, so only a writer bug makes it undecodable; such a line is damage like any other,
   // and replay steps back to the snapshot before it.
-  for (auto it = snapshots.rbegin(); it != snapshots.rend(); ++it) {
-    const json payload = json::parse(it->payload, nullptr, /*allow_exceptions=*/false);
+  for (std::size_t i = snapshots.size(); i-- > 0;) {
+    const auto& snapshot = snapshots[i];
+    const json payload = json::parse(snapshot.payload, nullptr, /*allow_exceptions=*/false);
     std::string reason;
     if (payload.is_discarded()) {
       reason = "payload is not JSON";
@@ -327,9 +328,9 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
         reason = "invalid snapshot: " + e.what;
       }
     }
-    damaged(it->line_number, std::move(reason));
+    damaged(snapshot.line_number, std::move(reason));
     --result.records_read;
-    scan.valid_lines.erase(scan.valid_lines.begin() + static_cast<std::ptrdiff_t>(it->valid_index));
+    scan.valid_lines.erase(scan.valid_lines.begin() + static_cast<std::ptrdiff_t>(snapshot.valid_index));
   }
 
   if (!damage.empty()) {
@@ -477,7 +478,7 @@ fs::path repair(const fs::path& path, const Scan& scan) {
                          ": " + errno_text());
     }
   }
-  const fs::path aside = free_damaged_name(path);
+  fs::path aside = free_damaged_name(path);
   // A hard link keeps the journal in place until the clean copy replaces it in one rename, so a
   // crash at any point leaves a journal at path. Without hard links, fall back to two renames.
   if (::link(path.c_str(), aside.c_str()) != 0 && ::rename(path.c_str(), aside.c_str()) != 0) {

@@ -134,7 +134,7 @@ Decision& Referee::decide(Decision::Kind kind, std::string reason) {
   return decisions_.back();
 }
 
-void Referee::enter_phase(Phase phase, std::string reason) {
+void Referee::enter_phase(Phase phase, const std::string& reason) {
   const Phase from = status_.phase;
   status_.phase = phase;
   phase_elapsed_ms_ = 0;

@@ -52,13 +52,10 @@ std::vector<Token> lex(std::string_view line) {
       ++i;
       while (i < line.size()) {
         const char d = line[i];
-        if (is_digit(d) || is_alpha(d) || d == '.' || d == ':') {
-          ++i;
-        } else if (d == '-' && i + 1 < line.size() && is_digit(line[i + 1]) && is_digit(line[i - 1])) {
-          ++i;  // a score: 1-0
-        } else {
-          break;
-        }
+        // A number runs on through units (30s), times (1:30) and scores (1-0).
+        const bool score_dash = d == '-' && i + 1 < line.size() && is_digit(line[i + 1]) && is_digit(line[i - 1]);
+        if (!(is_digit(d) || is_alpha(d) || d == '.' || d == ':' || score_dash)) break;
+        ++i;
       }
       token.text = std::string(line.substr(start, i - start));
     } else if (is_alpha(c)) {
@@ -241,6 +238,7 @@ const std::vector<std::string_view> kRoleNames = [] {
 }();
 const std::vector<std::string_view> kStateNames = [] {
   std::vector<std::string_view> names;
+  names.reserve(league::kGamePhases);
   for (int code = 0; code < league::kGamePhases; ++code) names.push_back(league::game_phase_word(Phase(code)));
   return names;
 }();

@@ -104,6 +104,7 @@ class Parser {
         const std::string name = lower(value.text);
         if (!league::formation_from_name(name)) {
           std::vector<std::string_view> names;
+          names.reserve(league::kFormationNames.size());
           for (const auto& entry : league::kFormationNames) names.push_back(entry.name);
           fail_expected("a formation (" + join_or(names) + ") or a formation number", suggestion(value.text, names));
         }
@@ -459,8 +460,9 @@ class Parser {
   Comparison parse_comparison() {
     const Token& name_token = peek();
     std::vector<std::string_view> names;
+    names.reserve(quantities().size() + 1);
     for (const auto& info : quantities()) names.push_back(info.name);
-    names.push_back("seconds");
+    names.emplace_back("seconds");
     const std::string what = "a condition (a quantity: " + join_or(names) + ")";
     if (name_token.kind != Token::Kind::Word) fail_expected(what);
     std::string name = name_token.text;

@@ -19,6 +19,7 @@
 #include <map>
 #include <mutex>
 #include <string_view>
+#include <utility>
 
 namespace {
 
@@ -31,14 +32,14 @@ constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 
 class RobotAgent {
  public:
-  RobotAgent(const runtime::MatchConfig& config, league::Team team, int player, const std::string& status_file,
+  RobotAgent(const runtime::MatchConfig& config, league::Team team, int player, std::string status_file,
              const std::string& colour_table_path)
       : config_(config),
         team_enum_(team),
         team_(static_cast<uint8_t>(team)),
         player_(static_cast<uint8_t>(player)),
         name_(runtime::agent_name(team, player)),
-        status_file_(status_file),
+        status_file_(std::move(status_file)),
         clock_(config.clock),
         participant_(runtime::participant_options(config, name_)),
         sensors_(participant_, {.clock = clock_, .team = team_, .player = player_}),

@@ -198,7 +198,7 @@ FaultPlan::Link& FaultPlan::link(const std::string& sender_name) {
   const uint64_t seed = splitmix64(faults_.seed() ^ splitmix64(fnv1a(receiver_name_) ^ (fnv1a(sender_name) << 1)));
   Link created{link_effect(faults_, endpoint_of(sender_name), receiver_), std::mt19937_64(seed)};
   if (sender_name == receiver_name_) created.effect.reset();
-  return links_.emplace(sender_name, std::move(created)).first->second;
+  return links_.emplace(sender_name, created).first->second;
 }
 
 FaultVerdict FaultPlan::judge(const std::string& sender_name) {

@@ -147,10 +147,17 @@ class FaultTransport : public ft::ChainingTransport {
       injector_->count_delayed();
       if (copies > 1) injector_->count_duplicated();
       if (!scheduler_.joinable()) scheduler_ = std::thread([this] { run_scheduler(); });
-      for (int copy = 0; copy < copies; ++copy) {
+      // The duplicates are copies; the last copy takes the message itself.
+      for (int copy = 1; copy < copies; ++copy) {
+        Delayed duplicate = entry;
+        duplicate.order = next_order_++;
+        queued_bytes_ += duplicate.data.size();
+        queue_.push(std::move(duplicate));
+      }
+      if (copies > 0) {
         entry.order = next_order_++;
         queued_bytes_ += entry.data.size();
-        queue_.push(copy + 1 < copies ? entry : std::move(entry));
+        queue_.push(std::move(entry));
       }
     }
     changed_.notify_all();

@@ -284,7 +284,7 @@ bool Participant::wait_for_peers(const std::vector<std::string>& expected, std::
   });
 }
 
-dds::Topic* Participant::topic(const std::string& topic_name, dds::TypeSupport type) {
+dds::Topic* Participant::topic(const std::string& topic_name, const dds::TypeSupport& type) {
   std::lock_guard lock(mutex_);
   if (auto it = topics_.find(topic_name); it != topics_.end()) return it->second;
   if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {

@@ -118,8 +118,10 @@ ColourTable ColourTable::from_calibration(const ColourCalibration& calibration, 
       }
     }
     Eigen::Matrix3d covariance;
-    for (int r = 0; r < 3; ++r) {
-      for (int k = 0; k < 3; ++k) covariance(r, k) = g.covariance_yuv[static_cast<std::size_t>(3 * r + k)];
+    for (std::size_t r = 0; r < 3; ++r) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        covariance(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k)) = g.covariance_yuv[3 * r + k];
+      }
     }
     if (!covariance.allFinite() || (covariance - covariance.transpose()).cwiseAbs().maxCoeff() > 1e-6) {
       fail(source, key + ".covariance_yuv", "must be a symmetric 3x3 matrix, row major");

@@ -141,11 +141,13 @@ Horizon compute_horizon(const FrameGeometry& geometry) {
 int count_green_features(const cv::Mat& classes, const FrameGeometry& geometry) {
   const auto green = static_cast<std::uint8_t>(ColourClass::FieldGreen);
   const double rise_per_column = geometry.ray_rise_step(kGreenGridStepPx, 0.0);
+  // The grid's first sample is half a step in from the image's corner.
+  constexpr int first_px = kGreenGridStepPx / 2;
   int count = 0;
-  for (int y = kGreenGridStepPx / 2; y < classes.rows; y += kGreenGridStepPx) {
-    double rise = geometry.ray_rise(kGreenGridStepPx / 2, y);
+  for (int y = first_px; y < classes.rows; y += kGreenGridStepPx) {
+    double rise = geometry.ray_rise(static_cast<double>(first_px), y);
     const std::uint8_t* row = classes.ptr<std::uint8_t>(y);
-    for (int x = kGreenGridStepPx / 2; x < classes.cols; x += kGreenGridStepPx, rise += rise_per_column) {
+    for (int x = first_px; x < classes.cols; x += kGreenGridStepPx, rise += rise_per_column) {
       if (row[x] == green && rise < 0.0) ++count;
     }
   }

@@ -667,7 +667,7 @@ std::optional<int> Physics::ball_holder() const { return impl_->holder; }
 
 uint32_t Physics::holding_ms() const {
   if (!impl_->holder) return 0;
-  return static_cast<uint32_t>(static_cast<double>(impl_->holding_substeps) * kSubstepSeconds * 1000.0 + 0.5);
+  return static_cast<uint32_t>(std::lround(static_cast<double>(impl_->holding_substeps) * kSubstepSeconds * 1000.0));
 }
 
 void Physics::set_before_step_hook(std::function<void(Physics&)> hook) { impl_->before_step_hook = std::move(hook); }

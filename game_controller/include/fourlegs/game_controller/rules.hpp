@@ -198,7 +198,7 @@ class Referee {
   };
 
   Decision& decide(Decision::Kind kind, std::string reason);
-  void enter_phase(Phase phase, std::string reason);
+  void enter_phase(Phase phase, const std::string& reason);
   void advance_clocks(uint64_t dt_ms);
   void end_half();
   void score_goal(league::Team scorer, const std::string& how);

@@ -92,7 +92,7 @@ class Participant {
   bool apply_faults(const NetFaults& faults);
 
   // One topic object per name, created on first use with its registered type.
-  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name, eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* topic(const std::string& topic_name, const eprosima::fastdds::dds::TypeSupport& type);
 
  private:
   class Listener;
