@@ -41,6 +41,10 @@ if(FOURLEGS_SANITIZE)
   endif()
   add_compile_options(${sanitize_flags})
   add_link_options(${sanitize_flags})
+  # GCC's -Wmaybe-uninitialized reports false positives in instrumented code (its manual says
+  # the sanitizers change what it sees): libstdc++'s std::regex at -O1 with ASan. The optimised
+  # build keeps the warning.
+  list(APPEND FOURLEGS_WARNINGS -Wno-maybe-uninitialized)
 endif()
 
 enable_testing()

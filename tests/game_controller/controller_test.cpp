@@ -6,10 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
+#include "support/temp_dir.hpp"
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <variant>
 
@@ -55,19 +56,21 @@ std::vector<const ControllerEvent*> events_of(const ControllerOutput& out, Event
   return found;
 }
 
+// A journal in a fresh folder of its own, removed when the test ends.
 class TempJournal {
  public:
-  TempJournal() : dir_(fs::temp_directory_path() / ("fourlegs-controller-" + std::to_string(::getpid()))) {
-    fs::create_directories(dir_);
-  }
-  ~TempJournal() { fs::remove_all(dir_); }
-  TempJournal(const TempJournal&) = delete;
-  TempJournal& operator=(const TempJournal&) = delete;
-  std::string path() const { return (dir_ / "game.journal").string(); }
+  std::string path() const { return (dir_.path() / "game.journal").string(); }
 
  private:
-  fs::path dir_;
+  testing::TempDir dir_{"fourlegs-controller"};
 };
+
+// Writes a script file into dir and returns its path.
+std::string write_script(const testing::TempDir& dir, const std::string& text) {
+  const fs::path path = dir.path() / "script.gcs";
+  std::ofstream(path) << text;
+  return path.string();
+}
 
 TEST(Controller, AScriptedGoalIsADecisionAndTheExpectIsATypedResult) {
   ControllerOptions options = manual_options();
@@ -276,15 +279,8 @@ TEST(Controller, ARestartedControllerResumesTheGameAndTheScriptFromItsJournal) {
 }
 
 TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
-  const fs::path path = fs::temp_directory_path() / ("fourlegs-bad-" + std::to_string(::getpid()) + ".gcs");
-  {
-    std::FILE* file = std::fopen(path.c_str(), "w");
-    ASSERT_NE(file, nullptr);
-    std::fputs("play\ngoal purple\nexpect score is within\n", file);
-    std::fclose(file);
-  }
-  auto loaded = load_script(path.string());
-  fs::remove(path);
+  const testing::TempDir dir("fourlegs-script");
+  auto loaded = load_script(write_script(dir, "play\ngoal purple\nexpect score is within\n"));
   auto* errors = std::get_if<std::vector<std::string>>(&loaded);
   ASSERT_NE(errors, nullptr);
   ASSERT_EQ(errors->size(), 2u);
@@ -295,16 +291,10 @@ TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
 }
 
 TEST(Controller, TheSameScriptTextHasTheSameId) {
-  const fs::path path = fs::temp_directory_path() / ("fourlegs-ok-" + std::to_string(::getpid()) + ".gcs");
-  {
-    std::FILE* file = std::fopen(path.c_str(), "w");
-    ASSERT_NE(file, nullptr);
-    std::fputs("play\n", file);
-    std::fclose(file);
-  }
-  auto first = load_script(path.string());
-  auto second = load_script(path.string());
-  fs::remove(path);
+  const testing::TempDir dir("fourlegs-script");
+  const std::string path = write_script(dir, "play\n");
+  auto first = load_script(path);
+  auto second = load_script(path);
   ASSERT_TRUE(std::holds_alternative<LoadedScript>(first));
   EXPECT_EQ(std::get<LoadedScript>(first).id, std::get<LoadedScript>(second).id);
   EXPECT_EQ(std::get<LoadedScript>(first).id.size(), 8u);
