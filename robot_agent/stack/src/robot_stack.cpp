@@ -6,10 +6,7 @@ namespace fourlegs::stack {
 
 RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind behaviour,
                        perception::ColourTable colour_table)
-    : team_(team),
-      vision_(std::move(colour_table), team),
-      world_model_(team, player),
-      player_(team, player, behaviour) {}
+    : vision_(std::move(colour_table), team), world_model_(team, player), player_(team, player, behaviour) {}
 
 StackOutput RobotStack::step(const StackInput& input) {
   for (int player : input.teammates_lost) world_model_.forget_teammate(player, input.frame);

@@ -53,7 +53,6 @@ class RobotStack {
   const player::Player& player() const { return player_; }
 
  private:
-  league::Team team_;
   perception::VisionPipeline vision_;
   localisation::WorldModelBuilder world_model_;
   player::Player player_;
