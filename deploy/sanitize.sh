@@ -82,8 +82,12 @@ asan() {
   local -x LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
   local -x UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   # The unit tests are independent programs: two at a time. The multiprocess tests each start a
-  # match's processes and run one after the other, as in the optimised build.
-  run_tests "$dir" "$reports" -L unit -j "$jobs" && run_tests "$dir" "$reports" -L multiprocess
+  # match's processes and run one after the other, as in the optimised build. Instrumented, the
+  # processes run two to three times slower, and a timed check can miss (a CI run saw the
+  # simulator's frame barrier time out five times in Match.EveryAgentHears...): a failed test runs
+  # once more. A sanitizer report from either run still fails the stage (run_tests reads them all).
+  run_tests "$dir" "$reports" -L unit -j "$jobs" &&
+    run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2
 }
 
 # Runs the ThreadSanitizer tests of one selection in build-tsan (ctest arguments after the first).
