@@ -83,11 +83,14 @@ asan() {
   local -x UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   # The unit tests are independent programs: two at a time. The multiprocess tests each start a
   # match's processes and run one after the other, as in the optimised build. Instrumented, the
-  # processes run two to three times slower, and a timed check can miss (a CI run saw the
-  # simulator's frame barrier time out five times in Match.EveryAgentHears...): a failed test runs
-  # once more. A sanitizer report from either run still fails the stage (run_tests reads them all).
+  # processes run two to three times slower, and a timed check can miss: a failed test runs once
+  # more, and a sanitizer report from either run still fails the stage (run_tests reads them
+  # all). Match.EveryAgentHears... is left out here: it checks that the lock-step simulator never
+  # had to go on without a robot's answer (frozen_events 0), and ten instrumented processes on two
+  # cores missed the barrier five times in each of three runs; it runs in the optimised build.
   run_tests "$dir" "$reports" -L unit -j "$jobs" &&
-    run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2
+    run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2 \
+      -E '^integration\.Match\.EveryAgentHearsTheControllerAndEveryTeammate$'
 }
 
 # Runs the ThreadSanitizer tests of one selection in build-tsan (ctest arguments after the first).
