@@ -26,7 +26,6 @@ namespace {
 using namespace fourlegs;
 using Clock = std::chrono::steady_clock;
 
-constexpr uint32_t kTeamMessageEveryFrames = 5;
 constexpr auto kWaitSlice = std::chrono::milliseconds(20);
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 
@@ -93,7 +92,7 @@ class RobotAgent {
     const stack::StackOutput output = stack_.step(input);
 
     commands_.write(stack::actuator_command_from(output.command, team_enum_, player_, last_frame_));
-    if (last_frame_ % kTeamMessageEveryFrames == 0 && !output.share.penalised) {
+    if (stack::sends_team_message(last_frame_, frames_, output.share)) {
       team_outbox_.write(stack::team_message_from(output.share, team_enum_, player_, last_frame_));
     }
   }

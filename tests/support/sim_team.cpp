@@ -11,7 +11,6 @@ namespace fourlegs::testing {
 
 namespace {
 
-constexpr std::uint64_t kTeamMessageEveryFrames = 5;
 constexpr int kStatePlaying = 3;
 
 localisation::TeammateReport report_of(const SimRobot& robot, std::uint64_t frame) {
@@ -102,11 +101,10 @@ SimRobot& SimTeam::robot(int slot) {
 
 void SimTeam::step(const std::function<void(const SimRobot&)>& observe) {
   ++frame_;
-  const bool share_frame = frame_ % kTeamMessageEveryFrames == 0;
   std::vector<localisation::TeammateReport> inbox[2];
-  if (share_frame) {
-    for (const auto& robot : robots_) {
-      if (!robot.last_output.share.penalised) inbox[static_cast<int>(robot.team)].push_back(report_of(robot, frame_));
+  for (const auto& robot : robots_) {
+    if (stack::sends_team_message(frame_, frame_, robot.last_output.share)) {
+      inbox[static_cast<int>(robot.team)].push_back(report_of(robot, frame_));
     }
   }
   for (auto& robot : robots_) {

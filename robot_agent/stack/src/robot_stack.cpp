@@ -8,6 +8,11 @@ RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind beha
                        perception::ColourTable colour_table)
     : vision_(std::move(colour_table), team), world_model_(team, player), player_(team, player, behaviour) {}
 
+bool sends_team_message(std::uint64_t frame, std::uint64_t frames_run, const player::TeamShare& share) {
+  if (frame % kTeamMessageEveryFrames != 0 || share.penalised) return false;
+  return share.game_state.has_value() || frames_run >= kStateWaitFrames;
+}
+
 StackOutput RobotStack::step(const StackInput& input) {
   for (int player : input.teammates_lost) world_model_.forget_teammate(player, input.frame);
   percepts_ = vision_.process(input.image_yuyv, input.image_width, input.image_height, input.body.head, input.frame);

@@ -8,6 +8,7 @@
 // and benchmarks drive the same stack with hand-made or simulated inputs.
 
 #include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/localisation/world_model.hpp>
 #include <fourlegs/localisation/world_model_builder.hpp>
@@ -36,6 +37,18 @@ struct StackOutput {
   actuation::ActuatorOutput command;
   player::TeamShare share;
 };
+
+// Team messages (DESIGN.md, team/message): a robot shares every kTeamMessageEveryFrames-th
+// frame, and says nothing while it is penalised (off the field). A robot that has just started,
+// or been restarted, also waits for the game state (gc/state is transient-local, so it comes
+// with discovery) before its first message, for at most kStateWaitFrames of its own frames:
+// until then its messages would tell its team it is in no phase at all, and without a
+// controller it still speaks after the wait.
+inline constexpr std::uint64_t kTeamMessageEveryFrames = 5;
+inline constexpr std::uint64_t kStateWaitFrames = 2 * league::kFramesPerSecond;
+
+// Whether the share of `frame` goes out; `frames_run` counts the frames this process has run.
+bool sends_team_message(std::uint64_t frame, std::uint64_t frames_run, const player::TeamShare& share);
 
 class RobotStack {
  public:
