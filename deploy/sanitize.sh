@@ -85,12 +85,11 @@ asan() {
   # match's processes and run one after the other, as in the optimised build. Instrumented, the
   # processes run two to three times slower, and a timed check can miss: a failed test runs once
   # more, and a sanitizer report from either run still fails the stage (run_tests reads them
-  # all). Match.EveryAgentHears... is left out here: it checks that the lock-step simulator never
-  # had to go on without a robot's answer (frozen_events 0), and ten instrumented processes on two
-  # cores missed the barrier five times in each of three runs; it runs in the optimised build.
+  # all). Whether the lock-step simulator ever went on without a robot's answer is checked in
+  # the optimised build (Scenario.LockStepWaitsForEveryRobot): ten instrumented processes on two
+  # cores missed its barrier five times in each of three runs.
   run_tests "$dir" "$reports" -L unit -j "$jobs" &&
-    run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2 \
-      -E '^integration\.Match\.EveryAgentHearsTheControllerAndEveryTeammate$'
+    run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2
 }
 
 # Runs the ThreadSanitizer tests of one selection in build-tsan (ctest arguments after the first).

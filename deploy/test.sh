@@ -29,11 +29,8 @@ stage setup bash "$root/deploy/setup.sh"
 stage format bash "$root/deploy/check_format.sh"
 # The tests need no debug information, and -g costs compile time; the code is the same -O2.
 stage build env FOURLEGS_DEBUG_INFO=0 bash "$root/deploy/build.sh" fourlegs_processes fourlegs_tests_scenario \
-  fourlegs_benches colour_calibrate integration_test
+  fourlegs_benches colour_calibrate
 stage scenarios ctest --test-dir "$root/build" -L scenario --output-on-failure
-# The one multiprocess test the sanitizer folder leaves out (its lock-step timing: sanitize.sh).
-stage lockstep ctest --test-dir "$root/build" -R '^integration\.Match\.EveryAgentHearsTheControllerAndEveryTeammate$' \
-  --output-on-failure
 stage tidy bash "$root/deploy/check_tidy.sh"
 # Without -g1 here too: a report then names functions; deploy/sanitize.sh alone adds the lines.
 stage asan env FOURLEGS_DEBUG_INFO=0 bash "$root/deploy/sanitize.sh" asan

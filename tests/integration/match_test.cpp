@@ -94,7 +94,7 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
       }
       EXPECT_EQ(status["teammates_heard"].count(std::to_string(player)), 0u) << "its own messages are not counted";
       EXPECT_EQ(status["team_messages_rejected"], 0);
-      // Issue 14: a frozen robot shows: its activity and how long it has not changed.
+      // A frozen robot shows: its activity and how long it has not changed.
       const json& model = status["world_model"];
       EXPECT_TRUE(model["activity"].is_string());
       EXPECT_GE(model["activity_unchanged_s"].get<double>(), 0.0);
@@ -102,7 +102,7 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
       EXPECT_GE(model["still_s"].get<double>(), 0.0);
     }
   }
-  // Issue 14: the stalls, measured by the controller, on top of results.json. The game's 8 s of
+  // The stalls, measured by the controller, on top of results.json. The game's 8 s of
   // play cannot hold a stall over 10 s.
   const json& stalls = results["stalls"];
   ASSERT_TRUE(stalls.is_object()) << results.dump();
@@ -113,7 +113,9 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   EXPECT_EQ(stalls, results["processes"]["game_controller"]["status"]["stalls"]);
   const json& sim = results["processes"]["world_sim"]["status"];
   EXPECT_GT(sim["frame"].get<int>(), 300);
-  EXPECT_EQ(sim["frozen_events"], 0);
+  // Whether the lock-step simulator ever went on without a robot is a timing check of the
+  // optimised processes: Scenario.LockStepWaitsForEveryRobot (instrumented, ten processes on two
+  // cores miss the barrier's 2 s now and then).
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
   EXPECT_EQ(shm_files(), shm_before) << "a process left shared-memory files behind";
 }

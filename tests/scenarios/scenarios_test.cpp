@@ -114,4 +114,20 @@ TEST(Scenario, StalledSimulator) {
   }
 }
 
+// The lock-step clock under two whole teams: the simulator never went on without a robot's
+// answer (DESIGN.md, "Clock modes"), and every robot answered every frame it was sent. Timed, so
+// it runs here in the optimised build; integration.Match checks the rest of such a match under
+// the sanitizers too.
+TEST(Scenario, LockStepWaitsForEveryRobot) {
+  const json results = play("lockstep", 1);
+  if (results.empty()) return;
+  const json& sim = status_of(results, "world_sim");
+  EXPECT_GT(sim["frame"].get<int>(), 300) << "two halves of 4 s at 30 frames a second";
+  EXPECT_EQ(sim["frozen_events"], 0) << sim.dump();
+  for (const auto& [name, process] : results["processes"].items()) {
+    if (name.rfind("robot_agent/", 0) != 0) continue;
+    EXPECT_EQ(process["status"]["commands_sent"], process["status"]["frames"]) << name;
+  }
+}
+
 }  // namespace
