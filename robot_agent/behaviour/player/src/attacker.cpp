@@ -101,9 +101,9 @@ void Player::State::chase_walk(const WorldModel& model, actuation::Actuator& act
   }
   const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);
   const double turn = std::clamp(kChaseTurnGain * heading, -limits.turn_cw_deg_s, limits.turn_ccw_deg_s);
-  // Issue 14: near the ball the walk slows with the heading error, so the turn brings the ball
-  // ahead instead of circling it (at full speed the turning circle is wider than the ball is
-  // near: a chaser orbited a ball for seconds).
+  // A freeze guard (docs/traceability_chapters6_7.md): near the ball the walk slows with the heading error, so the turn
+  // brings the ball ahead instead of circling it (at full speed the turning circle is wider than the ball is near: a
+  // chaser orbited a ball for seconds).
   double forward = std::abs(heading) > kChaseTurnOnlyHeadingDeg ? 0.0 : limits.forward_cm_s;
   if (distance < kChaseSlowNearCm) {
     forward *= std::clamp(

@@ -20,7 +20,7 @@ bool Player::State::distributed_ball_finding(const WorldModel& model, actuation:
   if (!mates.empty() && formation::should_start_distributed_ball_finding(lost, mates)) {
     if (auto target = formation::ball_finding_position(player, self_point(model), mates, ball_finding_rotation)) {
       // At its position the robot looks for the ball (7.6: "to look for the ball quickly"):
-      // the finding routine of chapter 2 with its spin, not only the head scan (issue 14: a
+      // the finding routine of chapter 2 with its spin, not only the head scan (a freeze guard: a
       // robot that stood at its position facing away from the ball froze a game).
       if (arrived(model.self.pose, {*target, std::nullopt})) {
         activity = "ball finding (7.6): look around";

@@ -34,8 +34,8 @@ constexpr int kStatePlaying = 3;
 constexpr double kShareBallMaxPositionVarianceCm2 = 30.0 * 30.0;
 // The field guard trusts a ball seen this near to correct the pose it judges by (guard_pose).
 constexpr double kGuardTrustBallCm = 100.0;
-// Issue 14, a pinned robot (thesis robots; not the goalie, not with the ball): pressed against
-// something (a paw, or the rear legs pushing) on average this much of the time, and its believed
+// A freeze guard (docs/traceability_chapters6_7.md), a pinned robot (thesis robots; not the goalie, not with the ball):
+// pressed against something (a paw, or the rear legs pushing) on average this much of the time, and its believed
 // position within kStillRadiusCm of one spot for kPinnedStillFrames, it walks for kEscapeFrames
 // toward a point kEscapeDistanceCm away on the way to the field centre, turned kEscapeTurnDeg
 // away from the pressed paw (else alternately left and right).
@@ -46,7 +46,7 @@ constexpr int kEscapeFrames = 45;                 // 1.5 s
 constexpr double kEscapeDistanceCm = 40.0;
 constexpr double kEscapeTurnDeg = 45.0;
 
-// The pose the field guard judges by (issue 14): the believed pose, moved by what a near ball in
+// The pose the field guard judges by (a freeze guard): the believed pose, moved by what a near ball in
 // sight says of its error. The ball in play is on the field, at most a radius past a line; seen
 // near, it is placed by the pose, so a ball believed further out than that shows the pose that
 // far out too. A robot mislocalised 35 cm past the goal line was guarded from walking to the ball
@@ -126,7 +126,7 @@ void Player::State::stand_looking(const WorldModel& model, actuation::Actuator& 
 
 void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator) {
   // Walk to the kick-off position; a robot pressed against another (a leg lock in the making)
-  // backs off first (issue 7, game phases).
+  // backs off first (the paw back off of 6.3.2).
   paw_back_off = role::update_paw_back_off(paw_back_off, model.body.paw_left, model.body.paw_right);
   track_head(model, actuator, false);
   if (paw_back_off.move != role::BackOffMove::None) {

@@ -53,7 +53,7 @@ struct Player::State {
   bool last_grabbed = false;
   std::string last_activity;
   std::uint64_t activity_since_frame = 0;
-  // Issue 14, the freeze guards: a pinned robot escapes; an attacker without progress with the
+  // The freeze guards (docs/traceability_chapters6_7.md): a pinned robot escapes; an attacker without progress with the
   // ball does something else (6.2.4).
   double contact_level = 0.0;
   int escape_frames_left = 0;

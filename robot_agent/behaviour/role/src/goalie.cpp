@@ -58,8 +58,8 @@ bool should_goalie_block(const GoalieInput& input) {
 }
 
 bool should_goalie_clear(const GoalieInput& input) {
-  // From behind the goal line too (issue 14): a ball in play lies up to a radius past it, and a
-  // ball there beside the goal is the goalie's alone (field players keep out of the box and the
+  // From behind the goal line too (a freeze guard, docs/traceability_chapters6_7.md): a ball in play lies up to a
+  // radius past it, and a ball there beside the goal is the goalie's alone (field players keep out of the box and the
   // margin the field guard keeps round it). A goalie that left it there froze a match for 61 s.
   const league::Rect clear_area{MIN_GOALBOX_EDGE_X - kGoalieClearMarginCm, OWN_GOAL_Y - kGoalieClearMarginCm,
                                 MAX_GOALBOX_EDGE_X + kGoalieClearMarginCm, GOALBOX_DEPTH + kGoalieClearMarginCm};

@@ -1,5 +1,5 @@
 #pragma once
-// Ball handling of the simulator (issue 3, items 5 and 6): grabbing the ball under the chin,
+// Ball handling of the simulator (docs/simulator.md, "Grab and kicks"): grabbing the ball under the chin,
 // holding it, losing it, and kicks. Pure logic, no ODE: the physics calls one BallHandler per
 // robot once per vision frame (1/30 s) and applies what it answers.
 //

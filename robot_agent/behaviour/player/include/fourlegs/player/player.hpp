@@ -71,10 +71,10 @@ class Player {
   // The ball is grabbed under the chin (chapter 3) as of the last step.
   bool holds_ball() const;
   // Frames since the activity last changed, and since the robot's believed position last left
-  // a circle of kStillRadiusCm: a frozen robot shows in its status file (issue 14).
+  // a circle of kStillRadiusCm: a frozen robot shows in its status file.
   std::uint64_t activity_unchanged_frames() const;
   std::uint64_t still_frames() const;
-  // Issue 14, the freeze guards: escapes from a pin, and actions given up for no progress.
+  // The freeze guards (docs/traceability_chapters6_7.md): escapes from a pin, and actions given up for no progress.
   std::uint64_t escapes() const;
   std::uint64_t no_progress_reselections() const;
   // Grab motions started (Algorithm 3.2's counter leaving 0) and grabs completed, for the

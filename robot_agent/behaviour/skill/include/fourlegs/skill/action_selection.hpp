@@ -216,13 +216,12 @@ std::optional<AttackerAction> select_in_offensive_third_corner_and_edge(const At
 AttackerAction select_in_offensive_third_other(const AttackerSituation& s);                           // Algorithm 5.9
 AttackerAction select_in_edge(const AttackerSituation& s);                                            // Algorithm 5.10
 
-// Issue 14, with thesis 6.2.4: an attacker whose action has made no progress with the ball for
-// kNoProgressFrames (the ball within kNoProgressRadiusCm of one spot, the attacker near it, no
-// grab) does something else for kNoProgressFallbackFrames: a grab dribble gives way to a dribble
-// (walking the ball on), a dribble or a swipe to a grab dribble toward the same DAD. Near a
-// touch line (ball_near_left_edge / right) a grab keeps its place (nullopt): a dribble there
-// walks the ball out (keep the ball in near an edge: 13 of 20 runs without the dribble, 11 with).
-// The fallback is shorter than the ball-holding rule's 3 s: a dribble pushes the ball on with
+// A freeze guard (docs/traceability_chapters6_7.md), with thesis 6.2.4: an attacker whose action has made no progress
+// with the ball for kNoProgressFrames (the ball within kNoProgressRadiusCm of one spot, the attacker near it, no grab)
+// does something else for kNoProgressFallbackFrames: a grab dribble gives way to a dribble (walking the ball on), a
+// dribble or a swipe to a grab dribble toward the same DAD. Near a touch line (ball_near_left_edge / right) a grab
+// keeps its place (nullopt): a dribble there walks the ball out (keep the ball in near an edge: 13 of 20 runs without
+// the dribble, 11 with). The fallback is shorter than the ball-holding rule's 3 s: a dribble pushes the ball on with
 // the chest, the ball before the chin all the while.
 inline constexpr int kNoProgressFrames = 90;          // 3 s
 inline constexpr int kNoProgressFallbackFrames = 60;  // 2 s
