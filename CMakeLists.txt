@@ -45,6 +45,13 @@ if(FOURLEGS_SANITIZE)
   # the sanitizers change what it sees): libstdc++'s std::regex at -O1 with ASan. The optimised
   # build keeps the warning.
   list(APPEND FOURLEGS_WARNINGS -Wno-maybe-uninitialized)
+  # ThreadSanitizer misses the timed locks of Debian's Fast DDS without this stand-in (its
+  # comment says why); every program of the build links it (cmake/FourlegsTargets.cmake).
+  if(FOURLEGS_SANITIZE MATCHES "thread")
+    add_library(fourlegs_tsan_clocklock OBJECT deploy/sanitizers/tsan_clocklock.cpp)
+    target_link_options(fourlegs_tsan_clocklock INTERFACE -Wl,--export-dynamic-symbol=pthread_mutex_clocklock)
+    set(FOURLEGS_SANITIZER_LINK fourlegs_tsan_clocklock)
+  endif()
 endif()
 
 enable_testing()

@@ -7,6 +7,8 @@
 #   fourlegs_add_test(<name> PREFIX <prefix> LABEL unit|multiprocess|scenario SOURCES <file>...
 #                     [LINK <dep>...] [DEFINITIONS <def>...] [TIMEOUT <s>] [PROCESSES])
 #   fourlegs_add_bench(<name> SOURCES <file>... [LINK <dep>...] [PROCESSES])
+# Every program also links ${FOURLEGS_SANITIZER_LINK}, which only the ThreadSanitizer build sets
+# (the top-level CMakeLists.txt).
 include_guard(GLOBAL)
 include(GoogleTest)
 
@@ -60,7 +62,7 @@ function(fourlegs_add_executable name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "PROCESS" "" "SOURCES;LINK")
   _fourlegs_check_arguments(fourlegs_add_executable ${name} ${arg_UNPARSED_ARGUMENTS})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LINK})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} ${FOURLEGS_SANITIZER_LINK})
   target_compile_options(${name} PRIVATE ${FOURLEGS_WARNINGS})
   # The launcher starts the match's processes from its own folder (bin/), so the multi-process
   # tests and benchmarks build them first.
@@ -88,7 +90,7 @@ function(fourlegs_add_test name)
                         "LABEL, one of ${FOURLEGS_TEST_LABELS}")
   endif()
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LINK} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${arg_LINK} GTest::gtest_main ${FOURLEGS_SANITIZER_LINK})
   target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
   # GoogleTest's header is most of a test file's compile time; parse it once per test program.
   target_precompile_headers(${name} PRIVATE <gtest/gtest.h>)
@@ -107,7 +109,7 @@ function(fourlegs_add_bench name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "PROCESSES" "" "SOURCES;LINK")
   _fourlegs_check_arguments(fourlegs_add_bench ${name} ${arg_UNPARSED_ARGUMENTS})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LINK})
+  target_link_libraries(${name} PRIVATE ${arg_LINK} ${FOURLEGS_SANITIZER_LINK})
   _fourlegs_test_program(${name} "${arg_PROCESSES}")
   add_dependencies(fourlegs_benches ${name})
 endfunction()

@@ -2,16 +2,16 @@
 # Builds fourlegs with the sanitizers and runs the tests that exercise what each one sees:
 #   asan            build-asan, AddressSanitizer + UndefinedBehaviorSanitizer (LeakSanitizer
 #                   on): every unit and multiprocess test, and the processes those start;
-#   tsan            build-tsan, ThreadSanitizer over the threaded code whose synchronisation it
-#                   can see: the simulator's frame barrier, the match video's encoder thread, the
+#   tsan            build-tsan, ThreadSanitizer over the threaded code: team_comms with live
+#                   Fast DDS participants (every listener and sample handed over by the library's
+#                   threads), the simulator's frame barrier, the match video's encoder thread, the
 #                   console reader (runtime's InputReader, used by the controller and the
-#                   launcher) and team_comms' fault rules and validation. Not the tests that run
-#                   live Fast DDS participants: Debian's Fast DDS 2.9 takes its timed mutexes with
-#                   pthread_mutex_clocklock, which GCC 12's ThreadSanitizer does not intercept
-#                   (libfastrtps imports it, libtsan.so.2 has no interceptor for it), so TSan
-#                   misses those locks, reports "unlock of an unlocked mutex" in Fast DDS's
-#                   receive threads and a race at every sample and listener handed over through
-#                   the library. Run them with `tsan-dds` to see that.
+#                   launcher), and whole matches of instrumented processes: the launcher, the
+#                   controller with its console, the simulator and the robots with their DDS
+#                   callbacks (a robot that dies, the match video). Debian's Fast DDS takes its
+#                   timed locks with pthread_mutex_clocklock, which GCC 12's TSan does not
+#                   intercept: tsan_clocklock.cpp, linked into every program of this build, tells
+#                   TSan of them (without it every DDS test reported races that were not there).
 # The multiprocess tests start the processes of the same build folder, which inherit the
 # sanitizer options below. Every ASan, LSan and TSan report, from a test or from a process it
 # started, is written to <build>/sanitizer-reports/ and fails this script, which prints it.
@@ -22,16 +22,15 @@
 #
 # FOURLEGS_DEBUG_INFO=0 builds without -g1 (the reports then name functions, not lines).
 #
-# usage: deploy/sanitize.sh [asan|tsan|tsan-dds]...   (default: asan tsan, as in CI)
+# usage: deploy/sanitize.sh [asan|tsan]...   (default: asan tsan, as in CI)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="${FOURLEGS_JOBS:-2}"
 supp="$root/deploy/sanitizers"
 
-# The threaded libraries' tests (see the top), without those that run live Fast DDS participants.
-readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test)
-readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.)'
-readonly tsan_dds_tests='^team_comms\.(Validation\.(Reader|Writer)|Qos\.|Peers\.|Domain\.|FaultLayer(Dds|Off|On)\.)'
+# The threaded code's tests (see the top). integration_test brings the processes (PROCESSES).
+readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test integration_test)
+readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.|integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$)'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal
 # build's, -g1 gives the reports file and line at a fraction of -g's compile time.
@@ -92,26 +91,24 @@ asan() {
     run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2
 }
 
-# Runs the ThreadSanitizer tests of one selection in build-tsan (ctest arguments after the first).
-tsan_run() {
+tsan() {
   local dir="$root/build-tsan" reports="$root/build-tsan/sanitizer-reports"
   build "$dir" thread "${tsan_targets[@]}" || return 1
   fresh_reports "$reports"
-  TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:halt_on_error=1:exitcode=66:second_deadlock_stack=1:print_suppressions=0" \
-    run_tests "$dir" "$reports" "$@"
+  local -x TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:halt_on_error=1:exitcode=66:second_deadlock_stack=1:print_suppressions=0"
+  # As in asan: the unit tests two at a time, the matches one after the other.
+  run_tests "$dir" "$reports" -R "$tsan_tests" -L unit -j "$jobs" &&
+    run_tests "$dir" "$reports" -R "$tsan_tests" -L multiprocess --repeat until-pass:2
 }
-
-tsan() { tsan_run -R "$tsan_tests" -E "$tsan_dds_tests"; }
-tsan-dds() { tsan_run -R "$tsan_dds_tests"; }
 
 stages=("$@")
 [ ${#stages[@]} -eq 0 ] && stages=(asan tsan)
 status=0
 for stage in "${stages[@]}"; do
   case $stage in
-    asan | tsan | tsan-dds) "$stage" || status=1 ;;
+    asan | tsan) "$stage" || status=1 ;;
     *)
-      echo "usage: $0 [asan|tsan|tsan-dds]..." >&2
+      echo "usage: $0 [asan|tsan]..." >&2
       exit 2
       ;;
   esac
