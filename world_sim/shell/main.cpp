@@ -12,6 +12,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
 #include <mutex>
 #include <thread>
@@ -63,6 +64,10 @@ class WorldSim {
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / config_.realtime_hz));
     auto next_tick = Clock::now();
     last_status_ = Clock::now();
+    // The first frame is waited for as long as the start: a connected robot may still be
+    // loading (its colour table, its first image), and frozen at frame 0 it would not be waited
+    // for while the simulator ran on alone at full speed.
+    auto frame_timeout = std::chrono::milliseconds(std::max(config_.frame_timeout_ms, config_.startup_timeout_ms));
     while (!runtime::shutdown_requested()) {
       apply_control();
       if (sim_.paused()) {
@@ -74,12 +79,12 @@ class WorldSim {
       }
       publish_frame();
       if (clock_ == comms::ClockMode::Lockstep) {
-        for (int slot : barrier_.wait(frame_, std::chrono::milliseconds(config_.frame_timeout_ms),
-                                      [] { return runtime::shutdown_requested(); })) {
+        for (int slot : barrier_.wait(frame_, frame_timeout, [] { return runtime::shutdown_requested(); })) {
           spdlog::warn("robot slot {} did not answer frame {} within {} ms: marked frozen", slot, frame_,
-                       config_.frame_timeout_ms);
+                       frame_timeout.count());
           ++frozen_events_;
         }
+        frame_timeout = std::chrono::milliseconds(config_.frame_timeout_ms);
       } else {
         next_tick += period;
         std::this_thread::sleep_until(next_tick);
