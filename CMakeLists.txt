@@ -37,7 +37,11 @@ set(FOURLEGS_SANITIZE "" CACHE STRING "Sanitizers for fourlegs' own targets: add
 if(FOURLEGS_SANITIZE)
   set(sanitize_flags -fsanitize=${FOURLEGS_SANITIZE} -fno-omit-frame-pointer)
   if(FOURLEGS_SANITIZE MATCHES "undefined")
-    list(APPEND sanitize_flags -fno-sanitize-recover=all)
+    # Every UBSan check but vptr (the dynamic type behind each member access of a polymorphic
+    # class): it reported nothing in any run so far and cost 30 % of a heavy file's compile
+    # time (runtime/src/shell.cpp at -O1: 58 s with it, 41 s without). ASan still catches the
+    # use of a freed or wrongly sized object, the usual way a wrong dynamic type shows.
+    list(APPEND sanitize_flags -fno-sanitize-recover=all -fno-sanitize=vptr)
   endif()
   add_compile_options(${sanitize_flags})
   add_link_options(${sanitize_flags})

@@ -4,14 +4,16 @@
 #                   on): every unit and multiprocess test, and the processes those start;
 #   tsan            build-tsan, ThreadSanitizer over the threaded code: team_comms with live
 #                   Fast DDS participants (every listener and sample handed over by the library's
-#                   threads), the simulator's frame barrier, the match video's encoder thread, the
-#                   console reader (runtime's InputReader, used by the controller and the
-#                   launcher), and whole matches of instrumented processes: the launcher, the
-#                   controller with its console, the simulator and the robots with their DDS
-#                   callbacks (a robot that dies, the match video). Debian's Fast DDS takes its
-#                   timed locks with pthread_mutex_clocklock, which GCC 12's TSan does not
-#                   intercept: tsan_clocklock.cpp, linked into every program of this build, tells
-#                   TSan of them (without it every DDS test reported races that were not there).
+#                   threads), the simulator's frame barrier, the match video's encoder thread and
+#                   the console reader (runtime's InputReader, used by the controller and the
+#                   launcher): the threads every process runs, in the libraries they live in;
+#   tsan-matches    the same folder, with whole matches of instrumented processes: the launcher,
+#                   the controller with its console, the simulator and the robots with their DDS
+#                   callbacks, a robot that dies, the match video. Not in CI: the processes under
+#                   TSan are five more minutes of build on two cores (see README, "Tests").
+# Debian's Fast DDS takes its timed locks with pthread_mutex_clocklock, which GCC 12's TSan does
+# not intercept: deploy/sanitizers/tsan_clocklock.cpp, linked into every program of the TSan
+# build, tells TSan of them (without it every DDS test reported races that were not there).
 # The multiprocess tests start the processes of the same build folder, which inherit the
 # sanitizer options below. Every ASan, LSan and TSan report, from a test or from a process it
 # started, is written to <build>/sanitizer-reports/ and fails this script, which prints it.
@@ -22,15 +24,16 @@
 #
 # FOURLEGS_DEBUG_INFO=0 builds without -g1 (the reports then name functions, not lines).
 #
-# usage: deploy/sanitize.sh [asan|tsan]...   (default: asan tsan, as in CI)
+# usage: deploy/sanitize.sh [asan|tsan|tsan-matches]...   (default: asan tsan, as in CI)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="${FOURLEGS_JOBS:-2}"
 supp="$root/deploy/sanitizers"
 
-# The threaded code's tests (see the top). integration_test brings the processes (PROCESSES).
-readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test integration_test)
-readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.|integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$)'
+# The threaded code's tests and the matches (see the top); integration_test brings the processes.
+readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test)
+readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.)'
+readonly tsan_match_tests='^integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal
 # build's, -g1 gives the reports file and line at a fraction of -g's compile time.
@@ -91,24 +94,33 @@ asan() {
     run_tests "$dir" "$reports" -L multiprocess --repeat until-pass:2
 }
 
-tsan() {
-  local dir="$root/build-tsan" reports="$root/build-tsan/sanitizer-reports"
-  build "$dir" thread "${tsan_targets[@]}" || return 1
+# Builds build-tsan with the given targets and runs the tests of one selection (ctest arguments
+# after the targets' "--").
+tsan_run() {
+  local dir="$root/build-tsan" reports="$root/build-tsan/sanitizer-reports" targets=()
+  while [ "$1" != -- ]; do
+    targets+=("$1")
+    shift
+  done
+  shift
+  build "$dir" thread "${targets[@]}" || return 1
   fresh_reports "$reports"
   local -x TSAN_OPTIONS="log_path=$reports/tsan:suppressions=$supp/tsan.supp:halt_on_error=1:exitcode=66:second_deadlock_stack=1:print_suppressions=0"
-  # As in asan: the unit tests two at a time, the matches one after the other.
-  run_tests "$dir" "$reports" -R "$tsan_tests" -L unit -j "$jobs" &&
-    run_tests "$dir" "$reports" -R "$tsan_tests" -L multiprocess --repeat until-pass:2
+  run_tests "$dir" "$reports" "$@"
 }
+
+tsan() { tsan_run "${tsan_targets[@]}" -- -R "$tsan_tests" -j "$jobs"; }
+# The matches one after the other, as in asan.
+tsan-matches() { tsan_run integration_test -- -R "$tsan_match_tests" --repeat until-pass:2; }
 
 stages=("$@")
 [ ${#stages[@]} -eq 0 ] && stages=(asan tsan)
 status=0
 for stage in "${stages[@]}"; do
   case $stage in
-    asan | tsan) "$stage" || status=1 ;;
+    asan | tsan | tsan-matches) "$stage" || status=1 ;;
     *)
-      echo "usage: $0 [asan|tsan]..." >&2
+      echo "usage: $0 [asan|tsan|tsan-matches]..." >&2
       exit 2
       ;;
   esac
