@@ -1,5 +1,6 @@
 #include <fourlegs/game_controller/rules.hpp>
 
+#include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/throw_in.hpp>
 
 #include <algorithm>
@@ -33,11 +34,6 @@ int code(Team team) { return static_cast<int>(team); }
 
 std::string robot_label(int slot) {
   return printf_string("%s %d", team_label(code(team_of_slot(slot))).c_str(), player_of_slot(slot));
-}
-
-bool finite(Point p) { return std::isfinite(p.x_cm) && std::isfinite(p.y_cm); }
-bool finite(const league::Pose& p) {
-  return std::isfinite(p.x_cm) && std::isfinite(p.y_cm) && std::isfinite(p.heading_deg);
 }
 
 CommandError check_team(int team) {
@@ -287,7 +283,7 @@ void Referee::watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms
     const RobotView& robot = view.robots[static_cast<size_t>(slot)];
     const auto index = static_cast<size_t>(slot);
     uint64_t& kept = at_chin_ms_[index];
-    if (!robot.active || !finite(robot.pose)) {
+    if (!robot.active || !league::is_finite(robot.pose)) {
       last_pose_[index].reset();
       speed_cm_s_[index] = 0.0;
       kept = 0;
@@ -324,14 +320,15 @@ void Referee::watch_goalie_pushing(const WorldView& view, uint64_t dt_ms) {
     for (const Team goalie_team : {Team::Blue, Team::Red}) {
       const int goalie = slot_of(code(goalie_team), league::kGoaliePlayer);
       const RobotView& keeper = view.robots[static_cast<size_t>(goalie)];
-      if (!keeper.active || !finite(keeper.pose) || !on_field(goalie)) continue;
+      if (!keeper.active || !league::is_finite(keeper.pose) || !on_field(goalie)) continue;
       if (!league::is_in_own_goal_box(league::world_to_team(Point{keeper.pose.x_cm, keeper.pose.y_cm}, goalie_team))) {
         continue;
       }
       for (int player = 1; player <= league::kPlayersPerTeam; ++player) {
         const int slot = slot_of(code(goalie_team == Team::Blue ? Team::Red : Team::Blue), player);
         const RobotView& robot = view.robots[static_cast<size_t>(slot)];
-        if (player == league::kGoaliePlayer || !robot.active || !finite(robot.pose) || !on_field(slot)) continue;
+        if (player == league::kGoaliePlayer || !robot.active || !league::is_finite(robot.pose) || !on_field(slot))
+          continue;
         touching[static_cast<size_t>(slot)] = league::robots_touch(robot.pose, keeper.pose);
       }
     }
@@ -346,7 +343,7 @@ void Referee::judge_robots(const WorldView& view) {
   if (status_.phase != Phase::Playing) return;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
     const RobotView& robot = view.robots[slot];
-    if (!robot.active || !finite(robot.pose)) continue;
+    if (!robot.active || !league::is_finite(robot.pose)) continue;
     const Team team = team_of_slot(slot);
     const int player = player_of_slot(slot);
     if (!on_field(slot)) continue;
@@ -397,10 +394,10 @@ std::vector<Decision> Referee::update(const WorldView& view) {
   if (last_sim_time_ms_ && view.sim_time_ms < *last_sim_time_ms_) ++ignored_inputs_;  // time going back
   if (!last_sim_time_ms_ || view.sim_time_ms > *last_sim_time_ms_) last_sim_time_ms_ = view.sim_time_ms;
 
-  const bool ball_valid = finite(view.ball_cm);
+  const bool ball_valid = league::is_finite(view.ball_cm);
   if (!ball_valid || !std::isfinite(view.ball_z_cm)) ++ignored_inputs_;
   for (const RobotView& robot : view.robots) {
-    if (robot.active && !finite(robot.pose)) ++ignored_inputs_;
+    if (robot.active && !league::is_finite(robot.pose)) ++ignored_inputs_;
   }
   WorldView checked = view;
   if (view.last_touch_slot && (*view.last_touch_slot < 0 || *view.last_touch_slot >= kRobotSlots)) {
@@ -521,7 +518,8 @@ CommandError Referee::goal(int team) {
 
 CommandError Referee::ball_out(int team_that_kicked_out, std::optional<Point> exit_point_world) {
   if (auto error = check_team(team_that_kicked_out)) return error;
-  if (exit_point_world && !finite(*exit_point_world)) return std::string("the exit point is not a finite position");
+  if (exit_point_world && !league::is_finite(*exit_point_world))
+    return std::string("the exit point is not a finite position");
   Point exit;
   if (exit_point_world) {
     exit = *exit_point_world;
@@ -538,7 +536,7 @@ CommandError Referee::ball_out(int team_that_kicked_out, std::optional<Point> ex
 }
 
 CommandError Referee::place_ball(Point point_world) {
-  if (!finite(point_world)) return std::string("the ball position is not finite");
+  if (!league::is_finite(point_world)) return std::string("the ball position is not finite");
   if (!league::kCarpetRect.contains(point_world)) {
     return printf_string("(%.1f, %.1f) is off the carpet", point_world.x_cm, point_world.y_cm);
   }

@@ -9,27 +9,31 @@ namespace fourlegs::game_controller::script {
 
 namespace {
 
-using enum QuantityKind;
 // One row per QuantityKind, in its order: a kind without its row does not compile.
-constexpr std::array<QuantityInfo, kQuantityKinds> kQuantities{{
-    {Role, "role", QuantityArgs::Robot, ValueType::Role, "the role a robot announces in its team messages"},
-    {Attackers, "attackers", QuantityArgs::Team, ValueType::Number,
-     "how many robots of a team announce the attacker role"},
-    {Supporters, "supporters", QuantityArgs::Team, ValueType::Number, "how many announce the supporter role"},
-    {Strikers, "strikers", QuantityArgs::Team, ValueType::Number, "how many announce the striker role"},
-    {Defenders, "defenders", QuantityArgs::Team, ValueType::Number, "how many announce the defender role"},
-    {Goalies, "goalies", QuantityArgs::Team, ValueType::Number, "how many announce the goalie role"},
-    {Score, "score", QuantityArgs::Team, ValueType::Number, "a team's goals (without a team: the score line blue-red)"},
-    {Penalty, "penalty", QuantityArgs::Robot, ValueType::Penalty, "a robot's current penalty, or none"},
-    {LostBall, "lost_ball", QuantityArgs::Robot, ValueType::Bool, "a robot's lost-ball flag"},
-    {WirelessDown, "wireless_down", QuantityArgs::Robot, ValueType::Bool, "a robot has taken its wireless-down role"},
-    {Alive, "alive", QuantityArgs::Robot, ValueType::Bool, "a robot is publishing team messages"},
-    {Missing, "missing", QuantityArgs::Robot, ValueType::Robots, "the teammates a robot counts as missing"},
-    {State, "state", QuantityArgs::OptionalRobot, ValueType::State, "the game state (of a robot: as it last heard it)"},
-    {Half, "half", QuantityArgs::None, ValueType::Half, "the half being played"},
-    {SecondsRemaining, "seconds_remaining", QuantityArgs::None, ValueType::Number, "seconds left in the half"},
-    {Kickoff, "kickoff", QuantityArgs::None, ValueType::Team, "the team to kick off"},
-}};
+constexpr std::array<QuantityInfo, kQuantityKinds> kQuantities = [] {
+  using enum QuantityKind;  // within the table only: the kinds' names are common words
+  return std::array<QuantityInfo, kQuantityKinds>{{
+      {Role, "role", QuantityArgs::Robot, ValueType::Role, "the role a robot announces in its team messages"},
+      {Attackers, "attackers", QuantityArgs::Team, ValueType::Number,
+       "how many robots of a team announce the attacker role"},
+      {Supporters, "supporters", QuantityArgs::Team, ValueType::Number, "how many announce the supporter role"},
+      {Strikers, "strikers", QuantityArgs::Team, ValueType::Number, "how many announce the striker role"},
+      {Defenders, "defenders", QuantityArgs::Team, ValueType::Number, "how many announce the defender role"},
+      {Goalies, "goalies", QuantityArgs::Team, ValueType::Number, "how many announce the goalie role"},
+      {Score, "score", QuantityArgs::Team, ValueType::Number,
+       "a team's goals (without a team: the score line blue-red)"},
+      {Penalty, "penalty", QuantityArgs::Robot, ValueType::Penalty, "a robot's current penalty, or none"},
+      {LostBall, "lost_ball", QuantityArgs::Robot, ValueType::Bool, "a robot's lost-ball flag"},
+      {WirelessDown, "wireless_down", QuantityArgs::Robot, ValueType::Bool, "a robot has taken its wireless-down role"},
+      {Alive, "alive", QuantityArgs::Robot, ValueType::Bool, "a robot is publishing team messages"},
+      {Missing, "missing", QuantityArgs::Robot, ValueType::Robots, "the teammates a robot counts as missing"},
+      {State, "state", QuantityArgs::OptionalRobot, ValueType::State,
+       "the game state (of a robot: as it last heard it)"},
+      {Half, "half", QuantityArgs::None, ValueType::Half, "the half being played"},
+      {SecondsRemaining, "seconds_remaining", QuantityArgs::None, ValueType::Number, "seconds left in the half"},
+      {Kickoff, "kickoff", QuantityArgs::None, ValueType::Team, "the team to kick off"},
+  }};
+}();
 
 constexpr bool rows_in_kind_order() {
   for (int i = 0; i < kQuantityKinds; ++i) {

@@ -38,6 +38,12 @@ Team opponent(Team team) { return team == Team::Blue ? Team::Red : Team::Blue; }
 
 double distance_cm(Point from, Point to) { return std::hypot(to.x_cm - from.x_cm, to.y_cm - from.y_cm); }
 
+bool is_finite(Point point) { return std::isfinite(point.x_cm) && std::isfinite(point.y_cm); }
+
+bool is_finite(const Pose& pose) {
+  return std::isfinite(pose.x_cm) && std::isfinite(pose.y_cm) && std::isfinite(pose.heading_deg);
+}
+
 Point world_to_team(Point world, Team team) {
   return team == Team::Blue ? world : rotate_half_turn_about_centre(world);
 }

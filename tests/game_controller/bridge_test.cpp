@@ -1,6 +1,7 @@
 // The referee's game through the journal (a restarted controller goes on with the same
 // game) and into the 2005 RGme packet.
 
+#include "referee_fixtures.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fourlegs/game_controller/bridge.hpp>
@@ -19,29 +20,8 @@ using league::Penalty;
 using league::Pose;
 using league::Team;
 
-RulesConfig short_game() {
-  RulesConfig config;
-  config.half_duration_s = 10;
-  config.halves = 2;
-  config.initial_s = 1;
-  config.ready_limit_s = 3;
-  config.set_s = 1;
-  return config;
-}
-
-WorldView calm_world() {
-  WorldView view;
-  view.ball_cm = league::kFieldCentre;
-  for (int team = 0; team < 2; ++team) {
-    for (int player = 1; player <= 4; ++player) {
-      const Pose in_team_frame{60.0 + 60.0 * player, player == 1 ? 30.0 : 150.0, 90.0};
-      view.robots[league::slot_of(team, player)] = {true,
-                                                    league::team_to_world(in_team_frame, static_cast<Team>(team))};
-    }
-  }
-  return view;
-}
-
+using fixtures::calm_world;
+using fixtures::short_game;
 using fourlegs::testing::TempDir;
 
 // A game in its second half with a goal, a penalty running and a formation signal.

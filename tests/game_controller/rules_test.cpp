@@ -1,6 +1,8 @@
 // The referee's rules (issue 4, items 1-5): the 2005 state machine, goals, the ball-out rule
 // and penalties of reference-facts, decided from hand-made ground truth.
 
+#include "referee_fixtures.hpp"
+
 #include <fourlegs/game_controller/rules.hpp>
 
 #include <gtest/gtest.h>
@@ -20,33 +22,12 @@ using league::Team;
 
 constexpr double kW = kFieldWidthCm;
 constexpr double kL = kFieldLengthCm;
-constexpr uint64_t kFrameMs = 33;
 
-RulesConfig short_game() {
-  RulesConfig config;
-  config.half_duration_s = 10;
-  config.halves = 2;
-  config.initial_s = 1;
-  config.ready_limit_s = 3;
-  config.set_s = 1;
-  config.penalty_duration_s = 30;
-  return config;
-}
+using fixtures::calm_world;
+using fixtures::kFrameMs;
+using fixtures::short_game;
 
 int slot(int team, int player) { return league::slot_of(team, player); }
-
-// Every robot active and legal: in its own half, away from lines and goal boxes.
-WorldView calm_world() {
-  WorldView view;
-  view.ball_cm = league::kFieldCentre;
-  for (int team = 0; team < 2; ++team) {
-    for (int player = 1; player <= 4; ++player) {
-      const Pose in_team_frame{60.0 + 60.0 * player, player == 1 ? 30.0 : 150.0, 90.0};
-      view.robots[slot(team, player)] = {true, league::team_to_world(in_team_frame, static_cast<Team>(team))};
-    }
-  }
-  return view;
-}
 
 std::vector<Decision> of_kind(const std::vector<Decision>& decisions, Decision::Kind kind) {
   std::vector<Decision> result;

@@ -1,5 +1,7 @@
 // Issue 14: stalls, PLAYING time with the ball within 20 cm of one spot.
 
+#include "referee_fixtures.hpp"
+
 #include <fourlegs/game_controller/stall_watch.hpp>
 #include <fourlegs/league/field.hpp>
 
@@ -12,7 +14,7 @@ namespace {
 using namespace fourlegs;
 using namespace fourlegs::game_controller;
 
-constexpr std::uint64_t kFrameMs = 33;
+using fixtures::kFrameMs;
 
 // Feeds `frames` frames of PLAYING with the ball at `ball`; returns how many stalls were named.
 int feed(StallWatch& watch, league::Point ball, int frames, std::uint64_t& game_ms, Phase phase = Phase::Playing) {

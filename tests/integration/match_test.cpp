@@ -30,8 +30,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using json = nlohmann::json;
 
-const fs::path kBin = FOURLEGS_BIN_DIR;
-
+using fourlegs::testing::kBin;
 using fourlegs::testing::TempDir;
 
 using fourlegs::testing::exit_code;

@@ -36,7 +36,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using json = nlohmann::json;
 
-const fs::path kBin = FOURLEGS_BIN_DIR;
+using fourlegs::testing::kBin;
 const fs::path kNetnsDir = "/run/netns";
 
 using fourlegs::testing::TempDir;

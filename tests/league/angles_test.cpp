@@ -4,12 +4,14 @@
 
 #include <cmath>
 
+#include "expect_near.hpp"
+
 #include "fourlegs/league/field.hpp"
 
 namespace fourlegs::league {
 namespace {
 
-constexpr double kTolDeg = 1e-9;
+using testing::kTolDeg;
 
 TEST(NormaliseAngle180, KeepsTheHalfOpenRangeAtItsEdges) {
   EXPECT_DOUBLE_EQ(normaliseAngle_180(180.0), 180.0);

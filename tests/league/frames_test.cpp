@@ -4,24 +4,15 @@
 
 #include <cmath>
 
+#include "expect_near.hpp"
+
 #include "fourlegs/league/field.hpp"
 
 namespace fourlegs::league {
 namespace {
 
-constexpr double kTolCm = 1e-9;
-constexpr double kTolDeg = 1e-9;
-
-void expect_near(Point actual, Point expected) {
-  EXPECT_NEAR(actual.x_cm, expected.x_cm, kTolCm);
-  EXPECT_NEAR(actual.y_cm, expected.y_cm, kTolCm);
-}
-
-void expect_near(const Pose& actual, const Pose& expected) {
-  EXPECT_NEAR(actual.x_cm, expected.x_cm, kTolCm);
-  EXPECT_NEAR(actual.y_cm, expected.y_cm, kTolCm);
-  EXPECT_NEAR(actual.heading_deg, expected.heading_deg, kTolDeg);
-}
+using testing::expect_near;
+using testing::kTolDeg;
 
 TEST(Team, CodesMatchThe2005Header) {
   EXPECT_EQ(static_cast<int>(Team::Blue), 0);

@@ -4,15 +4,13 @@
 
 #include <algorithm>
 
+#include "expect_near.hpp"
+
 namespace fourlegs::league {
 namespace {
 
-constexpr double kTolCm = 1e-9;
-
-void expect_point(Point actual, Point expected) {
-  EXPECT_NEAR(actual.x_cm, expected.x_cm, kTolCm);
-  EXPECT_NEAR(actual.y_cm, expected.y_cm, kTolCm);
-}
+using testing::expect_near;
+using testing::kTolCm;
 
 TEST(ThrowInPoints, AreTheSixOfReferenceFacts) {
   const std::array<Point, 6> expected{
@@ -66,37 +64,37 @@ const ThrowInCase kCases[] = {
 TEST(ThrowInPoint, EveryRowOfTheRuleForBothTeams) {
   for (const ThrowInCase& c : kCases) {
     SCOPED_TRACE(c.what);
-    expect_point(throw_in_point(c.exit_world, c.kicker), c.expected_world);
+    expect_near(throw_in_point(c.exit_world, c.kicker), c.expected_world);
   }
 }
 
 // The same exit point sends the ball toward whichever team kicked it out.
 TEST(ThrowInPoint, MovesTowardTheKickersGoal) {
   const Point exit_world{0.0, 200.0};  // blue's defending half, red's attacking half
-  expect_point(throw_in_point(exit_world, Team::Blue), {40.0, 100.0});
-  expect_point(throw_in_point(exit_world, Team::Red), {40.0, 271.0});
+  expect_near(throw_in_point(exit_world, Team::Blue), {40.0, 100.0});
+  expect_near(throw_in_point(exit_world, Team::Red), {40.0, 271.0});
   const Point far_exit_world{363.0, 350.0};  // blue's attacking half, red's defending half
-  expect_point(throw_in_point(far_exit_world, Team::Blue), {323.0, 271.0});
-  expect_point(throw_in_point(far_exit_world, Team::Red), {323.0, 442.0});
+  expect_near(throw_in_point(far_exit_world, Team::Blue), {323.0, 271.0});
+  expect_near(throw_in_point(far_exit_world, Team::Red), {323.0, 442.0});
 }
 
 TEST(ThrowInPoint, HalfwayLineCountsAsTheAttackingHalf) {
-  expect_point(throw_in_point({0.0, 271.0}, Team::Blue), {40.0, 271.0});
-  expect_point(throw_in_point({0.0, 270.9}, Team::Blue), {40.0, 100.0});
-  expect_point(throw_in_point({0.0, 271.0}, Team::Red), {40.0, 271.0});
-  expect_point(throw_in_point({0.0, 271.1}, Team::Red), {40.0, 442.0});
+  expect_near(throw_in_point({0.0, 271.0}, Team::Blue), {40.0, 271.0});
+  expect_near(throw_in_point({0.0, 270.9}, Team::Blue), {40.0, 100.0});
+  expect_near(throw_in_point({0.0, 271.0}, Team::Red), {40.0, 271.0});
+  expect_near(throw_in_point({0.0, 271.1}, Team::Red), {40.0, 442.0});
 }
 
 // Exactly on x = W/2 the kicker's right is chosen, in the kicker's frame.
 TEST(ThrowInPoint, CentreOfTheWidthCountsAsTheKickersRight) {
-  expect_point(throw_in_point({181.5, 547.0}, Team::Blue), {323.0, 271.0});
-  expect_point(throw_in_point({181.4, 547.0}, Team::Blue), {40.0, 271.0});
-  expect_point(throw_in_point({181.5, 547.0}, Team::Red), {40.0, 442.0});
+  expect_near(throw_in_point({181.5, 547.0}, Team::Blue), {323.0, 271.0});
+  expect_near(throw_in_point({181.4, 547.0}, Team::Blue), {40.0, 271.0});
+  expect_near(throw_in_point({181.5, 547.0}, Team::Red), {40.0, 442.0});
 }
 
 TEST(ThrowInPoint, InTheKickersFrameIsTheRuleAsWritten) {
-  expect_point(throw_in_point_in_kicker_frame({0.0, 400.0}), {40.0, 271.0});
-  expect_point(throw_in_point_in_kicker_frame({363.0, 10.0}), {323.0, 100.0});
+  expect_near(throw_in_point_in_kicker_frame({0.0, 400.0}), {40.0, 271.0});
+  expect_near(throw_in_point_in_kicker_frame({363.0, 10.0}), {323.0, 100.0});
 }
 
 TEST(ThrowInPoint, AlwaysLandsOnOneOfTheSixPoints) {

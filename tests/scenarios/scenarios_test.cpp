@@ -22,7 +22,6 @@ using namespace std::chrono_literals;
 using json = nlohmann::json;
 using namespace fourlegs::testing;
 
-const fs::path kBin = FOURLEGS_BIN_DIR;
 const fs::path kScenarios = FOURLEGS_SCENARIO_DIR;
 
 const char* kBlueRobots[] = {"robot_agent/blue/1", "robot_agent/blue/2", "robot_agent/blue/3", "robot_agent/blue/4"};

@@ -24,6 +24,12 @@
 
 namespace fourlegs::testing {
 
+#ifdef FOURLEGS_BIN_DIR
+// The folder this build starts the match's processes from (PROCESSES in
+// cmake/FourlegsTargets.cmake).
+inline const std::filesystem::path kBin = FOURLEGS_BIN_DIR;
+#endif
+
 struct Spawned {
   pid_t pid = -1;
   // Waits up to `timeout`; returns the wait status, or kills it and fails the test.

@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "square.hpp"
+
 namespace fourlegs::localisation {
+
+using detail::sq;
 
 namespace {
 
@@ -30,8 +34,6 @@ constexpr double kBallGate = 13.82;
 constexpr int kResetAfterOutliers = 3;
 // After a (re)start the velocity is unknown: any speed a kick gives the ball.
 constexpr double kInitialVelocitySigmaCmS = 100.0;
-
-double sq(double value) { return value * value; }
 
 }  // namespace
 

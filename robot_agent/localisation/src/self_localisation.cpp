@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "square.hpp"
+
 namespace fourlegs::localisation {
+
+using detail::sq;
 
 namespace {
 
@@ -110,8 +114,6 @@ double wrap_rad(double angle_rad) {
   if (angle_rad <= 0.0) angle_rad += 2.0 * kPi;
   return angle_rad - kPi;
 }
-
-double sq(double value) { return value * value; }
 
 league::Pose to_pose(const Eigen::Vector3d& mean) {
   return {mean.x(), mean.y(), league::normaliseAngle_0_360(league::rad_to_deg(mean.z()))};

@@ -39,6 +39,10 @@ struct Pose {
 };
 
 double distance_cm(Point from, Point to);
+// Every coordinate is a number (not NaN or infinite): what a position read off the network or
+// out of a filter must be before any rule or behaviour uses it.
+bool is_finite(Point point);
+bool is_finite(const Pose& pose);
 
 // World <-> team frame. Blue's frame is the world frame; red's is it rotated by 180 degrees
 // about the centre, so each transform is its own inverse. Headings come out in [0, 360), the

@@ -7,6 +7,7 @@
 #include "fourlegs/formation/positions.hpp"
 #include "fourlegs/formation/time_to_reach.hpp"
 #include "fourlegs/formation/wireless_down.hpp"
+#include "fourlegs/league/frames.hpp"
 #include "fourlegs/role/defender.hpp"
 #include "fourlegs/role/striker.hpp"
 #include "fourlegs/role/supporter.hpp"
@@ -16,10 +17,6 @@ namespace fourlegs::formation {
 using role::Role;
 
 namespace {
-
-bool finite(const league::Pose& pose) {
-  return std::isfinite(pose.x_cm) && std::isfinite(pose.y_cm) && std::isfinite(pose.heading_deg);
-}
 
 void reject(RoleDecision& decision, const TeammateReport& report, const std::string& why) {
   ++decision.rejected_reports;
@@ -77,7 +74,7 @@ RoleDecision decide_role(const RoleDecisionInput& input) {
       reject(decision, report, "duplicate report; pass one report per teammate");
       continue;
     }
-    if (!finite(report.pose) || std::isnan(report.time_to_reach_ball_ms)) {
+    if (!league::is_finite(report.pose) || std::isnan(report.time_to_reach_ball_ms)) {
       reject(decision, report, "pose or time to reach ball is not finite; the message is corrupt");
       continue;
     }

@@ -4,16 +4,12 @@
 #include <cmath>
 
 #include "fourlegs/league/angles.hpp"
+#include "fourlegs/league/frames.hpp"
 
 namespace fourlegs::formation {
 namespace {
 
 double clip_ms(double time_ms) { return std::clamp(time_ms, -kTimeToReachClipMs, kTimeToReachClipMs); }
-
-bool finite(const league::Pose& pose) {
-  return std::isfinite(pose.x_cm) && std::isfinite(pose.y_cm) && std::isfinite(pose.heading_deg);
-}
-bool finite(league::Point point) { return std::isfinite(point.x_cm) && std::isfinite(point.y_cm); }
 
 }  // namespace
 
@@ -24,7 +20,7 @@ double obstacle_delay_ms(int obstacle_points) {
 
 TimeToReachBall time_to_reach_ball(const TimeToReachBallInput& input) {
   TimeToReachBall result;
-  if (!finite(input.self) || !finite(input.ball) || !std::isfinite(input.dad_deg)) {
+  if (!league::is_finite(input.self) || !league::is_finite(input.ball) || !std::isfinite(input.dad_deg)) {
     result.valid = false;
     result.error =
         "time to reach ball: the pose, ball or DAD is not finite; fix the world model's estimate before using it";
@@ -56,7 +52,7 @@ TimeToReachBall time_to_reach_ball(const TimeToReachBallInput& input) {
 }
 
 double time_to_reach_position_ms(const league::Pose& self, league::Point position) {
-  if (!finite(self) || !finite(position)) return kTimeToReachClipMs;
+  if (!league::is_finite(self) || !league::is_finite(position)) return kTimeToReachClipMs;
   const double walk_ms = league::distance_cm({self.x_cm, self.y_cm}, position) / kWalkRateCmPerMs;
   const double turn_ms = std::abs(league::relative_heading_deg(self, position)) / kTurnRateDegPerMs;
   return clip_ms(walk_ms + turn_ms);

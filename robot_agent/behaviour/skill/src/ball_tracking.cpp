@@ -4,6 +4,7 @@
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frame_clock.hpp>
+#include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/throw_in.hpp>
 
 #include <Eigen/Core>
@@ -21,8 +22,6 @@ using localisation::WorldModel;
 // so world +x is the robot's right.
 constexpr league::Pose kBodyAtOrigin{0.0, 0.0, 90.0};
 constexpr double kFrameS = league::kFrameSeconds;
-
-bool finite(league::Point p) { return std::isfinite(p.x_cm) && std::isfinite(p.y_cm); }
 
 league::Point ball_local_for_search(const WorldModel& world) {
   return world.ball.gps_valid ? world.ball.local : world.ball.last_visual_local;
@@ -111,7 +110,7 @@ std::optional<league::Point> project_ball_top_to_ground(const perception::BallPe
 }
 
 league::Point half_velocity_adjustment(league::Point look_at_local, league::Point velocity_local_cm_s) {
-  if (!finite(velocity_local_cm_s)) return look_at_local;
+  if (!league::is_finite(velocity_local_cm_s)) return look_at_local;
   return {look_at_local.x_cm + velocity_local_cm_s.x_cm * kFrameS,
           look_at_local.y_cm + velocity_local_cm_s.y_cm * kFrameS};
 }
@@ -145,7 +144,7 @@ bool ball_out_signal_received(const WorldModel& world) {
 std::optional<league::Point> likely_throw_in_point(const WorldModel& world) {
   if (!ball_out_signal_received(world)) return std::nullopt;
   const league::Point exit = world.ball.gps_valid ? world.ball.global : world.ball.visual_global;
-  if (!finite(exit)) return std::nullopt;
+  if (!league::is_finite(exit)) return std::nullopt;
   if (*world.game.drop_in_by_own_team) return league::throw_in_point_in_kicker_frame(exit);
   const league::Point in_kicker = league::world_to_team(exit, league::Team::Red);
   return league::team_to_world(league::throw_in_point_in_kicker_frame(in_kicker), league::Team::Red);
@@ -160,7 +159,7 @@ ers7::HeadJoints lean_head_forward(const ers7::HeadJoints& joints) {
 }
 
 void BallTracker::set_ball_hint(league::Point global, std::uint64_t frame) {
-  if (!finite(global)) return;
+  if (!league::is_finite(global)) return;
   ball_hint_global_ = global;
   ball_hint_frame_ = frame;
 }
