@@ -58,6 +58,22 @@ if(FOURLEGS_SANITIZE)
   endif()
 endif()
 
+# Unity build (deploy/sanitize.sh turns it on): the files of each library and process are
+# compiled together in batches, so the heavy headers (Fast DDS, spdlog, CLI11, nlohmann json,
+# yaml-cpp, OpenCV, Eigen) are parsed once per batch rather than once per file: a quarter less
+# compile time for the ASan folder, which CI builds from scratch. The optimised build keeps one
+# file per unit, so it still finds a file that misses an include, and deploy/check_tidy.sh
+# reads its per-file compile commands; tests stay one file per unit everywhere
+# (cmake/FourlegsTargets.cmake).
+option(FOURLEGS_UNITY "Compile each target's files in batches (CMake's unity build)" OFF)
+if(FOURLEGS_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # A .cpp file's classes may hold types of its anonymous namespace; in a batch the file is an
+  # include, which this warning (meant for real headers, which the optimised build checks) flags.
+  list(APPEND FOURLEGS_WARNINGS -Wno-subobject-linkage)
+endif()
+
 enable_testing()
 
 add_subdirectory(idl)

@@ -75,6 +75,11 @@ endfunction()
 # the folder the processes are started from.
 function(_fourlegs_test_program name processes)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # Tests and benchmarks are built one file per unit even in a unity build (FOURLEGS_UNITY): CI
+  # compiles the unit and multi-process tests only in the sanitizer folders, so this is where a
+  # test file that misses an include fails; batching them saved only 28 s of the ASan folder's
+  # 359 (docs/architecture.md).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   target_compile_options(${name} PRIVATE ${FOURLEGS_WARNINGS})
   if(processes)
     target_compile_definitions(${name} PRIVATE FOURLEGS_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

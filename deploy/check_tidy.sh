@@ -23,6 +23,8 @@ count=$(grep -cE "\"file\": \"$root/(league|ers7|team_comms|runtime|world_sim|ga
 
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
 if run-clang-tidy-14 -clang-tidy-binary "$(command -v $tidy)" -p "$build" -j "$jobs" -quiet "$sources" >"$log" 2>&1; then
   echo "clang-tidy: $count files, no findings"
   exit 0

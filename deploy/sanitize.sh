@@ -36,13 +36,15 @@ readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVide
 readonly tsan_match_tests='^integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal
-# build's, -g1 gives the reports file and line at a fraction of -g's compile time.
+# build's, -g1 gives the reports file and line at a fraction of -g's compile time, and the
+# unity build (FOURLEGS_UNITY, the top-level CMakeLists.txt) parses each heavy header once per
+# batch of files.
 # With no targets it builds everything.
 build() {
   local dir=$1 sanitize=$2 flags="-O1 -g1"
   shift 2
   [ "${FOURLEGS_DEBUG_INFO:-1}" = 0 ] && flags="-O1"
-  cmake -S "$root" -B "$dir" -DFOURLEGS_SANITIZE="$sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  cmake -S "$root" -B "$dir" -DFOURLEGS_SANITIZE="$sanitize" -DFOURLEGS_UNITY=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
   local targets=()
   [ $# -gt 0 ] && targets=(--target "$@")
