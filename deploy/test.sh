@@ -35,7 +35,10 @@ stage build env FOURLEGS_DEBUG_INFO=0 bash "$root/deploy/build.sh" fourlegs_proc
   fourlegs_benches colour_calibrate
 # clang-tidy runs in a process group of its own, which the EXIT trap stops as a whole when a
 # stage fails or the run is interrupted (a signal to this script reaches neither a background
-# job nor its clang-tidy processes).
+# job nor its clang-tidy processes). setsid also gives it a session, and with the kernel's
+# autogroup scheduling each session gets an equal share of the CPU whatever its processes'
+# nice value: so the session itself is made nice 19 (/proc/self/autogroup), or clang-tidy would
+# take half of two cores from the sanitizer builds.
 tidy_log=$(mktemp)
 tidy_pid=
 # shellcheck disable=SC2317  # run by the trap
@@ -46,6 +49,7 @@ stop_tidy() {
 trap stop_tidy EXIT
 # shellcheck disable=SC2016
 setsid bash -c 'begin=$SECONDS result=0
+  echo 19 2>/dev/null >/proc/self/autogroup || true
   nice -n 19 bash "$1" || result=$?
   echo "== clang-tidy ran $((SECONDS - begin)) s"
   exit $result' tidy "$root/deploy/check_tidy.sh" >"$tidy_log" 2>&1 &
