@@ -1,6 +1,8 @@
 // fourlegs: the match launcher. `fourlegs match [config.yaml]` plays a match with every robot,
-// the simulator and the game controller as separate processes.
+// the simulator and the game controller as separate processes; `fourlegs compare A B` compares
+// two runs frame by frame.
 
+#include "compare.hpp"
 #include "match.hpp"
 #include "netns.hpp"
 
@@ -66,7 +68,13 @@ int main(int argc, char** argv) {
   match->add_flag("--console", console,
                   "type controller commands (docs/scripts.md) on stdin during the match; end of input ends the "
                   "console, not the match");
+  auto* compare = app.add_subcommand("compare", "the first frame where two runs differ, and what differs");
+  std::string run_a;
+  std::string run_b;
+  compare->add_option("run_a", run_a, "a run folder (or its world.fingerprint)")->required()->check(CLI::ExistingPath);
+  compare->add_option("run_b", run_b, "the run to compare it with")->required()->check(CLI::ExistingPath);
   CLI11_PARSE(app, argc, argv);
+  if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
 
   launcher::MatchOptions options;
   try {

@@ -187,6 +187,9 @@ class MatchRunner {
       argv = {(options_.bin_dir / name).string()};
     }
     argv.insert(argv.end(), {"--config", config_path.string(), "--status-file", status_path.string()});
+    if (name == runtime::kWorldSimName) {
+      argv.insert(argv.end(), {"--fingerprint", (options_.run_dir / "world.fingerprint").string()});
+    }
     if (name == runtime::kGameControllerName) {
       argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
       if (options_.console) argv.emplace_back("--console");
@@ -616,6 +619,11 @@ class MatchRunner {
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
     };
     if (hosts_) result["netns"] = netns_;
+    // The world's hash chain (world_sim's status; the frames are in world.fingerprint), on top.
+    if (processes.contains(runtime::kWorldSimName)) {
+      const auto& status = processes[runtime::kWorldSimName]["status"];
+      if (status.is_object() && status.contains("fingerprint")) result["fingerprint"] = status["fingerprint"];
+    }
     // The controller's stalls (the ball within 20 cm of one spot in PLAYING), on top.
     if (processes.contains(runtime::kGameControllerName)) {
       const auto& status = processes[runtime::kGameControllerName]["status"];

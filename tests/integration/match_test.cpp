@@ -20,6 +20,7 @@
 #include <fstream>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -112,11 +113,60 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   EXPECT_EQ(stalls, results["processes"]["game_controller"]["status"]["stalls"]);
   const json& sim = results["processes"]["world_sim"]["status"];
   EXPECT_GT(sim["frame"].get<int>(), 300);
+  // The world's fingerprint: a line for every frame from 0, the last chain on top of results.json.
+  std::istringstream trace(read_text(run / "world.fingerprint"));
+  std::string line;
+  std::string last_chain;
+  int frames = 0;
+  while (std::getline(trace, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    int frame = -1;
+    fields >> frame >> last_chain;
+    ASSERT_EQ(frame, frames) << line;
+    ++frames;
+  }
+  EXPECT_GT(frames, 300);
+  ASSERT_TRUE(results["fingerprint"].is_object()) << results.dump();
+  EXPECT_EQ(results["fingerprint"]["chain"], last_chain);
+  EXPECT_EQ(results["fingerprint"]["frame"], frames - 1);
+  auto same = spawn({(kBin / "fourlegs").string(), "compare", run.string(), run.string()}, temp.path() / "compare.txt");
+  EXPECT_EQ(exit_code(same.wait(10s)), 0) << read_text(temp.path() / "compare.txt");
+  EXPECT_NE(read_text(temp.path() / "compare.txt").find("the world agrees in all"), std::string::npos);
   // Whether the lock-step simulator ever went on without a robot is a timing check of the
   // optimised processes: Scenario.LockStepWaitsForEveryRobot (instrumented, ten processes on two
   // cores miss the barrier's 2 s now and then).
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
   EXPECT_EQ(shm_files(), shm_before) << "a process left shared-memory files behind";
+}
+
+// `fourlegs compare` on two hand-made traces: the first differing frame and part, the exit code.
+TEST(Compare, NamesTheFirstFrameAndPartWhereTwoRunsDiffer) {
+  TempDir temp;
+  const std::string header = "# fourlegs world fingerprint 1\n";
+  const std::string zeros =
+      " 0000000000000000 0000000000000000 0000000000000000 0000000000000000 "
+      "0000000000000000 0000000000000000 0000000000000000 0000000000000000";
+  const auto frame_line = [&](int frame, const std::string& chain, const std::string& ball) {
+    return std::to_string(frame) + " " + chain + " " + ball + " 0000000000000000 0000000000000000" + zeros + "\n";
+  };
+  const fs::path a = write_file(temp.path(), "a.fingerprint",
+                                header + frame_line(0, "00000000000000a0", "0000000000000001") +
+                                    frame_line(1, "00000000000000a1", "0000000000000001"));
+  const fs::path b = write_file(temp.path(), "b.fingerprint",
+                                header + frame_line(0, "00000000000000a0", "0000000000000001") +
+                                    frame_line(1, "00000000000000b1", "0000000000000002"));
+  auto differ = spawn({(kBin / "fourlegs").string(), "compare", a.string(), b.string()}, temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(differ.wait(10s)), 1);
+  const std::string out = read_text(temp.path() / "out.txt");
+  EXPECT_NE(out.find("first difference: frame 1 (0.03 s), after 1 identical frames"), std::string::npos) << out;
+  EXPECT_NE(out.find("differs there: ball"), std::string::npos) << out;
+
+  const fs::path broken = write_file(temp.path(), "broken.fingerprint", header + "1 nothing\n");
+  auto refused = spawn({(kBin / "fourlegs").string(), "compare", a.string(), broken.string()}, temp.path() / "err.txt");
+  EXPECT_EQ(exit_code(refused.wait(10s)), 2);
+  EXPECT_NE(read_text(temp.path() / "err.txt").find("broken.fingerprint:2: expected 13 fields"), std::string::npos)
+      << read_text(temp.path() / "err.txt");
 }
 
 TEST(Match, OneTeamWithFewerRobotsFromTheCommandLine) {

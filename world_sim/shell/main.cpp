@@ -1,9 +1,11 @@
 // world_sim: the robots' world. It owns the clock (lock-step or real time), steps the ODE
 // world of simulation.hpp, publishes one sensor frame per robot per frame (with its rendered
 // camera image) and the ground truth, carries out the referee's requests and waits for the
-// robots' commands.
+// robots' commands. With --fingerprint it writes the world's hash chain, one line per frame
+// (fingerprint.hpp), for `fourlegs compare`.
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/fingerprint/fingerprint.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 #include <fourlegs/world_sim/frame_barrier.hpp>
@@ -11,10 +13,13 @@
 #include <fourlegs/world_sim/simulation.hpp>
 
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
+#include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -39,7 +44,7 @@ std::vector<int> match_slots(const runtime::MatchConfig& config) {
 
 class WorldSim {
  public:
-  WorldSim(const runtime::MatchConfig& config, std::string status_file)
+  WorldSim(const runtime::MatchConfig& config, std::string status_file, const std::string& trace_path)
       : config_(config),
         clock_(config.clock),
         status_file_(std::move(status_file)),
@@ -56,6 +61,12 @@ class WorldSim {
               .clock = clock_, .team = world_sim::team_of_slot(slot), .player = world_sim::player_of_slot(slot)});
     }
     runtime::watch_peers(participant_, status_dirty_);
+    if (!trace_path.empty()) {
+      trace_.open(trace_path, std::ios::trunc);
+      if (!trace_)
+        throw std::runtime_error("--fingerprint " + trace_path + ": cannot be written; give a writable file");
+      trace_ << fingerprint::trace_header() << '\n';
+    }
   }
 
   void run() {
@@ -155,7 +166,14 @@ class WorldSim {
     }
   }
 
+  // The state every robot sees in this frame, chained onto the frames before.
+  void record_fingerprint() {
+    const fingerprint::FrameDigest digest = fingerprint_.add(sim_.digest(frame_));
+    if (trace_.is_open()) trace_ << fingerprint::trace_line(digest) << '\n';
+  }
+
   void publish_frame() {
+    record_fingerprint();
     SensorFrame sensor;
     for (int slot : sim_.slots()) {
       sim_.render_camera(slot, image_);
@@ -176,7 +194,18 @@ class WorldSim {
     write_status();
   }
 
+  nlohmann::json fingerprint_status() const {
+    nlohmann::json checkpoints = nlohmann::json::array();
+    for (const auto& checkpoint : fingerprint_.checkpoints()) {
+      checkpoints.push_back({{"frame", checkpoint.frame}, {"chain", fingerprint::hash_text(checkpoint.chain)}});
+    }
+    return {{"frame", fingerprint_.last_frame() ? nlohmann::json(*fingerprint_.last_frame()) : nlohmann::json()},
+            {"chain", fingerprint::hash_text(fingerprint_.chain())},
+            {"every_30_s", checkpoints}};
+  }
+
   void write_status() {
+    if (trace_.is_open()) trace_.flush();
     status_dirty_ = false;
     last_status_ = Clock::now();
     uint64_t sensors_sent = 0;
@@ -210,6 +239,7 @@ class WorldSim {
                                      {"head_clamped", clamped.head_clamped},
                                      {"kicks_rejected", sim_.kicks_rejected()}}},
                                    {"control", {{"rejected", control_rejected_}, {"last_error", last_control_error_}}},
+                                   {"fingerprint", fingerprint_status()},
                                });
   }
 
@@ -236,6 +266,8 @@ class WorldSim {
   std::string last_control_error_;
   uint64_t control_rejected_ = 0;
   Clock::time_point last_status_;
+  fingerprint::Fingerprint fingerprint_;
+  std::ofstream trace_;
 };
 
 }  // namespace
@@ -246,7 +278,9 @@ int main(int argc, char** argv) {
   CLI::App app{"world_sim: the fourlegs field, ball and robots; owns the match clock"};
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
+  std::string trace_path;
+  app.add_option("--fingerprint", trace_path, "write the world's hash chain, one line per frame, to this file");
   return runtime::run_shell(
       app, options, argc, argv, [] { return std::string(runtime::kWorldSimName); },
-      [&](const runtime::MatchConfig& config) { WorldSim(config, options.status_file).run(); });
+      [&](const runtime::MatchConfig& config) { WorldSim(config, options.status_file, trace_path).run(); });
 }

@@ -49,6 +49,13 @@ void Simulation::command(int slot, const RobotCommand& command) {
 }
 
 std::optional<std::string> Simulation::control(const ControlRequest& request) {
+  std::optional<std::string> refused = apply_control(request);
+  referee_.add(static_cast<int>(request.kind)).add(request.slot).add(request.place.x_cm).add(request.place.y_cm);
+  referee_.add(request.place.heading_deg).add(static_cast<int>(request.kicking_off)).add(refused.has_value());
+  return refused;
+}
+
+std::optional<std::string> Simulation::apply_control(const ControlRequest& request) {
   using Kind = ControlRequest::Kind;
   const bool for_robot =
       request.kind == Kind::PlaceRobot || request.kind == Kind::RemoveRobot || request.kind == Kind::ReturnRobot;
@@ -148,6 +155,29 @@ uint64_t Simulation::kicks_rejected() const {
   uint64_t total = 0;
   for (int slot : slots_) total += ball_handlers_[static_cast<size_t>(slot)]->kicks_rejected();
   return total;
+}
+
+fingerprint::FrameDigest Simulation::digest(uint32_t frame) const {
+  fingerprint::FrameDigest digest;
+  digest.frame = frame;
+  const Eigen::Vector3d ball = physics_.ball_position_cm();
+  const Eigen::Vector3d ball_velocity = physics_.ball_velocity_cm_s();
+  fingerprint::Hasher hash_ball;
+  for (int axis = 0; axis < 3; ++axis) hash_ball.add(ball[axis]).add(ball_velocity[axis]);
+  digest.ball = hash_ball.value();
+  fingerprint::Hasher holder;
+  holder.add(physics_.ball_holder().value_or(-1)).add(static_cast<uint64_t>(physics_.holding_ms()));
+  digest.holder = holder.add(physics_.last_touch().value_or(-1)).value();
+  digest.referee = fingerprint::Hasher(referee_).add(paused_).value();
+  for (int slot : slots_) {
+    const RobotState robot = physics_.robot(slot);
+    fingerprint::Hasher body;
+    body.add(robot.pose.x_cm).add(robot.pose.y_cm).add(robot.pose.heading_deg);
+    body.add(robot.velocity_cm_s.x()).add(robot.velocity_cm_s.y()).add(robot.turn_deg_s).add(robot.on_field);
+    body.add(robot.head.tilt_deg).add(robot.head.pan_deg).add(robot.head.crane_deg).add(robot.head.mouth_deg);
+    digest.robots[static_cast<size_t>(slot)] = body.value();
+  }
+  return digest;
 }
 
 }  // namespace fourlegs::world_sim

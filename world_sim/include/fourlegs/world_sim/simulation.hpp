@@ -3,6 +3,7 @@
 // (grab and kicks) and camera. The world_sim process feeds it commands and referee requests
 // and publishes what it returns; tests drive it directly.
 
+#include <fourlegs/fingerprint/fingerprint.hpp>
 #include <fourlegs/world_sim/ball_handling.hpp>
 #include <fourlegs/world_sim/camera.hpp>
 #include <fourlegs/world_sim/physics.hpp>
@@ -60,7 +61,13 @@ class Simulation {
   const Physics& physics() const { return physics_; }
   uint64_t kicks_rejected() const;
 
+  // The world's state after the last step, hashed part by part (fingerprint.hpp): the ball,
+  // who holds it, the referee's requests so far and each robot's body and head. `frame` is
+  // the frame number world_sim gives the state.
+  fingerprint::FrameDigest digest(uint32_t frame) const;
+
  private:
+  std::optional<std::string> apply_control(const ControlRequest& request);
   void handle_ball();
 
   Physics physics_;
@@ -71,6 +78,7 @@ class Simulation {
   std::array<std::unique_ptr<CameraRenderer>, kRobotSlots> cameras_;
   std::vector<RobotContact> last_contacts_;
   bool paused_ = false;
+  fingerprint::Hasher referee_;  // every control request, carried out or refused, in order
 };
 
 }  // namespace fourlegs::world_sim
