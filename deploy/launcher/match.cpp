@@ -562,7 +562,8 @@ class MatchRunner {
       std::cout << "separate hosts: nft dropped " << netns_["nft_dropped_packets"] << " packets" << std::endl;
     }
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
-    write_results(outcome);
+    // A match whose results are lost has not done its job, however it went.
+    if (!write_results(outcome)) outcome = MatchOutcome::Failed;
     if (last_state_) {
       std::cout << "final score: blue " << last_state_->teams()[0].score() << " - " << last_state_->teams()[1].score()
                 << " red" << std::endl;
@@ -576,11 +577,17 @@ class MatchRunner {
     if (pictures_["snapshot"]["path"].is_string()) {
       std::cout << "final picture: " << pictures_["snapshot"]["path"].get<std::string>() << std::endl;
     }
-    std::cout << "results: " << (options_.run_dir / "results.json").string() << std::endl;
+    if (results_error_.empty()) {
+      std::cout << "results: " << (options_.run_dir / "results.json").string() << std::endl;
+    } else {
+      std::cout << "FAILED: " << results_error_ << std::endl;
+      std::cerr << "fourlegs match: " << results_error_ << std::endl;
+    }
     return outcome;
   }
 
-  void write_results(MatchOutcome outcome) const {
+  // Returns false, with results_error_ set, when results.json could not be written.
+  bool write_results(MatchOutcome outcome) {
     nlohmann::json processes = nlohmann::json::object();
     for (const auto& process : processes_) {
       const auto& exit = process.child->exit_info();
@@ -635,7 +642,9 @@ class MatchRunner {
           {"first_half", last_state_->first_half()},
           {"score", {{"blue", last_state_->teams()[0].score()}, {"red", last_state_->teams()[1].score()}}}};
     }
-    runtime::write_status_file((options_.run_dir / "results.json").string(), result);
+    const auto error = runtime::write_status_file((options_.run_dir / "results.json").string(), result, true);
+    results_error_ = error.value_or("");
+    return !error;
   }
 
   MatchOptions options_;
@@ -646,6 +655,7 @@ class MatchRunner {
   nlohmann::json netns_;
   std::vector<MatchProcess> processes_;
   std::vector<std::string> failures_;
+  std::string results_error_;  // why results.json could not be written
   nlohmann::json script_;
   std::optional<GameState> last_state_;
   comms::Reader<WorldState>* world_ = nullptr;  // lives in run()

@@ -78,7 +78,7 @@ class GameControllerShell {
       if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
     }
     controller_.finish();
-    write_status();
+    write_status(true);
   }
 
  private:
@@ -134,7 +134,7 @@ class GameControllerShell {
     broadcaster_.send(to_gc_packet(controller_.status()));
   }
 
-  void write_status() {
+  void write_status(bool last = false) {
     status_dirty_ = false;
     last_status_ = Clock::now();
     nlohmann::json fields = controller_.status_json();
@@ -148,11 +148,11 @@ class GameControllerShell {
     fields["faults"] = runtime::fault_status(participant_);
     fields["team_messages_heard"] = heard_;
     fields["team_messages_rejected"] = team_messages_.counters().rejected.load();
-    runtime::write_status_file(status_file_, fields);
+    status_file_.write(fields, last);
   }
 
   runtime::MatchConfig config_;
-  std::string status_file_;
+  runtime::StatusFile status_file_;
   Controller controller_;
   GcBroadcaster broadcaster_;
   // Declared before the DDS entities: their callbacks use these, so these must outlive them.

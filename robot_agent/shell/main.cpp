@@ -66,7 +66,7 @@ class RobotAgent {
       drain_inboxes();
       if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
     }
-    write_status();
+    write_status(true);
   }
 
  private:
@@ -112,35 +112,36 @@ class RobotAgent {
     faults_received_ += faults_.take_all().size();
   }
 
-  void write_status() {
+  void write_status(bool last = false) {
     status_dirty_ = false;
     last_status_ = Clock::now();
     const auto command_counts = comms::snapshot(commands_.counters());
     const auto sensor_counts = comms::snapshot(sensors_.counters());
     const auto inbox_counts = comms::snapshot(team_inbox_.counters());
-    runtime::write_status_file(
-        status_file_, {
-                          {"process", name_},
-                          {"team", league::team_name(static_cast<league::Team>(team_))},
-                          {"player", player_},
-                          {"frames", frames_},
-                          {"last_frame", last_frame_},
-                          {"game_states_received", game_states_},
-                          {"last_game_state", last_game_state_},
-                          {"teammates_heard", teammates_heard_},
-                          {"teammates_lost", teammates_lost_},
-                          {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
-                          {"team_messages_rejected", inbox_counts.rejected},
-                          {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
-                          {"commands_sent", command_counts.sent},
-                          {"faults_received", faults_received_},
-                          {"peers_alive", participant_.alive_peers()},
-                          {"peers_missing", participant_.missing_peers(expected_peers_)},
-                          {"peers_lost", participant_.lost_peers()},
-                          {"memory", runtime::memory_usage()},
-                          {"faults", runtime::fault_status(participant_)},
-                          {"world_model", world_model_status()},
-                      });
+    status_file_.write(
+        {
+            {"process", name_},
+            {"team", league::team_name(static_cast<league::Team>(team_))},
+            {"player", player_},
+            {"frames", frames_},
+            {"last_frame", last_frame_},
+            {"game_states_received", game_states_},
+            {"last_game_state", last_game_state_},
+            {"teammates_heard", teammates_heard_},
+            {"teammates_lost", teammates_lost_},
+            {"team_messages_sent", comms::snapshot(team_outbox_.counters()).sent},
+            {"team_messages_rejected", inbox_counts.rejected},
+            {"sensors", {{"received", sensor_counts.received}, {"rejected", sensor_counts.rejected}}},
+            {"commands_sent", command_counts.sent},
+            {"faults_received", faults_received_},
+            {"peers_alive", participant_.alive_peers()},
+            {"peers_missing", participant_.missing_peers(expected_peers_)},
+            {"peers_lost", participant_.lost_peers()},
+            {"memory", runtime::memory_usage()},
+            {"faults", runtime::fault_status(participant_)},
+            {"world_model", world_model_status()},
+        },
+        last);
   }
 
   static double frames_to_s(uint64_t frames) { return static_cast<double>(frames) * localisation::kFrameSeconds; }
@@ -168,7 +169,7 @@ class RobotAgent {
   uint8_t team_;
   uint8_t player_;
   std::string name_;
-  std::string status_file_;
+  runtime::StatusFile status_file_;
   comms::ClockMode clock_;
   std::atomic<bool> status_dirty_{true};  // set from DDS callbacks: outlives the participant
   std::mutex lost_mutex_;                 // the same: lost_teammates_ is filled on a DDS thread

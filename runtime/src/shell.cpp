@@ -5,10 +5,15 @@
 
 #include <spdlog/spdlog.h>
 
-#include <iostream>
+#include <fcntl.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace fourlegs::runtime {
 
@@ -139,14 +144,55 @@ nlohmann::json memory_usage() {
   return usage;
 }
 
-void write_status_file(const std::string& path, const nlohmann::json& status) {
-  if (path.empty()) return;
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << status.dump(2) << "\n";
+namespace {
+
+std::string failed(const std::string& path, const char* step, int error) {
+  return "cannot write " + path + ": " + step + " failed: " + std::strerror(error);
+}
+
+// Writes all of `text` to `fd`, retrying short writes; returns errno, or 0.
+int write_all(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    done += static_cast<std::size_t>(n);
   }
-  std::filesystem::rename(temp, path);
+  return 0;
+}
+
+}  // namespace
+
+std::optional<std::string> write_status_file(const std::string& path, const nlohmann::json& status, bool durable) {
+  if (path.empty()) return std::nullopt;
+  const std::string temp = path + ".tmp";
+  const std::string text = status.dump(2) + "\n";
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return failed(path, "creating its temp file", errno);
+  std::optional<std::string> error;
+  if (const int e = write_all(fd, text)) error = failed(path, "writing its temp file", e);
+  if (!error && durable && ::fsync(fd) != 0) error = failed(path, "flushing it to the disk", errno);
+  if (::close(fd) != 0 && !error) error = failed(path, "closing its temp file", errno);
+  if (!error && std::rename(temp.c_str(), path.c_str()) != 0) error = failed(path, "renaming its temp file", errno);
+  if (error) ::unlink(temp.c_str());
+  return error;
+}
+
+bool StatusFile::write(nlohmann::json status, bool last) {
+  status["status_write_failures"] = failures_;
+  const std::optional<std::string> error = write_status_file(path_, status, last);
+  if (!error) return true;
+  ++failures_;
+  if (last) {
+    spdlog::error("{} (the last status of this process is lost)", *error);
+    std::cerr << *error << "\n";
+  } else if (failures_ == 1 || failures_ % 100 == 0) {
+    spdlog::warn("{} ({} failed writes so far)", *error, failures_);
+  }
+  return false;
 }
 
 }  // namespace fourlegs::runtime

@@ -212,6 +212,27 @@ TEST(Match, ACrashedAgentIsNamedAndTheLauncherFails) {
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 
+// results.json on a full disk (its temp file is /dev/full): the match fails and names the file,
+// rather than printing "results:" over a file that is not there.
+TEST(Match, ResultsThatCannotBeWrittenFailTheMatchAndAreNamed) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}, red: {robots: 1}}\n"
+                                   "game: {half_duration_s: 2, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path run = temp.path() / "run";
+  fs::create_directories(run);
+  fs::create_symlink("/dev/full", run / "results.json.tmp");
+  const PlayedMatch match = play_match(kBin, config, run, {"--no-video"}, 60s);
+  EXPECT_EQ(match.exit_code, 1) << match.output;
+  EXPECT_NE(match.output.find("FAILED: cannot write " + (run / "results.json").string() +
+                              ": writing its temp file failed: No space left on device"),
+            std::string::npos)
+      << match.output;
+  EXPECT_EQ(match.output.find("results: "), std::string::npos) << match.output;
+  EXPECT_FALSE(fs::exists(run / "results.json"));
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
 TEST(Match, InterruptStopsEverythingAndLeavesNothingBehind) {
   TempDir temp;
   const auto config = write_config(temp.path(), "game: {half_duration_s: 600, halves: 2}\n");

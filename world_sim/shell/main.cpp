@@ -105,7 +105,7 @@ class WorldSim {
       ++frame_;
       maybe_write_status();
     }
-    write_status();
+    write_status(true);
   }
 
  private:
@@ -204,7 +204,7 @@ class WorldSim {
             {"every_30_s", checkpoints}};
   }
 
-  void write_status() {
+  void write_status(bool last = false) {
     if (trace_.is_open()) trace_.flush();
     status_dirty_ = false;
     last_status_ = Clock::now();
@@ -212,40 +212,41 @@ class WorldSim {
     for (int slot : sim_.slots()) sensors_sent += sensors_[static_cast<size_t>(slot)]->counters().sent.load();
     const auto command_counts = comms::snapshot(commands_.counters());
     const auto clamped = sim_.physics().command_counters();
-    runtime::write_status_file(status_file_,
-                               {
-                                   {"process", runtime::kWorldSimName},
-                                   {"clock", comms::clock_mode_name(config_.clock)},
-                                   {"frame", frame_},
-                                   {"sim_time_ms", sim_.physics().sim_time_ms()},
-                                   {"paused", sim_.paused()},
-                                   {"peers_alive", participant_.alive_peers()},
-                                   {"peers_missing", participant_.missing_peers(expected_peers_)},
-                                   {"peers_lost", participant_.lost_peers()},
-                                   {"memory", runtime::memory_usage()},
-                                   {"faults", runtime::fault_status(participant_)},
-                                   {"frozen_events", frozen_events_},
-                                   {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
-                                   {"ball_escapes", sim_.physics().ball_escapes()},
-                                   {"frozen_now", barrier_.frozen_count()},
-                                   {"sensors", {{"sent", sensors_sent}}},
-                                   {"commands",
-                                    {{"received", command_counts.received},
-                                     {"rejected", command_counts.rejected},
-                                     {"from_robots_not_in_match", commands_from_strangers_.load()},
-                                     {"walk_rejected", clamped.walk_rejected},
-                                     {"walk_clamped", clamped.walk_clamped},
-                                     {"head_rejected", clamped.head_rejected},
-                                     {"head_clamped", clamped.head_clamped},
-                                     {"kicks_rejected", sim_.kicks_rejected()}}},
-                                   {"control", {{"rejected", control_rejected_}, {"last_error", last_control_error_}}},
-                                   {"fingerprint", fingerprint_status()},
-                               });
+    status_file_.write(
+        {
+            {"process", runtime::kWorldSimName},
+            {"clock", comms::clock_mode_name(config_.clock)},
+            {"frame", frame_},
+            {"sim_time_ms", sim_.physics().sim_time_ms()},
+            {"paused", sim_.paused()},
+            {"peers_alive", participant_.alive_peers()},
+            {"peers_missing", participant_.missing_peers(expected_peers_)},
+            {"peers_lost", participant_.lost_peers()},
+            {"memory", runtime::memory_usage()},
+            {"faults", runtime::fault_status(participant_)},
+            {"frozen_events", frozen_events_},
+            {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
+            {"ball_escapes", sim_.physics().ball_escapes()},
+            {"frozen_now", barrier_.frozen_count()},
+            {"sensors", {{"sent", sensors_sent}}},
+            {"commands",
+             {{"received", command_counts.received},
+              {"rejected", command_counts.rejected},
+              {"from_robots_not_in_match", commands_from_strangers_.load()},
+              {"walk_rejected", clamped.walk_rejected},
+              {"walk_clamped", clamped.walk_clamped},
+              {"head_rejected", clamped.head_rejected},
+              {"head_clamped", clamped.head_clamped},
+              {"kicks_rejected", sim_.kicks_rejected()}}},
+            {"control", {{"rejected", control_rejected_}, {"last_error", last_control_error_}}},
+            {"fingerprint", fingerprint_status()},
+        },
+        last);
   }
 
   runtime::MatchConfig config_;
   comms::ClockMode clock_;
-  std::string status_file_;
+  runtime::StatusFile status_file_;
   world_sim::Simulation sim_;
   // Declared before the DDS entities: their callbacks use these, so these must outlive them.
   world_sim::FrameBarrier barrier_{kRobotSlots};

@@ -9,9 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fourlegs::runtime {
@@ -69,7 +71,26 @@ nlohmann::json memory_usage();
 // false} when the match runs without fault injection.
 nlohmann::json fault_status(const comms::Participant& participant);
 
-// Written atomically (temp file + rename), so the launcher never reads half a file.
-void write_status_file(const std::string& path, const nlohmann::json& status);
+// Writes `status` to `path` atomically, so the launcher never reads half a file: into a temp
+// file beside it, flushed to the disk when `durable`, then renamed over `path`. Every write, the
+// flush, the close and the rename are checked; on a failure the temp file is removed and the
+// result says what failed, naming the file and the system's reason. An empty path writes nothing.
+std::optional<std::string> write_status_file(const std::string& path, const nlohmann::json& status,
+                                             bool durable = false);
+
+// A process's status file, written every half second and once at the end (durable). A failed
+// write is logged (the first, then every 100th; a failed last write always, on stderr too) and
+// counted in the file's own "status_write_failures", which the next good write carries.
+class StatusFile {
+ public:
+  explicit StatusFile(std::string path) : path_(std::move(path)) {}
+  // Returns false when the write failed.
+  bool write(nlohmann::json status, bool last = false);
+  std::uint64_t failures() const { return failures_; }
+
+ private:
+  std::string path_;
+  std::uint64_t failures_ = 0;
+};
 
 }  // namespace fourlegs::runtime
