@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   std::string run_b;
   compare->add_option("run_a", run_a, "a run folder (or its world.fingerprint)")->required()->check(CLI::ExistingPath);
   compare->add_option("run_b", run_b, "the run to compare it with")->required()->check(CLI::ExistingPath);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
 
   launcher::MatchOptions options;

@@ -40,13 +40,25 @@ int read_int(const YAML::Node& node, const std::string& source, const std::strin
 
 using Handler = std::function<void(const YAML::Node&, const std::string& key)>;
 
-// Walks a mapping, dispatching each key to its handler and rejecting unknown keys.
+// Walks a mapping, dispatching each key to its handler and rejecting unknown keys, keys that
+// are not plain words and keys given twice (YAML would let the last one win in silence).
 void read_section(const YAML::Node& section, const std::string& source, const std::string& prefix,
                   const std::map<std::string, Handler>& handlers) {
   if (!section.IsMap()) fail(source, prefix, "must be a mapping of keys to values");
+  std::map<std::string, int> seen_at_line;
   for (const auto& entry : section) {
+    const int line = entry.first.Mark().line + 1;
+    if (!entry.first.IsScalar()) {
+      fail(source, prefix.empty() ? "(top level)" : prefix,
+           "has a key at line " + std::to_string(line) + " that is not a plain word; write key: value");
+    }
     const std::string name = entry.first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (const auto first = seen_at_line.find(name); first != seen_at_line.end()) {
+      fail(source, key,
+           "is given twice, at lines " + std::to_string(first->second) + " and " + std::to_string(line) + "; keep one");
+    }
+    seen_at_line.emplace(name, line);
     auto it = handlers.find(name);
     if (it == handlers.end()) {
       std::string known;
@@ -124,7 +136,13 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                       std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   MatchConfig config;
-  if (root.IsNull()) return config;
+  // An empty file (or one of comments only) is most likely a mistake, such as a config written
+  // by a tool that failed; no config file at all is how to ask for the defaults.
+  if (root.IsNull()) {
+    throw ConfigError(source +
+                      ": is empty; give the settings to change (README, \"Config files\"), or no "
+                      "config file for the default match");
+  }
   auto integer = [&](int& field, int low, int high) {
     return [&field, low, high, &source](const YAML::Node& n, const std::string& k) {
       field = read_int(n, source, k, low, high);

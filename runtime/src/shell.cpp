@@ -72,15 +72,19 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .fault_injection = config.fault_injection};
 }
 
-int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const std::function<std::string()>& identity,
-              const std::function<void(const MatchConfig&)>& body) {
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // --help and --version exit 0; every bad argument exits 2, as a bad config does.
-    const int printed = app.exit(e);
+    const int printed = app.exit(e);  // CLI11's own codes: 0 for --help, 105 for a failed check, ...
     return printed == 0 ? 0 : 2;
   }
+  return std::nullopt;
+}
+
+int run_shell(CLI::App& app, ShellOptions& options, int argc, char** argv, const std::function<std::string()>& identity,
+              const std::function<void(const MatchConfig&)>& body) {
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
   const std::string name = identity();
   MatchConfig config;
   try {

@@ -259,6 +259,33 @@ TEST(Match, BadConfigIsRejectedBeforeAnythingStarts) {
   EXPECT_FALSE(fs::exists(temp.path() / "run"));
 }
 
+// Every bad command line exits 2 as the README says, not with CLI11's own codes (105 for a
+// failed check, 109 for an unknown option), and --help exits 0.
+TEST(Match, EveryBadCommandLineExits2) {
+  TempDir temp;
+  const std::string launcher = (kBin / "fourlegs").string();
+  const std::vector<std::vector<std::string>> bad{
+      {launcher, "match", temp.path().string()},                          // a folder for the config
+      {launcher, "match", (temp.path() / "missing.yaml").string()},       // no such file
+      {launcher, "match", "--half-secs", "0"},                            // out of range
+      {launcher, "match", "--clock", "sometimes"},                        // not a clock
+      {launcher, "match", "--no-such-option"},                            // unknown
+      {launcher, "compare", temp.path().string()},                        // one run only
+      {launcher},                                                         // no subcommand
+      {(kBin / "world_sim").string(), "--config", temp.path().string()},  // a shell, a folder
+  };
+  for (const auto& argv : bad) {
+    std::string line;
+    for (const auto& arg : argv) line += arg + " ";
+    SCOPED_TRACE(line);
+    auto process = spawn(argv, temp.path() / "out.txt");
+    EXPECT_EQ(exit_code(process.wait(10s)), 2) << read_text(temp.path() / "out.txt");
+  }
+  auto help = spawn({launcher, "match", "--help"}, temp.path() / "help.txt");
+  EXPECT_EQ(exit_code(help.wait(10s)), 0);
+  EXPECT_NE(read_text(temp.path() / "help.txt").find("--half-secs"), std::string::npos);
+}
+
 TEST(ProcessShell, EachProcessExitsWithinASecondOfSigterm) {
   TempDir temp;
   const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");

@@ -17,14 +17,32 @@ std::string error_of(const std::string& yaml) {
   return "";
 }
 
-TEST(MatchConfig, EmptyFileGivesTheDefault4v4Match) {
-  const auto config = parse_match_config("", "match.yaml");
+TEST(MatchConfig, WithoutSettingsItIsTheDefault4v4Match) {
+  const MatchConfig config;
   EXPECT_EQ(config.clock, comms::ClockMode::Lockstep);
   ASSERT_EQ(config.teams.size(), 2u);
   EXPECT_EQ(config.teams[0].robots, 4);
   EXPECT_EQ(config.half_duration_s, 600);
   EXPECT_EQ(config.halves, 2);
   EXPECT_FALSE(config.domain_id);
+}
+
+// An empty file, a key given twice and a key that is not a word are errors with the file, the
+// key and the line, where YAML alone would play the default match or let the last key win.
+TEST(MatchConfig, EmptyFilesTwiceGivenKeysAndNonWordKeysAreErrors) {
+  for (const std::string empty : {"", "\n\n", "# only a comment\n"}) {
+    const auto error = error_of(empty);
+    EXPECT_NE(error.find("match.yaml: is empty"), std::string::npos) << error;
+    EXPECT_NE(error.find("no config file for the default match"), std::string::npos) << error;
+  }
+  const auto twice = error_of("game:\n  halves: 1\n  half_duration_s: 60\n  halves: 2\n");
+  EXPECT_NE(twice.find("'game.halves' is given twice, at lines 2 and 4; keep one"), std::string::npos) << twice;
+  const auto section_twice = error_of("game: {halves: 1}\nteams: {blue: {robots: 2}}\ngame: {halves: 2}\n");
+  EXPECT_NE(section_twice.find("'game' is given twice, at lines 1 and 3"), std::string::npos) << section_twice;
+  const auto robots_twice = error_of("teams: {blue: {robots: 2, robots: 3}}\n");
+  EXPECT_NE(robots_twice.find("'teams.blue.robots' is given twice"), std::string::npos) << robots_twice;
+  const auto not_a_word = error_of("game:\n  [halves]: 1\n");
+  EXPECT_NE(not_a_word.find("'game' has a key at line 2 that is not a plain word"), std::string::npos) << not_a_word;
 }
 
 TEST(MatchConfig, FileOverridesWhatItNames) {
@@ -82,7 +100,7 @@ TEST(MatchConfig, WordsBecomeEnumsWhenTheFileIsRead) {
   EXPECT_EQ(again.hosts, HostsMode::Netns);
   EXPECT_EQ(again.clock, comms::ClockMode::Realtime);
   EXPECT_EQ(again.teams[0].behaviour, league::Behaviour::Thesis);
-  EXPECT_EQ(parse_match_config("", "m.yaml").hosts, HostsMode::Loopback);
+  EXPECT_EQ(MatchConfig{}.hosts, HostsMode::Loopback);
   const auto hosts = error_of("match: {hosts: cloud}");
   EXPECT_NE(hosts.find("match.hosts"), std::string::npos) << hosts;
   EXPECT_NE(hosts.find("'cloud'"), std::string::npos) << hosts;
@@ -119,7 +137,7 @@ namespace fourlegs::runtime {
 namespace {
 
 TEST(MatchConfig, FaultInjectionIsOffUnlessAsked) {
-  EXPECT_FALSE(parse_match_config("", "m.yaml").fault_injection);
+  EXPECT_FALSE(MatchConfig{}.fault_injection);
   const auto config = parse_match_config("match: {fault_injection: true}", "m.yaml");
   EXPECT_TRUE(config.fault_injection);
   EXPECT_TRUE(parse_match_config(to_yaml(config), "again.yaml").fault_injection);

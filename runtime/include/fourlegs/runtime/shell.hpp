@@ -27,6 +27,10 @@ struct ShellOptions {
 };
 
 void add_shell_options(CLI::App& app, ShellOptions& options);
+// Parses a program's command line. On --help or --version it prints and returns 0; on a bad
+// argument (a missing file, a folder for a file, a value out of range) it prints CLI11's message
+// and returns 2, the exit code of every bad input (README); otherwise it returns nothing.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 // Loads the config file (if any) and applies the command-line overrides; throws ConfigError.
 MatchConfig load_config(const ShellOptions& options);
 
