@@ -91,7 +91,7 @@ class GameControllerShell {
     }
     if (auto world = take_world()) in.world = to_world_view(*world);
     if (console_) {
-      in.console_lines = console_->take_lines();
+      for (auto& line : console_->take_lines()) in.console_lines.push_back({std::move(line.text), line.overlong});
       in.console_ended = console_->ended();
     }
     return in;

@@ -31,6 +31,13 @@ std::string hex_id(std::uint32_t value) {
   return text;
 }
 
+// A line the console reader did not keep (runtime::LineReader::kLineLimit): an error, not a command.
+std::variant<script::Command, script::ParseError> overlong_line(std::size_t length) {
+  return script::ParseError{"", 0, 1,
+                            "the line has " + std::to_string(length) +
+                                " characters, more than a console line may have (4096): none of it runs"};
+}
+
 bool blank_or_comment(const std::string& line) {
   const std::size_t first = line.find_first_not_of(" \t");
   return first == std::string::npos || line[first] == '#';
@@ -319,11 +326,11 @@ void Controller::read_console(const ControllerInput& input, ControllerOutput& ou
     out.status_changed = true;
     spdlog::info("console: end of input; the match goes on");
   }
-  for (const auto& line : input.console_lines) {
+  for (const auto& [line, overlong] : input.console_lines) {
     ++console_lines_;
     out.status_changed = true;
-    if (blank_or_comment(line)) continue;
-    auto parsed = script::parse_command(line);
+    if (overlong == 0 && blank_or_comment(line)) continue;
+    auto parsed = overlong > 0 ? overlong_line(overlong) : script::parse_command(line);
     if (auto* error = std::get_if<script::ParseError>(&parsed)) {
       error->file = "console";
       error->line = static_cast<int>(console_lines_);

@@ -41,35 +41,53 @@ LineReader::LineReader(int fd)
     : reader_(
           fd, [this](std::string_view chunk) { add(chunk); }, [this] { end(); }) {}
 
-std::vector<std::string> LineReader::take_lines() {
+std::vector<InputLine> LineReader::take_lines() {
   std::lock_guard lock(mutex_);
-  std::vector<std::string> lines(lines_.begin(), lines_.end());
+  std::vector<InputLine> lines(lines_.begin(), lines_.end());
   lines_.clear();
   return lines;
 }
 
 void LineReader::add(std::string_view chunk) {
-  partial_.append(chunk);
-  std::size_t newline;
-  while ((newline = partial_.find('\n')) != std::string::npos) {
-    push(partial_.substr(0, newline));
-    partial_.erase(0, newline + 1);
-  }
-  if (partial_.size() > kLineLimit) {
-    push(std::move(partial_));
-    partial_.clear();
+  while (!chunk.empty()) {
+    const std::size_t newline = chunk.find('\n');
+    const std::string_view piece = chunk.substr(0, newline);
+    if (overlong_ > 0) {
+      overlong_ += piece.size();                                   // skipping to the end of an overlong line
+    } else if (partial_.size() + piece.size() > kLineLimit + 1) {  // + 1: a '\r' before the '\n'
+      overlong_ = partial_.size() + piece.size();
+      partial_.clear();
+    } else {
+      partial_.append(piece);
+    }
+    if (newline == std::string_view::npos) return;
+    if (overlong_ > 0) {
+      push_overlong();
+    } else {
+      push(std::exchange(partial_, {}));
+    }
+    chunk.remove_prefix(newline + 1);
   }
 }
 
 void LineReader::end() {
-  if (!partial_.empty()) push(std::exchange(partial_, {}));
+  if (overlong_ > 0) {
+    push_overlong();
+  } else if (!partial_.empty()) {
+    push(std::exchange(partial_, {}));
+  }
   ended_ = true;
+}
+
+void LineReader::push_overlong() {
+  std::lock_guard lock(mutex_);
+  lines_.push_back(InputLine{"", std::exchange(overlong_, 0)});
 }
 
 void LineReader::push(std::string line) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::lock_guard lock(mutex_);
-  lines_.push_back(std::move(line));
+  lines_.push_back(InputLine{std::move(line), 0});
 }
 
 }  // namespace fourlegs::runtime

@@ -161,23 +161,28 @@ TEST(Controller, ConsoleLinesRunAtOnceAndABadLineIsReportedWithItsPlace) {
   options.console = true;
   Controller controller(std::move(options));
   ControllerInput input = frame(0);
-  input.console_lines = {"play", "# a comment", "goal purple", "goal red", "expect score is 0-1 within 1s"};
+  input.console_lines = {{"play"},  {"# a comment"}, {"goal purple"}, {"goal red"}, {"expect score is 0-1 within 1s"},
+                         {"", 5000}};
   const ControllerOutput out = controller.step(input);
   EXPECT_EQ(controller.status().score[1], 1);
-  ASSERT_EQ(out.console_errors.size(), 1u);
+  ASSERT_EQ(out.console_errors.size(), 2u);
   EXPECT_EQ(out.console_errors[0].rfind("console:3:6:", 0), 0u) << out.console_errors[0];
+  // A line the reader did not keep (too long for a command) is an error, and nothing of it runs.
+  EXPECT_EQ(out.console_errors[1].rfind("console:6:1: the line has 5000 characters", 0), 0u) << out.console_errors[1];
   ASSERT_EQ(out.console_answers.size(), 1u);
   EXPECT_EQ(out.console_answers[0].rfind("console: PASS line 5", 0), 0u) << out.console_answers[0];
   const auto console_events = events_of(out, EventKind::Console);
-  ASSERT_EQ(console_events.size(), 2u);
+  ASSERT_EQ(console_events.size(), 3u);
   EXPECT_FALSE(console_events[0]->result) << "a parse error is no result";
   EXPECT_EQ(console_events[0]->line, 3);
-  ASSERT_TRUE(console_events[1]->result);
-  EXPECT_EQ(console_events[1]->result->verdict, Verdict::Pass);
+  EXPECT_FALSE(console_events[1]->result);
+  EXPECT_EQ(console_events[1]->line, 6);
+  ASSERT_TRUE(console_events[2]->result);
+  EXPECT_EQ(console_events[2]->result->verdict, Verdict::Pass);
   const auto status = controller.status_json();
-  EXPECT_EQ(status["console"]["lines"], 5);
+  EXPECT_EQ(status["console"]["lines"], 6);
   EXPECT_EQ(status["console"]["commands"], 3);
-  EXPECT_EQ(status["console"]["errors"], 1);
+  EXPECT_EQ(status["console"]["errors"], 2);
   EXPECT_EQ(status["console"]["end_of_input"], false);
   ControllerInput ended = frame(100);
   ended.console_ended = true;

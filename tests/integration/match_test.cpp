@@ -549,7 +549,9 @@ TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
   };
   for (int i = 0; i < 1500 && !playing(); ++i) std::this_thread::sleep_for(20ms);
   ASSERT_TRUE(playing()) << read_text(temp.path() / "out.txt");
-  EXPECT_TRUE(write_all(console, "goal red\n\ngoal grn\n# a comment\nexpect score is 0-1 within 2s\n"));
+  // The last line, a 5 kB comment ending in a command, is refused whole: its tail never runs.
+  EXPECT_TRUE(write_all(console, "goal red\n\ngoal grn\n# a comment\nexpect score is 0-1 within 2s\n# " +
+                                     std::string(5000, 'a') + " goal blue\n"));
   close(console);  // end of input: the match goes on to its end
 
   EXPECT_EQ(exit_code(launcher.wait(120s)), 0) << read_text(temp.path() / "out.txt");
@@ -560,11 +562,11 @@ TEST(Console, CommandsTypedIntoARunningMatchTakeEffect) {
   EXPECT_EQ(results["final_state"]["score"]["blue"], 0);
   const json& console_status = results["processes"]["game_controller"]["status"]["console"];
   ASSERT_TRUE(console_status.is_object()) << results["processes"]["game_controller"].dump();
-  EXPECT_EQ(console_status["lines"], 5);
+  EXPECT_EQ(console_status["lines"], 6);
   EXPECT_EQ(console_status["commands"], 2);
-  EXPECT_EQ(console_status["errors"], 1);
+  EXPECT_EQ(console_status["errors"], 2);
   EXPECT_EQ(console_status["end_of_input"], true);
-  EXPECT_EQ(console_status["last_error"].get<std::string>().rfind("console:3:6: expected a team", 0), 0u)
+  EXPECT_EQ(console_status["last_error"].get<std::string>().rfind("console:6:1: the line has 5012 characters", 0), 0u)
       << console_status.dump();
   ASSERT_EQ(console_status["results"].size(), 1u);
   EXPECT_EQ(console_status["results"][0]["text"].get<std::string>().rfind("PASS line 5", 0), 0u)

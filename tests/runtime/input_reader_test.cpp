@@ -16,8 +16,8 @@
 namespace fourlegs::runtime {
 namespace {
 
-std::vector<std::string> lines_until_end(LineReader& reader) {
-  std::vector<std::string> lines;
+std::vector<InputLine> lines_until_end(LineReader& reader) {
+  std::vector<InputLine> lines;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (!reader.ended() && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -26,28 +26,31 @@ std::vector<std::string> lines_until_end(LineReader& reader) {
   return lines;
 }
 
-TEST(LineReader, SplitsLinesCutsLongOnesAndEndsWithItsInput) {
+// A line longer than the limit comes as one overlong line, never in pieces: a 5 kB comment
+// with "goal blue" at its end once ran the goal (the reader cut the line at 4096).
+TEST(LineReader, SplitsLinesAndHandsOnAnOverlongLineWholeButEmpty) {
   int fds[2];
   ASSERT_EQ(::pipe(fds), 0);
   LineReader reader(fds[0]);
-  constexpr std::size_t kLong = 3 * LineReader::kLineLimit;
-  const std::string text =
-      "goal blue\r\npenalise red 2 ball_holding\n" + std::string(kLong, 'x') + "\nlast line without newline";
-  ASSERT_EQ(::write(fds[1], text.data(), text.size()), static_cast<ssize_t>(text.size()));
+  const std::string comment = "# " + std::string(5000, 'a') + " goal blue";
+  const std::string huge(3 * LineReader::kLineLimit, 'x');
+  const std::string text = "goal blue\r\npenalise red 2 ball_holding\n" + comment + "\n" + huge + "\r\n" +
+                           std::string(LineReader::kLineLimit, 'y') + "\nlast line without newline";
+  // In small writes, so an overlong line spans many chunks of the reader.
+  for (std::size_t at = 0; at < text.size(); at += 1000) {
+    const std::string piece = text.substr(at, 1000);
+    ASSERT_EQ(::write(fds[1], piece.data(), piece.size()), static_cast<ssize_t>(piece.size()));
+  }
   ::close(fds[1]);
   const auto lines = lines_until_end(reader);
   ::close(fds[0]);
-  ASSERT_GE(lines.size(), 5u) << "the overlong line comes in pieces";
-  EXPECT_EQ(lines[0], "goal blue") << "the '\\r' of a CRLF line is dropped";
-  EXPECT_EQ(lines[1], "penalise red 2 ball_holding");
-  std::size_t pieces = 0;
-  for (std::size_t i = 2; i + 1 < lines.size(); ++i) {
-    EXPECT_EQ(lines[i].find_first_not_of('x'), std::string::npos);
-    EXPECT_LE(lines[i].size(), LineReader::kLineLimit + 1024) << "cut near the limit, not buffered forever";
-    pieces += lines[i].size();
-  }
-  EXPECT_EQ(pieces, kLong);
-  EXPECT_EQ(lines.back(), "last line without newline");
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[0], (InputLine{"goal blue", 0})) << "the '\\r' of a CRLF line is dropped";
+  EXPECT_EQ(lines[1], (InputLine{"penalise red 2 ball_holding", 0}));
+  EXPECT_EQ(lines[2], (InputLine{"", comment.size()}));
+  EXPECT_EQ(lines[3], (InputLine{"", huge.size() + 1})) << "its '\\r' counted";
+  EXPECT_EQ(lines[4], (InputLine{std::string(LineReader::kLineLimit, 'y'), 0})) << "the limit itself is kept";
+  EXPECT_EQ(lines[5], (InputLine{"last line without newline", 0}));
   EXPECT_TRUE(reader.ended());
 }
 

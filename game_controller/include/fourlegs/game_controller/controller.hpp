@@ -62,10 +62,17 @@ struct HeardTeamMessage {
   std::string activity;         // what it said it was doing (for the log)
 };
 
+// A console line as the console reader hands it on: its text, or for a line too long to be a
+// command only how long it was (it is reported, and no part of it runs).
+struct ConsoleLine {
+  std::string text;
+  std::size_t overlong = 0;
+};
+
 struct ControllerInput {
   std::optional<WorldView> world;               // the newest ground truth since the last step
   std::vector<HeardTeamMessage> team_messages;  // since the last step, in arrival order
-  std::vector<std::string> console_lines;       // since the last step
+  std::vector<ConsoleLine> console_lines;       // since the last step
   bool console_ended = false;                   // the console's input has ended
   // Wall clock: only for how long a `kill controller` waits for the launcher's kill.
   std::chrono::steady_clock::time_point now;

@@ -39,8 +39,18 @@ class InputReader {
   std::thread thread_;
 };
 
+// One line of input. A line longer than LineReader::kLineLimit is not kept (a console command
+// is never that long, and no piece of it may pass for a line of its own): its text is empty and
+// `overlong` says how many characters it had.
+struct InputLine {
+  std::string text;
+  std::size_t overlong = 0;
+  friend bool operator==(const InputLine&, const InputLine&) = default;
+};
+
 // Whole lines from a descriptor: a trailing '\r' is dropped, a line longer than kLineLimit is
-// cut there (and handed on), the last unterminated line is handed on at the end of input.
+// handed on as overlong (memory stays bounded however long it is), the last unterminated line is
+// handed on at the end of input.
 class LineReader {
  public:
   static constexpr std::size_t kLineLimit = 4096;
@@ -49,17 +59,19 @@ class LineReader {
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;
 
-  std::vector<std::string> take_lines();  // the lines since the last call
+  std::vector<InputLine> take_lines();  // the lines since the last call
   bool ended() const { return ended_; }
 
  private:
   void add(std::string_view chunk);
   void end();
   void push(std::string line);
+  void push_overlong();
 
   std::mutex mutex_;
-  std::deque<std::string> lines_;
-  std::string partial_;  // the reader thread's only
+  std::deque<InputLine> lines_;
+  std::string partial_;       // the reader thread's only, as is:
+  std::size_t overlong_ = 0;  // the length so far of an overlong line being skipped
   std::atomic<bool> ended_{false};
   InputReader reader_;  // last: its thread uses the members above
 };
