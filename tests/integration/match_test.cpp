@@ -310,6 +310,27 @@ TEST(ProcessShell, EachProcessExitsWithinASecondOfSigterm) {
   }
 }
 
+// A fingerprint trace that cannot be written (a full disk: /dev/full) is said in the simulator's
+// status, not lost in silence.
+TEST(WorldSim, ATraceThatCannotBeWrittenIsSaid) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");
+  const int domain = 150 + static_cast<int>(getpid() % 60);
+  const fs::path status_path = temp.path() / "status.json";
+  auto sim = spawn({(kBin / "world_sim").string(), "--config", config.string(), "--domain", std::to_string(domain),
+                    "--status-file", status_path.string(), "--fingerprint", "/dev/full"},
+                   temp.path() / "out.txt");
+  std::string error;
+  for (int i = 0; i < 250 && error.empty(); ++i) {
+    std::this_thread::sleep_for(20ms);
+    const json status = read_json(status_path);
+    if (status.is_object()) error = status["fingerprint"].value("trace_error", "");
+  }
+  kill(sim.pid, SIGTERM);
+  EXPECT_EQ(exit_code(sim.wait(5s)), 0);
+  EXPECT_EQ(error.rfind("cannot write /dev/full after frame 0", 0), 0u) << error << read_text(temp.path() / "out.txt");
+}
+
 TEST(ProcessShell, BadArgumentsAndConfigGetAClearErrorAndExitCode) {
   TempDir temp;
   const auto bad = write_config(temp.path(), "sim: {frame_timeout: 5}\n");

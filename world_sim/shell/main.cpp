@@ -62,6 +62,7 @@ class WorldSim {
     }
     runtime::watch_peers(participant_, status_dirty_);
     if (!trace_path.empty()) {
+      trace_path_ = trace_path;
       trace_.open(trace_path, std::ios::trunc);
       if (!trace_)
         throw std::runtime_error("--fingerprint " + trace_path + ": cannot be written; give a writable file");
@@ -201,11 +202,23 @@ class WorldSim {
     }
     return {{"frame", fingerprint_.last_frame() ? nlohmann::json(*fingerprint_.last_frame()) : nlohmann::json()},
             {"chain", fingerprint::hash_text(fingerprint_.chain())},
-            {"every_30_s", checkpoints}};
+            {"every_30_s", checkpoints},
+            {"trace_error", trace_error_}};
+  }
+
+  // The trace is written per frame and flushed with each status: a write that failed (a full
+  // disk) leaves a short trace, which the status and the log say rather than `compare` alone.
+  void check_trace() {
+    if (!trace_.is_open() || !trace_error_.empty()) return;
+    trace_.flush();
+    if (trace_) return;
+    trace_error_ = "cannot write " + trace_path_ + " after frame " + std::to_string(frame_) +
+                   ": the trace ends there (free disk space?)";
+    spdlog::error("{}", trace_error_);
   }
 
   void write_status(bool last = false) {
-    if (trace_.is_open()) trace_.flush();
+    check_trace();
     status_dirty_ = false;
     last_status_ = Clock::now();
     uint64_t sensors_sent = 0;
@@ -268,7 +281,9 @@ class WorldSim {
   uint64_t control_rejected_ = 0;
   Clock::time_point last_status_;
   fingerprint::Fingerprint fingerprint_;
+  std::string trace_path_;
   std::ofstream trace_;
+  std::string trace_error_;
 };
 
 }  // namespace
