@@ -35,6 +35,7 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(10);
+constexpr auto kWorldStopWait = std::chrono::seconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
 
 // The league's name of a game state read off the network ("UNKNOWN" for a bad code).
@@ -116,8 +117,8 @@ class MatchRunner {
     std::optional<comms::Reader<NetFaults>> net_faults;
     if (hosts_) net_faults.emplace(participant);
     net_faults_ = net_faults ? &*net_faults : nullptr;
-    comms::Reader<GameState> game_state(participant);
-    comms::Reader<WorldState> world(participant);
+    comms::Reader<GameState> game_state(participant, {.clock = config.clock});
+    comms::Reader<WorldState> world(participant, {.clock = config.clock});
     comms::Reader<GameEvent> events(participant);
     comms::Writer<SimControl> sim_control(participant);
     world_ = &world;
@@ -189,6 +190,7 @@ class MatchRunner {
     argv.insert(argv.end(), {"--config", config_path.string(), "--status-file", status_path.string()});
     if (name == runtime::kWorldSimName) {
       argv.insert(argv.end(), {"--fingerprint", (options_.run_dir / "world.fingerprint").string()});
+      argv.emplace_back("--with-controller");  // every match has one: lock-step waits for its answers
     }
     if (name == runtime::kGameControllerName) {
       argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
@@ -299,6 +301,7 @@ class MatchRunner {
           last_half = state.first_half();
         }
         if (state.state() == STATE_FINISHED) {
+          wait_for_the_world_to_stop();
           record_world();
           return true;
         }
@@ -311,6 +314,24 @@ class MatchRunner {
       std::this_thread::sleep_for(kPollPeriod);
     }
     return false;
+  }
+
+  // Lock-step: the simulator stops d frames after the game has finished, once every robot has
+  // read so (world_sim's status says game_over). Stopping the processes before would end each run
+  // of a seed at another frame.
+  void wait_for_the_world_to_stop() {
+    if (options_.config.clock != comms::ClockMode::Lockstep) return;
+    const MatchProcess* sim = find_process(runtime::kWorldSimName);
+    if (!sim) return;
+    const auto deadline = Clock::now() + kWorldStopWait;
+    while (Clock::now() < deadline && !runtime::shutdown_requested() && check_children()) {
+      const auto status = read_json(sim->status_path);
+      if (status.is_object() && status.value("game_over", false)) return;
+      std::this_thread::sleep_for(kPollPeriod);
+    }
+    std::cerr << "fourlegs match: the simulator did not stop after the game within "
+              << std::chrono::duration_cast<std::chrono::seconds>(kWorldStopWait).count() << " s; stopping it"
+              << std::endl;
   }
 
   MatchProcess* find_process(const std::string& name) {

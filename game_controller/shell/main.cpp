@@ -4,11 +4,18 @@
 // comes out: gc/event, sim/control, net/faults, gc/state (2 Hz and on every change) and the 2005
 // RGme packet on UDP 127.0.0.1:3838. It writes the status file (every 500 ms and on news).
 //
+// In lock-step (DESIGN.md "Clock modes") it steps once per sim/world frame, in order, with the
+// team messages of frame N - d (frame_delivery.hpp; the simulator's FrameMembers say which to wait
+// for), and answers every frame with a gc/state stamped with it, sent after that frame's
+// sim/control requests and naming how many there were: the simulator carries them out before it
+// steps on. In real time it steps every 10 ms on the newest frame.
+//
 // The console (--console, or stdin is a terminal): one command per line on stdin, run at once by
 // the Controller; a bad line is reported on stderr (console:LINE:COLUMN: message) and as
 // gc/event EVENT_CONSOLE; end of input ends the console, never the match.
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/comms/frame_delivery.hpp>
 #include <fourlegs/game_controller/bridge.hpp>
 #include <fourlegs/game_controller/controller.hpp>
 #include <fourlegs/game_controller/controller_idl.hpp>
@@ -20,9 +27,12 @@
 
 #include <unistd.h>
 
+#include <condition_variable>
+#include <deque>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <thread>
 
 namespace {
 
@@ -51,12 +61,15 @@ class GameControllerShell {
       : config_(config),
         status_file_(std::move(status_file)),
         controller_(std::move(options)),
+        lockstep_(config.clock == comms::ClockMode::Lockstep),
+        delivery_(comms::kControllerSender, static_cast<uint32_t>(config.radio_delay_frames), false),
         participant_(runtime::participant_options(config, runtime::kGameControllerName)),
         monitor_participant_(runtime::participant_options(config, runtime::kGameControllerMonitorName)),
-        state_writer_(participant_),
+        state_writer_(participant_, {.clock = config.clock}),
         event_writer_(participant_),
         world_(participant_, {.clock = config.clock}, [this](const WorldState& w) { on_world(w); }),
-        team_messages_(monitor_participant_),
+        team_messages_(monitor_participant_, {.clock = config.clock},
+                       [this](const TeamMessage& m) { on_team_message(m); }),
         faults_writer_(monitor_participant_),
         control_writer_(participant_) {
     runtime::watch_peers(participant_, status_dirty_);
@@ -66,6 +79,17 @@ class GameControllerShell {
 
   void run() {
     publish_state();
+    if (lockstep_) {
+      run_lockstep();
+    } else {
+      run_realtime();
+    }
+    controller_.finish();
+    write_status(true);
+  }
+
+ private:
+  void run_realtime() {
     auto last_broadcast = Clock::now();
     while (!runtime::wait_for_shutdown(kLoopPeriod)) {
       const ControllerOutput out = controller_.step(input());
@@ -77,19 +101,100 @@ class GameControllerShell {
       if (out.status_changed) status_dirty_ = true;
       if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
     }
-    controller_.finish();
-    write_status(true);
   }
 
- private:
-  ControllerInput input() {
-    ControllerInput in;
-    in.now = Clock::now();
-    for (const auto& message : team_messages_.take_all()) {
-      ++heard_[runtime::agent_name(message.team() == 0 ? league::Team::Blue : league::Team::Red, message.player())];
-      if (auto heard = to_heard_message(message)) in.team_messages.push_back(std::move(*heard));
+  // One step per world frame, in order; between frames only the console is heard.
+  void run_lockstep() {
+    auto last_broadcast = Clock::now();
+    while (!runtime::shutdown_requested()) {
+      if (auto world = next_world(kLoopPeriod)) {
+        answer(*world);
+      } else if (ControllerInput in = console_input();
+                 !in.console_lines.empty() || in.console_ended != console_ended_) {
+        console_ended_ = in.console_ended;
+        in.now = Clock::now();
+        const ControllerOutput out = controller_.step(in);
+        send(out);
+        if (out.state_changed) publish_state();
+        if (out.status_changed) status_dirty_ = true;
+      }
+      if (Clock::now() - last_broadcast >= kBroadcastPeriod) {
+        broadcaster_.send(to_gc_packet(controller_.status()));
+        last_broadcast = Clock::now();
+      }
+      if (status_dirty_ || Clock::now() - last_status_ >= kStatusPeriod) write_status();
     }
-    if (auto world = take_world()) in.world = to_world_view(*world);
+  }
+
+  // Lock-step: judges world frame n with the team messages of frame n - d and answers it.
+  void answer(const WorldState& world) {
+    const uint32_t n = world.header().frame();
+    if (answered_ && n <= *answered_) {
+      if (n == *answered_) return;  // a paused simulator shows the same frame again
+      spdlog::warn("world frame {} after {}: a new simulator; frame-stamped inputs start again", n, *answered_);
+      members_.clear();
+      delivery_.clear();
+    }
+    if (!answered_) wait_until_connected();
+    members_.record(world.previous());
+    frame_ = n;
+    ControllerInput in = console_input();
+    console_ended_ = in.console_ended;
+    in.now = Clock::now();
+    in.world = to_world_view(world);
+    const auto d = static_cast<uint32_t>(config_.radio_delay_frames);
+    if (n >= d && !behind()) {
+      if (const FrameMembers* members = members_.find(n - d)) {
+        comms::SenderMask senders = members->team_messages();
+        const auto missing = delivery_.wait_for(n - d, senders, std::chrono::milliseconds(config_.frame_timeout_ms),
+                                                [] { return runtime::shutdown_requested(); });
+        if (missing != 0) {
+          spdlog::warn("frame {}: team messages of frame {} from sender mask {:#x} not in within {} ms", n, n - d,
+                       missing, config_.frame_timeout_ms);
+        }
+      }
+    }
+    const auto senders_of = [this](uint32_t frame) -> std::optional<comms::SenderMask> {
+      const FrameMembers* members = members_.find(frame);
+      if (!members) return std::nullopt;
+      return members->team_messages();
+    };
+    for (const auto& heard : delivery_.take_for_step(
+             n, [](uint32_t) { return nullptr; }, senders_of)) {
+      if (auto message = to_heard_message(heard.sample)) in.team_messages.push_back(std::move(*message));
+    }
+    const ControllerOutput out = controller_.step(in);
+    const uint16_t requests = send(out);
+    state_writer_.write(to_game_state(controller_.status(), header(), FrameAnswer{requests, net_revision_}));
+    ++states_published_;
+    answered_ = n;
+    if (out.status_changed) status_dirty_ = true;
+  }
+
+  // Lock-step, before the first answer: every robot's team messages, the simulator and every
+  // reader of gc/state are matched, so nothing of the first frames is sent before it is heard.
+  void wait_until_connected() {
+    size_t robots = 0;
+    for (const auto& team : config_.teams) robots += static_cast<size_t>(team.robots);
+    const auto deadline = Clock::now() + std::chrono::milliseconds(config_.startup_timeout_ms);
+    auto connected = [&] {
+      return team_messages_.matched_writers() >= robots && state_writer_.matched_readers() >= robots + 1 &&
+             control_writer_.matched_readers() > 0;
+    };
+    while (!connected() && Clock::now() < deadline && !runtime::shutdown_requested()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    if (!connected()) {
+      spdlog::warn(
+          "answering the first frame before every robot and the simulator are matched: team writers {} of "
+          "{}, game state readers {} of {}, sim/control readers {}",
+          team_messages_.matched_writers(), robots, state_writer_.matched_readers(), robots + 1,
+          control_writer_.matched_readers());
+    }
+  }
+
+  ControllerInput console_input() {
+    ControllerInput in;
     if (console_) {
       for (auto& line : console_->take_lines()) in.console_lines.push_back({std::move(line.text), line.overlong});
       in.console_ended = console_->ended();
@@ -97,21 +202,76 @@ class GameControllerShell {
     return in;
   }
 
-  void send(const ControllerOutput& out) {
-    for (const auto& event : out.events) event_writer_.write(to_game_event(event, header()));
-    for (const auto& request : out.sim_requests) {
-      control_writer_.write(to_sim_control(request, ++control_revision_, header()));
+  ControllerInput input() {
+    ControllerInput in = console_input();
+    in.now = Clock::now();
+    std::vector<TeamMessage> messages;
+    {
+      const std::lock_guard lock(inbox_mutex_);
+      messages.swap(messages_in_);
     }
-    for (const auto& plan : out.net_faults) faults_writer_.write(plan);
-    for (const auto& answer : out.console_answers) std::cout << answer << std::endl;
-    for (const auto& error : out.console_errors) std::cerr << error << std::endl;
+    for (const auto& message : messages) {
+      if (auto heard = to_heard_message(message)) in.team_messages.push_back(std::move(*heard));
+    }
+    if (auto world = take_world()) in.world = to_world_view(*world);
+    return in;
   }
 
-  // DDS thread: keep the newest ground truth; the main loop judges it.
+  // Returns how many sim/control requests went out.
+  uint16_t send(const ControllerOutput& out) {
+    for (const auto& event : out.events) event_writer_.write(to_game_event(event, header()));
+    uint16_t requests = 0;
+    for (const auto& request : out.sim_requests) {
+      if (control_writer_.write(to_sim_control(request, ++control_revision_, header()))) ++requests;
+    }
+    for (const auto& plan : out.net_faults) {
+      if (faults_writer_.write(plan)) net_revision_ = plan.revision();
+    }
+    for (const auto& answer : out.console_answers) std::cout << answer << std::endl;
+    for (const auto& error : out.console_errors) std::cerr << error << std::endl;
+    return requests;
+  }
+
+  // DDS threads. Lock-step: every world frame in order, and team messages by their frame. Real
+  // time: the newest ground truth, and the team messages since the last step.
   void on_world(const WorldState& world) {
+    if (lockstep_) {
+      {
+        const std::lock_guard lock(world_mutex_);
+        worlds_.push_back(world);
+      }
+      world_arrived_.notify_one();
+      return;
+    }
     frame_ = world.header().frame();
     std::lock_guard lock(world_mutex_);
     latest_world_ = world;
+  }
+
+  void on_team_message(const TeamMessage& message) {
+    {
+      const std::lock_guard lock(inbox_mutex_);
+      ++heard_[runtime::agent_name(message.team() == 0 ? league::Team::Blue : league::Team::Red, message.player())];
+      if (!lockstep_) messages_in_.push_back(message);
+    }
+    if (lockstep_ && league::is_player(message.player()) && message.team() < 2) {
+      delivery_.add(message.header().frame(), league::slot_of(message.team(), message.player()), message);
+    }
+  }
+
+  // Frames queued behind the one being judged: the controller is behind the simulator (it was
+  // not waited for) and takes what is there rather than wait on every old frame.
+  bool behind() {
+    const std::lock_guard lock(world_mutex_);
+    return !worlds_.empty();
+  }
+
+  std::optional<WorldState> next_world(std::chrono::milliseconds timeout) {
+    std::unique_lock lock(world_mutex_);
+    if (!world_arrived_.wait_for(lock, timeout, [&] { return !worlds_.empty(); })) return std::nullopt;
+    WorldState world = std::move(worlds_.front());
+    worlds_.pop_front();
+    return world;
   }
 
   std::optional<WorldState> take_world() {
@@ -146,7 +306,17 @@ class GameControllerShell {
     fields["peers_lost"] = participant_.lost_peers();
     fields["memory"] = runtime::memory_usage();
     fields["faults"] = runtime::fault_status(participant_);
-    fields["team_messages_heard"] = heard_;
+    {
+      const std::lock_guard lock(inbox_mutex_);
+      fields["team_messages_heard"] = heard_;
+    }
+    if (lockstep_) {
+      const auto counters = delivery_.counters();
+      fields["frame_delivery"] = {{"answered", answered_ ? nlohmann::json(*answered_) : nlohmann::json()},
+                                  {"team_messages_used", counters.passed},
+                                  {"late", counters.late},
+                                  {"stale", counters.stale}};
+    }
     fields["team_messages_rejected"] = team_messages_.counters().rejected.load();
     status_file_.write(fields, last);
   }
@@ -156,8 +326,15 @@ class GameControllerShell {
   Controller controller_;
   GcBroadcaster broadcaster_;
   // Declared before the DDS entities: their callbacks use these, so these must outlive them.
-  std::mutex world_mutex_;
+  bool lockstep_;
+  std::mutex world_mutex_;  // guards the two below
   std::optional<WorldState> latest_world_;
+  std::deque<WorldState> worlds_;  // lock-step: every frame, in order
+  std::condition_variable world_arrived_;
+  std::mutex inbox_mutex_;  // guards the two below
+  std::vector<TeamMessage> messages_in_;
+  std::map<std::string, uint64_t> heard_;
+  comms::FrameDelivery<TeamMessage> delivery_;  // lock-step
   std::atomic<uint32_t> frame_{0};
   std::atomic<bool> status_dirty_{true};
   comms::Participant participant_;
@@ -171,7 +348,10 @@ class GameControllerShell {
   std::optional<runtime::LineReader> console_;
   uint64_t states_published_ = 0;
   uint32_t control_revision_ = 0;
-  std::map<std::string, uint64_t> heard_;
+  uint32_t net_revision_ = 0;  // of the last net/faults plan sent
+  comms::MembersLog members_;
+  std::optional<uint32_t> answered_;  // lock-step: the last world frame answered
+  bool console_ended_ = false;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kGameControllerName);
   Clock::time_point last_status_;
 };

@@ -288,6 +288,16 @@ bool Controller::carry_out(const std::vector<OutsideAction>& actions, const char
     announced.process = request;
     announced.line = action.line;
     out.events.push_back(std::move(announced));
+    // In lock-step the simulator takes a killed robot out of the frame exchange at this frame, and
+    // waits for a restarted one at the next (docs/determinism.md), so the frame does not depend
+    // on when the launcher's kill lands. (In real time it ignores both.)
+    if (request->target.kind == script::ProcessTarget::Kind::Robot && request->kind != ProcessRequest::Kind::Stall) {
+      const int team = static_cast<int>(request->target.robot.team);
+      const int player = request->target.robot.player;
+      out.sim_requests.push_back({SimRequest::RobotLeaves, team, player, {}});
+      if (request->kind == ProcessRequest::Kind::Restart)
+        out.sim_requests.push_back({SimRequest::RobotJoins, team, player, {}});
+    }
   }
   return !actions.empty();
 }

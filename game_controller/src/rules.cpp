@@ -100,6 +100,8 @@ const char* sim_request_kind_name(SimRequest::Kind kind) {
     case SimRequest::Pause: return "pause";
     case SimRequest::Resume: return "resume";
     case SimRequest::ResetKickoff: return "reset_kickoff";
+    case SimRequest::RobotLeaves: return "robot_leaves";
+    case SimRequest::RobotJoins: return "robot_joins";
   }
   return "unknown";
 }

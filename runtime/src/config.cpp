@@ -178,6 +178,7 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 [&](const YAML::Node& n, const std::string& k) {
                   config.fault_injection = read_scalar<bool>(n, source, k, "true or false");
                 }},
+               {"radio_delay_frames", integer(config.radio_delay_frames, 1, 30)},
                {"hosts",
                 [&](const YAML::Node& n, const std::string& k) {
                   config.hosts = read_word<HostsMode>(
@@ -266,6 +267,7 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
   out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
   out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
+  out << YAML::Key << "radio_delay_frames" << YAML::Value << config.radio_delay_frames;
   out << YAML::Key << "hosts" << YAML::Value << std::string(hosts_mode_name(config.hosts));
   if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;

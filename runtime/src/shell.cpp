@@ -69,7 +69,9 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .name = name,
           .loopback_only = config.loopback_only,
           .peer_hosts = config.peer_hosts,
-          .fault_injection = config.fault_injection};
+          // In lock-step the plan acts per frame on the frame-stamped samples (frame_delivery.hpp),
+          // not per packet beneath reliable topics, where a loss would only be a retransmission.
+          .fault_injection = config.fault_injection && config.clock == comms::ClockMode::Realtime};
 }
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {

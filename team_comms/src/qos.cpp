@@ -16,15 +16,24 @@ struct Profile {
 // game at once); team/message best-effort keep-last 1 per key (2005 wireless may lose it);
 // sensors and commands reliable in lock-step, best-effort in real time; sim/world
 // best-effort every frame. Events, control and faults are decisions: reliable, never lost.
+//
+// In lock-step the frame-stamped topics (gc/state, team/message, sim/world) are reliable with
+// kLockstepDepth samples per key: a step uses exactly the samples of frame N - d
+// (frame_delivery.hpp), so none may be lost or overwritten before it is taken. The radio's
+// losses are then the plan's, decided per frame, not the transport's.
+constexpr int kLockstepDepth = 8;
+
 Profile profile_of(TopicKind kind, ClockMode mode) {
-  const auto per_frame = mode == ClockMode::Lockstep ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  const bool lockstep = mode == ClockMode::Lockstep;
+  const auto per_frame = lockstep ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  const int frame_depth = lockstep ? kLockstepDepth : 1;
   switch (kind) {
-    case TopicKind::GameState: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
+    case TopicKind::GameState: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, frame_depth};
     case TopicKind::GameEvent: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 64};
-    case TopicKind::TeamMessage: return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::TeamMessage: return {per_frame, dds::VOLATILE_DURABILITY_QOS, frame_depth};
     case TopicKind::Sensors:
     case TopicKind::Command: return {per_frame, dds::VOLATILE_DURABILITY_QOS, 1};
-    case TopicKind::World: return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 1};
+    case TopicKind::World: return {per_frame, dds::VOLATILE_DURABILITY_QOS, frame_depth};
     case TopicKind::SimControl: return {dds::RELIABLE_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, 32};
     case TopicKind::NetFaults: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 1};
   }
@@ -63,10 +72,11 @@ dds::DataWriterQos writer_qos(TopicKind kind, ClockMode mode) {
   dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
   apply(profile_of(kind, mode), qos);
   qos.liveliness().announcement_period = to_dds_duration(kLivelinessLease / 4);
-  // Camera frames are large; asynchronous publishing fragments them off the caller's thread.
-  if (kind == TopicKind::Sensors) {
-    qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
-  }
+  // Every writer publishes synchronously, camera frames too (Fast DDS fragments them on the
+  // caller's thread). The asynchronous mode's flow-controller thread deadlocks in Fast DDS 2.9
+  // against a matched reader being removed (a robot killed mid-match: the simulator hung in
+  // WorldSim.ARobotThatDiesNeverStopsTheSimulator about one run in six; eProsima/Fast-DDS#3468).
+  qos.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
   return qos;
 }
 

@@ -174,10 +174,11 @@ Invalid validate(const WorldState& msg) {
 Invalid validate(const SimControl& msg) {
   Checker check;
   check.header(msg.header())
-      .in_range("command", static_cast<unsigned>(msg.command()), 0, static_cast<unsigned>(SIM_RESET_KICKOFF))
+      .in_range("command", static_cast<unsigned>(msg.command()), 0, static_cast<unsigned>(SIM_ROBOT_JOINS))
       .pose("place", msg.place());
-  const bool concerns_robot =
-      msg.command() == SIM_PLACE_ROBOT || msg.command() == SIM_REMOVE_ROBOT || msg.command() == SIM_RETURN_ROBOT;
+  const bool concerns_robot = msg.command() == SIM_PLACE_ROBOT || msg.command() == SIM_REMOVE_ROBOT ||
+                              msg.command() == SIM_RETURN_ROBOT || msg.command() == SIM_ROBOT_LEAVES ||
+                              msg.command() == SIM_ROBOT_JOINS;
   if (concerns_robot) check.robot(msg.team(), msg.player());
   if (msg.command() == SIM_RESET_KICKOFF) check.team("team (the team kicking off)", msg.team());
   return check.result();

@@ -143,10 +143,9 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
 // `fourlegs compare` on two hand-made traces: the first differing frame and part, the exit code.
 TEST(Compare, NamesTheFirstFrameAndPartWhereTwoRunsDiffer) {
   TempDir temp;
-  const std::string header = "# fourlegs world fingerprint 1\n";
-  const std::string zeros =
-      " 0000000000000000 0000000000000000 0000000000000000 0000000000000000 "
-      "0000000000000000 0000000000000000 0000000000000000 0000000000000000";
+  const std::string header = "# fourlegs world fingerprint 2\n";
+  std::string zeros;  // game, delivery and the eight robot slots
+  for (int part = 0; part < 10; ++part) zeros += " 0000000000000000";
   const auto frame_line = [&](int frame, const std::string& chain, const std::string& ball) {
     return std::to_string(frame) + " " + chain + " " + ball + " 0000000000000000 0000000000000000" + zeros + "\n";
   };
@@ -165,7 +164,7 @@ TEST(Compare, NamesTheFirstFrameAndPartWhereTwoRunsDiffer) {
   const fs::path broken = write_file(temp.path(), "broken.fingerprint", header + "1 nothing\n");
   auto refused = spawn({(kBin / "fourlegs").string(), "compare", a.string(), broken.string()}, temp.path() / "err.txt");
   EXPECT_EQ(exit_code(refused.wait(10s)), 2);
-  EXPECT_NE(read_text(temp.path() / "err.txt").find("broken.fingerprint:2: expected 13 fields"), std::string::npos)
+  EXPECT_NE(read_text(temp.path() / "err.txt").find("broken.fingerprint:2: expected 15 fields"), std::string::npos)
       << read_text(temp.path() / "err.txt");
 }
 
@@ -625,16 +624,17 @@ TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
   TempDir temp;
   const auto config = write_config(temp.path(),
                                    "teams: {blue: {robots: 2}}\n"
-                                   // Lock-step runs many times faster than real time while blue 2
-                                   // is down; the half leaves its restart a few seconds of wall time.
-                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+                                   // Lock-step: the world waits for the restarted process at the
+                                   // frame after the restart (docs/determinism.md), so the deadline
+                                   // below is game time only.
+                                   "game: {half_duration_s: 20, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
   const auto script = write_script(temp.path(),
                                    "expect \"both up\" alive of blue 2 and alive of blue 1 within 5s\n"
                                    "at 0:02 kill blue 2\n"
                                    "expect \"blue 2 is gone\" not alive of blue 2 within 5s\n"
                                    "expect \"blue 1 plays on\" alive of blue 1 within 1s\n"
                                    "restart blue 2\n"
-                                   "expect \"blue 2 is back\" alive of blue 2 within 40s\n");
+                                   "expect \"blue 2 is back\" alive of blue 2 within 1s\n");
   const fs::path run = temp.path() / "run";
   const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
   ASSERT_EQ(match.exit_code, 0) << match.output;
@@ -664,10 +664,12 @@ TEST(ScriptedMatch, APartitionedRobotIsMissedByItsTeamUntilHealed) {
       write_script(temp.path(),
                    "expect \"all heard\" missing of blue 3 is none and missing of blue 2 is none within 10s\n"
                    "net partition blue 2 from blue\n"
-                   "expect \"blue 3 misses blue 2\" missing of blue 3 is blue 2 within 5s\n"
-                   "expect \"blue 2 misses its team\" missing of blue 2 is blue 1 3 4 within 5s\n"
+                   // Lock-step: a teammate is missed 45 frames (1.5 s) after its last message
+                   // of the 5-frame cadence, in every run alike; no margin for delivery.
+                   "expect \"blue 3 misses blue 2\" missing of blue 3 is blue 2 within 2s\n"
+                   "expect \"blue 2 misses its team\" missing of blue 2 is blue 1 3 4 within 2s\n"
                    "net heal\n"
-                   "expect \"healed\" missing of blue 3 is none and missing of blue 2 is none within 10s\n");
+                   "expect \"healed\" missing of blue 3 is none and missing of blue 2 is none within 1s\n");
   const fs::path run = temp.path() / "run";
   const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
   ASSERT_EQ(match.exit_code, 0) << match.output;

@@ -25,38 +25,60 @@ ParticipantOptions options(const std::string& name) { return {.domain_id = test_
 TEST(Qos, EveryTopicHasItsProfile) {
   EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).durability().kind,
             dds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).history().depth, 1);
-  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind,
+  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Realtime).history().depth, 1);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Realtime).reliability().kind,
             dds::BEST_EFFORT_RELIABILITY_QOS);
+  // Lock-step: the frame-stamped topics lose nothing a step will wait for (frame_delivery.hpp).
+  EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).history().depth, 8);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(reader_qos(TopicKind::TeamMessage, ClockMode::Lockstep).history().depth, 8);
+  EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(reader_qos(TopicKind::Command, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
-  EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Lockstep).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).liveliness().kind, dds::AUTOMATIC_LIVELINESS_QOS);
 }
 
 TEST(Qos, TheWriterCarriesTheProfile) {
   Participant participant(options("qos"));
-  Writer<GameState> writer(participant);
+  Writer<GameState> writer(participant, {.clock = ClockMode::Realtime});
   const auto qos = writer.raw()->get_qos();
   EXPECT_EQ(qos.reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(qos.durability().kind, dds::TRANSIENT_LOCAL_DURABILITY_QOS);
   EXPECT_EQ(qos.history().depth, 1);
 }
 
-// Transient-local keep-last 1: a robot that starts late learns the current game at once,
-// and only the current game.
+// Transient-local keep-last 1 in real time: a robot that starts late learns the current game at
+// once, and only the current game.
 TEST(Qos, LateGameStateReaderGetsTheLastStateOnly) {
   Participant controller(options("controller"));
-  Writer<GameState> writer(controller);
+  Writer<GameState> writer(controller, {.clock = ClockMode::Realtime});
   for (uint32_t revision = 1; revision <= 3; ++revision) ASSERT_TRUE(writer.write(game_state(revision)));
 
   Participant robot(options("late robot"));
-  Reader<GameState> reader(robot);
+  Reader<GameState> reader(robot, {.clock = ClockMode::Realtime});
   const auto first = reader.wait(5000ms);
   ASSERT_TRUE(first);
   EXPECT_EQ(first->revision(), 3u);
   EXPECT_FALSE(reader.wait(300ms)) << "keep-last 1 must not replay older states";
+}
+
+// In lock-step a late robot gets the answers of the last 8 frames, oldest first: its first step
+// takes the one of frame N - d among them (frame_delivery.hpp).
+TEST(Qos, LateLockstepReaderGetsTheLastFramesAnswersInOrder) {
+  Participant controller(options("controller"));
+  Writer<GameState> writer(controller, {.clock = ClockMode::Lockstep});
+  for (uint32_t revision = 1; revision <= 12; ++revision) ASSERT_TRUE(writer.write(game_state(revision)));
+
+  Participant robot(options("late robot"));
+  Reader<GameState> reader(robot, {.clock = ClockMode::Lockstep});
+  for (uint32_t revision = 5; revision <= 12; ++revision) {
+    const auto state = reader.wait(5000ms);
+    ASSERT_TRUE(state) << revision;
+    EXPECT_EQ(state->revision(), revision);
+  }
+  EXPECT_FALSE(reader.wait(300ms)) << "no more than the history's depth";
 }
 
 TEST(Qos, TeamMessagesStayInTheirTeamsPartition) {

@@ -346,8 +346,8 @@ TEST_F(FaultLayerDds, LossDropsAboutThatShareOfALinksSamples) {
   Participant blue_1(robot("robot_agent/blue/1", 4000ms));
   Participant blue_2(robot("robot_agent/blue/2", 4000ms));
   std::atomic<int> heard{0};
-  Reader<TeamMessage> in(blue_1, {.team = 0}, [&](const TeamMessage&) { ++heard; });
-  Writer<TeamMessage> out(blue_2, {.team = 0});
+  Reader<TeamMessage> in(blue_1, {.clock = ClockMode::Realtime, .team = 0}, [&](const TeamMessage&) { ++heard; });
+  Writer<TeamMessage> out(blue_2, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
   publish(net_faults(1, {lossy(link(kBlue, 2, kBlue, 1), 0.5f)}, 7), {&blue_1, &blue_2});
 
@@ -384,8 +384,8 @@ TEST_F(FaultLayerDds, PartitionLosesThePeerAndHealingFindsItAgain) {
   blue_1.on_peer_discovered([&](const std::string& peer) {
     if (peer == "robot_agent/blue/2") ++found_calls;
   });
-  Reader<TeamMessage> in(blue_1, {.team = 0});
-  Writer<TeamMessage> out(blue_2, {.team = 0});
+  Reader<TeamMessage> in(blue_1, {.clock = ClockMode::Realtime, .team = 0});
+  Writer<TeamMessage> out(blue_2, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(blue_1.wait_for_peers({"robot_agent/blue/2"}, 5000ms));
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
   ASSERT_TRUE(out.write(team_message(0, 2)));
@@ -424,8 +424,8 @@ TEST_F(FaultLayerDds, PartitionLosesThePeerAndHealingFindsItAgain) {
 TEST_F(FaultLayerDds, DelayHoldsSamplesBackByAboutThatLong) {
   Participant blue_1(robot("robot_agent/blue/1"));
   Participant blue_2(robot("robot_agent/blue/2"));
-  Reader<TeamMessage> in(blue_1, {.team = 0});
-  Writer<TeamMessage> out(blue_2, {.team = 0});
+  Reader<TeamMessage> in(blue_1, {.clock = ClockMode::Realtime, .team = 0});
+  Writer<TeamMessage> out(blue_2, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
 
   auto latency = [&] {
@@ -485,8 +485,8 @@ TEST_F(FaultLayerDds, ARobotAppearingInsideAPartitionIsNeverDiscoveredAcrossIt) 
 TEST_F(FaultLayerDds, DelayQueueIsBoundedAndTeardownIsSafe) {
   auto blue_1 = std::make_unique<Participant>(robot("robot_agent/blue/1", 10000ms));
   Participant blue_2(robot("robot_agent/blue/2", 10000ms));
-  auto in = std::make_unique<Reader<TeamMessage>>(*blue_1, EndpointOptions{.team = 0});
-  Writer<TeamMessage> out(blue_2, {.team = 0});
+  auto in = std::make_unique<Reader<TeamMessage>>(*blue_1, EndpointOptions{.clock = ClockMode::Realtime, .team = 0});
+  Writer<TeamMessage> out(blue_2, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in->matched_writers() == 1; }));
   publish(net_faults(1, {delayed(link(kBlue, 2, kBlue, 1), 5000)}), {blue_1.get(), &blue_2});
 
@@ -514,8 +514,8 @@ TEST_F(FaultLayerDds, DuplicatesAreCountedAndDiscardedByDds) {
   Participant blue_1(robot("robot_agent/blue/1"));
   Participant blue_2(robot("robot_agent/blue/2"));
   std::atomic<int> heard{0};
-  Reader<TeamMessage> in(blue_1, {.team = 0}, [&](const TeamMessage&) { ++heard; });
-  Writer<TeamMessage> out(blue_2, {.team = 0});
+  Reader<TeamMessage> in(blue_1, {.clock = ClockMode::Realtime, .team = 0}, [&](const TeamMessage&) { ++heard; });
+  Writer<TeamMessage> out(blue_2, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
   auto duplicating = link(kBlue, 2, kBlue, 1);
   duplicating.duplicate(0.5f);
@@ -562,8 +562,8 @@ TEST(FaultLayerOn, WithoutAPlanMessagesGoStraightThrough) {
   const auto transports = blue_3.raw()->get_qos().transport().user_transports;
   ASSERT_EQ(transports.size(), 1u);
   EXPECT_TRUE(is_fault_transport(*transports.front()));
-  Reader<TeamMessage> in(blue_3, {.team = 0});
-  Writer<TeamMessage> out(blue_4, {.team = 0});
+  Reader<TeamMessage> in(blue_3, {.clock = ClockMode::Realtime, .team = 0});
+  Writer<TeamMessage> out(blue_4, {.clock = ClockMode::Realtime, .team = 0});
   ASSERT_TRUE(eventually([&] { return out.matched_readers() == 1 && in.matched_writers() == 1; }));
   ASSERT_TRUE(out.write(team_message(0, 4)));
   ASSERT_TRUE(in.wait(3000ms));

@@ -19,6 +19,8 @@ FrameDigest frame_with(std::uint32_t frame, std::uint64_t ball, std::uint64_t bl
   digest.ball = ball;
   digest.holder = 1;
   digest.referee = 2;
+  digest.game = 3;
+  digest.delivery = 4;
   digest.robots[2] = blue3;
   return digest;
 }
@@ -85,10 +87,10 @@ TEST(Trace, ALineReadsBackAsTheDigestItWasWrittenFrom) {
 
 TEST(Trace, AMalformedLineIsRefusedWithWhatIsWrong) {
   std::string line = trace_line(frame_with(4, 5));
-  EXPECT_NE(parse_trace_line(line.substr(0, line.size() - 17)).error.find("expected 13 fields"), std::string::npos);
+  EXPECT_NE(parse_trace_line(line.substr(0, line.size() - 17)).error.find("expected 15 fields"), std::string::npos);
   std::string bad_hex = line;
   bad_hex[bad_hex.size() - 1] = 'g';
-  EXPECT_NE(parse_trace_line(bad_hex).error.find("field 13"), std::string::npos);
+  EXPECT_NE(parse_trace_line(bad_hex).error.find("field 15"), std::string::npos);
   EXPECT_NE(parse_trace_line("x" + line).error.find("not a frame number"), std::string::npos);
   EXPECT_FALSE(parse_hash("123"));
   EXPECT_FALSE(parse_hash("0123456789ABCDEF")) << "upper case is not what trace_line writes";
@@ -116,6 +118,21 @@ TEST(CompareTraces, NamesTheFirstFrameThePartsThatDifferThereAndWhatFollows) {
   EXPECT_EQ(result.later[0].frame, 15u);
   EXPECT_EQ(result.later[1].part, "red 3");
   EXPECT_EQ(result.later[1].frame, 30u);
+}
+
+// Lock-step: a robot missing from a frame's exchange shows as "delivery" in the frame after it,
+// and what the controller then decided otherwise as "game state".
+TEST(CompareTraces, NamesTheDeliveryAndTheGameStateParts) {
+  const auto b = run_of(30, [](FrameDigest& d) {
+    if (d.frame >= 8) d.delivery = 77;
+    if (d.frame >= 9) d.game = 88;
+  });
+  const auto result = compare_traces(run_of(30), b);
+  ASSERT_EQ(result.first_difference, 8u);
+  EXPECT_EQ(result.parts_at_first, (std::vector<std::string>{"delivery"}));
+  ASSERT_EQ(result.later.size(), 1u);
+  EXPECT_EQ(result.later[0].part, "game state");
+  EXPECT_EQ(result.later[0].frame, 9u);
 }
 
 TEST(CompareTraces, RunsThatStepDifferentlyOrStopEarlierAreNotIdentical) {

@@ -87,5 +87,26 @@ TEST(FrameBarrier, AStopRequestEndsTheWaitAtOnceAndFreezesNobody) {
   stopper.join();
 }
 
+// A killed robot's slot is frozen; its restarted process is waited for again from nothing: an
+// answer of the old process to an earlier frame no longer counts.
+TEST(FrameBarrier, ARejoiningRobotIsWaitedForAgainFromItsNextAnswer) {
+  FrameBarrier barrier(2);
+  barrier.set_active(0, true);
+  barrier.set_active(1, true);
+  barrier.answered(0, 10);
+  EXPECT_EQ(barrier.wait(10, 20ms), std::vector<int>{1});
+  EXPECT_TRUE(barrier.frozen(1));
+  barrier.rejoin(1);
+  EXPECT_FALSE(barrier.frozen(1));
+  EXPECT_FALSE(barrier.has_answered(1, 0));
+  barrier.answered(0, 11);
+  EXPECT_EQ(barrier.wait(11, 20ms), std::vector<int>{1}) << "the new process had not answered";
+  barrier.rejoin(1);
+  barrier.answered(1, 12);
+  barrier.answered(0, 12);
+  EXPECT_TRUE(barrier.has_answered(1, 12));
+  EXPECT_TRUE(barrier.wait(12, 20ms).empty());
+}
+
 }  // namespace
 }  // namespace fourlegs::world_sim

@@ -12,6 +12,19 @@ void FrameBarrier::set_active(int slot, bool active) {
   changed_.notify_all();
 }
 
+void FrameBarrier::rejoin(int slot) {
+  std::lock_guard lock(mutex_);
+  Slot& s = slots_.at(static_cast<size_t>(slot));
+  s = Slot{.active = true};
+  changed_.notify_all();
+}
+
+bool FrameBarrier::has_answered(int slot, uint32_t frame) const {
+  std::lock_guard lock(mutex_);
+  const Slot& s = slots_.at(static_cast<size_t>(slot));
+  return s.last_answer && *s.last_answer >= frame;
+}
+
 void FrameBarrier::answered(int slot, uint32_t frame) {
   if (slot < 0 || slot >= static_cast<int>(slots_.size())) return;
   {

@@ -50,6 +50,9 @@ void Simulation::command(int slot, const RobotCommand& command) {
 
 std::optional<std::string> Simulation::control(const ControlRequest& request) {
   std::optional<std::string> refused = apply_control(request);
+  // A pause changes no state a robot sees (a paused world publishes no frame) and comes in wall
+  // time (a simulator stall): it is left out, so a stalled run fingerprints as an unstalled one.
+  if (request.kind == ControlRequest::Kind::Pause || request.kind == ControlRequest::Kind::Resume) return refused;
   referee_.add(static_cast<int>(request.kind)).add(request.slot).add(request.place.x_cm).add(request.place.y_cm);
   referee_.add(request.place.heading_deg).add(static_cast<int>(request.kicking_off)).add(refused.has_value());
   return refused;
@@ -168,7 +171,7 @@ fingerprint::FrameDigest Simulation::digest(uint32_t frame) const {
   fingerprint::Hasher holder;
   holder.add(physics_.ball_holder().value_or(-1)).add(static_cast<uint64_t>(physics_.holding_ms()));
   digest.holder = holder.add(physics_.last_touch().value_or(-1)).value();
-  digest.referee = fingerprint::Hasher(referee_).add(paused_).value();
+  digest.referee = referee_.value();
   for (int slot : slots_) {
     const RobotState robot = physics_.robot(slot);
     fingerprint::Hasher body;

@@ -118,9 +118,14 @@ GameEvent to_game_event(const ControllerEvent& event, const Header& header) {
   return out;
 }
 
-GameState to_game_state(const GameStatus& status, const Header& header) {
+GameState to_game_state(const GameStatus& status, const Header& header, std::optional<FrameAnswer> answer) {
   GameState state;
   state.header(header);
+  if (answer) {
+    state.frame_answer(true);
+    state.sim_requests(answer->sim_requests);
+    state.net_revision(answer->net_revision);
+  }
   state.revision(status.revision);
   state.state(static_cast<fourlegs::GamePhase>(status.phase));
   state.first_half(status.first_half);

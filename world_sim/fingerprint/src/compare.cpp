@@ -9,16 +9,19 @@
 namespace fourlegs::fingerprint {
 namespace {
 
-// The parts of a digest in a fixed order: ball, ball holder, referee, then the robot slots.
-constexpr int kParts = 3 + kSlots;
+// The parts of a digest in a fixed order: ball, ball holder, referee, game, delivery, then the
+// robot slots.
+constexpr int kParts = 5 + kSlots;
 
 std::string part_name(int part) {
   switch (part) {
     case 0: return "ball";
     case 1: return "ball holder";
     case 2: return "referee";
+    case 3: return "game state";
+    case 4: return "delivery";
     default: {
-      const int slot = part - 3;
+      const int slot = part - 5;
       return std::string(league::team_name(league::team_of_slot(slot))) + " " +
              std::to_string(league::player_of_slot(slot));
     }
@@ -30,7 +33,9 @@ std::uint64_t part_of(const FrameDigest& digest, int part) {
     case 0: return digest.ball;
     case 1: return digest.holder;
     case 2: return digest.referee;
-    default: return digest.robots[static_cast<std::size_t>(part - 3)];
+    case 3: return digest.game;
+    case 4: return digest.delivery;
+    default: return digest.robots[static_cast<std::size_t>(part - 5)];
   }
 }
 

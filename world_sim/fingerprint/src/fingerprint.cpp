@@ -10,8 +10,8 @@ namespace {
 
 constexpr std::uint64_t kFnvPrime = 0x100000001b3ULL;
 constexpr int kHexDigits = 16;
-// frame, chain, ball, holder, referee and the robot slots.
-constexpr std::size_t kFieldsPerLine = 5 + kSlots;
+// frame, chain, ball, holder, referee, game, delivery and the robot slots.
+constexpr std::size_t kFieldsPerLine = 7 + kSlots;
 
 std::vector<std::string_view> split_on_spaces(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -59,7 +59,9 @@ FrameDigest Fingerprint::add(FrameDigest digest) {
       .add(static_cast<std::uint64_t>(digest.frame))
       .add(digest.ball)
       .add(digest.holder)
-      .add(digest.referee);
+      .add(digest.referee)
+      .add(digest.game)
+      .add(digest.delivery);
   for (const std::uint64_t robot : digest.robots) hasher.add(robot);
   chain_ = hasher.value();
   digest.chain = chain_;
@@ -92,14 +94,15 @@ std::optional<std::uint64_t> parse_hash(std::string_view text) {
 }
 
 std::string trace_header() {
-  std::string header = "# fourlegs world fingerprint 1: frame chain ball holder referee";
+  std::string header = "# fourlegs world fingerprint 2: frame chain ball holder referee game delivery";
   for (int slot = 0; slot < kSlots; ++slot) header += " slot" + std::to_string(slot);
   return header;
 }
 
 std::string trace_line(const FrameDigest& digest) {
   std::string line = std::to_string(digest.frame);
-  for (const std::uint64_t part : {digest.chain, digest.ball, digest.holder, digest.referee}) {
+  for (const std::uint64_t part :
+       {digest.chain, digest.ball, digest.holder, digest.referee, digest.game, digest.delivery}) {
     line += ' ';
     line += hash_text(part);
   }
@@ -121,8 +124,9 @@ ParsedLine parse_trace_line(std::string_view line) {
   const std::optional<std::uint32_t> frame = parse_frame(fields[0]);
   if (!frame) return {std::nullopt, "the frame '" + std::string(fields[0]) + "' is not a frame number"};
   digest.frame = *frame;
-  std::array<std::uint64_t*, kFieldsPerLine - 1> parts{&digest.chain, &digest.ball, &digest.holder, &digest.referee};
-  for (std::size_t slot = 0; slot < digest.robots.size(); ++slot) parts[4 + slot] = &digest.robots[slot];
+  std::array<std::uint64_t*, kFieldsPerLine - 1> parts{&digest.chain,   &digest.ball, &digest.holder,
+                                                       &digest.referee, &digest.game, &digest.delivery};
+  for (std::size_t slot = 0; slot < digest.robots.size(); ++slot) parts[6 + slot] = &digest.robots[slot];
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::optional<std::uint64_t> hash = parse_hash(fields[i + 1]);
     if (!hash)

@@ -136,7 +136,7 @@ struct Decision {
 
 // What the simulator must do (sim/control); the order follows the IDL's SimCommandKind.
 struct SimRequest {
-  enum Kind { PlaceBall, PlaceRobot, RemoveRobot, ReturnRobot, Pause, Resume, ResetKickoff };
+  enum Kind { PlaceBall, PlaceRobot, RemoveRobot, ReturnRobot, Pause, Resume, ResetKickoff, RobotLeaves, RobotJoins };
   Kind kind = PlaceBall;
   int team = -1;  // ResetKickoff: the kicking-off team
   int player = 0;

@@ -45,6 +45,12 @@ struct MatchConfig {
   // The fault layer beneath DDS (docs/faults.md): every participant follows net/faults. Off by
   // default, so the normal transport path is untouched.
   bool fault_injection = false;
+  // Lock-step: a step for frame N reads the team messages and game state of frame N - d
+  // (DESIGN.md "Clock modes"). 1, a 2005 robot's next vision frame: the 802.11b radio and the
+  // game controller's UDP broadcast took a few milliseconds, well inside the 33 ms of a frame, so
+  // what a teammate sent while processing one camera image was there for the robot's next one.
+  // 0 is not possible: a frame's messages are made while the frame is stepped.
+  int radio_delay_frames = 1;
   HostsMode hosts = HostsMode::Loopback;
   std::vector<TeamConfig> teams{{league::Team::Blue, 4, league::Behaviour::Thesis},
                                 {league::Team::Red, 4, league::Behaviour::Baseline}};

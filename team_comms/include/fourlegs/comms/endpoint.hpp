@@ -147,6 +147,11 @@ class Reader {
     queue_.pop_front();
     return sample;
   }
+  // Samples waiting in the queue (queue mode).
+  size_t queued() const {
+    std::lock_guard lock(mutex_);
+    return queue_.size();
+  }
   std::vector<T> take_all() {
     std::lock_guard lock(mutex_);
     std::vector<T> samples(std::make_move_iterator(queue_.begin()), std::make_move_iterator(queue_.end()));
@@ -214,7 +219,7 @@ class Reader {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   EndpointCounters counters_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<T> queue_;
 };

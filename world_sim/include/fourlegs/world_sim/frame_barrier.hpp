@@ -19,6 +19,9 @@ class FrameBarrier {
   explicit FrameBarrier(int slot_count);
 
   void set_active(int slot, bool active);
+  // A new process of the robot is coming: active, not frozen, and no answer yet.
+  void rejoin(int slot);
+  bool has_answered(int slot, uint32_t frame) const;
   // Thread-safe; called when a command answering `frame` arrives.
   void answered(int slot, uint32_t frame);
   // Waits until every active, non-frozen robot answered `frame`, or the timeout. Robots that

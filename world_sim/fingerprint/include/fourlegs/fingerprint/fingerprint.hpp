@@ -37,9 +37,15 @@ class Hasher {
 struct FrameDigest {
   std::uint32_t frame = 0;
   std::uint64_t chain = 0;
-  std::uint64_t ball = 0;                      // position and velocity
-  std::uint64_t holder = 0;                    // who holds the ball and for how long, who touched it last
-  std::uint64_t referee = 0;                   // paused, and every referee request carried out or refused so far
+  std::uint64_t ball = 0;     // position and velocity
+  std::uint64_t holder = 0;   // who holds the ball and for how long, who touched it last
+  std::uint64_t referee = 0;  // every referee request carried out or refused so far (not pauses)
+  // Lock-step, the frame before (what a step of this frame reads with d = 1): the controller's
+  // answer (phase, half, score, kick-off, drop-in, time, penalties, formations), and who was in
+  // (FrameMembers: which robots answered, which sent a team message, whether the controller
+  // answered). 0 in real time.
+  std::uint64_t game = 0;
+  std::uint64_t delivery = 0;
   std::array<std::uint64_t, kSlots> robots{};  // each slot's body and head; 0: not in the match
   friend bool operator==(const FrameDigest&, const FrameDigest&) = default;
 };
@@ -71,8 +77,8 @@ std::string hash_text(std::uint64_t hash);
 std::optional<std::uint64_t> parse_hash(std::string_view text);
 
 // The trace file world_sim writes (world.fingerprint in the run folder): a header line, then
-// one line per frame: the frame number and the chain, ball, holder, referee and robot-slot
-// hashes in hex, separated by spaces.
+// one line per frame: the frame number and the chain, ball, holder, referee, game, delivery and
+// robot-slot hashes in hex, separated by spaces.
 std::string trace_header();
 std::string trace_line(const FrameDigest& digest);
 // One line of a trace; an error names what is wrong with it.
