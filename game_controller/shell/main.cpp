@@ -6,9 +6,10 @@
 //
 // In lock-step (DESIGN.md "Clock modes") it steps once per sim/world frame, in order, with the
 // team messages of frame N - d (frame_delivery.hpp; the simulator's FrameMembers say which to wait
-// for), and answers every frame with a gc/state stamped with it, sent after that frame's
-// sim/control requests and naming how many there were: the simulator carries them out before it
-// steps on. In real time it steps every 10 ms on the newest frame.
+// for), sends gc/state stamped with the frame on every change and every 15 frames (2 Hz of game
+// time), and answers every frame on sim/control after that frame's requests (SIM_FRAME_DONE,
+// naming the newest gc/state): the simulator carries them out before it steps on. In real time
+// it steps every 10 ms on the newest frame.
 //
 // The console (--console, or stdin is a terminal): one command per line on stdin, run at once by
 // the Controller; a bad line is reported on stderr (console:LINE:COLUMN: message) and as
@@ -42,6 +43,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kBroadcastPeriod = std::chrono::milliseconds(500);  // gc/state at 2 Hz
 constexpr auto kLoopPeriod = std::chrono::milliseconds(10);
+constexpr uint32_t kStateEveryFrames = 15;  // lock-step: gc/state at 2 Hz of game time
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 
 RulesConfig rules_config(const runtime::MatchConfig& config) {
@@ -134,6 +136,7 @@ class GameControllerShell {
       spdlog::warn("world frame {} after {}: a new simulator; frame-stamped inputs start again", n, *answered_);
       members_.clear();
       delivery_.clear();
+      state_frame_.reset();
     }
     if (!answered_) wait_until_connected();
     members_.record(world.previous());
@@ -164,9 +167,12 @@ class GameControllerShell {
       if (auto message = to_heard_message(heard.sample)) in.team_messages.push_back(std::move(*message));
     }
     const ControllerOutput out = controller_.step(in);
-    const uint16_t requests = send(out);
-    state_writer_.write(to_game_state(controller_.status(), header(), FrameAnswer{requests, net_revision_}));
-    ++states_published_;
+    send(out);
+    if (out.state_changed || !state_frame_ || n >= *state_frame_ + kStateEveryFrames) {
+      if (state_writer_.write(to_game_state(controller_.status(), header(), true))) state_frame_ = n;
+      ++states_published_;
+    }
+    control_writer_.write(frame_done(++control_revision_, header(), state_frame_.value_or(0), net_revision_));
     answered_ = n;
     if (out.status_changed) status_dirty_ = true;
   }
@@ -217,19 +223,16 @@ class GameControllerShell {
     return in;
   }
 
-  // Returns how many sim/control requests went out.
-  uint16_t send(const ControllerOutput& out) {
+  void send(const ControllerOutput& out) {
     for (const auto& event : out.events) event_writer_.write(to_game_event(event, header()));
-    uint16_t requests = 0;
     for (const auto& request : out.sim_requests) {
-      if (control_writer_.write(to_sim_control(request, ++control_revision_, header()))) ++requests;
+      control_writer_.write(to_sim_control(request, ++control_revision_, header()));
     }
     for (const auto& plan : out.net_faults) {
       if (faults_writer_.write(plan)) net_revision_ = plan.revision();
     }
     for (const auto& answer : out.console_answers) std::cout << answer << std::endl;
     for (const auto& error : out.console_errors) std::cerr << error << std::endl;
-    return requests;
   }
 
   // DDS threads. Lock-step: every world frame in order, and team messages by their frame. Real
@@ -350,7 +353,8 @@ class GameControllerShell {
   uint32_t control_revision_ = 0;
   uint32_t net_revision_ = 0;  // of the last net/faults plan sent
   comms::MembersLog members_;
-  std::optional<uint32_t> answered_;  // lock-step: the last world frame answered
+  std::optional<uint32_t> answered_;     // lock-step: the last world frame answered
+  std::optional<uint32_t> state_frame_;  // lock-step: the frame stamp of the last gc/state sent
   bool console_ended_ = false;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kGameControllerName);
   Clock::time_point last_status_;

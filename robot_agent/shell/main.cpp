@@ -184,8 +184,9 @@ class RobotAgent {
     for (const auto& message : messages) use_team_message(message, last_frame_);
   }
 
-  // Lock-step, step n: the game state and team messages of frame n - d, waited for as the
-  // simulator's FrameMembers of that frame say, judged under the net/faults plan of their frame.
+  // Lock-step, step n: the team messages of frame n - d and the newest game state sent by then,
+  // waited for as the simulator's FrameMembers of that frame say, judged under the net/faults
+  // plan of their frame.
   void lockstep_inputs(uint32_t n) {
     const auto d = static_cast<uint32_t>(config_.radio_delay_frames);
     const auto frame_timeout = std::chrono::milliseconds(config_.frame_timeout_ms);
@@ -204,8 +205,12 @@ class RobotAgent {
         }
         if (frame_faults_) wait_for_plan(members->net_revision(), frame_timeout);
         report_late(m, "team messages", team_delivery_.wait_for(m, mates, frame_timeout, stop));
-        const comms::SenderMask controller = members->controller() ? comms::sender_bit(comms::kControllerSender) : 0;
-        report_late(m, "game state", state_delivery_.wait_for(m, controller, frame_timeout, stop));
+        // The newest game state the controller had sent when it answered frame m.
+        if (members->controller()) {
+          const uint32_t sent = members->state_frame();
+          report_late(sent, "game state",
+                      state_delivery_.wait_for(sent, comms::sender_bit(comms::kControllerSender), frame_timeout, stop));
+        }
         lost_by_members(m);
       }
     }

@@ -17,10 +17,13 @@ struct Profile {
 // sensors and commands reliable in lock-step, best-effort in real time; sim/world
 // best-effort every frame. Events, control and faults are decisions: reliable, never lost.
 //
-// In lock-step the frame-stamped topics (gc/state, team/message, sim/world) are reliable with
-// kLockstepDepth samples per key: a step uses exactly the samples of frame N - d
-// (frame_delivery.hpp), so none may be lost or overwritten before it is taken. The radio's
-// losses are then the plan's, decided per frame, not the transport's.
+// In lock-step a step uses exactly the samples of frame N - d (frame_delivery.hpp), so the
+// frame-stamped topics keep kLockstepDepth samples per key: none is overwritten before it is
+// taken. gc/state and sim/world are reliable (the controller judges every frame). team/message
+// stays best-effort: reliability cost 5 % of the lock-step frame rate (its acknowledgements are
+// a third of a match's packets), and over loopback a datagram is lost only when a socket's
+// buffer overflows, which a step that waits for it would show (`late`, counted and logged) as a
+// run that is no longer reproducible. The radio's losses are the plan's, decided per frame.
 constexpr int kLockstepDepth = 8;
 
 Profile profile_of(TopicKind kind, ClockMode mode) {
@@ -30,7 +33,7 @@ Profile profile_of(TopicKind kind, ClockMode mode) {
   switch (kind) {
     case TopicKind::GameState: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, frame_depth};
     case TopicKind::GameEvent: return {dds::RELIABLE_RELIABILITY_QOS, dds::TRANSIENT_LOCAL_DURABILITY_QOS, 64};
-    case TopicKind::TeamMessage: return {per_frame, dds::VOLATILE_DURABILITY_QOS, frame_depth};
+    case TopicKind::TeamMessage: return {dds::BEST_EFFORT_RELIABILITY_QOS, dds::VOLATILE_DURABILITY_QOS, frame_depth};
     case TopicKind::Sensors:
     case TopicKind::Command: return {per_frame, dds::VOLATILE_DURABILITY_QOS, 1};
     case TopicKind::World: return {per_frame, dds::VOLATILE_DURABILITY_QOS, frame_depth};

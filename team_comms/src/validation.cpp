@@ -174,7 +174,7 @@ Invalid validate(const WorldState& msg) {
 Invalid validate(const SimControl& msg) {
   Checker check;
   check.header(msg.header())
-      .in_range("command", static_cast<unsigned>(msg.command()), 0, static_cast<unsigned>(SIM_ROBOT_JOINS))
+      .in_range("command", static_cast<unsigned>(msg.command()), 0, static_cast<unsigned>(SIM_FRAME_DONE))
       .pose("place", msg.place());
   const bool concerns_robot = msg.command() == SIM_PLACE_ROBOT || msg.command() == SIM_REMOVE_ROBOT ||
                               msg.command() == SIM_RETURN_ROBOT || msg.command() == SIM_ROBOT_LEAVES ||

@@ -30,7 +30,8 @@ TEST(Qos, EveryTopicHasItsProfile) {
             dds::BEST_EFFORT_RELIABILITY_QOS);
   // Lock-step: the frame-stamped topics lose nothing a step will wait for (frame_delivery.hpp).
   EXPECT_EQ(writer_qos(TopicKind::GameState, ClockMode::Lockstep).history().depth, 8);
-  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).reliability().kind,
+            dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(reader_qos(TopicKind::TeamMessage, ClockMode::Lockstep).history().depth, 8);
   EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::Sensors, ClockMode::Lockstep).reliability().kind, dds::RELIABLE_RELIABILITY_QOS);

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <condition_variable>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -64,7 +65,7 @@ class WorldSim {
         world_(participant_, {.clock = clock_}),
         commands_(participant_, {.clock = clock_}, [this](const ActuatorCommand& c) { on_command(c); }),
         control_(participant_, {.clock = clock_}, [this](const SimControl& c) { on_control(c); }),
-        answers_(participant_, {.clock = clock_}, [this](const GameState& s) { on_answer(s); }) {
+        states_in_(participant_, {.clock = clock_}, [this](const GameState& s) { on_state(s); }) {
     barrier_.set_active(kControllerSlot, with_controller_);
     previous_.with_controller(with_controller_);
     for (int slot : sim_.slots()) {
@@ -158,8 +159,8 @@ class WorldSim {
       const bool all_readers = std::all_of(sim_.slots().begin(), sim_.slots().end(), [this](int slot) {
         return sensors_[static_cast<size_t>(slot)]->matched_readers() > 0;
       });
-      const bool controller = !with_controller_ || (answers_.matched_writers() > 0 && control_.matched_writers() > 0 &&
-                                                    world_.matched_readers() > 0);
+      const bool controller = !with_controller_ || (states_in_.matched_writers() > 0 &&
+                                                    control_.matched_writers() > 0 && world_.matched_readers() > 0);
       if (all_readers && controller && commands_.matched_writers() >= sim_.slots().size()) return;
       maybe_write_status();
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -269,69 +270,63 @@ class WorldSim {
     }
     members.commands(answered);
     members.team_messages(messages);
-    const std::lock_guard lock(control_mutex_);
+    std::unique_lock lock(control_mutex_);
     const auto answer = controller_answers_.find(frame);
-    const bool in = answer != controller_answers_.end() && controls_of(frame) >= answer->second.sim_requests;
+    const bool in = answer != controller_answers_.end();
     if (in) {
       net_revision_ = answer->second.net_revision;
-      game_hash_ = answer->second.game_hash;
-      // The robots read FINISHED d frames later: the world goes on until they have.
-      if (answer->second.finished && !last_frame_of_game_) last_frame_of_game_ = frame + radio_delay_frames();
+      state_frame_ = answer->second.state_frame;
     }
     members.controller(in);
+    members.state_frame(state_frame_);
     members.net_revision(net_revision_);
     controller_answers_.erase(controller_answers_.begin(), controller_answers_.upper_bound(frame));
+    if (in) follow_game(lock);
     return members;
   }
 
-  // DDS thread: the controller's answer to a frame (lock-step). It counts once the sim/control
-  // requests it announces are in as well.
-  void on_answer(const GameState& state) {
-    if (!state.frame_answer()) return;
-    const uint32_t frame = state.header().frame();
-    {
-      const std::lock_guard lock(control_mutex_);
-      controller_answers_[frame] = {state.sim_requests(), state.net_revision(), game_hash(state),
-                                    state.state() == STATE_FINISHED};
+  // The game state the answer names, for the fingerprint and the end of the game. It was sent
+  // before the answer, on another topic: waited for (briefly) if it is not in yet.
+  void follow_game(std::unique_lock<std::mutex>& lock) {
+    const auto timeout = std::chrono::milliseconds(config_.frame_timeout_ms);
+    if (!state_arrived_.wait_for(lock, timeout, [&] { return states_.contains(state_frame_); })) {
+      spdlog::warn("gc/state of frame {} named by the controller not in within {} ms", state_frame_, timeout.count());
+      return;
     }
-    check_answer(frame);
+    const SentState& state = states_.at(state_frame_);
+    game_hash_ = state.game_hash;
+    // The robots read FINISHED d frames later: the world goes on until they have.
+    if (state.finished && !last_frame_of_game_) last_frame_of_game_ = frame_ + radio_delay_frames();
+    states_.erase(states_.begin(), states_.find(state_frame_));
   }
 
-  void on_control(const SimControl& control) {
+  // DDS thread: a game state the controller sent in lock-step, by its frame stamp.
+  void on_state(const GameState& state) {
+    if (!state.frame_answer()) return;
     {
+      const std::lock_guard lock(control_mutex_);
+      states_[state.header().frame()] = {game_hash(state), state.state() == STATE_FINISHED};
+      while (states_.size() > 64) states_.erase(states_.begin());
+    }
+    state_arrived_.notify_all();
+  }
+
+  // DDS thread. The controller's answer to a frame comes after that frame's requests (one reliable
+  // writer, in order), so they are all in with it. A robot the answer takes out is no longer
+  // waited for in this very frame: its process may be killed before it answers.
+  void on_control(const SimControl& control) {
+    if (control.command() != SIM_FRAME_DONE) {
       const std::lock_guard lock(control_mutex_);
       pending_controls_.push_back(control);
+      return;
     }
-    check_answer(control.header().frame());
-  }
-
-  // The controller's requests of its answer to `frame` that are in (the launcher's pause and resume
-  // answer no frame).
-  static bool answers(const SimControl& control, uint32_t frame) {
-    return control.header().sender().kind() == PROCESS_GAME_CONTROLLER && control.header().frame() == frame;
-  }
-
-  size_t controls_of(uint32_t frame) const {
-    return static_cast<size_t>(std::count_if(pending_controls_.begin(), pending_controls_.end(),
-                                             [frame](const SimControl& c) { return answers(c, frame); })) +
-           applied_controls_of_frame(frame);
-  }
-
-  size_t applied_controls_of_frame(uint32_t frame) const {
-    const auto it = applied_per_frame_.find(frame);
-    return it == applied_per_frame_.end() ? 0 : it->second;
-  }
-
-  // The answer is in once its requests are. A robot the answer takes out is no longer waited for
-  // in this very frame: its process may be killed before it answers.
-  void check_answer(uint32_t frame) {
+    const uint32_t frame = control.header().frame();
     {
       const std::lock_guard lock(control_mutex_);
-      const auto answer = controller_answers_.find(frame);
-      if (answer == controller_answers_.end() || controls_of(frame) < answer->second.sim_requests) return;
-      for (const auto& control : pending_controls_) {
-        if (!answers(control, frame) || control.command() != SIM_ROBOT_LEAVES) continue;
-        if (const auto slot = world_sim::slot_of_robot(control.team(), control.player());
+      controller_answers_[frame] = {control.state_frame(), control.net_revision()};
+      for (const auto& request : pending_controls_) {
+        if (request.header().frame() != frame || request.command() != SIM_ROBOT_LEAVES) continue;
+        if (const auto slot = world_sim::slot_of_robot(request.team(), request.player());
             slot && sim_.takes_part(*slot))
           retire(*slot);
       }
@@ -343,10 +338,6 @@ class WorldSim {
     std::vector<SimControl> controls;
     const std::lock_guard lock(control_mutex_);
     controls.swap(pending_controls_);
-    for (const auto& control : controls) {
-      if (answers(control, control.header().frame())) ++applied_per_frame_[control.header().frame()];
-    }
-    while (applied_per_frame_.size() > 64) applied_per_frame_.erase(applied_per_frame_.begin());
     return controls;
   }
 
@@ -509,8 +500,10 @@ class WorldSim {
   }
 
   struct ControllerAnswer {
-    uint16_t sim_requests = 0;
+    uint32_t state_frame = 0;
     uint32_t net_revision = 0;
+  };
+  struct SentState {
     uint64_t game_hash = 0;
     bool finished = false;
   };
@@ -522,10 +515,12 @@ class WorldSim {
   world_sim::Simulation sim_;
   // Declared before the DDS entities: their callbacks use these, so these must outlive them.
   world_sim::FrameBarrier barrier_{kRobotSlots + 1};
-  std::mutex control_mutex_;  // guards the four below, filled on DDS threads
+  std::mutex control_mutex_;  // guards the five below, filled on DDS threads
+  std::condition_variable state_arrived_;
   std::vector<SimControl> pending_controls_;
   std::map<uint32_t, ControllerAnswer> controller_answers_;  // lock-step: by the frame answered
-  std::map<uint32_t, size_t> applied_per_frame_;             // requests carried out, by the frame they answer
+  std::map<uint32_t, SentState> states_;                     // lock-step: the controller's, by frame stamp
+  uint32_t state_frame_ = 0;
   uint32_t net_revision_ = 0;
   uint64_t game_hash_ = 0;                      // of the controller's last answer
   std::optional<uint32_t> last_frame_of_game_;  // d frames after the controller answered FINISHED
@@ -544,7 +539,7 @@ class WorldSim {
   comms::Writer<WorldState> world_;
   comms::Reader<ActuatorCommand> commands_;
   comms::Reader<SimControl> control_;
-  comms::Reader<GameState> answers_;  // the controller's answers (lock-step)
+  comms::Reader<GameState> states_in_;  // the controller's game states (lock-step)
   std::array<std::unique_ptr<comms::Writer<SensorFrame>>, kRobotSlots> sensors_;
   std::vector<std::string> expected_peers_ = runtime::peers_of(config_, runtime::kWorldSimName);
   std::vector<uint8_t> image_;

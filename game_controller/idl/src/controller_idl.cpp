@@ -118,14 +118,21 @@ GameEvent to_game_event(const ControllerEvent& event, const Header& header) {
   return out;
 }
 
-GameState to_game_state(const GameStatus& status, const Header& header, std::optional<FrameAnswer> answer) {
+SimControl frame_done(std::uint32_t revision, const Header& header, std::uint32_t state_frame,
+                      std::uint32_t net_revision) {
+  SimControl control;
+  control.header(header);
+  control.revision(revision);
+  control.command(SIM_FRAME_DONE);
+  control.state_frame(state_frame);
+  control.net_revision(net_revision);
+  return control;
+}
+
+GameState to_game_state(const GameStatus& status, const Header& header, bool frame_answer) {
   GameState state;
   state.header(header);
-  if (answer) {
-    state.frame_answer(true);
-    state.sim_requests(answer->sim_requests);
-    state.net_revision(answer->net_revision);
-  }
+  state.frame_answer(frame_answer);
   state.revision(status.revision);
   state.state(static_cast<fourlegs::GamePhase>(status.phase));
   state.first_half(status.first_half);

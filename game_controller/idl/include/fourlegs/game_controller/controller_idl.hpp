@@ -28,13 +28,12 @@ std::optional<HeardTeamMessage> to_heard_message(const TeamMessage& message);
 GameEvent to_game_event(const ControllerEvent& event, const Header& header);
 
 // gc/state: the 2005 game state with the formation signal (thesis 7.1).
-// Lock-step: what makes a gc/state the controller's answer to world frame header.frame.
-struct FrameAnswer {
-  std::uint16_t sim_requests = 0;  // the sim/control requests sent while judging the frame
-  std::uint32_t net_revision = 0;  // the net/faults plan in force, 0: none
-};
-GameState to_game_state(const GameStatus& status, const Header& header,
-                        std::optional<FrameAnswer> answer = std::nullopt);
+// `frame_answer`: sent in lock-step while judging world frame header.frame.
+GameState to_game_state(const GameStatus& status, const Header& header, bool frame_answer = false);
+
+// Lock-step: the controller's answer to world frame header.frame, after its requests.
+SimControl frame_done(std::uint32_t revision, const Header& header, std::uint32_t state_frame,
+                      std::uint32_t net_revision);
 
 // sim/control: one of the referee's hands; `revision` counts the controller's requests.
 SimControl to_sim_control(const SimRequest& request, std::uint32_t revision, const Header& header);
