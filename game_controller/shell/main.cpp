@@ -139,9 +139,12 @@ class GameControllerShell {
       state_frame_.reset();
     }
     if (!answered_) wait_until_connected();
+    const FrameMembers* before = n >= 2 ? members_.find(n - 2) : nullptr;
+    const std::optional<FrameMembers> was = before ? std::optional<FrameMembers>(*before) : std::nullopt;
     members_.record(world.previous());
     frame_ = n;
     ControllerInput in = console_input();
+    in.dropouts = dropouts(was, world.previous());
     console_ended_ = in.console_ended;
     in.now = Clock::now();
     in.world = to_world_view(world);
@@ -175,6 +178,20 @@ class GameControllerShell {
     control_writer_.write(frame_done(++control_revision_, header(), state_frame_.value_or(0), net_revision_));
     answered_ = n;
     if (out.status_changed) status_dirty_ = true;
+  }
+
+  // Who the simulator went on without in the frame `now` describes, against the frame before.
+  static std::optional<FrameDropouts> dropouts(const std::optional<FrameMembers>& before, const FrameMembers& now) {
+    if (!before || !now.known()) return std::nullopt;
+    FrameDropouts out;
+    out.frame = now.frame();
+    out.answered = now.commands();
+    for (int slot = 0; slot < kRobotSlots; ++slot) {
+      const unsigned bit = 1u << slot;
+      if ((before->commands() & bit) != 0 && (now.commands() & bit) == 0) out.robots.push_back(slot);
+    }
+    out.controller = before->controller() && !now.controller();
+    return out;
   }
 
   // Lock-step, before the first answer: every robot's team messages, the simulator and every

@@ -169,6 +169,7 @@ ControllerOutput Controller::step(const ControllerInput& input) {
   out.events = std::exchange(pending_events_, {});
   out.status_changed = !out.events.empty();
   hear(input.team_messages);
+  if (input.dropouts) journal_freezes(*input.dropouts, out);
   const std::uint32_t revision_before = referee_.status().revision;
   const std::uint32_t secs_before = referee_.status().secs_remaining;
   if (input.world) judge(*input.world, out);
@@ -297,6 +298,9 @@ bool Controller::carry_out(const std::vector<OutsideAction>& actions, const char
       out.sim_requests.push_back({SimRequest::RobotLeaves, team, player, {}});
       if (request->kind == ProcessRequest::Kind::Restart)
         out.sim_requests.push_back({SimRequest::RobotJoins, team, player, {}});
+      if (const int slot = league::slot_of(team, player); league::is_slot(slot)) {
+        taken_out_[static_cast<std::size_t>(slot)] = true;
+      }
     }
   }
   return !actions.empty();
@@ -466,6 +470,30 @@ void Controller::journal_script_lines(const std::vector<DoneLine>& done) {
   });
 }
 
+void Controller::journal_freezes(const FrameDropouts& dropouts, ControllerOutput& out) {
+  for (std::size_t slot = 0; slot < taken_out_.size(); ++slot) {
+    if ((dropouts.answered & (1u << slot)) != 0) taken_out_[slot] = false;  // back, or never gone
+  }
+  std::vector<std::string> reasons;
+  for (const int slot : dropouts.robots) {
+    if (!league::is_slot(slot) || taken_out_[static_cast<std::size_t>(slot)]) continue;
+    reasons.push_back(std::string(league::team_name(league::team_of_slot(slot))) + " " +
+                      std::to_string(league::player_of_slot(slot)) + " did not answer frame " +
+                      std::to_string(dropouts.frame) + " within the frame timeout: the simulator went on without it");
+  }
+  if (dropouts.controller) {
+    reasons.push_back("the controller's answer to frame " + std::to_string(dropouts.frame) +
+                      " came after the frame timeout: the simulator went on without it");
+  }
+  const std::uint64_t game_time_ms = referee_.status().game_time_ms;
+  for (const auto& reason : reasons) {
+    ++freezes_;
+    spdlog::warn("{} (this run is no longer reproducible from its seed)", reason);
+    journaled([&](Journal& journal) { journal.append_event("freeze", reason, game_time_ms); });
+  }
+  if (!reasons.empty()) out.status_changed = true;
+}
+
 void Controller::journal_event(const Decision& decision) {
   journaled([&](Journal& journal) {
     journal.append_event(decision_kind_name(decision.kind), decision.reason, decision.game_time_ms);
@@ -496,6 +524,7 @@ nlohmann::json Controller::status_json() const {
       {"resumed_from_journal", resumed_},
       {"journal_damage", journal_damage_},
       {"journal_failures", journal_failures_},
+      {"freezes", freezes_},
       {"ignored_world_inputs", referee_.ignored_inputs()},
       {"team_statistics", team_statistics_.to_json()},
       {"stalls", stall_watch_.to_json()},

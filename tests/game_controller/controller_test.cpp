@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <tuple>
 #include <variant>
 
 namespace fourlegs::game_controller {
@@ -134,6 +136,44 @@ TEST(Controller, KillRestartAndStallAreTypedRequestsForTheLauncher) {
   ASSERT_TRUE(restarts[1]->process);
   EXPECT_EQ(restarts[1]->process->target.kind, script::ProcessTarget::Kind::Simulator);
   EXPECT_EQ(restarts[1]->process->delay_ms, 3000u) << "the launcher counts `after` in wall time";
+}
+
+// Lock-step: a robot's kill takes it out of the frame exchange in the same answer, a restart
+// takes the old process out and lets the new one join (docs/determinism.md).
+TEST(Controller, ARobotsKillAndRestartAlsoTellTheSimulatorAtTheirFrame) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("kill blue 2\nrestart red 3\n");
+  Controller controller(std::move(options));
+  const ControllerOutput out = controller.step(frame(0));
+  std::vector<std::tuple<SimRequest::Kind, int, int>> requests;
+  for (const auto& request : out.sim_requests) requests.emplace_back(request.kind, request.team, request.player);
+  EXPECT_EQ(requests,
+            (std::vector<std::tuple<SimRequest::Kind, int, int>>{
+                {SimRequest::RobotLeaves, 0, 2}, {SimRequest::RobotLeaves, 1, 3}, {SimRequest::RobotJoins, 1, 3}}));
+}
+
+// A robot the simulator went on without, unasked, is journaled with its frame; one a scripted kill
+// took out is not, until it answers again.
+TEST(Controller, AFrozenRobotIsJournaledWithItsFrameAndAKilledOneIsNot) {
+  TempJournal journal;
+  ControllerOptions options = manual_options();
+  options.journal_path = journal.path();
+  options.script = script_of("kill blue 2\n");
+  Controller controller(std::move(options));
+  controller.step(frame(0));
+  ControllerInput next = frame(33);
+  next.dropouts = FrameDropouts{.frame = 41, .answered = 0b1001, .robots = {1, 2}, .controller = false};
+  controller.step(next);
+  ControllerInput late = frame(66);
+  late.dropouts = FrameDropouts{.frame = 42, .answered = 0b1001, .robots = {}, .controller = true};
+  controller.step(late);
+  controller.finish();
+  std::ifstream in(journal.path());
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("blue 3 did not answer frame 41 within the frame timeout"), std::string::npos) << text;
+  EXPECT_EQ(text.find("blue 2 did not answer"), std::string::npos) << "killed by the script, not frozen";
+  EXPECT_NE(text.find("the controller's answer to frame 42 came after the frame timeout"), std::string::npos);
+  EXPECT_EQ(controller.status_json()["freezes"], 2);
 }
 
 TEST(Controller, ANetCommandPublishesThePlanAndANetworkFaultEvent) {

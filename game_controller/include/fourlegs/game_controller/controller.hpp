@@ -69,11 +69,21 @@ struct ConsoleLine {
   std::size_t overlong = 0;
 };
 
+// Lock-step: who answered a frame and who the simulator went on without (FrameMembers), as the
+// shell read it.
+struct FrameDropouts {
+  std::uint32_t frame = 0;
+  std::uint8_t answered = 0;  // bit per slot: the robots that answered the frame
+  std::vector<int> robots;    // slots that answered the frame before and not this one
+  bool controller = false;    // this controller's own answer came too late
+};
+
 struct ControllerInput {
   std::optional<WorldView> world;               // the newest ground truth since the last step
   std::vector<HeardTeamMessage> team_messages;  // since the last step, in arrival order
   std::vector<ConsoleLine> console_lines;       // since the last step
   bool console_ended = false;                   // the console's input has ended
+  std::optional<FrameDropouts> dropouts;        // lock-step: the newest frame's members
   // Wall clock: only for how long a `kill controller` waits for the launcher's kill.
   std::chrono::steady_clock::time_point now;
 };
@@ -188,6 +198,9 @@ class Controller {
   void journal_state();
   void journal_script_lines(const std::vector<DoneLine>& done);
   void journal_event(const Decision& decision);
+  // A robot that stopped answering without a scripted kill, or this controller's late answer: the
+  // simulator froze it (wall time), so the run is no longer the seed's; journaled with its frame.
+  void journal_freezes(const FrameDropouts& dropouts, ControllerOutput& out);
   void journaled(const std::function<void(Journal&)>& write);
 
   Referee referee_;
@@ -210,6 +223,8 @@ class Controller {
   bool resumed_ = false;
   std::string journal_damage_;
   std::uint64_t journal_failures_ = 0;
+  std::array<bool, kRobotSlots> taken_out_{};  // a scripted kill or restart took them out, until they answer
+  std::uint64_t freezes_ = 0;
   std::uint64_t decisions_ = 0;
   std::uint64_t net_errors_ = 0;
   std::size_t script_lines_resumed_ = 0;
