@@ -36,6 +36,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr auto kWaitSlice = std::chrono::milliseconds(20);
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
+// A sensor frame this many frames or fewer behind the last one is a copy sent again (a robot
+// joining, docs/determinism.md); further behind, a new simulator counting from 0.
+constexpr uint32_t kResentFrames = 8;
 
 class RobotAgent {
  public:
@@ -92,7 +95,8 @@ class RobotAgent {
 
   void on_frame(const SensorFrame& frame) {
     const uint32_t n = frame.header().frame();
-    if (frames_ > 0 && n == last_frame_) return;  // sent again for a robot joining late: answered
+    // A frame the simulator sent again while this robot joined, arriving after it was answered.
+    if (frames_ > 0 && n <= last_frame_ && last_frame_ - n <= kResentFrames) return;
     if (lockstep_) {
       if (frames_ > 0 && n < last_frame_) new_world(n);
       if (frames_ == 0) {
@@ -193,7 +197,8 @@ class RobotAgent {
     const auto stop = [] { return runtime::shutdown_requested(); };
     // A robot behind the simulator (frozen, catching up on queued frames) takes what is there:
     // its run is not reproducible anyway, and waiting on every old frame it would never catch up.
-    const bool behind = sensors_.queued() > 0;
+    // A copy of this frame (sent again while it joined) is not a newer one.
+    const bool behind = sensors_.any_queued([n](const SensorFrame& queued) { return queued.header().frame() > n; });
     if (behind) ++steps_behind_;
     if (n >= d && !behind) {
       const uint32_t m = n - d;

@@ -13,6 +13,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -147,10 +148,11 @@ class Reader {
     queue_.pop_front();
     return sample;
   }
-  // Samples waiting in the queue (queue mode).
-  size_t queued() const {
+  // Whether a sample waiting in the queue satisfies `test` (queue mode).
+  template <class Test>
+  bool any_queued(Test test) const {
     std::lock_guard lock(mutex_);
-    return queue_.size();
+    return std::any_of(queue_.begin(), queue_.end(), test);
   }
   std::vector<T> take_all() {
     std::lock_guard lock(mutex_);
