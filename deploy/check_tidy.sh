@@ -17,8 +17,8 @@ if [ ! -f "$build/compile_commands.json" ]; then
 fi
 
 # The production components; their files under the build folder (generated code) do not match.
-sources="^$root/(league|ers7|team_comms|runtime|world_sim|game_controller|robot_agent|deploy)/.*\.cpp$"
-count=$(grep -cE "\"file\": \"$root/(league|ers7|team_comms|runtime|world_sim|game_controller|robot_agent|deploy)/.*\.cpp\"" \
+sources="^$root/(league|ers7|team_comms|runtime|world_sim|game_controller|robot_agent|experiments|deploy)/.*\.cpp$"
+count=$(grep -cE "\"file\": \"$root/(league|ers7|team_comms|runtime|world_sim|game_controller|robot_agent|experiments|deploy)/.*\.cpp\"" \
   "$build/compile_commands.json" || true)
 
 log=$(mktemp)

@@ -1,8 +1,9 @@
 // fourlegs: the match launcher. `fourlegs match [config.yaml]` plays a match with every robot,
 // the simulator and the game controller as separate processes; `fourlegs compare A B` compares
-// two runs frame by frame.
+// two runs frame by frame; `fourlegs experiment NAME` runs one of the thesis's experiments.
 
 #include "compare.hpp"
+#include "experiment.hpp"
 #include "match.hpp"
 #include "netns.hpp"
 
@@ -73,8 +74,56 @@ int main(int argc, char** argv) {
   std::string run_b;
   compare->add_option("run_a", run_a, "a run folder (or its world.fingerprint)")->required()->check(CLI::ExistingPath);
   compare->add_option("run_b", run_b, "the run to compare it with")->required()->check(CLI::ExistingPath);
+  auto* experiment = app.add_subcommand("experiment", "run one of the thesis's experiments (docs/experiments.md)");
+  launcher::ExperimentCommand experiment_command;
+  bool list = false;
+  bool ideal = false;
+  bool calibrated = false;
+  bool quiet = false;
+  std::string experiment_config;
+  std::string experiment_out = "runs/experiments";
+  experiment->add_option("name", experiment_command.name, "the experiment (--list names them)");
+  experiment->add_flag("--list", list, "name every experiment and what it measures");
+  experiment->add_option("--runs", experiment_command.runs, "runs per condition (default: the experiment's)")
+      ->check(CLI::Range(1, 100000));
+  experiment->add_option("--seed", experiment_command.seed, "seed of the first run; run i uses seed + i");
+  experiment->add_option("--out", experiment_out,
+                         "where to write <name>.csv and <name>.png (default runs/experiments)");
+  experiment->add_option("--config", experiment_config, "a match config whose reality_gap: section the simulator uses")
+      ->check(CLI::ExistingFile);
+  experiment->add_flag("--ideal", ideal, "every reality-gap model off (reality_gap: {ideal: true})");
+  experiment->add_flag("--calibrated", calibrated,
+                       "every reality-gap model at its calibrated value (reality_gap: {calibrated: true})");
+  experiment->add_flag("--no-progress", quiet, "no progress bar on stderr");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
+  if (*experiment) {
+    if (list) {
+      launcher::list_experiments(std::cout);
+      return 0;
+    }
+    if (experiment_command.name.empty()) {
+      std::cerr << "fourlegs experiment: name an experiment; `fourlegs experiment --list` names them\n";
+      return 2;
+    }
+    try {
+      if (!experiment_config.empty()) {
+        experiment_command.gap = runtime::load_match_config(experiment_config).reality_gap;
+      }
+      if (ideal && calibrated) throw runtime::ConfigError("--ideal and --calibrated exclude each other; keep one");
+      if (ideal) experiment_command.gap = world_sim::ideal_world();
+      if (calibrated) experiment_command.gap = world_sim::calibrated_gap();
+      experiment_command.out_dir = experiment_out;
+      experiment_command.progress = !quiet;
+      return launcher::run_experiment(experiment_command, std::cout, std::cerr);
+    } catch (const runtime::ConfigError& e) {
+      std::cerr << "fourlegs experiment: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "fourlegs experiment: " << e.what() << "\n";
+      return 1;
+    }
+  }
 
   launcher::MatchOptions options;
   try {

@@ -207,6 +207,34 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                         {"ready_s", integer(config.ready_s, 0, 600)},
                         {"set_s", integer(config.set_s, 0, 600)}});
         }},
+       {"reality_gap",
+        [&](const YAML::Node& section, const std::string& prefix) {
+          auto& gap = config.reality_gap;
+          const auto number = [&](double& field) {
+            return [&](const YAML::Node& n, const std::string& k) {
+              field = read_scalar<double>(n, source, k, "a number (0 turns the model off)");
+            };
+          };
+          // `ideal: true` (every model off) or `calibrated: true` (every model at its calibrated
+          // value) applies first, whatever its place; the other keys then set single models.
+          const auto flag = [&](const YAML::Node& n, const std::string& k) {
+            return read_scalar<bool>(n, source, k, "true or false");
+          };
+          if (section.IsMap()) {
+            const bool ideal = section["ideal"] && flag(section["ideal"], prefix + ".ideal");
+            const bool calibrated = section["calibrated"] && flag(section["calibrated"], prefix + ".calibrated");
+            if (ideal && calibrated) fail(source, prefix, "cannot be both ideal and calibrated; keep one");
+            if (ideal) gap = world_sim::ideal_world();
+            if (calibrated) gap = world_sim::calibrated_gap();
+          }
+          read_section(section, source, prefix,
+                       {{"ideal", [&](const YAML::Node& n, const std::string& k) { flag(n, k); }},
+                        {"calibrated", [&](const YAML::Node& n, const std::string& k) { flag(n, k); }},
+                        {"camera_exposure_ms", number(gap.camera.exposure_ms)},
+                        {"head_latency_ms", number(gap.head.command_latency_ms)},
+                        {"head_accel_deg_s2", number(gap.head.max_accel_deg_s2)},
+                        {"head_gain_per_s", number(gap.head.position_gain_per_s)}});
+        }},
        {"sim", [&](const YAML::Node& section, const std::string& prefix) {
           read_section(section, source, prefix,
                        {{"frame_timeout_ms", integer(config.frame_timeout_ms, 1, 60000)},
@@ -228,6 +256,7 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
     fail(source, "sim.realtime_hz", "must be between 1 and 1000");
   }
   if (config.teams.empty()) fail(source, "teams", "must name at least one team");
+  if (const auto why = world_sim::check_reality_gap(config.reality_gap)) throw ConfigError(source + ": " + *why);
   check_hosts(config, source);
   for (const auto& host : config.peer_hosts) {
     int a = 0, b = 0, c = 0, d = 0;
@@ -292,6 +321,13 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "frame_timeout_ms" << YAML::Value << config.frame_timeout_ms;
   out << YAML::Key << "startup_timeout_ms" << YAML::Value << config.startup_timeout_ms;
   out << YAML::Key << "realtime_hz" << YAML::Value << config.realtime_hz;
+  out << YAML::EndMap;
+  const auto& gap = config.reality_gap;
+  out << YAML::Key << "reality_gap" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "camera_exposure_ms" << YAML::Value << gap.camera.exposure_ms;
+  out << YAML::Key << "head_latency_ms" << YAML::Value << gap.head.command_latency_ms;
+  out << YAML::Key << "head_accel_deg_s2" << YAML::Value << gap.head.max_accel_deg_s2;
+  out << YAML::Key << "head_gain_per_s" << YAML::Value << gap.head.position_gain_per_s;
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -54,6 +55,7 @@ void render_mid_game(benchmark::State& state, bool noise) {
   std::vector<std::uint8_t> image;
   for (auto _ : state) {
     for (int slot = 0; slot < kRobotSlots; ++slot) {
+      renderer.forget_motion();  // eight robots' cameras, each a still
       renderer.render(cameras[static_cast<std::size_t>(slot)], scene, slot, image);
       benchmark::DoNotOptimize(image.data());
     }
@@ -63,10 +65,26 @@ void render_mid_game(benchmark::State& state, bool noise) {
                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// One robot's camera spinning at the finding routine's 180 deg/s (6 degrees a frame): every
+// image carries the reality gap's motion blur (reality_gap.hpp), its cost over a still image.
+void BM_RenderSpinningCamera(benchmark::State& state) {
+  const Scene scene = mid_game_scene();
+  CameraRenderer renderer(2005, true);
+  std::vector<std::uint8_t> image;
+  double heading_deg = 0.0;
+  for (auto _ : state) {
+    heading_deg = std::fmod(heading_deg + 6.0, 360.0);
+    renderer.render(camera_pose_from({181.5, 271.0, heading_deg}, 20.0, 60.0, -10.0), scene, -1, image);
+    benchmark::DoNotOptimize(image.data());
+  }
+  state.counters["blur_px"] = renderer.last_blur_px().norm();
+}
+
 void BM_RenderEightImagesMidGame(benchmark::State& state) { render_mid_game(state, true); }
 void BM_RenderEightImagesMidGameNoNoise(benchmark::State& state) { render_mid_game(state, false); }
 
 BENCHMARK(BM_RenderEightImagesMidGame)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RenderSpinningCamera)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RenderEightImagesMidGameNoNoise)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

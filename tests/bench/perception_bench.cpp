@@ -64,6 +64,7 @@ std::vector<Frame> render(SceneKind kind) {
   world_sim::CameraRenderer renderer(99, true);
   std::vector<Frame> frames(8);
   for (Frame& frame : frames) {
+    renderer.forget_motion();  // still shots
     renderer.render(ers7::camera_pose_from_head(body, head), scene, -1, frame.yuyv);
     frame.head = head;
   }
@@ -119,6 +120,7 @@ void ball_accuracy(benchmark::State& state) {
     scene.ball_cm = {world.x_cm, world.y_cm, league::kBallRadiusCm};
     ers7::HeadJoints head =
         ers7::look_at_ground({local.x_cm + aim(rng) * distance_cm, local.y_cm + aim(rng) * distance_cm});
+    renderer.forget_motion();  // still shots
     renderer.render(ers7::camera_pose_from_head(body, head), scene, -1, yuyv);
     const perception::Percepts p = pipeline.process(yuyv, ers7::kImageWidth, ers7::kImageHeight, head, frames++);
     if (!p.ball.seen) continue;

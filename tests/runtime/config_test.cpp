@@ -121,6 +121,30 @@ TEST(MatchConfig, RoundTripsThroughYaml) {
   EXPECT_EQ(again.teams[0].robots, 3);
 }
 
+// The simulator's reality gap (world_sim/reality_gap.hpp): off by default, the calibrated set or
+// single models by key, checked, and carried to the processes through the written config.
+TEST(MatchConfig, RealityGapIsReadCheckedAndWrittenBack) {
+  EXPECT_EQ(MatchConfig{}.reality_gap.camera.exposure_ms, 0.0);
+  const auto calibrated = parse_match_config("reality_gap: {head_gain_per_s: 10, calibrated: true}\n", "g.yaml");
+  EXPECT_EQ(calibrated.reality_gap.camera.exposure_ms, world_sim::calibrated_gap().camera.exposure_ms);
+  EXPECT_EQ(calibrated.reality_gap.head.command_latency_ms, 32.0);
+  EXPECT_EQ(calibrated.reality_gap.head.position_gain_per_s, 10.0) << "a single key applies after the set";
+  const auto again = parse_match_config(to_yaml(calibrated), "again.yaml");
+  EXPECT_EQ(again.reality_gap.camera.exposure_ms, 7.0);
+  EXPECT_EQ(again.reality_gap.head.max_accel_deg_s2, 4000.0);
+  EXPECT_EQ(again.reality_gap.head.position_gain_per_s, 10.0);
+  const auto one = parse_match_config("reality_gap: {camera_exposure_ms: 5}\n", "g.yaml");
+  EXPECT_EQ(one.reality_gap.camera.exposure_ms, 5.0);
+  EXPECT_EQ(one.reality_gap.head.command_latency_ms, 0.0);
+  const auto negative = error_of("reality_gap: {camera_exposure_ms: -1}\n");
+  EXPECT_NE(negative.find("match.yaml"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("reality_gap.camera_exposure_ms"), std::string::npos) << negative;
+  EXPECT_NE(error_of("reality_gap: {ideal: true, calibrated: true}\n").find("keep one"), std::string::npos);
+  EXPECT_NE(error_of("reality_gap: {head_latency: 3}\n").find("head_latency_ms"), std::string::npos);
+  EXPECT_NE(error_of("reality_gap: {head_accel_deg_s2: fast}\n").find("reality_gap.head_accel_deg_s2"),
+            std::string::npos);
+}
+
 TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {
   auto config = parse_match_config("teams: {blue: {robots: 2}, red: {robots: 1}}", "m.yaml");
   const std::vector<std::string> expected{"world_sim", "game_controller", "robot_agent/blue/1", "robot_agent/blue/2",

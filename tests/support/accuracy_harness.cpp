@@ -10,7 +10,7 @@
 #include <fourlegs/perception/vision_pipeline.hpp>
 #include <fourlegs/world_sim/simulation.hpp>
 
-#include "sim_team.hpp"
+#include <fourlegs/experiments/sim_team.hpp>
 
 #include <opencv2/core.hpp>
 
@@ -25,6 +25,10 @@
 namespace fourlegs::testing {
 
 namespace {
+
+using experiments::body_of;
+using experiments::SimRobot;
+using experiments::SimTeam;
 
 using league::Point;
 using league::Pose;

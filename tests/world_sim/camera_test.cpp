@@ -326,6 +326,7 @@ TEST(CameraRenderer, CameraLookingUpOrUnderTheCarpetStillRenders) {
   std::vector<std::uint8_t> image;
   renderer.render(camera_pose_from({181.5, 271.0, 90.0}, 0.0, 0.0, 0.0), Scene{}, -1, image);
   EXPECT_EQ(image.size(), kYuyvImageBytes);
+  renderer.forget_motion();
   renderer.render(camera_pose_from({181.5, 271.0, 90.0}, -5.0, 0.0, -30.0), Scene{}, -1, image);
   EXPECT_EQ(image.size(), kYuyvImageBytes);
   // Rolled 90 degrees: the horizon runs down the image.
@@ -381,6 +382,7 @@ TEST(CameraRenderer, NoiseFreeImageHoldsOnlyPaletteColours) {
   std::set<PaletteColour> seen;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
     const league::Pose& body = scene.robots[static_cast<std::size_t>(slot)].pose;
+    renderer.forget_motion();  // each robot's camera, not one camera moving
     renderer.render(camera_pose_from(body, 20.0, 0.0, -15.0), scene, slot, image);
     const cv::Mat& classes = renderer.last_classes();
     for (int y = 0; y < kImageHeight; ++y) {
@@ -442,6 +444,99 @@ TEST(CameraRenderer, NearerRobotHidesTheFartherOne) {
   EXPECT_GT(count_class(classes, PaletteColour::RobotRed), 0);
   scene.robots[4].on_field = false;
   EXPECT_GT(count_class(render_classes(camera, scene), PaletteColour::RobotBlue), 0);
+}
+
+// The reality gap's motion blur (reality_gap.hpp): the camera's turn since the last image,
+// times the exposure, smears the image.
+int orange_pixels(const std::vector<std::uint8_t>& image) {
+  const YuvColour orange = yuv_of(PaletteColour::Orange);
+  int count = 0;
+  for (int y = 0; y < kImageHeight; ++y) {
+    for (int x = 0; x < kImageWidth; ++x) {
+      const YuvColour pixel = yuyv_pixel(image, x, y);
+      if (std::abs(pixel.u - orange.u) + std::abs(pixel.v - orange.v) < 12) ++count;
+    }
+  }
+  return count;
+}
+
+Scene ball_ahead_scene(double distance_cm) {
+  Scene scene = empty_scene();
+  scene.ball_on_field = true;
+  scene.ball_cm = {181.5, 100.0 + distance_cm, league::kBallRadiusCm};
+  return scene;
+}
+
+TEST(MotionBlur, AStillCameraIsNotBlurred) {
+  CameraRenderer still(1, false, calibrated_gap().camera);
+  CameraRenderer ideal(1, false, ideal_world().camera);
+  const Scene scene = ball_ahead_scene(150.0);
+  const CameraPose camera = camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0);
+  std::vector<std::uint8_t> first, second, reference;
+  still.render(camera, scene, -1, first);
+  still.render(camera, scene, -1, second);
+  ideal.render(camera, scene, -1, reference);
+  EXPECT_EQ(still.last_blur_px().norm(), 0.0);
+  EXPECT_EQ(second, reference);
+}
+
+TEST(MotionBlur, ASpinningCameraSmearsAcrossByTurnTimesExposure) {
+  CameraRenderer renderer(1, false, calibrated_gap().camera);
+  const Scene scene = ball_ahead_scene(150.0);
+  const double turn_per_frame_deg = 6.0;  // 180 deg/s, the finding routine's spin
+  std::vector<std::uint8_t> image;
+  renderer.render(camera_pose_from({181.5, 100.0, 90.0 - turn_per_frame_deg}, 20.0, 0.0, -5.0), scene, -1, image);
+  renderer.render(camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  const double expected_px = ers7_intrinsics().fx_px * std::tan(league::deg_to_rad(turn_per_frame_deg)) *
+                             (calibrated_gap().camera.exposure_ms / league::kFrameMs);
+  EXPECT_NEAR(renderer.last_blur_px().x(), expected_px, 0.05);
+  EXPECT_NEAR(renderer.last_blur_px().y(), 0.0, 0.05);
+  // Orange mixes with the green around it: fewer pixels keep the ball's colour.
+  CameraRenderer still(1, false);
+  std::vector<std::uint8_t> sharp;
+  still.render(camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0), scene, -1, sharp);
+  EXPECT_GT(orange_pixels(sharp), 0);
+  EXPECT_LT(orange_pixels(image), orange_pixels(sharp));
+  // The idealised camera (the default today) does not blur.
+  CameraRenderer ideal(1, false);
+  ideal.render(camera_pose_from({181.5, 100.0, 90.0 - turn_per_frame_deg}, 20.0, 0.0, -5.0), scene, -1, image);
+  ideal.render(camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  EXPECT_EQ(ideal.last_blur_px().norm(), 0.0);
+  EXPECT_EQ(image, sharp);
+}
+
+TEST(MotionBlur, AFarBallLosesMoreOfItsColourThanANearOne) {
+  // The share of the ball's orange pixels that keep their colour while the camera spins.
+  const auto share_kept_while_spinning = [](double distance_cm) {
+    const Scene scene = ball_ahead_scene(distance_cm);
+    const CameraPose now = camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0);
+    CameraRenderer spinning(1, false, calibrated_gap().camera);
+    CameraRenderer still(1, false);
+    std::vector<std::uint8_t> image;
+    std::vector<std::uint8_t> sharp;
+    spinning.render(camera_pose_from({181.5, 100.0, 84.0}, 20.0, 0.0, -5.0), scene, -1, image);
+    spinning.render(now, scene, -1, image);
+    still.render(now, scene, -1, sharp);
+    return static_cast<double>(orange_pixels(image)) / std::max(1, orange_pixels(sharp));
+  };
+  const double near = share_kept_while_spinning(60.0);
+  const double far = share_kept_while_spinning(300.0);
+  EXPECT_GT(near, 0.6);
+  EXPECT_LT(far, near - 0.2);
+}
+
+TEST(MotionBlur, APlacementOrAForgottenPoseIsNotBlurred) {
+  CameraRenderer renderer(1, false, calibrated_gap().camera);
+  const Scene scene = ball_ahead_scene(150.0);
+  std::vector<std::uint8_t> image;
+  renderer.render(camera_pose_from({181.5, 100.0, 0.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  renderer.render(camera_pose_from({181.5, 100.0, 90.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  EXPECT_EQ(renderer.last_blur_px().norm(), 0.0) << "a 90-degree jump is a placement";
+  renderer.render(camera_pose_from({181.5, 100.0, 84.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  EXPECT_GT(renderer.last_blur_px().norm(), 1.0);
+  renderer.forget_motion();
+  renderer.render(camera_pose_from({181.5, 100.0, 78.0}, 20.0, 0.0, -5.0), scene, -1, image);
+  EXPECT_EQ(renderer.last_blur_px().norm(), 0.0);
 }
 
 TEST(Palette, ColoursAreWellSeparated) {

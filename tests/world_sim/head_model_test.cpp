@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace fourlegs::world_sim {
 namespace {
@@ -41,8 +42,8 @@ TEST(HeadModel, NonFiniteTargetsAreRejectedAndTheOldTargetStays) {
 }
 
 TEST(HeadModel, A90DegreePanStepTakesEightFrames) {
-  // 360 deg/s: 12 degrees per vision frame, 90 degrees after 7.5 frames.
-  HeadModel head;
+  // 360 deg/s: 12 degrees per vision frame, 90 degrees after 7.5 frames (the speed limit alone).
+  HeadModel head(ideal_world().head);
   head.command({0, 90, 0, 0});
   int frames = 0;
   while (head.actual().pan_deg < 90) {
@@ -58,13 +59,121 @@ TEST(HeadModel, A90DegreePanStepTakesEightFrames) {
 }
 
 TEST(HeadModel, TiltDropLagsAsThesis226Describes) {
-  HeadModel head;
+  HeadModel head(ideal_world().head);
   head.reset({-20, 0, 0, 0});
   head.command({-80, 0, 0, 0});
   head.advance(kFrameSeconds);
   EXPECT_NEAR(head.actual().tilt_deg, -30, 1e-9);  // 300 deg/s
   for (int i = 0; i < 5; ++i) head.advance(kFrameSeconds);
   EXPECT_NEAR(head.actual().tilt_deg, -80, 1e-9);
+}
+
+// The reality gap's servo (reality_gap.hpp): late, bounded in acceleration, overshooting.
+void advance_frames(HeadModel& head, double frames) {
+  const int substeps = static_cast<int>(frames * 6.0 + 0.5);
+  for (int i = 0; i < substeps; ++i) head.advance(kFrameSeconds / 6);
+}
+
+TEST(HeadServo, ACommandActsAfterTheOpenRLatency) {
+  HeadModel head(calibrated_gap().head);  // 32 ms late
+  head.command({0, 40, 0, 0});
+  for (int i = 0; i < 30; ++i) head.advance(0.001);
+  EXPECT_DOUBLE_EQ(head.acting_target().pan_deg, 0.0);
+  EXPECT_DOUBLE_EQ(head.actual().pan_deg, 0.0);
+  for (int i = 0; i < 3; ++i) head.advance(0.001);
+  EXPECT_DOUBLE_EQ(head.acting_target().pan_deg, 40.0);
+  EXPECT_DOUBLE_EQ(head.target().pan_deg, 40.0);
+}
+
+TEST(HeadServo, StartsFromRestWithinItsAcceleration) {
+  HeadServoGap servo = calibrated_gap().head;
+  servo.command_latency_ms = 0.0;
+  HeadModel head(servo);
+  head.command({0, 90, 0, 0});
+  for (int i = 0; i < 10; ++i) head.advance(0.001);
+  // About half of a t^2 after 10 ms (steps of 1 ms: a dt^2 n (n + 1) / 2, 0.22 degrees at
+  // 4000 deg/s^2), where the speed limit alone would have gone 3.6 degrees.
+  EXPECT_GT(head.actual().pan_deg, 0.0);
+  EXPECT_LE(head.actual().pan_deg, servo.max_accel_deg_s2 * 0.001 * 0.001 * 10 * 11 / 2 + 1e-9);
+}
+
+// The largest pan over a second after a pan step from 0 to `step_deg`, and where it settled.
+std::pair<double, double> pan_step_response(double step_deg) {
+  HeadModel head(calibrated_gap().head);
+  head.command({0, step_deg, 0, 0});
+  double most = 0.0;
+  for (int frame = 0; frame < 30; ++frame) {
+    advance_frames(head, 1);
+    most = std::max(most, head.actual().pan_deg);
+  }
+  return {most, head.actual().pan_deg};
+}
+
+TEST(HeadServo, ALargeStepOvershootsAndSettles) {
+  const auto [most, settled] = pan_step_response(70.0);
+  EXPECT_GT(most, 70.5) << "the position loop brakes late against the bounded acceleration";
+  EXPECT_LT(most, 80.0);
+  EXPECT_NEAR(settled, 70.0, 0.5) << "settled after a second";
+}
+
+TEST(HeadServo, ASmallStepDoesNotOvershoot) {
+  const auto [most, settled] = pan_step_response(8.0);
+  EXPECT_LE(most, 8.0 + 1e-6);
+  EXPECT_NEAR(settled, 8.0, 0.1);
+}
+
+// Thesis 2.2.6: the tilt told to drop to -80 and, two frames later, to come straight back. The
+// speed limit alone turns at once; the servo goes on down after it was told to come back, and
+// is back later.
+TEST(HeadServo, ADropAndReturnCostsTheServoMoreThanTheSpeedLimit) {
+  struct Excursion {
+    double further_down_deg = 0.0;  // how far it went on down after the return command
+    int back_frame = -1;            // frames after the return command until above -25 again
+  };
+  const auto drop_and_return = [](HeadModel head) {
+    head.reset({-20, 0, 0, 0});
+    head.command({-80, 0, 0, 0});
+    advance_frames(head, 2);
+    head.command({-20, 0, 0, 0});
+    const double at_return = head.actual().tilt_deg;
+    Excursion excursion;
+    for (int frame = 1; frame <= 30; ++frame) {
+      advance_frames(head, 1);
+      excursion.further_down_deg = std::max(excursion.further_down_deg, at_return - head.actual().tilt_deg);
+      if (excursion.back_frame < 0 && head.actual().tilt_deg > -25.0) excursion.back_frame = frame;
+    }
+    return excursion;
+  };
+  const Excursion ideal = drop_and_return(HeadModel(ideal_world().head));
+  const Excursion servo = drop_and_return(HeadModel(calibrated_gap().head));
+  EXPECT_DOUBLE_EQ(ideal.further_down_deg, 0.0);
+  EXPECT_GT(servo.further_down_deg, 5.0);
+  EXPECT_GT(servo.back_frame, ideal.back_frame);
+}
+
+TEST(HeadServo, ResetStopsTheHeadAndDropsPendingCommands) {
+  HeadModel head(calibrated_gap().head);
+  head.command({0, 60, 0, 0});
+  advance_frames(head, 3);
+  ASSERT_GT(head.actual().pan_deg, 1.0);
+  head.reset({-10, 5, 0, 0});
+  advance_frames(head, 5);
+  EXPECT_DOUBLE_EQ(head.actual().pan_deg, 5.0);
+  EXPECT_DOUBLE_EQ(head.acting_target().pan_deg, 5.0);
+}
+
+TEST(RealityGap, DefaultsAreValidAndBadValuesAreNamed) {
+  EXPECT_FALSE(check_reality_gap(RealityGap{}).has_value());
+  EXPECT_FALSE(check_reality_gap(ideal_world()).has_value());
+  EXPECT_FALSE(check_reality_gap(calibrated_gap()).has_value());
+  RealityGap gap = calibrated_gap();
+  gap.camera.exposure_ms = -1.0;
+  ASSERT_TRUE(check_reality_gap(gap).has_value());
+  EXPECT_NE(check_reality_gap(gap)->find("reality_gap.camera_exposure_ms"), std::string::npos);
+  gap = calibrated_gap();
+  gap.head.max_accel_deg_s2 = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(check_reality_gap(gap).has_value());
+  EXPECT_NE(check_reality_gap(gap)->find("reality_gap.head_accel_deg_s2"), std::string::npos);
 }
 
 // The original look-at routine of reference-facts, steps 1-6 (x left, y up, z forward).

@@ -355,7 +355,7 @@ TEST(Physics, BadCommandsAreCountedAndDoNotHurtTheWorld) {
 }
 
 TEST(Physics, CameraPoseFollowsTheLaggingHeadJoints) {
-  Physics physics(15);
+  Physics physics(15, ideal_world().head);  // the speed limit alone: 12 degrees a frame
   const CameraPose before = physics.camera_pose(0);
   physics.set_head(0, {0, 90, 0, 0});
   physics.step_frame();

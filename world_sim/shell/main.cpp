@@ -60,7 +60,7 @@ class WorldSim {
         clock_(config.clock),
         with_controller_(with_controller && config.clock == comms::ClockMode::Lockstep),
         status_file_(std::move(status_file)),
-        sim_(config.seed, match_slots(config)),
+        sim_(config.seed, match_slots(config), config.reality_gap),
         participant_(runtime::participant_options(config, runtime::kWorldSimName)),
         world_(participant_, {.clock = clock_}),
         commands_(participant_, {.clock = clock_}, [this](const ActuatorCommand& c) { on_command(c); }),

@@ -4,6 +4,7 @@
 
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/world_sim/camera.hpp>
 
 #include <opencv2/imgproc.hpp>
@@ -22,6 +23,8 @@ namespace {
 
 // Pixel noise of the ERS-7 camera, standard deviations in YUV steps. The thesis gives no
 // figure; these keep a noisy pixel inside its colour class of the palette.
+// A smear shorter than this is below a pixel pair's chroma sharing: not blurred.
+constexpr double kMinBlurPx = 1.0;
 constexpr double kNoiseSigmaY = 4.0;
 constexpr double kNoiseSigmaChroma = 3.0;
 // The table holds this many images' worth of noise beyond one image, and each frame starts
@@ -495,8 +498,9 @@ void warp_ground(const FieldTexture& texture, const Eigen::Matrix3d& texel_from_
 
 }  // namespace
 
-CameraRenderer::CameraRenderer(std::uint32_t seed, bool noise)
+CameraRenderer::CameraRenderer(std::uint32_t seed, bool noise, CameraGap gap)
     : noise_(noise),
+      gap_(gap),
       rng_(seed),
       intrinsics_(ers7_intrinsics()),
       classes_(kImageHeight, kImageWidth, CV_8UC1, cv::Scalar(class_of(PaletteColour::Background))) {
@@ -555,7 +559,49 @@ void CameraRenderer::render(const CameraPose& camera, const Scene& scene, int se
   }
   draw_objects(camera, scene, self_slot);
   pack_yuyv(yuyv_out);
+  last_blur_px_ = blur_extent_px(camera);
+  previous_pose_ = camera;
+  if (last_blur_px_.norm() >= kMinBlurPx) motion_blur(last_blur_px_, yuyv_out);
   if (noise_) add_noise(yuyv_out);
+}
+
+Eigen::Vector2d CameraRenderer::blur_extent_px(const CameraPose& camera) const {
+  if (!previous_pose_ || gap_.exposure_ms <= 0.0) return Eigen::Vector2d::Zero();
+  // Where the last image's optical axis lies in this image: the scene's travel over one frame.
+  const Eigen::Vector3d axis_world = previous_pose_->world_from_camera.col(2);
+  const Eigen::Vector3d in_camera = camera.world_from_camera.transpose() * axis_world;
+  if (in_camera.z() < std::cos(league::deg_to_rad(kMaxBlurTurnDeg))) return Eigen::Vector2d::Zero();
+  const Eigen::Vector2d travel_px(intrinsics_.fx_px * in_camera.x() / in_camera.z(),
+                                  intrinsics_.fy_px * in_camera.y() / in_camera.z());
+  return travel_px.cwiseAbs() * (gap_.exposure_ms / league::kFrameMs);
+}
+
+// The exposure's smear as a box blur along each image axis (a turn blurs across, a tilt up and
+// down; both at once blur a rectangle rather than a slanted line, which is close enough for the
+// colours it mixes), on full-resolution Y, U and V so that orange mixes with the green around it.
+void CameraRenderer::motion_blur(Eigen::Vector2d extent_px, std::vector<std::uint8_t>& yuyv) {
+  yuv_.create(kImageHeight, kImageWidth, CV_8UC3);
+  for (int v = 0; v < kImageHeight; ++v) {
+    const std::uint8_t* in = yuyv.data() + static_cast<std::size_t>(v) * kImageWidth * 2;
+    auto* out = yuv_.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < kImageWidth; u += 2, in += 4) {
+      out[u] = cv::Vec3b(in[0], in[1], in[3]);
+      out[u + 1] = cv::Vec3b(in[2], in[1], in[3]);
+    }
+  }
+  const int kernel_x = std::max(1, static_cast<int>(std::lround(extent_px.x())) + 1);
+  const int kernel_y = std::max(1, static_cast<int>(std::lround(extent_px.y())) + 1);
+  cv::blur(yuv_, yuv_, cv::Size(kernel_x, kernel_y), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+  for (int v = 0; v < kImageHeight; ++v) {
+    std::uint8_t* out = yuyv.data() + static_cast<std::size_t>(v) * kImageWidth * 2;
+    const auto* in = yuv_.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < kImageWidth; u += 2, out += 4) {
+      out[0] = in[u][0];
+      out[1] = static_cast<std::uint8_t>((in[u][1] + in[u + 1][1] + 1) / 2);
+      out[2] = in[u + 1][0];
+      out[3] = static_cast<std::uint8_t>((in[u][2] + in[u + 1][2] + 1) / 2);
+    }
+  }
 }
 
 void CameraRenderer::draw_objects(const CameraPose& camera, const Scene& scene, int self_slot) {

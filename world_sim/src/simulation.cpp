@@ -21,7 +21,8 @@ bool in_contact(const std::vector<RobotContact>& contacts, int slot) {
 
 }  // namespace
 
-Simulation::Simulation(uint32_t seed, std::vector<int> slots) : physics_(seed), slots_(std::move(slots)) {
+Simulation::Simulation(uint32_t seed, std::vector<int> slots, const RealityGap& gap)
+    : physics_(seed, gap.head), slots_(std::move(slots)) {
   for (int slot : slots_) {
     if (slot < 0 || slot >= kRobotSlots)
       throw std::invalid_argument("robot slot " + std::to_string(slot) + " does not exist");
@@ -33,7 +34,8 @@ Simulation::Simulation(uint32_t seed, std::vector<int> slots) : physics_(seed), 
       continue;
     }
     ball_handlers_[static_cast<size_t>(slot)] = std::make_unique<BallHandler>(stream_seed(seed, slot, 1));
-    cameras_[static_cast<size_t>(slot)] = std::make_unique<CameraRenderer>(stream_seed(seed, slot, 2));
+    cameras_[static_cast<size_t>(slot)] =
+        std::make_unique<CameraRenderer>(stream_seed(seed, slot, 2), true, gap.camera);
   }
 }
 
@@ -76,6 +78,7 @@ std::optional<std::string> Simulation::apply_control(const ControlRequest& reque
       case Kind::PlaceRobot:
         ball_handlers_[static_cast<size_t>(request.slot)]->reset();
         physics_.place_robot(request.slot, request.place);
+        cameras_[static_cast<size_t>(request.slot)]->forget_motion();
         break;
       case Kind::RemoveRobot:
         ball_handlers_[static_cast<size_t>(request.slot)]->reset();

@@ -58,6 +58,7 @@ class Camera {
       : renderer_(seed, noise), pipeline_(table(), team) {}
   Percepts take(const Shot& shot, std::uint64_t frame = 1) {
     const ers7::HeadJoints head = shot.head;
+    renderer_.forget_motion();  // each shot is a still
     renderer_.render(ers7::camera_pose_from_head(shot.body, head), shot.scene, -1, image_);
     return pipeline_.process(image_, ers7::kImageWidth, ers7::kImageHeight, head, frame);
   }

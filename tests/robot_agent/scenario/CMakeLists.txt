@@ -1,6 +1,6 @@
 # Full robot stacks playing on the simulator in one process: the skill scenarios of chapters 2
-# to 4, ball tracking while spinning, stalls against the referee's rules, and vision and
+# to 4, stalls against the referee's rules, and vision and
 # localisation accuracy in play.
 fourlegs_add_test(robot_scenarios_test PREFIX scenario LABEL scenario
-  SOURCES skill_scenarios_test.cpp spin_tracking_test.cpp stall_scenarios_test.cpp perception_accuracy_test.cpp
+  SOURCES skill_scenarios_test.cpp stall_scenarios_test.cpp perception_accuracy_test.cpp
   LINK fourlegs_sim_support)

@@ -3,7 +3,7 @@
 // runs each. Each scenario prints its success rate and asserts a floor. The ball-holding rule is
 // checked in every run: no robot ever holds the ball for 3 s.
 
-#include "support/sim_team.hpp"
+#include <fourlegs/experiments/sim_team.hpp>
 
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/penalties.hpp>
@@ -20,7 +20,7 @@
 namespace {
 
 using namespace fourlegs;
-using fourlegs::testing::SimTeam;
+using fourlegs::experiments::SimTeam;
 
 constexpr int kRuns = 20;
 constexpr int kBlue1 = 0;  // slot of blue player 1, the goalie

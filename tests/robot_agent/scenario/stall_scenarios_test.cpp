@@ -9,8 +9,8 @@
 // the ball, and each robot's true pose, role, ball percept and lost frames, head joints, paws,
 // rear-leg effort, walk and activity.
 
-#include "support/sim_referee.hpp"
-#include "support/sim_team.hpp"
+#include <fourlegs/experiments/sim_referee.hpp>
+#include <fourlegs/experiments/sim_team.hpp>
 
 #include <fourlegs/game_controller/stall_watch.hpp>
 #include <fourlegs/league/angles.hpp>
@@ -31,8 +31,8 @@
 namespace {
 
 using namespace fourlegs;
-using fourlegs::testing::SimReferee;
-using fourlegs::testing::SimTeam;
+using fourlegs::experiments::SimReferee;
+using fourlegs::experiments::SimTeam;
 
 constexpr int kRuns = 10;
 constexpr int kBlue1 = 0;  // slot of blue player 1: the goalie

@@ -178,7 +178,8 @@ struct Physics::Impl {
   int ray_slot = -1;
   double ray_hit_cm = kChestIrRangeCm;
 
-  explicit Impl(uint32_t seed_value) : seed(seed_value), noise_rng(seed_value) {
+  Impl(uint32_t seed_value, const HeadServoGap& head_servo) : seed(seed_value), noise_rng(seed_value) {
+    for (Robot& robot : robots) robot.head = HeadModel(head_servo);
     ensure_ode_for_this_thread();
     world = dWorldCreate();
     dWorldSetGravity(world, 0, 0, -kGravityMS2);
@@ -623,7 +624,7 @@ struct Physics::Impl {
   }
 };
 
-Physics::Physics(uint32_t seed) : impl_(std::make_unique<Impl>(seed)) {}
+Physics::Physics(uint32_t seed, const HeadServoGap& head_servo) : impl_(std::make_unique<Impl>(seed, head_servo)) {}
 Physics::~Physics() = default;
 
 void Physics::set_walk(int slot, const WalkRequest& request) { impl_->robot_at(slot).walk.command(request); }

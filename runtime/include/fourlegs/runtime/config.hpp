@@ -6,6 +6,7 @@
 #include <fourlegs/comms/qos.hpp>
 #include <fourlegs/league/behaviour.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/world_sim/reality_gap.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -66,6 +67,9 @@ struct MatchConfig {
   int frame_timeout_ms = 250;      // lock-step: a robot silent this long is marked frozen
   int startup_timeout_ms = 15000;  // lock-step: how long to wait for every robot to connect
   double realtime_hz = 30.0;
+  // The simulator's reality gap (`reality_gap:`, docs/simulator.md): its models' parameters,
+  // or `ideal: true` for every model off.
+  world_sim::RealityGap reality_gap;
 
   // launcher
   int discovery_timeout_ms = 15000;

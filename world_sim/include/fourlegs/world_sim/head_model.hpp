@@ -1,14 +1,19 @@
 #pragma once
-// The ERS-7 head: joint limits, speed-limited motion toward the commanded angles, and the
-// camera pose from the body pose and the ACTUAL joint angles. A sudden head command takes
-// several frames to complete, which is the head lag of thesis 2.2.6. Pure logic, no ODE.
+// The ERS-7 head: joint limits, servo motion toward the commanded angles, and the camera pose
+// from the body pose and the ACTUAL joint angles. A sudden head command takes several frames to
+// complete, which is the head lag of thesis 2.2.6: each joint is speed-limited, and with the
+// reality gap's servo (reality_gap.hpp) it also acts on a command late, accelerates at a
+// bounded rate and overshoots a large step. Pure logic, no ODE.
 
 #include <fourlegs/ers7/head_kinematics.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/world_sim/reality_gap.hpp>
 #include <fourlegs/world_sim/types.hpp>
 #include <fourlegs/world_sim/walk_model.hpp>
 
+#include <array>
 #include <cstdint>
+#include <deque>
 
 namespace fourlegs::world_sim {
 
@@ -37,22 +42,41 @@ using ers7::neck_base_height_cm;
 
 class HeadModel {
  public:
+  explicit HeadModel(HeadServoGap servo = {}) : servo_(servo) {}
+
   // Targets outside the joint ranges are clamped; a NaN or infinite angle rejects the whole
   // command, and the previous target stays.
   CommandVerdict command(const HeadJoints& target);
-  // Moves each actual angle toward its target by at most speed x dt.
+  // Moves each actual angle toward the target the servo acts on (the last command at least the
+  // servo's latency old), by at most speed x dt, within the servo's acceleration.
   void advance(double dt_s);
-  // Sets target and actual at once (the robot was placed or reset).
+  // Sets target and actual at once, at rest, with no command pending (the robot was placed or
+  // reset).
   void reset(const HeadJoints& angles = {});
 
+  // The last command, and the one the servo acts on now (older by its latency).
   const HeadJoints& target() const { return target_; }
+  const HeadJoints& acting_target() const { return acting_; }
   const HeadJoints& actual() const { return actual_; }
   uint64_t rejected_commands() const { return rejected_commands_; }
   uint64_t clamped_commands() const { return clamped_commands_; }
 
  private:
+  struct Pending {
+    double due_s = 0.0;
+    HeadJoints target;
+  };
+  // One joint's step: the position loop asks for a speed, bounded by the joint's speed limit,
+  // and the speed moves toward it within the acceleration limit.
+  double step_joint(double actual, double target, double speed_limit_deg_s, double& velocity_deg_s, double dt_s) const;
+
+  HeadServoGap servo_;
   HeadJoints target_;
+  HeadJoints acting_;
   HeadJoints actual_;
+  std::array<double, 4> velocity_deg_s_{};  // tilt, pan, crane, mouth (head_model.cpp, kJoints)
+  double clock_s_ = 0.0;
+  std::deque<Pending> pending_;
   uint64_t rejected_commands_ = 0;
   uint64_t clamped_commands_ = 0;
 };

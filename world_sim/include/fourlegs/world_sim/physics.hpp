@@ -96,8 +96,9 @@ league::Pose kickoff_pose(league::Team team, int player, bool kicking_off);
 // generator is process-wide; step_frame() reseeds it from this world's seed every step).
 class Physics {
  public:
-  // seed drives the odometry noise and ODE's solver randomisation.
-  explicit Physics(uint32_t seed);
+  // seed drives the odometry noise and ODE's solver randomisation; head_servo is the reality
+  // gap's head servo of every robot (reality_gap.hpp).
+  explicit Physics(uint32_t seed, const HeadServoGap& head_servo = {});
   ~Physics();
   Physics(const Physics&) = delete;
   Physics& operator=(const Physics&) = delete;

@@ -7,6 +7,7 @@
 #include <fourlegs/world_sim/ball_handling.hpp>
 #include <fourlegs/world_sim/camera.hpp>
 #include <fourlegs/world_sim/physics.hpp>
+#include <fourlegs/world_sim/reality_gap.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
 #include <array>
@@ -35,8 +36,9 @@ struct ControlRequest {
 
 class Simulation {
  public:
-  // `slots`: the robots that take part in the match; the others stay off the field.
-  Simulation(uint32_t seed, std::vector<int> slots);
+  // `slots`: the robots that take part in the match; the others stay off the field. `gap`: the
+  // reality gap's models (reality_gap.hpp; ideal_world() turns them off).
+  Simulation(uint32_t seed, std::vector<int> slots, const RealityGap& gap = {});
 
   bool takes_part(int slot) const;
   const std::vector<int>& slots() const { return slots_; }

@@ -1,4 +1,4 @@
-#include "sim_team.hpp"
+#include <fourlegs/experiments/sim_team.hpp>
 
 #include <fourlegs/perception/colour_table.hpp>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace fourlegs::testing {
+namespace fourlegs::experiments {
 
 namespace {
 
@@ -71,8 +71,8 @@ std::vector<int> all_slots(std::vector<int> slots, const std::vector<int>& stati
 }  // namespace
 
 SimTeam::SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::BehaviourKind blue,
-                 player::BehaviourKind red, const std::vector<int>& stationary)
-    : sim_(seed, all_slots(slots, stationary)) {
+                 player::BehaviourKind red, const std::vector<int>& stationary, const world_sim::RealityGap& gap)
+    : sim_(seed, all_slots(slots, stationary), gap) {
   const perception::ColourTable table = perception::ColourTable::load(perception::default_colour_table_path());
   for (int slot : slots) {
     SimRobot robot;
@@ -158,4 +158,4 @@ void SimTeam::place_ball(league::Point world) {
   if (auto error = sim_.control(request)) throw std::invalid_argument(*error);
 }
 
-}  // namespace fourlegs::testing
+}  // namespace fourlegs::experiments

@@ -6,13 +6,13 @@
 // its game state (its own penalty, the team's, the ball-out signal) as from gc/state. Scenarios
 // of frozen games (docs/evaluation.md) play on it, so the rules that end a freeze take part.
 
-#include "sim_team.hpp"
+#include <fourlegs/experiments/sim_team.hpp>
 
 #include <fourlegs/game_controller/rules.hpp>
 
 #include <vector>
 
-namespace fourlegs::testing {
+namespace fourlegs::experiments {
 
 // A referee's game for scenarios: PLAYING from the start, one long half.
 game_controller::RulesConfig scenario_rules();
@@ -50,4 +50,4 @@ class SimReferee {
   int refused_ = 0;
 };
 
-}  // namespace fourlegs::testing
+}  // namespace fourlegs::experiments

@@ -1,4 +1,4 @@
-#include "sim_referee.hpp"
+#include <fourlegs/experiments/sim_referee.hpp>
 
 #include <fourlegs/game_controller/controller_idl.hpp>
 #include <fourlegs/stack/robot_idl.hpp>
@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-namespace fourlegs::testing {
+namespace fourlegs::experiments {
 
 using game_controller::Phase;
 using game_controller::SimRequest;
@@ -70,4 +70,4 @@ int SimReferee::penalties(league::Penalty penalty) const {
   return count;
 }
 
-}  // namespace fourlegs::testing
+}  // namespace fourlegs::experiments

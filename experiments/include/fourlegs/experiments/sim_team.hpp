@@ -1,9 +1,8 @@
 #pragma once
 // Robots' full onboard stacks (stack::RobotStack) playing in one process on the simulator,
-// in lockstep, without DDS: the skill scenarios of issue 6 and quick team experiments run on
-// it. Each frame every robot gets its rendered image and sensors, its stack answers, and the
-// answers drive the simulator; team messages go to teammates every 5 frames, as over the
-// wireless. The game state is whatever the test sets (no referee here).
+// in lockstep, without DDS: the skill scenarios and the thesis's experiments run on it. Each frame every robot gets its
+// rendered image and sensors, its stack answers, and the answers drive the simulator; team messages go to teammates
+// every 5 frames, as over the wireless. The game state is whatever the test sets (no referee here).
 
 #include <fourlegs/localisation/world_model.hpp>
 #include <fourlegs/player/player.hpp>
@@ -16,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace fourlegs::testing {
+namespace fourlegs::experiments {
 
 // The simulator's sensors of one robot as the stack reads them, and a frame's actuator output
 // as the simulator takes it: the conversions robot_agent makes through DDS, without DDS.
@@ -36,8 +35,10 @@ class SimTeam {
  public:
   // `slots` take part; each runs the behaviour of its team. `stationary` robots are on the
   // field too, without a stack: they stand where they are put (the thesis's obstacles, 4.4.2).
+  // `gap`: the simulator's reality gap (world_sim/reality_gap.hpp), the defaults of every match.
   SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::BehaviourKind blue = player::BehaviourKind::Thesis,
-          player::BehaviourKind red = player::BehaviourKind::Baseline, const std::vector<int>& stationary = {});
+          player::BehaviourKind red = player::BehaviourKind::Baseline, const std::vector<int>& stationary = {},
+          const world_sim::RealityGap& gap = {});
 
   // Every robot of both teams hears this game state (a PLAYING game by default) ...
   localisation::GameInfo& game() { return game_; }
@@ -73,4 +74,4 @@ class SimTeam {
   std::vector<std::uint8_t> image_;
 };
 
-}  // namespace fourlegs::testing
+}  // namespace fourlegs::experiments
