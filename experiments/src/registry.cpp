@@ -1,3 +1,4 @@
+#include <fourlegs/experiments/dodge.hpp>
 #include <fourlegs/experiments/experiment.hpp>
 #include <fourlegs/experiments/spin_tracking.hpp>
 
@@ -8,6 +9,8 @@ const std::vector<Experiment>& all_experiments() {
       {"spin-tracking",
        "2.4.1, Tables 2.2/2.3: spin to find the ball and track it, with and without the heading clip, 50 to 250 cm", 50,
        run_spin_tracking},
+      {"dodge", "4.4.2, Table 4.3: grab dribble straight at a stationary robot 40 or 50 cm beyond the ball, and dodge",
+       50, run_dodge},
   };
   return experiments;
 }

@@ -6,6 +6,7 @@
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
 
+#include <fourlegs/experiments/dodge.hpp>
 #include <fourlegs/experiments/experiment.hpp>
 #include <fourlegs/experiments/spin_tracking.hpp>
 
@@ -35,14 +36,20 @@ double unseen_share(const ConditionRow& row) {
   return static_cast<double>(row.counts[static_cast<std::size_t>(SpinOutcome::Unseen)]) / row.runs();
 }
 
-TEST(SpinTracking, WithTheCalibratedGapTrackingFallsWithDistanceAsInTable23) {
+// Runs an experiment with the calibrated gap at `runs` per condition and prints its table.
+ExperimentResult run_calibrated(ExperimentResult (*run)(const ExperimentOptions&), int runs) {
   ExperimentOptions options;
-  options.runs = kSpinRuns;
+  options.runs = runs;
   options.gap = world_sim::calibrated_gap();
-  const ExperimentResult result = run_spin_tracking(options);
+  ExperimentResult result = run(options);
   std::ostringstream table;
   print_result(result, table);
   std::printf("%s", table.str().c_str());
+  return result;
+}
+
+TEST(SpinTracking, WithTheCalibratedGapTrackingFallsWithDistanceAsInTable23) {
+  const ExperimentResult result = run_calibrated(run_spin_tracking, kSpinRuns);
   ASSERT_EQ(result.rows.size(), 14u);  // 2 variants x (6 distances of the tables + 280 cm)
   for (const ConditionRow& row : result.rows) EXPECT_EQ(row.runs(), kSpinRuns) << row.variant << " " << row.condition;
   const ConditionRow& near = row_at(result, "with clip", 130);
@@ -63,6 +70,20 @@ TEST(SpinTracking, TheIdealWorldSeesEveryBallWhileSpinning) {
   const ExperimentResult result = run_spin_tracking(options);
   for (const ConditionRow& row : result.rows) EXPECT_EQ(unseen_share(row), 0.0) << row.variant << " " << row.condition;
   EXPECT_GT(row_at(result, "with clip", 280).success_rate(), 0.7);
+}
+
+TEST(Dodge, EveryRunIsCountedAndTheAttackerDodges) {
+  constexpr int kRuns = 6;
+  const ExperimentResult result = run_calibrated(run_dodge, kRuns);
+  ASSERT_EQ(result.rows.size(), 2u);  // 40 and 50 cm
+  for (const ConditionRow& row : result.rows) {
+    EXPECT_EQ(row.runs(), kRuns) << row.condition;
+    ASSERT_EQ(row.thesis_counts.size(), 3u);
+    // The dodge of Algorithm 4.5 starts in most runs: success or dodge failed.
+    const int dodged = row.counts[static_cast<std::size_t>(DodgeOutcome::Success)] +
+                       row.counts[static_cast<std::size_t>(DodgeOutcome::DodgeFailed)];
+    EXPECT_GE(dodged, kRuns / 2) << row.condition;
+  }
 }
 
 std::string read_file(const std::filesystem::path& path) {

@@ -238,6 +238,8 @@ void Player::step(const WorldModel& model, actuation::Actuator& actuator) {
   const int counter = s.grabber.grabbing_counter();
   if (counter > 0 && s.last_grabbing_counter == 0) ++s.grab_attempts;
   if (s.grabber.is_grabbed() && !s.last_grabbed) ++s.grabs;
+  if (s.dribbler.dodge_counter() > 0 && s.last_dodge_counter == 0) ++s.dodges;
+  s.last_dodge_counter = s.dribbler.dodge_counter();
   s.last_grabbing_counter = counter;
   s.last_grabbed = s.grabber.is_grabbed();
   s.last_step_frame = model.frame;
@@ -263,6 +265,7 @@ std::uint64_t Player::still_frames() const { return state_->last_step_frame - st
 std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
 std::uint64_t Player::guarded_walks() const { return state_->guarded_walks; }
 std::uint64_t Player::grabs() const { return state_->grabs; }
+std::uint64_t Player::dodges() const { return state_->dodges; }
 
 league::Role Player::role() const { return state_->role; }
 

@@ -49,6 +49,8 @@ struct Player::State {
   std::uint64_t guarded_walks = 0;  // frames the field guard changed the walk
   std::uint64_t grab_attempts = 0;
   std::uint64_t grabs = 0;
+  std::uint64_t dodges = 0;
+  int last_dodge_counter = 0;
   int last_grabbing_counter = 0;
   bool last_grabbed = false;
   std::string last_activity;

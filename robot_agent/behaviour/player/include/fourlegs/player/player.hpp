@@ -83,6 +83,9 @@ class Player {
   // Frames in which the field guard (locomotion.hpp guard_walk) changed the walk.
   std::uint64_t guarded_walks() const;
   std::uint64_t grabs() const;
+  // Dodges started with the ball under the chin (Algorithm 4.5 PerformDodge's counter leaving 0),
+  // for the dodge experiment of 4.4.2.
+  std::uint64_t dodges() const;
   BehaviourKind behaviour() const { return behaviour_; }
 
  private:
