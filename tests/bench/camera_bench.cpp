@@ -66,10 +66,11 @@ void render_mid_game(benchmark::State& state, bool noise) {
 }
 
 // One robot's camera spinning at the finding routine's 180 deg/s (6 degrees a frame): every
-// image carries the reality gap's motion blur (reality_gap.hpp), its cost over a still image.
+// image carries the calibrated reality gap's motion blur (reality_gap.hpp), its cost over a
+// still image.
 void BM_RenderSpinningCamera(benchmark::State& state) {
   const Scene scene = mid_game_scene();
-  CameraRenderer renderer(2005, true);
+  CameraRenderer renderer(2005, true, calibrated_gap().camera);
   std::vector<std::uint8_t> image;
   double heading_deg = 0.0;
   for (auto _ : state) {

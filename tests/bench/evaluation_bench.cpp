@@ -6,7 +6,10 @@
 // ball within 20 cm of one spot; the count over 10 s and the longest), the speed against real
 // time and the agents' peak resident memory.
 //
-//   build/bin/evaluation_bench [matches=10] [half_secs=600] [keep_dir]
+//   build/bin/evaluation_bench [matches=10] [half_secs=600] [keep_dir] [match config]
+//
+// A match config (e.g. deploy/config/reality_gap.yaml, the reality gap on) is passed to every
+// match; without one they are the default match.
 //
 // The run folders (logs, results.json) go to a temp folder removed at the end, or to keep_dir,
 // kept, when it is given (game_controller.log names every penalty with where it happened).
@@ -62,8 +65,14 @@ constexpr double kLongestStallTargetS = 20.0;
 int main(int argc, char** argv) {
   const int matches = argc > 1 ? std::atoi(argv[1]) : 10;
   const int half_secs = argc > 2 ? std::atoi(argv[2]) : 600;
-  if (matches < 1 || half_secs < 1 || argc > 4) {
-    std::cerr << "usage: evaluation_bench [matches >= 1] [half_secs >= 1] [keep_dir]\n";
+  if (matches < 1 || half_secs < 1 || argc > 5) {
+    std::cerr << "usage: evaluation_bench [matches >= 1] [half_secs >= 1] [keep_dir] [match config, e.g. "
+                 "deploy/config/reality_gap.yaml]\n";
+    return 2;
+  }
+  const std::string config = argc > 4 ? std::string(" ") + argv[4] : std::string();
+  if (argc > 4 && !fs::is_regular_file(argv[4])) {
+    std::cerr << "evaluation_bench: the match config " << argv[4] << " is not a file\n";
     return 2;
   }
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
@@ -84,9 +93,9 @@ int main(int argc, char** argv) {
   for (int i = 0; i < matches; ++i) {
     const int seed = i + 1;
     const fs::path run = work / ("run" + std::to_string(seed));
-    const std::string command = (bin / "fourlegs").string() + " match --half-secs " + std::to_string(half_secs) +
-                                " --halves 2 --no-video --seed " + std::to_string(seed) + " --run-dir " + run.string() +
-                                " > " + (work / "out.txt").string() + " 2>&1";
+    const std::string command = (bin / "fourlegs").string() + " match" + config + " --half-secs " +
+                                std::to_string(half_secs) + " --halves 2 --no-video --seed " + std::to_string(seed) +
+                                " --run-dir " + run.string() + " > " + (work / "out.txt").string() + " 2>&1";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "match " << seed << " failed; see " << run << "\n";
       return 1;
