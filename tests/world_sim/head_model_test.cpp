@@ -85,6 +85,13 @@ TEST(HeadServo, ACommandActsAfterTheOpenRLatency) {
   EXPECT_DOUBLE_EQ(head.target().pan_deg, 40.0);
 }
 
+TEST(HeadServo, AHeadNotAdvancedKeepsOnlyItsNewestCommands) {
+  HeadModel head(calibrated_gap().head);
+  for (int i = 1; i <= 1000; ++i) head.command({0, static_cast<double>(i % 90), 0, 0});
+  head.advance(0.05);  // past the latency: the newest command acts
+  EXPECT_DOUBLE_EQ(head.acting_target().pan_deg, 1000 % 90);
+}
+
 TEST(HeadServo, StartsFromRestWithinItsAcceleration) {
   HeadServoGap servo = calibrated_gap().head;
   servo.command_latency_ms = 0.0;

@@ -23,10 +23,10 @@ namespace {
 
 // Pixel noise of the ERS-7 camera, standard deviations in YUV steps. The thesis gives no
 // figure; these keep a noisy pixel inside its colour class of the palette.
-// A smear shorter than this is below a pixel pair's chroma sharing: not blurred.
-constexpr double kMinBlurPx = 1.0;
 constexpr double kNoiseSigmaY = 4.0;
 constexpr double kNoiseSigmaChroma = 3.0;
+// A smear shorter than this is below a pixel pair's chroma sharing: not blurred.
+constexpr double kMinBlurPx = 1.0;
 // The table holds this many images' worth of noise beyond one image, and each frame starts
 // at a random 4-byte-aligned offset into it (16641 different frames), so Y noise stays on Y
 // bytes. One extra image keeps both tables in the cache: more made the noise cost 15 us a

@@ -20,6 +20,9 @@ double move_toward(double actual, double target, double max_step) {
   return std::max(target, actual - max_step);
 }
 
+// Commands waiting out the servo's latency; at 30 commands a second a second's worth.
+constexpr std::size_t kMaxPendingCommands = 30;
+
 struct JointServo {
   double HeadJoints::*angle;
   double speed_deg_s;
@@ -45,6 +48,8 @@ CommandVerdict HeadModel::command(const HeadJoints& target) {
   target_.mouth_deg = clamp_reporting(target.mouth_deg, kMouthRangeDeg, clamped);
   if (clamped) ++clamped_commands_;
   if (servo_.command_latency_ms > 0.0) {
+    // A head off the field is not advanced while commands still come: only the newest matter.
+    if (pending_.size() >= kMaxPendingCommands) pending_.pop_front();
     pending_.push_back({clock_s_ + servo_.command_latency_ms / 1000.0, target_});
   } else {
     acting_ = target_;
