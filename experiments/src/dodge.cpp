@@ -17,11 +17,11 @@ constexpr double kBallYCm = 400.0;
 constexpr double kAttackerBehindBallCm = 25.0;
 constexpr double kAttackerSideSpreadCm = 10.0;
 
-struct ThesisRow {
+struct DodgeThesisRow {
   double distance_cm;
   int success, dodge_failed, trigger_failed;  // Table 4.3
 };
-constexpr ThesisRow kThesis[] = {{40, 32, 8, 14}, {50, 38, 10, 5}};
+constexpr DodgeThesisRow kDodgeThesis[] = {{40, 32, 8, 14}, {50, 38, 10, 5}};
 
 }  // namespace
 
@@ -61,9 +61,9 @@ ExperimentResult run_dodge(const ExperimentOptions& options) {
   result.thesis_outcomes = {"success", "dodge failed", "trigger failed"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = static_cast<int>(std::size(kThesis)) * runs;
+  const int total = static_cast<int>(std::size(kDodgeThesis)) * runs;
   int done = 0;
-  for (const ThesisRow& thesis : kThesis) {
+  for (const DodgeThesisRow& thesis : kDodgeThesis) {
     ConditionRow row;
     row.variant = "dodge";
     row.x = thesis.distance_cm;

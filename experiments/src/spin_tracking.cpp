@@ -24,12 +24,12 @@ constexpr int kSlot = 1;  // blue 2
 // ours without a thesis table.
 constexpr double kDetectionLimitCm = 280.0;
 
-struct ThesisRow {
+struct SpinThesisRow {
   double distance_cm;
   int without_success, without_failed;  // Table 2.2 (not measured beyond 130 cm: -1)
   int with_success, with_failed;        // Table 2.3
 };
-constexpr ThesisRow kThesis[] = {
+constexpr SpinThesisRow kSpinThesis[] = {
     {50, 28, 0, 50, 1},
     {80, 41, 13, 31, 0},
     {130, 11, 56, 50, 1},
@@ -109,10 +109,10 @@ ExperimentResult run_spin_tracking(const ExperimentOptions& options) {
   result.thesis_outcomes = {"success", "failed"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = 2 * static_cast<int>(std::size(kThesis)) * runs;
+  const int total = 2 * static_cast<int>(std::size(kSpinThesis)) * runs;
   int done = 0;
   for (const bool clip : {false, true}) {
-    for (const ThesisRow& thesis : kThesis) {
+    for (const SpinThesisRow& thesis : kSpinThesis) {
       ConditionRow row;
       row.variant = clip ? "with clip" : "without clip";
       row.x = thesis.distance_cm;
