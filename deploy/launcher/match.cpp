@@ -207,7 +207,10 @@ class MatchRunner {
       fs::remove(process.status_path);
       process.child = std::make_unique<ChildProcess>(name, command_of(name, config_path, process.status_path),
                                                      (options_.run_dir / (stem + ".log")).string());
-      if (name == runtime::kGameControllerName) process.child->set_stdin_pipe(options_.console);
+      if (name == runtime::kGameControllerName) {
+        process.child->set_stdin_pipe(options_.console);
+        process.child->set_restart_args({"--resume"});  // a restart goes on with the journal's game, or fails
+      }
       if (hosts_) process.child->set_netns(hosts_->host_of(name).fd);
       try {
         process.child->start();

@@ -53,6 +53,9 @@ void ChildProcess::start(bool append_log) {
   exit_.reset();
   std::vector<char*> args;
   for (auto& arg : argv_) args.push_back(arg.data());
+  if (starts_ > 0) {
+    for (auto& arg : restart_args_) args.push_back(arg.data());
+  }
   args.push_back(nullptr);
   const pid_t parent = getpid();
   pid_ = fork();
@@ -82,6 +85,7 @@ void ChildProcess::start(bool append_log) {
     (void)!write(STDERR_FILENO, message.data(), message.size());
     _exit(kExecFailedCode);
   }
+  ++starts_;
   ::close(log_fd);
   if (stdin_pipe[0] >= 0) {
     ::close(stdin_pipe[0]);

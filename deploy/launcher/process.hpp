@@ -33,6 +33,8 @@ class ChildProcess {
   void start(bool append_log = false);
   // kill -9 and reap at once (a scripted kill, not a crash: exit_info() says signal 9).
   void kill_now();
+  // Arguments added on every start after the first (a restart), e.g. the controller's --resume.
+  void set_restart_args(std::vector<std::string> args) { restart_args_ = std::move(args); }
   // Before start(): give the child a pipe as stdin instead of /dev/null.
   void set_stdin_pipe(bool pipe) { stdin_pipe_ = pipe; }
   // Before start(): run the child (and every restart) in the network namespace this fd opens
@@ -56,6 +58,8 @@ class ChildProcess {
  private:
   std::string name_;
   std::vector<std::string> argv_;
+  std::vector<std::string> restart_args_;
+  int starts_ = 0;
   std::string log_path_;
   pid_t pid_ = -1;
   std::optional<ExitInfo> exit_;

@@ -386,8 +386,13 @@ int main(int argc, char** argv) {
   runtime::ShellOptions options;
   runtime::add_shell_options(app, options);
   std::string journal_path;
-  app.add_option("--journal", journal_path,
-                 "append every change of the game here; on start, replay it and go on with that game");
+  auto* journal_option = app.add_option(
+      "--journal", journal_path, "append every change of the game here; on start, replay it and go on with that game");
+  bool resume = false;
+  app.add_flag("--resume", resume,
+               "this is a restart: go on with the game in the journal, and fail if it holds none (the launcher "
+               "gives this on every restart)")
+      ->needs(journal_option);
   std::string script_path;
   app.add_option("--script", script_path,
                  "run this script (docs/scripts.md); a script that does not parse is reported and nothing runs");
@@ -403,6 +408,7 @@ int main(int argc, char** argv) {
         controller.seed = config.seed;
         controller.first_net_revision = first_revision_from_clock();
         controller.journal_path = journal_path;
+        controller.resume = resume;
         controller.console = console || ::isatty(STDIN_FILENO) == 1;
         if (!script_path.empty()) {
           auto loaded = load_script(script_path);

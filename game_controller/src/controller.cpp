@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -111,7 +112,7 @@ Controller::Controller(ControllerOptions options)
     script_id_ = options.script->id;
     runner_.emplace(std::move(options.script->script));
   }
-  if (!options.journal_path.empty()) open_journal(options.journal_path);
+  if (!options.journal_path.empty()) open_journal(options.journal_path, options.resume);
   if (options.console) {
     console_runner_.emplace(script::Script{"console", {}});
     spdlog::info("console: type script commands on stdin (docs/scripts.md)");
@@ -120,9 +121,22 @@ Controller::Controller(ControllerOptions options)
 
 // A restarted controller replays its journal and goes on with the same game; a damaged tail is
 // reported (log, gc/event, status) and moved aside by Journal::open.
-void Controller::open_journal(const std::string& path) {
+void Controller::open_journal(const std::string& path, bool resume) {
+  if (resume && !std::filesystem::exists(path)) {
+    throw JournalError("game controller journal '" + path +
+                       "' does not exist, but this controller was restarted to go on with its game (--resume); the "
+                       "game is lost, so the match cannot go on: start a new match");
+  }
   journal_.emplace(Journal::open(path));
   const auto& replayed = journal_->replayed();
+  if (resume && !replayed.state) {
+    const std::string found = replayed.damage             ? "only damaged records (" + *replayed.damage + ")"
+                              : replayed.records_read > 0 ? "only its header"
+                                                          : "nothing (it is empty)";
+    throw JournalError("game controller journal '" + path + "' holds " + found +
+                       ", but this controller was restarted to go on with its game (--resume); a new game would "
+                       "replay goals and kills, so the match cannot go on: start a new match");
+  }
   if (replayed.damage) {
     journal_damage_ = *replayed.damage;
     spdlog::error("journal {} is damaged ({} lines): {}; the damaged file was moved to {}", path,
@@ -145,7 +159,11 @@ void Controller::open_journal(const std::string& path) {
     if (!done.empty()) {
       spdlog::info("script: {} lines already ran before the restart; going on after them", done.size());
       script_lines_resumed_ = done.size();
-      runner_->resume(done);
+      script_lines_lost_ = runner_->resume(done);
+      for (const int line : script_lines_lost_) {
+        spdlog::error("script: line {} ran before the restart but its journal record is damaged; it is not run again",
+                      line);
+      }
     }
   }
   if (replayed.state) {
@@ -156,6 +174,7 @@ void Controller::open_journal(const std::string& path) {
                  phase_name(status.phase), status.first_half ? "first" : "second", status.score[0], status.score[1],
                  status.secs_remaining);
   }
+  if (!replayed.state) journal_state();  // a new game: its first state at once, so a restart finds it
   if (resumed_ || !journal_damage_.empty()) {
     pending_events_.push_back(event(EventKind::Journal, journal_damage_.empty()
                                                             ? "resumed from the journal"
@@ -540,7 +559,8 @@ nlohmann::json Controller::status_json() const {
     fields["script"] = {{"finished", runner_->finished()},
                         {"failed", runner_->failed()},
                         {"results", results_json(*runner_)},
-                        {"lines_resumed_from_journal", script_lines_resumed_}};
+                        {"lines_resumed_from_journal", script_lines_resumed_},
+                        {"lines_lost_in_journal_damage", script_lines_lost_}};
   }
   if (console_runner_) {
     fields["console"] = {{"lines", console_lines_},        {"commands", console_commands_},

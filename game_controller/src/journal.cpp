@@ -24,7 +24,7 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;  // 2: a script record carries the state it left
 constexpr std::string_view kHeaderType = "journal";
 constexpr std::string_view kStateType = "state";
 constexpr std::string_view kEventType = "event";
@@ -184,6 +184,10 @@ std::optional<std::string> parse_frame(std::string_view line, Frame& frame) {
   if (crc_tab == std::string_view::npos || line.size() - crc_tab - 1 != 8) return "no checksum field";
   uint32_t stored = 0;
   const char* crc_begin = line.data() + crc_tab + 1;
+  // Lowercase only, as written: a flipped case bit in the checksum is damage too.
+  if (std::any_of(crc_begin, crc_begin + 8, [](char c) { return c >= 'A' && c <= 'F'; })) {
+    return "malformed checksum field";
+  }
   const auto [end, ec] = std::from_chars(crc_begin, crc_begin + 8, stored, 16);
   if (ec != std::errc() || end != crc_begin + 8) return "malformed checksum field";
   const std::string_view body = line.substr(0, crc_tab);
@@ -199,6 +203,43 @@ std::optional<std::string> parse_frame(std::string_view line, Frame& frame) {
   return std::nullopt;
 }
 
+struct ScriptRecord {
+  JournalState state;
+  std::vector<JournalScriptLine> lines;
+};
+
+// {"script": id, "lines": [{"line", "results"}...], "state": snapshot}; nothing when any part of
+// it does not decode.
+std::optional<ScriptRecord> decode_script_record(std::string_view text) {
+  const json payload = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!payload.is_object() || !payload.contains("script") || !payload["script"].is_string() ||
+      !payload.contains("lines") || !payload["lines"].is_array() || payload["lines"].empty() ||
+      !payload.contains("state")) {
+    return std::nullopt;
+  }
+  ScriptRecord record;
+  try {
+    record.state = from_json_state(payload["state"]);
+  } catch (const DecodeError&) {
+    return std::nullopt;
+  }
+  const auto script = payload["script"].get<std::string>();
+  for (const auto& line : payload["lines"]) {
+    if (!line.is_object() || !line.contains("line") || !line["line"].is_number_integer() || !line.contains("results") ||
+        !line["results"].is_array()) {
+      return std::nullopt;
+    }
+    JournalScriptLine done{script, line["line"].get<int>(), {}};
+    for (const auto& outcome : line["results"]) {
+      auto typed = script_result_from_json(outcome);
+      if (!typed) return std::nullopt;
+      done.results.push_back(std::move(*typed));
+    }
+    record.lines.push_back(std::move(done));
+  }
+  return record;
+}
+
 struct Scan {
   ReplayResult result;
   std::vector<std::string_view> valid_lines;  // newline included, in file order
@@ -212,8 +253,9 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
   auto damaged = [&](size_t line_number, std::string reason) { damage.emplace_back(line_number, std::move(reason)); };
   struct Snapshot {
     size_t line_number;
-    std::string_view payload;
-    size_t valid_index;  // in scan.valid_lines
+    std::string_view payload;                            // a state record's, decoded when replay needs it
+    size_t valid_index;                                  // in scan.valid_lines
+    std::optional<JournalState> decoded = std::nullopt;  // a script record's, decoded with its lines
   };
   std::vector<Snapshot> snapshots;
 
@@ -280,28 +322,13 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
       damaged(line_number, "journal header after line 1");
       continue;
     } else if (frame.type == kScriptType) {
-      const json payload = json::parse(frame.payload, nullptr, /*allow_exceptions=*/false);
-      JournalScriptLine record;
-      bool decoded = payload.is_object() && payload.contains("script") && payload["script"].is_string() &&
-                     payload.contains("line") && payload["line"].is_number_integer() && payload.contains("results") &&
-                     payload["results"].is_array();
-      if (decoded) {
-        record.script = payload["script"].get<std::string>();
-        record.line = payload["line"].get<int>();
-        for (const auto& outcome : payload["results"]) {
-          auto typed = script_result_from_json(outcome);
-          if (!typed) {
-            decoded = false;
-            break;
-          }
-          record.results.push_back(std::move(*typed));
-        }
-      }
+      auto decoded = decode_script_record(frame.payload);
       if (!decoded) {
         damaged(line_number, "invalid script record");
         continue;
       }
-      result.script_lines.push_back(std::move(record));
+      snapshots.push_back({line_number, {}, scan.valid_lines.size(), std::move(decoded->state)});
+      for (auto& record : decoded->lines) result.script_lines.push_back(std::move(record));
     } else if (frame.type != kEventType) {
       damaged(line_number, "unknown record type '" + std::string(frame.type) + "'");
       continue;
@@ -316,6 +343,10 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
   // and replay steps back to the snapshot before it.
   for (std::size_t i = snapshots.size(); i-- > 0;) {
     const auto& snapshot = snapshots[i];
+    if (snapshot.decoded) {
+      result.state = snapshot.decoded;
+      break;
+    }
     const json payload = json::parse(snapshot.payload, nullptr, /*allow_exceptions=*/false);
     std::string reason;
     if (payload.is_discarded()) {
@@ -512,7 +543,10 @@ Journal Journal::open(const std::filesystem::path& path, JournalOptions options)
       throw JournalError("cannot write the header of game controller journal " + quoted(path) + ": " +
                          e.code().message() + "; check the free disk space");
     }
-    ::fsync(fd.get());
+    if (::fsync(fd.get()) != 0) {
+      throw JournalError("cannot sync the header of game controller journal " + quoted(path) + ": " + errno_text() +
+                         "; check the disk");
+    }
     sync_directory(path);
   } else {
     const Scan scan = scan_journal(content, path);
@@ -579,16 +613,22 @@ void Journal::append_event(std::string_view kind, std::string_view reason, uint6
 
 void Journal::append_script_lines(const JournalState& state, const std::vector<JournalScriptLine>& lines,
                                   uint64_t game_time_ms) {
-  std::string batch = make_line(next_sequence_, game_time_ms, kStateType, to_json_state(state).dump());
-  uint64_t sequence = next_sequence_ + 1;
+  if (lines.empty()) {
+    append_state(state, game_time_ms);
+    return;
+  }
+  json done = json::array();
   for (const auto& line : lines) {
+    if (line.script != lines.front().script) {
+      throw JournalError("game controller journal " + quoted(path_) +
+                         ": one script record holds the lines of one script (a writer bug)");
+    }
     json results = json::array();
     for (const auto& result : line.results) results.push_back(to_json(result));
-    const json payload = {{"script", line.script}, {"line", line.line}, {"results", results}};
-    batch +=
-        make_line(sequence++, game_time_ms, kScriptType, payload.dump(-1, ' ', false, json::error_handler_t::replace));
+    done.push_back({{"line", line.line}, {"results", std::move(results)}});
   }
-  append_lines(batch, sequence - next_sequence_);
+  const json payload = {{"script", lines.front().script}, {"lines", std::move(done)}, {"state", to_json_state(state)}};
+  append_line(kScriptType, payload.dump(-1, ' ', false, json::error_handler_t::replace), game_time_ms);
 }
 
 void Journal::append_line(std::string_view type, std::string_view payload_json, uint64_t game_time_ms) {

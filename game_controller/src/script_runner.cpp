@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -285,6 +286,12 @@ std::string label_text(const std::optional<std::string>& label, const Condition&
   return "'" + (label ? *label : script::to_string(condition)) + "'";
 }
 
+// Whether the command gives a verdict or a figure (a result line) when it is done.
+bool judges(const script::Command& command) {
+  if (const auto* wait = std::get_if<script::WaitUntil>(&command)) return wait->within.has_value();
+  return std::holds_alternative<script::Expect>(command) || std::holds_alternative<script::Measure>(command);
+}
+
 }  // namespace
 
 const char* outside_action_kind_name(OutsideAction::Kind kind) {
@@ -299,17 +306,37 @@ const char* outside_action_kind_name(OutsideAction::Kind kind) {
 
 ScriptRunner::ScriptRunner(script::Script script) : script_(std::move(script)) {}
 
-void ScriptRunner::resume(const std::vector<DoneLine>& done) {
-  for (const auto& line : done) {
-    resumed_lines_.push_back(line.line);
-    for (const auto& result : line.results) {
-      if (result.verdict == Verdict::Fail) failed_ = true;
-      results_.push_back(result);
+std::vector<int> ScriptRunner::resume(const std::vector<DoneLine>& done) {
+  std::map<int, const DoneLine*> by_line;
+  for (const auto& line : done) by_line[line.line] = &line;
+  size_t resume_at = 0;  // after the last command done, in script order
+  for (size_t i = 0; i < script_.commands.size(); ++i) {
+    if (by_line.contains(script_.commands[i].line)) resume_at = i + 1;
+  }
+  std::vector<int> lost;
+  for (size_t i = 0; i < resume_at; ++i) {
+    const auto& command = script_.commands[i];
+    const auto found = by_line.find(command.line);
+    if (found != by_line.end()) {
+      for (const auto& result : found->second->results) {
+        if (result.verdict == Verdict::Fail) failed_ = true;
+        results_.push_back(result);
+      }
+      continue;
+    }
+    lost.push_back(command.line);
+    if (judges(command.command)) {
+      failed_ = true;
+      results_.push_back({Verdict::Fail, command.line,
+                          "FAIL line " + std::to_string(command.line) +
+                              ": its outcome was lost with a damaged journal record (it ran before the controller "
+                              "restarted and is not run again)"});
     }
   }
-  std::sort(resumed_lines_.begin(), resumed_lines_.end());
+  index_ = resume_at;
   results_taken_ = results_.size();
   results_at_last_done_ = results_.size();
+  return lost;
 }
 
 void ScriptRunner::append(script::TimedCommand command) { script_.commands.push_back(std::move(command)); }
@@ -321,13 +348,6 @@ void ScriptRunner::done(int line) {
   record.results.assign(results_.begin() + static_cast<std::ptrdiff_t>(results_at_last_done_), results_.end());
   results_at_last_done_ = results_.size();
   done_.push_back(std::move(record));
-}
-
-void ScriptRunner::skip_resumed() {
-  while (!started_ && !finished() &&
-         std::binary_search(resumed_lines_.begin(), resumed_lines_.end(), script_.commands[index_].line)) {
-    ++index_;
-  }
 }
 
 void ScriptRunner::kill_with_restart(const script::Kill& kill, int line) {
@@ -525,7 +545,6 @@ void ScriptRunner::step(uint64_t game_time_ms, uint64_t sim_time_ms, Referee& re
                         const ScriptObservation& observation) {
   if (!previous_done_sim_ms_) previous_done_sim_ms_ = sim_time_ms;
   while (true) {
-    skip_resumed();
     if (finished()) return;
     const auto& timed = script_.commands[index_];
     if (!started_) {

@@ -122,7 +122,7 @@ TEST_F(JournalTest, LinesHaveTheDocumentedFormat) {
   write_states(1);
   const auto lines = lines_of(read_file(path_));
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_TRUE(lines[0].starts_with("0\t0\tjournal\t{\"format\":\"fourlegs-game-controller-journal\",\"version\":1}\t"))
+  EXPECT_TRUE(lines[0].starts_with("0\t0\tjournal\t{\"format\":\"fourlegs-game-controller-journal\",\"version\":2}\t"))
       << lines[0];
   const std::regex record(R"(^(\d+)\t(\d+)\t(state|event)\t(\{.*\})\t([0-9a-f]{8})$)");
   std::smatch match;
@@ -282,8 +282,8 @@ TEST_F(JournalTest, ASnapshotThatDoesNotDecodeIsDamage) {
   EXPECT_EQ(*result.state, state_at(1));
 }
 
-// A script line is journaled with the state it left, in one write; replay hands every one back
-// in order, and a reopened journal goes on after them.
+// The script lines done in one step are one record with the state they left; replay hands every
+// line back in order, and a reopened journal goes on after them.
 TEST_F(JournalTest, ScriptLinesReplayInOrderWithTheirResults) {
   const std::vector<JournalScriptLine> first = {
       {"0badf00d", 1, {}}, {"0badf00d", 3, {ScriptResult{Verdict::Pass, 3, "PASS line 3 'x' after 0 s"}}}};
@@ -297,37 +297,81 @@ TEST_F(JournalTest, ScriptLinesReplayInOrderWithTheirResults) {
   {
     auto journal = Journal::open(path_);
     EXPECT_EQ(journal.replayed().script_lines, first);
-    EXPECT_EQ(journal.next_sequence(), 5u);
+    EXPECT_EQ(*journal.replayed().state, state_at(2));
+    EXPECT_EQ(journal.next_sequence(), 3u);
     journal.append_script_lines(state_at(3), second, 300);
   }
   const std::string content = read_file(path_);
   const auto lines = lines_of(content);
-  ASSERT_EQ(lines.size(), 7u) << content;
-  EXPECT_TRUE(std::regex_match(lines[1], std::regex("1\t100\tstate\t\\{.*\\}\t[0-9a-f]{8}")));
-  EXPECT_EQ(lines[2].rfind("2\t100\tscript\t{\"line\":1,\"results\":[],\"script\":\"0badf00d\"}\t", 0), 0u) << lines[2];
+  ASSERT_EQ(lines.size(), 4u) << content;
+  EXPECT_EQ(lines[1].rfind("1\t100\tscript\t{\"lines\":[{\"line\":1,\"results\":[]},{\"line\":3,", 0), 0u) << lines[1];
+  EXPECT_NE(lines[1].find("\"script\":\"0badf00d\",\"state\":{"), std::string::npos) << lines[1];
   const auto result = replay_journal(path_);
   EXPECT_FALSE(result.damage.has_value()) << *result.damage;
-  EXPECT_EQ(*result.state, state_at(3));
+  EXPECT_EQ(*result.state, state_at(3)) << "a script record's state is a snapshot like any other";
   ASSERT_EQ(result.script_lines.size(), 3u);
   EXPECT_EQ(result.script_lines[2], second[0]);
-  EXPECT_EQ(result.records_read, 7u);
+  EXPECT_EQ(result.records_read, 4u);
+}
+
+// A torn, truncated or flipped script record loses its lines and its state together: the line
+// and the goal it scored are either both in the journal or both gone.
+TEST_F(JournalTest, AScriptLineAndTheStateItLeftAreNeverSplit) {
+  {
+    auto journal = Journal::open(path_);
+    journal.append_state(state_at(1), 100);
+    journal.append_script_lines(state_at(2), {{"0badf00d", 5, {}}}, 200);
+  }
+  const std::string whole = read_file(path_);
+  const size_t last = line_offset(whole, 3);
+  for (size_t cut = last; cut < whole.size(); ++cut) {
+    std::string damaged = whole;
+    if (cut + 1 < whole.size()) {
+      damaged[cut] = static_cast<char>(damaged[cut] ^ 0x20);  // a flipped byte
+    } else {
+      damaged.resize(cut);  // torn before its newline
+    }
+    write_file(path_, damaged);
+    const auto result = replay_journal(path_);
+    ASSERT_TRUE(result.damage.has_value()) << "byte " << cut;
+    EXPECT_TRUE(result.script_lines.empty()) << "byte " << cut;
+    EXPECT_EQ(*result.state, state_at(1)) << "byte " << cut;
+  }
 }
 
 TEST_F(JournalTest, AScriptRecordThatDoesNotDecodeIsDamage) {
   write_states(1);
+  const std::string state = "{\"drop_in_team\":0}";  // replaced below by a real snapshot's payload
+  std::string good_state;
+  {
+    auto other = Journal::open(dir_ / "other.journal");
+    other.append_state(state_at(2), 200);
+  }
+  {
+    const auto line = lines_of(read_file(dir_ / "other.journal"))[1];
+    const size_t start = line.find('{');
+    good_state = line.substr(start, line.rfind('\t') - start);
+  }
   std::string content = read_file(path_);
-  content += forged_line("9\t100\tscript\t{\"line\":\"two\",\"results\":[],\"script\":\"x\"}");
-  content += forged_line("10\t100\tscript\t{\"line\":2,\"results\":[5],\"script\":\"x\"}");
-  content += forged_line(
-      "11\t100\tscript\t{\"line\":2,\"results\":[{\"verdict\":\"maybe\",\"line\":2,\"text\":\"t\"}],\"script\":\"x\"}");
-  content += forged_line("12\t100\tscript\t{\"line\":2,\"results\":[],\"script\":\"x\"}");
+  auto record = [&](int sequence, const std::string& lines, const std::string& with_state) {
+    return forged_line(std::to_string(sequence) + "\t100\tscript\t{\"lines\":" + lines +
+                       ",\"script\":\"x\",\"state\":" + with_state + "}");
+  };
+  content += record(9, "[{\"line\":\"two\",\"results\":[]}]", good_state);
+  content += record(10, "[{\"line\":2,\"results\":[5]}]", good_state);
+  content += record(11, "[{\"line\":2,\"results\":[{\"verdict\":\"maybe\",\"line\":2,\"text\":\"t\"}]}]", good_state);
+  content += record(12, "[]", good_state);
+  content += record(13, "[{\"line\":2,\"results\":[]}]", state);
+  content += record(14, "[{\"line\":2,\"results\":[]}]", good_state);
   write_file(path_, content);
   const auto result = replay_journal(path_);
   ASSERT_TRUE(result.damage.has_value());
   EXPECT_EQ(*result.damage,
-            "line 4: invalid script record; line 5: invalid script record; line 6: invalid script record");
+            "line 4: invalid script record; line 5: invalid script record; line 6: invalid script record; line 7: "
+            "invalid script record; line 8: invalid script record");
   ASSERT_EQ(result.script_lines.size(), 1u);
   EXPECT_EQ(result.script_lines[0], (JournalScriptLine{"x", 2, {}}));
+  EXPECT_EQ(*result.state, state_at(2));
 }
 
 TEST_F(JournalTest, OnlyTheSnapshotReplayNeedsIsDecoded) {
@@ -408,10 +452,11 @@ TEST_F(JournalTest, AForeignFileIsAnErrorNamingThePathAndTheFix) {
 }
 
 TEST_F(JournalTest, AJournalOfAnotherFormatVersionIsAnError) {
-  write_file(path_, forged_line("0\t0\tjournal\t{\"format\":\"fourlegs-game-controller-journal\",\"version\":2}"));
+  // Version 1 journaled a script line apart from the state it left (two records, one write).
+  write_file(path_, forged_line("0\t0\tjournal\t{\"format\":\"fourlegs-game-controller-journal\",\"version\":1}"));
   try {
     replay_journal(path_);
-    ADD_FAILURE() << "a journal of version 2 replayed";
+    ADD_FAILURE() << "a journal of version 1 replayed";
   } catch (const JournalError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find(path_.string()), std::string::npos) << message;

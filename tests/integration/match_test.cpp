@@ -464,7 +464,9 @@ TEST(GameController, AKilledControllerResumesTheGameFromItsJournal) {
   controller.wait(5s);
   const json before = gc_status();
   fs::remove(temp.path() / "gc.json");
-  auto restarted = spawn(controller_command, temp.path() / "gc2.txt");
+  auto restart_command = controller_command;
+  restart_command.emplace_back("--resume");  // as the launcher restarts it
+  auto restarted = spawn(restart_command, temp.path() / "gc2.txt");
   for (int i = 0; i < 250 && !gc_status().is_object(); ++i) std::this_thread::sleep_for(20ms);
   const json after = gc_status();
   ASSERT_TRUE(after.is_object()) << read_text(temp.path() / "gc2.txt");
@@ -482,6 +484,36 @@ TEST(GameController, AKilledControllerResumesTheGameFromItsJournal) {
   kill(sim.pid, SIGTERM);
   EXPECT_EQ(exit_code(restarted.wait(5s)), 0);
   EXPECT_EQ(exit_code(sim.wait(5s)), 0);
+}
+
+// A restarted controller (--resume) whose journal is gone cannot go on with the game: it fails
+// naming the journal instead of starting a new game; --resume without a journal is a bad
+// command line.
+TEST(GameController, ARestartWithoutItsJournalFailsAndNamesIt) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "match: {domain_id: 0}\n");
+  const std::string journal = (temp.path() / "gone.journal").string();
+  const int domain = 150 + static_cast<int>(getpid() % 60);
+  const std::vector<std::string> base{(kBin / "game_controller").string(),
+                                      "--config",
+                                      config.string(),
+                                      "--domain",
+                                      std::to_string(domain),
+                                      "--status-file",
+                                      (temp.path() / "gc.json").string()};
+  auto with = [&](std::vector<std::string> extra) {
+    auto argv = base;
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  auto restarted = spawn(with({"--journal", journal, "--resume"}), temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(restarted.wait(10s)), 1);
+  const std::string said = read_text(temp.path() / "out.txt");
+  EXPECT_NE(said.find(journal), std::string::npos) << said;
+  EXPECT_NE(said.find("does not exist"), std::string::npos) << said;
+  EXPECT_FALSE(fs::exists(journal)) << "no new game was started";
+  auto no_journal = spawn(with({"--resume"}), temp.path() / "out2.txt");
+  EXPECT_EQ(exit_code(no_journal.wait(10s)), 2) << read_text(temp.path() / "out2.txt");
 }
 
 }  // namespace

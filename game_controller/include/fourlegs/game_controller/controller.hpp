@@ -149,13 +149,17 @@ struct ControllerOptions {
   std::uint32_t first_net_revision = 1;  // first_revision_from_clock() in a process
   std::optional<LoadedScript> script;    // --script
   std::string journal_path;              // --journal; empty: no journal
-  bool console = false;                  // run console lines
+  // --resume: a restart, so the journal must hold a game; an empty, header-only or missing one
+  // is a JournalError, never a new game.
+  bool resume = false;
+  bool console = false;  // run console lines
 };
 
 class Controller {
  public:
   // Opens and replays the journal (a damaged one is reported and moved aside; a journal that
-  // cannot be opened throws JournalError) and resumes the game and the script from it.
+  // cannot be opened, or holds no game when options.resume asks for one, throws JournalError)
+  // and resumes the game and the script from it. A new journal gets the first state at once.
   explicit Controller(ControllerOptions options);
 
   ControllerOutput step(const ControllerInput& input);
@@ -175,7 +179,7 @@ class Controller {
     std::string activity;
   };
 
-  void open_journal(const std::string& path);
+  void open_journal(const std::string& path, bool resume);
   std::uint64_t monotonic_sim_time(std::uint64_t raw_ms);
   void hear(const std::vector<HeardTeamMessage>& messages);
   void judge(WorldView view, ControllerOutput& out);
@@ -228,6 +232,7 @@ class Controller {
   std::uint64_t decisions_ = 0;
   std::uint64_t net_errors_ = 0;
   std::size_t script_lines_resumed_ = 0;
+  std::vector<int> script_lines_lost_;  // done before the restart, their records damaged: not run again
   std::uint64_t console_lines_ = 0;
   std::uint64_t console_commands_ = 0;
   std::uint64_t console_errors_ = 0;

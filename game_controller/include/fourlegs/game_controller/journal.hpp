@@ -11,24 +11,25 @@
 // - game_time_ms: decimal, the controller's game time when the record was written.
 // - type: "journal" (header, line 1 only), "state" (a full JournalState snapshot), "event"
 //   (a free-form {"kind", "reason"} record, kept for the record and ignored by replay) or
-//   "script" (one script line that is done: {"script", "line", "results"}; "script" names the
-//   script by the CRC-32 of its text, so a journal never skips lines of another script).
+//   "script" (the script lines that were done in one step and the snapshot of the state they
+//   left: {"script", "lines": [{"line", "results"}...], "state"}; "script" names the script by
+//   the CRC-32 of its text, so a journal never skips lines of another script).
 // - payload: compact JSON on one line (control characters, tabs and newlines are escaped).
 // - crc32: 8 lowercase hex digits, CRC-32 (IEEE 802.3, as zlib) of every byte of the line
 //   before the last tab.
 //
 // Line 1 is always the same header:
-//   0\t0\tjournal\t{"format":"fourlegs-game-controller-journal","version":1}\t<crc32>
+//   0\t0\tjournal\t{"format":"fourlegs-game-controller-journal","version":2}\t<crc32>
 //
-// A script line is journaled in the same write(2) as the snapshot of the state it left, so a
-// controller killed at any moment has either both (the line is skipped on restart) or neither
-// (it runs again on a game that does not have its effect yet): a goal is never counted twice
-// nor lost. Replay returns every valid script record in order.
-//
-// Replay is the last valid snapshot: every snapshot is the whole game status, so nothing has to
-// be summed up and one lost record costs nothing but its own change. Snapshot payload keys are
-// the JournalState field names; players is [team][player - 1] of {penalty,
-// secs_till_unpenalised, penalty_remaining_ms}.
+// A script line is journaled in the same record as the snapshot of the state it left, so a
+// controller killed at any moment, or a record damaged later, has either both (the line is
+// skipped on restart) or neither: a goal is never counted twice nor lost. Replay returns every
+// valid script record's lines in order; the script runner resumes after the last of them in
+// script order, whatever damage lies before it (script_runner.hpp).
+
+// Replay is the last valid snapshot (of a state or a script record): every snapshot is the whole game status, so
+// nothing has to be summed up and one lost record costs nothing but its own change. Snapshot payload keys are the
+// JournalState field names; players is [team][player - 1] of {penalty, secs_till_unpenalised, penalty_remaining_ms}.
 //
 // Damage policy:
 // - A line is damaged when it has no newline (a torn last write: "line 58: incomplete last
@@ -153,7 +154,8 @@ class Journal {
   // its last whole record, so a failed write leaves no torn line.
   void append_state(const JournalState& state, uint64_t game_time_ms);
   void append_event(std::string_view kind, std::string_view reason, uint64_t game_time_ms);
-  // The snapshot of the state and the script lines done, in one write (see above).
+  // The script lines done (all of one script) and the snapshot of the state they left, in one
+  // record (see above); with no lines, a state record.
   void append_script_lines(const JournalState& state, const std::vector<JournalScriptLine>& lines,
                            uint64_t game_time_ms);
 

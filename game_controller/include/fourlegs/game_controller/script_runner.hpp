@@ -18,7 +18,7 @@
 //   text keeping its `after D` for the launcher to count in wall time; the step ends there. A
 //   kill not followed by its restart is a FAIL and kills nothing.
 // - Every command that is done is reported once by take_done_lines(), with the results it
-//   produced, for the journal; resume() skips the lines a killed controller had already run.
+//   produced, for the journal; resume() goes on after the last line a killed controller had done.
 // - `wait until`, `expect` and `measure` BLOCK the following commands: a wait until its
 //   condition holds (FAIL at its `within` deadline, if any), an expect until its condition
 //   holds (PASS) or its deadline passes (FAIL), a measure for its whole duration. Deadlines and
@@ -104,9 +104,13 @@ class ScriptRunner {
  public:
   explicit ScriptRunner(script::Script script);
 
-  // Before the first step: these lines already ran in a controller that was killed; they are
-  // skipped, their results count (failed() included) and are not reported again.
-  void resume(const std::vector<DoneLine>& done);
+  // Before the first step: these lines were done by a controller that was killed. Commands run
+  // one after another, so every command up to the last of them in script order ran: the runner
+  // goes on after it, and no line ever runs twice. Their results count (failed() included) and
+  // are not reported again. A command before that point without a record (its journal record
+  // was damaged) is returned as lost; one that judges (wait until ... within, expect, measure)
+  // gets a FAIL result saying that its outcome was lost, since nobody can say it passed.
+  std::vector<int> resume(const std::vector<DoneLine>& done);
   // Adds a command at the end (the console); a finished runner runs it at the next step.
   void append(script::TimedCommand command);
 
@@ -136,7 +140,6 @@ class ScriptRunner {
   void fail(int line, std::string text);
   void measured(int line, std::string text);
   void done(int line);
-  void skip_resumed();
   // kill controller / kill sim: the restart on the next line, or an error.
   void kill_with_restart(const script::Kill& kill, int line);
 
@@ -155,8 +158,7 @@ class ScriptRunner {
   std::vector<OutsideAction> outside_;
   std::vector<DoneLine> done_;
   size_t results_at_last_done_ = 0;
-  bool paired_restart_ = false;     // the current kill took the restart on the next line with it
-  std::vector<int> resumed_lines_;  // sorted
+  bool paired_restart_ = false;  // the current kill took the restart on the next line with it
 };
 
 }  // namespace fourlegs::game_controller
