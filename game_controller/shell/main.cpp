@@ -135,7 +135,7 @@ class GameControllerShell {
       if (n == *answered_) return;  // a paused simulator shows the same frame again
       spdlog::warn("world frame {} after {}: a new simulator; frame-stamped inputs start again", n, *answered_);
       members_.clear();
-      delivery_.clear();
+      delivery_.new_simulator(n);
       state_frame_.reset();
     }
     if (!answered_) wait_until_connected();

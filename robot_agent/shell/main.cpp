@@ -280,8 +280,8 @@ class RobotAgent {
   void new_world(uint32_t n) {
     spdlog::warn("sensor frame {} after {}: a new simulator; frame-stamped inputs start again", n, last_frame_);
     members_.clear();
-    team_delivery_.clear();
-    state_delivery_.clear();
+    team_delivery_.new_simulator(n);
+    state_delivery_.new_simulator(n);
   }
 
   // Lock-step, before the first answer: every teammate's team endpoints and the controller's

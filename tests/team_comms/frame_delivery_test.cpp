@@ -227,15 +227,34 @@ TEST(FrameDelivery, AProcessStartingLateUsesNothingSentBeforeItsFirstFrame) {
   EXPECT_EQ(taken[0].sample, 50);
 }
 
-TEST(FrameDelivery, ClearStartsANewWorld) {
+TEST(FrameDelivery, ANewSimulatorStartsANewWorld) {
   FrameDelivery<int> delivery(kBlue1, 1, false);
   delivery.add(100, kBlue2, 1);
   EXPECT_EQ(delivery.take_for_step(101, kNoPlan, kAnySender).size(), 1u);
-  delivery.clear();
+  delivery.add(101, kBlue2, 9);  // the old simulator's last words
+  delivery.new_simulator(0);
   delivery.add(0, kBlue2, 2);
   const auto taken = delivery.take_for_step(1, kNoPlan, kAnySender);
   ASSERT_EQ(taken.size(), 1u) << "frame 0 of the new world is not stale";
   EXPECT_EQ(taken[0].sample, 2);
+  EXPECT_EQ(delivery.counters().stale, 1u);
+}
+
+// A teammate that saw the new simulator's frame 0 first sends its frame-0 message before this
+// process sees that frame: the message is the new world's, not a stale one of the old.
+TEST(FrameDelivery, ASampleOfTheNewSimulatorBeforeItsFirstFrameIsKept) {
+  FrameDelivery<int> delivery(kBlue1, 1, false);
+  delivery.add(98, kBlue2, 1);
+  EXPECT_EQ(delivery.take_for_step(99, kNoPlan, kAnySender).size(), 1u);
+  delivery.add(0, kBlue2, 2);  // the new world's frame 0, before this process knows of it
+  delivery.new_simulator(0);
+  EXPECT_EQ(delivery.wait_for(0, sender_bit(kBlue2), 0ms, [] { return false; }), 0) << "nothing to wait for";
+  const auto taken = delivery.take_for_step(1, kNoPlan, kAnySender);
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0].sample, 2);
+  delivery.add(0, kBlue2, 3);  // a stale duplicate now that frame 0 was taken
+  EXPECT_TRUE(delivery.take_for_step(2, kNoPlan, kAnySender).empty());
+  EXPECT_EQ(delivery.counters().stale, 1u);
 }
 
 }  // namespace

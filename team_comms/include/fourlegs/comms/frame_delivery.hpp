@@ -112,10 +112,9 @@ class FrameDelivery {
     {
       const std::lock_guard lock(mutex_);
       ++counters_.received;
-      if (taken_up_to_ && frame <= *taken_up_to_) {
-        ++counters_.stale;
-        return;
-      }
+      // A sample of a frame already taken is stale, unless a new simulator counts from 0 again
+      // and this process has not seen its first frame yet: it is kept until the next step
+      // (which drops it) so that new_simulator() can still find it.
       arrived_[{frame, sender}] = std::move(sample);
     }
     changed_.notify_all();
@@ -152,7 +151,7 @@ class FrameDelivery {
     const std::lock_guard lock(mutex_);
     for (auto it = arrived_.begin(); it != arrived_.end();) {
       const auto [frame, sender] = it->first;
-      if (frame > step_frame + 1) {
+      if (frame > step_frame + 1 || (taken_up_to_ && frame <= *taken_up_to_)) {
         ++counters_.stale;
         it = arrived_.erase(it);
         continue;
@@ -200,12 +199,22 @@ class FrameDelivery {
     }
   }
 
-  // A new simulator counts frames from 0 again: everything held belongs to the old one.
-  void clear() {
+  // A new simulator counts frames from `first_frame` (0) again: what was held for the old one is
+  // dropped. Samples of the new one's first frames (up to first_frame + 1) may already be in,
+  // sent by faster processes before this one saw the new simulator's first frame: they are
+  // kept, since the old simulator was long past those frames.
+  void new_simulator(std::uint32_t first_frame) {
     const std::lock_guard lock(mutex_);
-    counters_.stale += arrived_.size() + held_.size();
-    arrived_.clear();
+    counters_.stale += held_.size();
     held_.clear();
+    for (auto it = arrived_.begin(); it != arrived_.end();) {
+      if (it->first.first > first_frame + 1) {
+        ++counters_.stale;
+        it = arrived_.erase(it);
+      } else {
+        ++it;
+      }
+    }
     taken_up_to_.reset();
   }
 
