@@ -377,6 +377,11 @@ class MatchRunner {
         const std::string name = process_name(request->target);
         switch (request->kind) {
           case game_controller::ProcessRequest::Kind::Kill: kill_process(name, event.reason().to_string()); break;
+          case game_controller::ProcessRequest::Kind::KillAndRestart:
+            // One request: the restart is due whatever the killed process could still have said.
+            kill_process(name, event.reason().to_string());
+            pending_restarts_.push_back({name, Clock::now() + std::chrono::milliseconds(request->delay_ms)});
+            break;
           case game_controller::ProcessRequest::Kind::Restart:
             pending_restarts_.push_back({name, Clock::now() + std::chrono::milliseconds(request->delay_ms)});
             break;

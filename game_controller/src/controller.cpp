@@ -58,6 +58,9 @@ std::optional<ProcessRequest> process_request_of(const OutsideAction& action) {
     case OutsideAction::Kind::Restart:
       if (!action.target) return std::nullopt;
       return ProcessRequest{ProcessRequest::Kind::Restart, *action.target, action.delay_ms};
+    case OutsideAction::Kind::KillAndRestart:
+      if (!action.target) return std::nullopt;
+      return ProcessRequest{ProcessRequest::Kind::KillAndRestart, *action.target, action.delay_ms};
     case OutsideAction::Kind::Stall:
       return ProcessRequest{ProcessRequest::Kind::Stall, {script::ProcessTarget::Kind::Simulator, {}}, action.delay_ms};
     case OutsideAction::Kind::Net: return std::nullopt;
@@ -67,7 +70,8 @@ std::optional<ProcessRequest> process_request_of(const OutsideAction& action) {
 
 EventKind event_kind_of(ProcessRequest::Kind kind) {
   switch (kind) {
-    case ProcessRequest::Kind::Kill: return EventKind::RobotKill;
+    case ProcessRequest::Kind::Kill:
+    case ProcessRequest::Kind::KillAndRestart: return EventKind::RobotKill;
     case ProcessRequest::Kind::Restart: return EventKind::RobotRestart;
     case ProcessRequest::Kind::Stall: return EventKind::SimStall;
   }
@@ -296,7 +300,7 @@ bool Controller::carry_out(const std::vector<OutsideAction>& actions, const char
     spdlog::info("{} line {}: {} (for the launcher)", source, action.line, action.text);
     const auto request = process_request_of(action);
     if (!request) continue;
-    if (request->kind == ProcessRequest::Kind::Kill &&
+    if ((request->kind == ProcessRequest::Kind::Kill || request->kind == ProcessRequest::Kind::KillAndRestart) &&
         request->target.kind == script::ProcessTarget::Kind::Controller) {
       own_kill_announced_ = now_;
     }

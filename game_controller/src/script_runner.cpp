@@ -300,6 +300,7 @@ const char* outside_action_kind_name(OutsideAction::Kind kind) {
     case OutsideAction::Kind::Kill: return "kill";
     case OutsideAction::Kind::Restart: return "restart";
     case OutsideAction::Kind::Stall: return "stall";
+    case OutsideAction::Kind::KillAndRestart: return "kill and restart";
   }
   return "?";
 }
@@ -362,9 +363,8 @@ void ScriptRunner::kill_with_restart(const script::Kill& kill, int line) {
     return;
   }
   const uint64_t delay_ms = next->at ? static_cast<uint64_t>(std::max<int64_t>(next->at->value.ms, 0)) : 0;
-  outside_.push_back(OutsideAction{OutsideAction::Kind::Kill, "kill " + name, line, kill.target});
-  outside_.push_back(
-      OutsideAction{OutsideAction::Kind::Restart, script::to_string(*next), next->line, kill.target, delay_ms});
+  outside_.push_back(OutsideAction{OutsideAction::Kind::KillAndRestart,
+                                   "kill " + name + ", then " + script::to_string(*next), line, kill.target, delay_ms});
   paired_restart_ = true;
 }
 

@@ -86,7 +86,8 @@ Invalid validate(const GameEvent& msg) {
       .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_CONSOLE))
       .in_range("penalty", msg.penalty(), 0, kMaxPenaltyCode)
       .in_range("verdict", static_cast<unsigned>(msg.verdict()), 0, static_cast<unsigned>(VERDICT_MEASURE))
-      .in_range("process.kind", static_cast<unsigned>(msg.process().kind()), 0, static_cast<unsigned>(PROCESS_STALL))
+      .in_range("process.kind", static_cast<unsigned>(msg.process().kind()), 0,
+                static_cast<unsigned>(PROCESS_KILL_AND_RESTART))
       .in_range("process.target", static_cast<unsigned>(msg.process().target()), 0,
                 static_cast<unsigned>(TARGET_SIMULATOR))
       .pose("place", msg.place());

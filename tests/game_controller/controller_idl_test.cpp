@@ -87,6 +87,7 @@ TEST(ControllerIdl, ProcessRequestsRoundTripThroughGameEvent) {
       {ProcessRequest::Kind::Kill, {script::ProcessTarget::Kind::Robot, {league::Team::Red, 3}}, 0},
       {ProcessRequest::Kind::Restart, {script::ProcessTarget::Kind::Controller, {}}, 2500},
       {ProcessRequest::Kind::Stall, {script::ProcessTarget::Kind::Simulator, {}}, 1000},
+      {ProcessRequest::Kind::KillAndRestart, {script::ProcessTarget::Kind::Controller, {}}, 3000},
   };
   for (const auto& request : requests) {
     ControllerEvent event;

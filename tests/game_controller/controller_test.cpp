@@ -119,7 +119,7 @@ TEST(Controller, KillRestartAndStallAreTypedRequestsForTheLauncher) {
   const auto restarts = events_of(out, EventKind::RobotRestart);
   const auto stalls = events_of(out, EventKind::SimStall);
   ASSERT_EQ(kills.size(), 2u);
-  ASSERT_EQ(restarts.size(), 2u);
+  ASSERT_EQ(restarts.size(), 1u) << "the simulator's restart goes with its kill";
   ASSERT_EQ(stalls.size(), 1u);
   ASSERT_TRUE(kills[0]->process);
   EXPECT_EQ(kills[0]->process->kind, ProcessRequest::Kind::Kill);
@@ -132,10 +132,12 @@ TEST(Controller, KillRestartAndStallAreTypedRequestsForTheLauncher) {
   ASSERT_TRUE(stalls[0]->process);
   EXPECT_EQ(stalls[0]->process->kind, ProcessRequest::Kind::Stall);
   EXPECT_EQ(stalls[0]->process->delay_ms, 2000u);
+  ASSERT_TRUE(kills[1]->process);
+  EXPECT_EQ(kills[1]->process->kind, ProcessRequest::Kind::KillAndRestart);
   EXPECT_EQ(kills[1]->process->target.kind, script::ProcessTarget::Kind::Simulator);
-  ASSERT_TRUE(restarts[1]->process);
-  EXPECT_EQ(restarts[1]->process->target.kind, script::ProcessTarget::Kind::Simulator);
-  EXPECT_EQ(restarts[1]->process->delay_ms, 3000u) << "the launcher counts `after` in wall time";
+  EXPECT_EQ(kills[1]->process->delay_ms, 3000u) << "the launcher counts `after` in wall time";
+  EXPECT_EQ(kills[1]->reason, "kill sim, then after 3s restart sim");
+  EXPECT_EQ(kills[1]->line, 4);
 }
 
 // Lock-step: a robot's kill takes it out of the frame exchange in the same answer, a restart

@@ -292,28 +292,26 @@ TEST(ScriptRunner, AliveIsATeamMessageWithinTheLastSecondAndAHalf) {
 }
 
 // The script runs in the controller on the simulator's clock: the restart of either must go
-// out with the kill, for the launcher to carry out.
+// out with the kill as one action, for the launcher to carry out: it can never act on the kill
+// and miss the restart.
 TEST(ScriptRunner, KillingTheControllerOrTheSimulatorTakesTheRestartWithIt) {
   Harness h("play\nkill controller\nafter 2s restart controller\ngoal blue\nkill sim\nrestart sim\n");
   h.step(0, 0);
   auto actions = h.runner.take_outside_actions();
-  ASSERT_EQ(actions.size(), 2u);
+  ASSERT_EQ(actions.size(), 1u);
   EXPECT_EQ(h.referee.status().score[0], 0) << "the step ends with the kill: nothing races with it";
   h.step(0, 10);
   for (auto& action : h.runner.take_outside_actions()) actions.push_back(std::move(action));
-  ASSERT_EQ(actions.size(), 4u);
-  EXPECT_EQ(actions[0].kind, OutsideAction::Kind::Kill);
-  EXPECT_EQ(actions[0].text, "kill controller");
+  ASSERT_EQ(actions.size(), 2u);
+  EXPECT_EQ(actions[0].kind, OutsideAction::Kind::KillAndRestart);
+  EXPECT_EQ(actions[0].text, "kill controller, then after 2s restart controller");
   EXPECT_EQ(actions[0].line, 2);
-  EXPECT_EQ(actions[1].kind, OutsideAction::Kind::Restart);
-  EXPECT_EQ(actions[1].text, "after 2s restart controller");
-  EXPECT_EQ(actions[1].line, 3);
-  ASSERT_TRUE(actions[1].target);
-  EXPECT_EQ(actions[1].target->kind, script::ProcessTarget::Kind::Controller);
-  EXPECT_EQ(actions[1].delay_ms, 2000u) << "the launcher counts the restart's `after` in wall time";
-  EXPECT_EQ(actions[0].delay_ms, 0u);
-  EXPECT_EQ(actions[2].text, "kill sim");
-  EXPECT_EQ(actions[3].text, "restart sim");
+  ASSERT_TRUE(actions[0].target);
+  EXPECT_EQ(actions[0].target->kind, script::ProcessTarget::Kind::Controller);
+  EXPECT_EQ(actions[0].delay_ms, 2000u) << "the launcher counts the restart's `after` in wall time";
+  EXPECT_EQ(actions[1].kind, OutsideAction::Kind::KillAndRestart);
+  EXPECT_EQ(actions[1].text, "kill sim, then restart sim");
+  EXPECT_EQ(actions[1].delay_ms, 0u);
   EXPECT_EQ(h.referee.status().score[0], 1);
   EXPECT_TRUE(h.runner.finished());
   EXPECT_FALSE(h.runner.failed());

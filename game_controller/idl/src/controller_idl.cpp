@@ -44,6 +44,7 @@ fourlegs::ProcessRequest idl_process(const std::optional<ProcessRequest>& reques
     case ProcessRequest::Kind::Kill: out.kind(PROCESS_KILL); break;
     case ProcessRequest::Kind::Restart: out.kind(PROCESS_RESTART); break;
     case ProcessRequest::Kind::Stall: out.kind(PROCESS_STALL); break;
+    case ProcessRequest::Kind::KillAndRestart: out.kind(PROCESS_KILL_AND_RESTART); break;
   }
   switch (request->target.kind) {
     case script::ProcessTarget::Kind::Robot:
@@ -173,6 +174,7 @@ std::optional<ProcessRequest> process_request_of(const GameEvent& event) {
     case PROCESS_KILL: request.kind = ProcessRequest::Kind::Kill; break;
     case PROCESS_RESTART: request.kind = ProcessRequest::Kind::Restart; break;
     case PROCESS_STALL: request.kind = ProcessRequest::Kind::Stall; break;
+    case PROCESS_KILL_AND_RESTART: request.kind = ProcessRequest::Kind::KillAndRestart; break;
     default: return std::nullopt;
   }
   switch (process.target()) {

@@ -90,10 +90,11 @@ struct ControllerInput {
 
 // What the launcher must do; the IDL's ProcessRequest.
 struct ProcessRequest {
-  enum class Kind : std::uint8_t { Kill, Restart, Stall };
+  // KillAndRestart: kill controller / kill sim and the restart, one request (the IDL's).
+  enum class Kind : std::uint8_t { Kill, Restart, Stall, KillAndRestart };
   Kind kind = Kind::Kill;
   script::ProcessTarget target;  // Stall: the simulator
-  std::uint64_t delay_ms = 0;    // Restart: wall time to wait first; Stall: how long
+  std::uint64_t delay_ms = 0;    // Restart, KillAndRestart: wall time before the restart; Stall: how long
   friend bool operator==(const ProcessRequest&, const ProcessRequest&) = default;
 };
 

@@ -14,8 +14,9 @@
 //   launcher to carry out (take_outside_actions). The script runs inside the controller and on
 //   the simulator's clock, so once either is dead nothing in the script could restart it:
 //   `kill controller` and `kill sim` must be followed by `restart controller` / `restart sim`
-//   (no time, or `after D`); both lines are done at once and become two actions, the restart
-//   text keeping its `after D` for the launcher to count in wall time; the step ends there. A
+//   (no time, or `after D`); both lines are done at once and become ONE action (KillAndRestart),
+//   so the launcher can never act on the kill without the restart, its delay the `after D` for
+//   the launcher to count in wall time; the step ends there. A
 //   kill not followed by its restart is a FAIL and kills nothing.
 // - Every command that is done is reported once by take_done_lines(), with the results it
 //   produced, for the journal; resume() goes on after the last line a killed controller had done.
@@ -79,12 +80,13 @@ int announced_attacker(const ScriptObservation& observation, int team);
 // restart, stall). Typed: nobody parses the text again; it is the command as script::to_string
 // prints it, for the log.
 struct OutsideAction {
-  enum class Kind : uint8_t { Net, Kill, Restart, Stall };
+  // KillAndRestart: `kill controller` / `kill sim` with the restart on the next line, one action.
+  enum class Kind : uint8_t { Net, Kill, Restart, Stall, KillAndRestart };
   Kind kind = Kind::Net;
   std::string text;
   int line = 0;
-  std::optional<script::ProcessTarget> target;  // Kill and Restart
-  // Restart of the controller or the simulator: the wall time the launcher waits first (the
+  std::optional<script::ProcessTarget> target;  // Kill, Restart and KillAndRestart
+  // KillAndRestart: the wall time the launcher waits before the restart (the
   // script's `after D`, which the stopped clock cannot count); Stall: how long the simulator stops.
   uint64_t delay_ms = 0;
   std::optional<script::Command> net;  // Net: the net command
