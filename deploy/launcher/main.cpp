@@ -13,12 +13,38 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
 namespace {
 
 using namespace fourlegs;
+
+// A script's kill or restart of a robot that does not take part in this match could only fail
+// in the middle of it: name every such line before anything starts.
+std::vector<std::string> robots_not_in_match(const game_controller::script::Script& script,
+                                             const runtime::MatchConfig& config) {
+  namespace script_ns = game_controller::script;
+  const auto processes = runtime::match_processes(config);
+  std::vector<std::string> errors;
+  for (const auto& timed : script.commands) {
+    const script_ns::ProcessTarget* target = nullptr;
+    if (const auto* kill = std::get_if<script_ns::Kill>(&timed.command)) target = &kill->target;
+    if (const auto* restart = std::get_if<script_ns::Restart>(&timed.command)) target = &restart->target;
+    if (!target || target->kind != script_ns::ProcessTarget::Kind::Robot) continue;
+    const std::string name = runtime::agent_name(target->robot.team, target->robot.player);
+    if (std::find(processes.begin(), processes.end(), name) != processes.end()) continue;
+    const runtime::TeamConfig* team = runtime::find_team(config, target->robot.team);
+    const std::string colour(league::team_name(target->robot.team));
+    errors.push_back(
+        script.file + ":" + std::to_string(timed.line) + ":1: '" + script_ns::to_string(timed) + "': " + colour + " " +
+        std::to_string(target->robot.player) + " does not take part in this match (" +
+        (team ? "teams." + colour + ".robots is " + std::to_string(team->robots) : "no " + colour + " team") +
+        "); name a robot of the match or change the config");
+  }
+  return errors;
+}
 
 std::filesystem::path own_bin_dir() {
   std::error_code error;
@@ -171,6 +197,11 @@ int main(int argc, char** argv) {
     const auto parsed = game_controller::script::parse_script(text, script_path);
     if (const auto* errors = std::get_if<std::vector<game_controller::script::ParseError>>(&parsed)) {
       for (const auto& error : *errors) std::cerr << error.to_string() << "\n";
+      return 2;
+    }
+    if (const auto errors = robots_not_in_match(std::get<game_controller::script::Script>(parsed), options.config);
+        !errors.empty()) {
+      for (const auto& error : errors) std::cerr << error << "\n";
       return 2;
     }
     options.script = script_path;

@@ -272,6 +272,8 @@ TEST(Match, EveryBadCommandLineExits2) {
       {launcher, "compare", temp.path().string()},                        // one run only
       {launcher},                                                         // no subcommand
       {(kBin / "world_sim").string(), "--config", temp.path().string()},  // a shell, a folder
+      {(kBin / "colour_calibrate").string(), "--images", "0"},            // the calibration tool
+      {(kBin / "colour_calibrate").string(), "--no-such-option"},
   };
   for (const auto& argv : bad) {
     std::string line;
@@ -574,6 +576,28 @@ TEST(ScriptedMatch, AScriptThatDoesNotParseRunsNothing) {
   EXPECT_EQ(exit_code(launcher.wait(20s)), 2);
   EXPECT_NE(read_text(temp.path() / "out.txt").find("bad.gcs:1:6"), std::string::npos)
       << read_text(temp.path() / "out.txt");
+  EXPECT_FALSE(fs::exists(temp.path() / "run"));
+}
+
+// A kill or restart of a robot the config leaves out would only fail in the middle of the match:
+// the launcher names each such line and starts nothing.
+TEST(ScriptedMatch, AKillOfARobotNotInTheMatchIsRefusedBeforeAnythingStarts) {
+  TempDir temp;
+  const auto config = write_config(temp.path(), "teams: {blue: {robots: 2}}\n");
+  const fs::path script = temp.path() / "absent.gcs";
+  std::ofstream(script) << "play\nat 0:05 kill blue 3\nrestart blue 2\nafter 1s restart red 1\n";
+  const auto command = match_command(kBin, config, temp.path() / "run", {"--script", script.string()});
+  auto launcher = spawn(command, temp.path() / "out.txt");
+  EXPECT_EQ(exit_code(launcher.wait(20s)), 2);
+  const std::string said = read_text(temp.path() / "out.txt");
+  EXPECT_NE(said.find("absent.gcs:2:1: 'at 0:05 kill blue 3': blue 3 does not take part in this match "
+                      "(teams.blue.robots is 2)"),
+            std::string::npos)
+      << said;
+  EXPECT_NE(said.find("absent.gcs:4:1: 'after 1s restart red 1': red 1 does not take part in this match (no red team)"),
+            std::string::npos)
+      << said;
+  EXPECT_EQ(said.find("restart blue 2"), std::string::npos) << "blue 2 plays: " << said;
   EXPECT_FALSE(fs::exists(temp.path() / "run"));
 }
 
