@@ -219,7 +219,9 @@ class GameControllerShell {
   ControllerInput console_input() {
     ControllerInput in;
     if (console_) {
-      for (auto& line : console_->take_lines()) in.console_lines.push_back({std::move(line.text), line.overlong});
+      for (auto& line : console_->take_lines()) {
+        in.console_lines.push_back({std::move(line.text), line.overlong, runtime::LineReader::kLineLimit});
+      }
       in.console_ended = console_->ended();
     }
     return in;

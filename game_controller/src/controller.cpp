@@ -32,11 +32,12 @@ std::string hex_id(std::uint32_t value) {
   return text;
 }
 
-// A line the console reader did not keep (runtime::LineReader::kLineLimit): an error, not a command.
-std::variant<script::Command, script::ParseError> overlong_line(std::size_t length) {
+// A line the console reader did not keep (longer than its limit): an error, not a command.
+std::variant<script::Command, script::ParseError> overlong_line(std::size_t length, std::size_t limit) {
   return script::ParseError{"", 0, 1,
                             "the line has " + std::to_string(length) +
-                                " characters, more than a console line may have (4096): none of it runs"};
+                                " characters, more than a console line may have (" + std::to_string(limit) +
+                                "): none of it runs"};
 }
 
 bool blank_or_comment(const std::string& line) {
@@ -363,11 +364,11 @@ void Controller::read_console(const ControllerInput& input, ControllerOutput& ou
     out.status_changed = true;
     spdlog::info("console: end of input; the match goes on");
   }
-  for (const auto& [line, overlong] : input.console_lines) {
+  for (const auto& [line, overlong, limit] : input.console_lines) {
     ++console_lines_;
     out.status_changed = true;
     if (overlong == 0 && blank_or_comment(line)) continue;
-    auto parsed = overlong > 0 ? overlong_line(overlong) : script::parse_command(line);
+    auto parsed = overlong > 0 ? overlong_line(overlong, limit) : script::parse_command(line);
     if (auto* error = std::get_if<script::ParseError>(&parsed)) {
       error->file = "console";
       error->line = static_cast<int>(console_lines_);

@@ -82,15 +82,24 @@ T read_word(const YAML::Node& node, const std::string& source, const std::string
 std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& source) {
   if (!node.IsMap()) fail(source, "teams", "must map a colour (blue, red) to its settings");
   std::vector<TeamConfig> teams;
-  std::set<league::Team> seen;
+  std::map<league::Team, int> seen_at_line;
   for (const auto& entry : node) {
+    const int line = entry.first.Mark().line + 1;
+    if (!entry.first.IsScalar()) {
+      fail(source, "teams",
+           "has a key at line " + std::to_string(line) + " that is not a team colour; write blue: or red:");
+    }
     const std::string colour = entry.first.as<std::string>();
     const std::string prefix = "teams." + colour;
     const auto team_colour = league::parse_team(colour);
     if (!team_colour || colour != league::team_name(*team_colour)) {
       fail(source, prefix, "is not a team colour: use blue or red");
     }
-    if (!seen.insert(*team_colour).second) fail(source, prefix, "appears twice");
+    if (const auto first = seen_at_line.find(*team_colour); first != seen_at_line.end()) {
+      fail(source, prefix,
+           "is given twice, at lines " + std::to_string(first->second) + " and " + std::to_string(line) + "; keep one");
+    }
+    seen_at_line.emplace(*team_colour, line);
     TeamConfig team;
     team.colour = *team_colour;
     team.behaviour = team.colour == league::Team::Blue ? league::Behaviour::Thesis : league::Behaviour::Baseline;

@@ -203,14 +203,18 @@ TEST(Controller, ConsoleLinesRunAtOnceAndABadLineIsReportedWithItsPlace) {
   options.console = true;
   Controller controller(std::move(options));
   ControllerInput input = frame(0);
-  input.console_lines = {{"play"},  {"# a comment"}, {"goal purple"}, {"goal red"}, {"expect score is 0-1 within 1s"},
-                         {"", 5000}};
+  input.console_lines = {
+      {"play"}, {"# a comment"}, {"goal purple"}, {"goal red"}, {"expect score is 0-1 within 1s"}, {"", 5000, 1234}};
   const ControllerOutput out = controller.step(input);
   EXPECT_EQ(controller.status().score[1], 1);
   ASSERT_EQ(out.console_errors.size(), 2u);
   EXPECT_EQ(out.console_errors[0].rfind("console:3:6:", 0), 0u) << out.console_errors[0];
   // A line the reader did not keep (too long for a command) is an error, and nothing of it runs.
-  EXPECT_EQ(out.console_errors[1].rfind("console:6:1: the line has 5000 characters", 0), 0u) << out.console_errors[1];
+  EXPECT_EQ(out.console_errors[1].rfind("console:6:1: the line has 5000 characters, more than a console line may have "
+                                        "(1234): none of it runs",
+                                        0),
+            0u)
+      << out.console_errors[1];
   ASSERT_EQ(out.console_answers.size(), 1u);
   EXPECT_EQ(out.console_answers[0].rfind("console: PASS line 5", 0), 0u) << out.console_answers[0];
   const auto console_events = events_of(out, EventKind::Console);

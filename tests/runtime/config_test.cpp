@@ -43,6 +43,15 @@ TEST(MatchConfig, EmptyFilesTwiceGivenKeysAndNonWordKeysAreErrors) {
   EXPECT_NE(robots_twice.find("'teams.blue.robots' is given twice"), std::string::npos) << robots_twice;
   const auto not_a_word = error_of("game:\n  [halves]: 1\n");
   EXPECT_NE(not_a_word.find("'game' has a key at line 2 that is not a plain word"), std::string::npos) << not_a_word;
+  // Under teams: the keys are colours; yaml-cpp alone said "bad conversion" with no file or key.
+  const auto not_a_colour = error_of("teams:\n  [blue]: {robots: 2}\n");
+  EXPECT_NE(not_a_colour.find("match.yaml: 'teams' has a key at line 2 that is not a team colour"), std::string::npos)
+      << not_a_colour;
+  const auto team_twice = error_of("teams:\n  blue: {robots: 1}\n  blue: {robots: 2}\n");
+  EXPECT_NE(team_twice.find("'teams.blue' is given twice, at lines 2 and 3; keep one"), std::string::npos)
+      << team_twice;
+  const auto not_a_scalar = error_of("game: {halves: [1, 2]}\n");
+  EXPECT_NE(not_a_scalar.find("'game.halves'"), std::string::npos) << not_a_scalar;
 }
 
 TEST(MatchConfig, FileOverridesWhatItNames) {

@@ -8,6 +8,7 @@
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/perception/colour_table.hpp>
+#include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/world_sim/camera.hpp>
 
 #include <CLI/CLI.hpp>
@@ -68,7 +69,8 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "colour table to write");
   app.add_option("--max-mahalanobis", max_mahalanobis, "class threshold written to the table")
       ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  // A bad argument exits 2, as every fourlegs program does (README), not with CLI11's own code.
+  if (const auto code = fourlegs::runtime::parse_command_line(app, argc, argv)) return *code;
 
   std::mt19937 rng(seed);
   world_sim::CameraRenderer renderer(seed, true);

@@ -67,6 +67,7 @@ struct HeardTeamMessage {
 struct ConsoleLine {
   std::string text;
   std::size_t overlong = 0;
+  std::size_t limit = 0;  // overlong: the reader's limit, for the message
 };
 
 // Lock-step: who answered a frame and who the simulator went on without (FrameMembers), as the
