@@ -564,6 +564,42 @@ class MatchRunner {
     if (!script_.value("finished", false)) failures_.emplace_back("the script had not finished when the match ended");
   }
 
+  // No silent loss of results: every file a process writes in the run folder (its status, the
+  // journal, the fingerprint trace) was written, or the match fails naming it. A process that
+  // stopped cleanly has written its last status ("final"); one that could not says so there or
+  // leaves an older one.
+  void check_written_files() {
+    for (const auto& process : processes_) {
+      const auto& exit = process.child->exit_info();
+      const auto status = read_json(process.status_path);
+      const std::string path = process.status_path.string();
+      if (exit && exit->clean() && (!status.is_object() || !status.value("final", false))) {
+        lost_file(process.name + " could not write its last status to " + path + " (see " + process.child->log_path() +
+                  ")");
+      }
+      if (!status.is_object()) continue;
+      if (const auto failed = status.value("status_write_failures", 0); failed > 0) {
+        lost_file(process.name + " could not write its status file " + path + " " + std::to_string(failed) +
+                  " times (see " + process.child->log_path() + ")");
+      }
+      if (const auto failed = status.value("journal_failures", 0); failed > 0) {
+        lost_file(process.name + " could not write its journal " + status.value("journal_path", std::string("?")) +
+                  " " + std::to_string(failed) +
+                  " times, the last: " + status.value("journal_last_error", std::string()));
+      }
+      if (status.contains("fingerprint") && status["fingerprint"].is_object()) {
+        if (const auto error = status["fingerprint"].value("trace_error", std::string()); !error.empty()) {
+          lost_file(process.name + ": " + error);
+        }
+      }
+    }
+  }
+
+  void lost_file(const std::string& what) {
+    failures_.push_back(what);
+    std::cerr << "fourlegs match: " << what << std::endl;
+  }
+
   void stop_process(MatchProcess& process) {
     const bool was_running = process.child->running();
     if (!process.child->stop(kStopGrace) && was_running) {
@@ -585,6 +621,7 @@ class MatchRunner {
     for (auto& process : processes_) stop_process(process);
     finish_pictures();
     check_script();
+    check_written_files();
     if (hosts_) {
       netns_ = hosts_->summary();
       netns_["launcher_inode_seen"] = launcher_netns_inode_;

@@ -524,14 +524,16 @@ void Controller::journal_event(const Decision& decision) {
   });
 }
 
-// A journal that cannot be written is counted and logged; the game goes on (a restart would then
-// lose what was not written).
+// A journal that cannot be written is counted and logged (on stderr, the process's log) with the
+// last error in the status, where the launcher finds it and fails the match naming the journal;
+// the game goes on (a restart would then lose what was not written).
 void Controller::journaled(const std::function<void(Journal&)>& write) {
   if (!journal_) return;
   try {
     write(*journal_);
   } catch (const std::exception& e) {
     ++journal_failures_;
+    journal_last_error_ = e.what();
     spdlog::error("journal: {}", e.what());
   }
 }
@@ -548,6 +550,8 @@ nlohmann::json Controller::status_json() const {
       {"resumed_from_journal", resumed_},
       {"journal_damage", journal_damage_},
       {"journal_failures", journal_failures_},
+      {"journal_last_error", journal_last_error_},
+      {"journal_path", journal_ ? journal_->path().string() : std::string()},
       {"freezes", freezes_},
       {"ignored_world_inputs", referee_.ignored_inputs()},
       {"team_statistics", team_statistics_.to_json()},

@@ -189,6 +189,7 @@ std::optional<std::string> write_status_file(const std::string& path, const nloh
 
 bool StatusFile::write(nlohmann::json status, bool last) {
   status["status_write_failures"] = failures_;
+  status["final"] = last;
   const std::optional<std::string> error = write_status_file(path_, status, last);
   if (!error) return true;
   ++failures_;

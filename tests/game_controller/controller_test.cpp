@@ -16,6 +16,9 @@
 #include <tuple>
 #include <variant>
 
+#include <signal.h>
+#include <sys/resource.h>
+
 namespace fourlegs::game_controller {
 namespace {
 
@@ -294,6 +297,29 @@ TEST(Controller, KillingItselfWaitsForTheLauncherBeforeGoingOn) {
   EXPECT_EQ(controller.status().score[0], 0) << "waiting for the kill -9";
   controller.step(frame(200, 6000));
   EXPECT_EQ(controller.status().score[0], 1) << "nobody killed it: the script goes on";
+}
+
+// A journal that stops taking writes (here a file size limit, as a full disk would) is counted,
+// and the status names the journal and the last error, for the launcher to fail the match with.
+// In a child process of its own: the limit would hold for every file of the test.
+[[noreturn]] void play_with_a_journal_that_fills_up(const std::string& path) {
+  ControllerOptions options = manual_options();
+  options.journal_path = path;
+  options.script = script_of("play\n");
+  Controller controller(std::move(options));
+  ::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead
+  const rlimit limit{std::filesystem::file_size(path), RLIM_INFINITY};
+  ::setrlimit(RLIMIT_FSIZE, &limit);
+  for (uint64_t t = 0; t < 5000; t += 100) controller.step(frame(t));
+  const auto status = controller.status_json();
+  const bool named = status["journal_failures"].get<int>() > 0 && status["journal_path"] == path &&
+                     status["journal_last_error"].get<std::string>().find("cannot append") != std::string::npos;
+  std::_Exit(named ? 0 : 1);
+}
+
+TEST(Controller, AJournalThatCannotBeWrittenIsNamedInTheStatus) {
+  TempJournal journal;
+  EXPECT_EXIT(play_with_a_journal_that_fills_up(journal.path()), ::testing::ExitedWithCode(0), "");
 }
 
 TEST(Controller, ARestartedControllerResumesTheGameAndTheScriptFromItsJournal) {

@@ -12,10 +12,12 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -229,6 +231,55 @@ TEST(Match, ResultsThatCannotBeWrittenFailTheMatchAndAreNamed) {
       << match.output;
   EXPECT_EQ(match.output.find("results: "), std::string::npos) << match.output;
   EXPECT_FALSE(fs::exists(run / "results.json"));
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// A tmpfs of 64 KiB mounted for the test and unmounted whatever happens.
+class TinyFileSystem {
+ public:
+  explicit TinyFileSystem(const fs::path& at) : at_(at) {
+    fs::create_directories(at_);
+    mounted_ = ::mount("tmpfs", at_.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, "size=64k,mode=0755") == 0;
+  }
+  ~TinyFileSystem() {
+    if (mounted_) ::umount2(at_.c_str(), MNT_DETACH);
+  }
+  TinyFileSystem(const TinyFileSystem&) = delete;
+  TinyFileSystem& operator=(const TinyFileSystem&) = delete;
+  bool mounted() const { return mounted_; }
+
+ private:
+  fs::path at_;
+  bool mounted_ = false;
+};
+
+// A match on a file system that fills up: the status files, the journal, the fingerprint and
+// results.json cannot all be written. The launcher exits non-zero and names every file that was
+// lost; nothing is left as an empty file that looks like a result.
+TEST(Match, AFullFileSystemFailsTheMatchAndNamesTheFilesLost) {
+  if (::geteuid() != 0) GTEST_SKIP() << "mounting a tiny tmpfs needs root; run the tests as root (CI does)";
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 4, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  TinyFileSystem tiny(temp.path() / "tiny");
+  ASSERT_TRUE(tiny.mounted()) << "mount tmpfs: " << std::strerror(errno);
+  const fs::path run = temp.path() / "tiny" / "run";
+  const PlayedMatch match = play_match(kBin, config, run, {"--no-video"}, 90s);
+  EXPECT_EQ(match.exit_code, 1) << match.output;
+  std::vector<std::string> failed;
+  std::istringstream lines(match.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("FAILED: ", 0) == 0) failed.push_back(line);
+  }
+  ASSERT_FALSE(failed.empty()) << match.output;
+  for (const auto& line : failed) EXPECT_NE(line.find(run.string()), std::string::npos) << "names no file: " << line;
+  EXPECT_NE(match.output.find("status"), std::string::npos) << match.output;
+  EXPECT_EQ(match.output.find("results: "), std::string::npos) << "results.json was not written: " << match.output;
+  for (const auto& entry : fs::directory_iterator(run)) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_TRUE(read_json(entry.path()).is_object()) << entry.path() << " is there but not a whole JSON file";
+  }
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 

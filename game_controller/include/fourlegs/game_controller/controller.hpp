@@ -229,6 +229,7 @@ class Controller {
   bool resumed_ = false;
   std::string journal_damage_;
   std::uint64_t journal_failures_ = 0;
+  std::string journal_last_error_;
   std::array<bool, kRobotSlots> taken_out_{};  // a scripted kill or restart took them out, until they answer
   std::uint64_t freezes_ = 0;
   std::uint64_t decisions_ = 0;

@@ -84,7 +84,8 @@ std::optional<std::string> write_status_file(const std::string& path, const nloh
 
 // A process's status file, written every half second and once at the end (durable). A failed
 // write is logged (the first, then every 100th; a failed last write always, on stderr too) and
-// counted in the file's own "status_write_failures", which the next good write carries.
+// counted in the file's own "status_write_failures", which the next good write carries. The
+// last write says "final": true, so a reader knows a lost last write from a good one.
 class StatusFile {
  public:
   explicit StatusFile(std::string path) : path_(std::move(path)) {}
