@@ -71,8 +71,9 @@ struct MatchProcess {
   std::unique_ptr<ChildProcess> child;
   int scripted_kills = 0;
   int restarts = 0;
-  uint64_t netns_inode_seen = 0;    // match.hosts: netns: /proc/<pid>/ns/net once discovery completed
-  uint64_t netns_inode_at_end = 0;  // and just before the end (a restarted process: where the restart ran)
+  std::vector<nlohmann::json> earlier_statuses;  // the last status of each instance killed before the running one
+  uint64_t netns_inode_seen = 0;                 // match.hosts: netns: /proc/<pid>/ns/net once discovery completed
+  uint64_t netns_inode_at_end = 0;               // and just before the end (a restarted process: where the restart ran)
 };
 
 // The network namespace inode of a process (or "thread-self"), 0 when it cannot be read.
@@ -406,6 +407,15 @@ class MatchRunner {
     }
   }
 
+  // A killed instance's status file is replaced by its restart's: results.json keeps it. (The
+  // controller writes its status just before it asks for its own kill.)
+  static void keep_last_status(MatchProcess& process) {
+    if (!process.child->running()) return;
+    if (auto status = read_json(process.status_path); status.is_object()) {
+      process.earlier_statuses.push_back(std::move(status));
+    }
+  }
+
   void kill_process(const std::string& name, const std::string& reason) {
     auto* process = find_process(name);
     if (!process) {
@@ -414,6 +424,7 @@ class MatchRunner {
     }
     std::cout << "script: kill -9 " << name << std::endl;
     std::lock_guard lock(console_mutex_);
+    keep_last_status(*process);
     process->child->kill_now();
     ++process->scripted_kills;
   }
@@ -428,7 +439,10 @@ class MatchRunner {
     }
     std::cout << "script: restart " << name << std::endl;
     std::lock_guard lock(console_mutex_);  // the controller's stdin pipe changes
-    if (process->child->running()) process->child->kill_now();
+    if (process->child->running()) {
+      keep_last_status(*process);
+      process->child->kill_now();
+    }
     try {
       process->child->start(/*append_log=*/true);
     } catch (const std::exception& e) {
@@ -665,6 +679,7 @@ class MatchRunner {
           {"status", read_json(process.status_path)},
           {"scripted_kills", process.scripted_kills},
           {"restarts", process.restarts},
+          {"earlier_instances", process.earlier_statuses},
       };
       if (hosts_) {
         const auto& host = hosts_->host_of(process.name);
@@ -697,10 +712,13 @@ class MatchRunner {
       const auto& status = processes[runtime::kWorldSimName]["status"];
       if (status.is_object() && status.contains("fingerprint")) result["fingerprint"] = status["fingerprint"];
     }
-    // The controller's stalls (the ball within 20 cm of one spot in PLAYING), on top.
-    if (processes.contains(runtime::kGameControllerName)) {
-      const auto& status = processes[runtime::kGameControllerName]["status"];
-      if (status.is_object() && status.contains("stalls")) result["stalls"] = status["stalls"];
+    // The controller over every instance of the match (a scripted kill restarts it), and its
+    // stalls (the ball within 20 cm of one spot in PLAYING), on top.
+    if (const auto* controller = find_process(runtime::kGameControllerName)) {
+      std::vector<nlohmann::json> instances = controller->earlier_statuses;
+      instances.push_back(processes[runtime::kGameControllerName]["status"]);
+      result["controller"] = game_controller::merge_controller_statuses(instances);
+      result["stalls"] = result["controller"]["stalls"];
     }
     if (last_state_) {
       result["final_state"] = {

@@ -28,6 +28,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <iostream>
@@ -243,6 +244,13 @@ class GameControllerShell {
   }
 
   void send(const ControllerOutput& out) {
+    // The launcher keeps the last status of a controller it kills, and results.json adds up every
+    // instance of the match: so it is written, whole, before this controller asks for its own kill.
+    const bool own_kill = std::any_of(out.events.begin(), out.events.end(), [](const ControllerEvent& event) {
+      return event.process && event.process->target.kind == script::ProcessTarget::Kind::Controller &&
+             event.process->kind != game_controller::ProcessRequest::Kind::Stall;
+    });
+    if (own_kill) write_status();
     for (const auto& event : out.events) event_writer_.write(to_game_event(event, header()));
     for (const auto& request : out.sim_requests) {
       control_writer_.write(to_sim_control(request, ++control_revision_, header()));

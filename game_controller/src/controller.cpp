@@ -579,4 +579,89 @@ nlohmann::json Controller::status_json() const {
   return fields;
 }
 
+namespace {
+
+// A non-negative integer of an object, 0 when it has none.
+std::uint64_t count_of(const nlohmann::json& object, const char* key) {
+  if (!object.is_object() || !object.contains(key)) return 0;
+  const auto& value = object[key];
+  if (value.is_number_unsigned()) return value.get<std::uint64_t>();
+  if (value.is_number_integer() && value.get<std::int64_t>() >= 0)
+    return static_cast<std::uint64_t>(value.get<std::int64_t>());
+  return 0;
+}
+
+void add_team_statistics(nlohmann::json& total, const nlohmann::json& instance) {
+  if (!instance.is_object()) return;
+  total["playing_ms"] = count_of(total, "playing_ms") + count_of(instance, "playing_ms");
+  for (const char* team : {"blue", "red"}) {
+    if (!instance.contains(team) || !instance[team].is_object()) continue;
+    const auto& from = instance[team];
+    auto& into = total[team];
+    for (const char* bucket : {"zero", "one", "two_or_more"}) {
+      into["attackers_ms"][bucket] =
+          count_of(into["attackers_ms"], bucket) + count_of(from.value("attackers_ms", nlohmann::json()), bucket);
+    }
+    if (!into.contains("penalties")) into["penalties"] = nlohmann::json::object();
+    const auto penalties = from.value("penalties", nlohmann::json::object());
+    for (const auto& [name, count] : penalties.items()) {
+      if (count.is_number_unsigned())
+        into["penalties"][name] = count_of(into["penalties"], name.c_str()) + count.get<std::uint64_t>();
+    }
+  }
+}
+
+}  // namespace
+
+nlohmann::json merge_controller_statuses(const std::vector<nlohmann::json>& instances) {
+  nlohmann::json merged = {{"instances", 0},
+                           {"decisions", 0},
+                           {"freezes", 0},
+                           {"journal_failures", 0},
+                           {"journal_damage", nlohmann::json::array()},
+                           {"team_statistics", {{"playing_ms", 0}}}};
+  nlohmann::json stalls = nlohmann::json::array();
+  double longest_s = 0.0;
+  bool any_console = false;
+  nlohmann::json console = {{"lines", 0}, {"commands", 0}, {"errors", 0}};
+  for (const auto& status : instances) {
+    if (!status.is_object()) continue;
+    merged["instances"] = merged["instances"].get<int>() + 1;
+    for (const char* key : {"decisions", "freezes", "journal_failures"}) {
+      merged[key] = count_of(merged, key) + count_of(status, key);
+    }
+    if (const auto damage = status.value("journal_damage", std::string()); !damage.empty()) {
+      merged["journal_damage"].push_back(damage);
+    }
+    add_team_statistics(merged["team_statistics"], status.value("team_statistics", nlohmann::json()));
+    const auto watch = status.value("stalls", nlohmann::json());
+    if (watch.is_object()) {
+      longest_s = std::max(longest_s, watch.value("longest_still_ball_s", 0.0));
+      for (const auto& stall : watch.value("stalls", nlohmann::json::array())) stalls.push_back(stall);
+      for (const char* key : {"radius_cm", "report_s"}) {
+        if (watch.contains(key)) merged["stalls"][key] = watch[key];
+      }
+    }
+    if (status.contains("console") && status["console"].is_object()) {
+      any_console = true;
+      for (const char* key : {"lines", "commands", "errors"}) {
+        console[key] = count_of(console, key) + count_of(status["console"], key);
+      }
+    }
+  }
+  auto& statistics = merged["team_statistics"];
+  const auto playing_ms = count_of(statistics, "playing_ms");
+  for (const char* team : {"blue", "red"}) {
+    if (!statistics.contains(team)) continue;
+    const auto one = count_of(statistics[team]["attackers_ms"], "one");
+    statistics[team]["exactly_one_attacker_fraction"] =
+        playing_ms == 0 ? 0.0 : static_cast<double>(one) / static_cast<double>(playing_ms);
+  }
+  merged["stalls"]["longest_still_ball_s"] = longest_s;
+  merged["stalls"]["stalls_over_10s"] = stalls.size();
+  merged["stalls"]["stalls"] = std::move(stalls);
+  if (any_console) merged["console"] = std::move(console);
+  return merged;
+}
+
 }  // namespace fourlegs::game_controller

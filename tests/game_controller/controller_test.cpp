@@ -355,6 +355,44 @@ TEST(Controller, ARestartedControllerResumesTheGameAndTheScriptFromItsJournal) {
   EXPECT_EQ(restarted.status().score[1], 1) << "line 4 runs after the restart";
 }
 
+// results.json's controller over a match whose controller was restarted: each instance measured
+// only its own part, and the totals are the whole match.
+TEST(Controller, TheStatusesOfEveryInstanceAddUp) {
+  const auto first = nlohmann::json::parse(R"({
+    "decisions": 7, "freezes": 1, "journal_failures": 0, "journal_damage": "",
+    "team_statistics": {"playing_ms": 3000,
+      "blue": {"attackers_ms": {"zero": 0, "one": 3000, "two_or_more": 0}, "penalties": {"pushing": 1}},
+      "red": {"attackers_ms": {"zero": 3000, "one": 0, "two_or_more": 0}, "penalties": {}}},
+    "stalls": {"longest_still_ball_s": 12.5, "stalls_over_10s": 1, "radius_cm": 20, "report_s": 10,
+               "stalls": [{"start_s": 1.0}]},
+    "console": {"lines": 2, "commands": 1, "errors": 1}})");
+  const auto second = nlohmann::json::parse(R"({
+    "decisions": 5, "freezes": 0, "journal_failures": 2, "journal_damage": "line 9: checksum mismatch",
+    "team_statistics": {"playing_ms": 1000,
+      "blue": {"attackers_ms": {"zero": 0, "one": 0, "two_or_more": 1000}, "penalties": {"pushing": 2, "goalie": 1}},
+      "red": {"attackers_ms": {"zero": 0, "one": 1000, "two_or_more": 0}, "penalties": {}}},
+    "stalls": {"longest_still_ball_s": 3.0, "stalls_over_10s": 0, "stalls": []}})");
+  const auto merged = merge_controller_statuses({first, nlohmann::json(), second});
+  EXPECT_EQ(merged["instances"], 2) << "a status that is not an object is skipped";
+  EXPECT_EQ(merged["decisions"], 12);
+  EXPECT_EQ(merged["freezes"], 1);
+  EXPECT_EQ(merged["journal_failures"], 2);
+  EXPECT_EQ(merged["journal_damage"], nlohmann::json::array({"line 9: checksum mismatch"}));
+  const auto& statistics = merged["team_statistics"];
+  EXPECT_EQ(statistics["playing_ms"], 4000);
+  EXPECT_EQ(statistics["blue"]["attackers_ms"]["one"], 3000);
+  EXPECT_EQ(statistics["blue"]["attackers_ms"]["two_or_more"], 1000);
+  EXPECT_DOUBLE_EQ(statistics["blue"]["exactly_one_attacker_fraction"].get<double>(), 0.75);
+  EXPECT_DOUBLE_EQ(statistics["red"]["exactly_one_attacker_fraction"].get<double>(), 0.25);
+  EXPECT_EQ(statistics["blue"]["penalties"]["pushing"], 3);
+  EXPECT_EQ(statistics["blue"]["penalties"]["goalie"], 1);
+  EXPECT_DOUBLE_EQ(merged["stalls"]["longest_still_ball_s"].get<double>(), 12.5);
+  EXPECT_EQ(merged["stalls"]["stalls_over_10s"], 1);
+  EXPECT_EQ(merged["stalls"]["radius_cm"], 20);
+  EXPECT_EQ(merged["console"]["lines"], 2);
+  EXPECT_EQ(merged["console"]["errors"], 1);
+}
+
 TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
   const testing::TempDir dir("fourlegs-script");
   auto loaded = load_script(write_script(dir, "play\ngoal purple\nexpect score is within\n"));

@@ -893,6 +893,19 @@ TEST(ScriptedMatch, AKilledControllerGoesOnWithTheScriptWhereItWas) {
   EXPECT_EQ(results["script"]["results"][0]["line"], 2);
   EXPECT_EQ(results["script"]["results"][1]["text"].get<std::string>().rfind("PASS line 5 'still one goal'", 0), 0u);
   EXPECT_EQ(results["script"]["failed"], false);
+  // Both instances count: the first wrote its status just before asking for its own kill, at
+  // 3 s of play, and the whole half's 30 s of play are in the totals.
+  ASSERT_EQ(controller["earlier_instances"].size(), 1u);
+  const auto first_ms = controller["earlier_instances"][0]["team_statistics"]["playing_ms"].get<int>();
+  EXPECT_GE(first_ms, 2900) << controller["earlier_instances"][0]["team_statistics"].dump();
+  EXPECT_LE(first_ms, 3100);
+  const json& totals = results["controller"];
+  EXPECT_EQ(totals["instances"], 2);
+  EXPECT_EQ(totals["team_statistics"]["playing_ms"].get<int>(),
+            first_ms + controller["status"]["team_statistics"]["playing_ms"].get<int>());
+  EXPECT_GE(totals["team_statistics"]["playing_ms"].get<int>(), 29900) << totals.dump();
+  EXPECT_EQ(totals["decisions"].get<int>(),
+            controller["earlier_instances"][0]["decisions"].get<int>() + controller["status"]["decisions"].get<int>());
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 

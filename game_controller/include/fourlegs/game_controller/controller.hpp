@@ -54,6 +54,13 @@ struct LoadedScript {
 // Reads and parses a script file: the script, or every error (file:line:column: message).
 std::variant<LoadedScript, std::vector<std::string>> load_script(const std::string& path);
 
+// The controller of a whole match from the status files of each of its instances, in order (a
+// scripted kill restarts it; each instance measures only its own time): decisions, freezes,
+// journal failures, console counters and the team statistics add up (the exactly-one-attacker
+// fractions from the summed times), stalls are listed from every instance with the longest of
+// any, and journal damage is listed per instance. Statuses that are not objects are skipped.
+nlohmann::json merge_controller_statuses(const std::vector<nlohmann::json>& instances);
+
 // A team message the controller heard, in its own terms (controller_idl.hpp converts it).
 struct HeardTeamMessage {
   int slot = 0;                 // league::slot_of
