@@ -7,6 +7,7 @@
 #include "match.hpp"
 #include "netns.hpp"
 
+#include <fourlegs/comms/participant.hpp>
 #include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
@@ -174,6 +175,13 @@ int main(int argc, char** argv) {
     }
     if (netns) config.hosts = runtime::HostsMode::Netns;
     runtime::check_match_config(config, config_path.empty() ? "command line" : config_path);
+    // Two matches on one domain would hear each other's referee and simulator: an explicit
+    // domain another match (or any DDS program) is on is refused, with nothing started.
+    if (config.domain_id && comms::domain_in_use(*config.domain_id)) {
+      throw runtime::ConfigError("domain " + std::to_string(*config.domain_id) +
+                                 " is in use by another match or DDS program on this host; give another --domain "
+                                 "(or match.domain_id), or none to have a free one picked");
+    }
     if (config.hosts == runtime::HostsMode::Netns) {
       // Refused before anything starts: nothing to clean up, and the user learns the fix.
       if (const auto why = launcher::netns_unavailable()) throw runtime::ConfigError(*why);

@@ -21,10 +21,12 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <random>
 #include <thread>
 
 namespace fourlegs::launcher {
@@ -90,6 +92,15 @@ struct PendingRestart {
 
 namespace script = game_controller::script;
 
+// 16 hex digits from the system's random source: a match's identity, never its dice.
+std::string random_match_id() {
+  std::random_device random;
+  const std::uint64_t value = (static_cast<std::uint64_t>(random()) << 32) ^ random();
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
 class MatchRunner {
  public:
   explicit MatchRunner(MatchOptions options) : options_(std::move(options)) {}
@@ -100,13 +111,21 @@ class MatchRunner {
   MatchOutcome run() {
     auto& config = options_.config;
     if (!config.domain_id) config.domain_id = comms::pick_free_domain(config.seed ^ static_cast<uint32_t>(getpid()));
+    // Every participant announces the match it belongs to, so another match on this domain is
+    // heard as such, and dropped (participant.hpp).
+    if (config.match_id.empty()) config.match_id = random_match_id();
     if (options_.run_dir.empty()) options_.run_dir = default_run_dir(*config.domain_id);
     fs::create_directories(options_.run_dir);
     if (config.hosts == runtime::HostsMode::Netns) make_hosts();
     const fs::path config_path = options_.run_dir / "config.yaml";
     if (!options_.script.empty())
       fs::copy_file(options_.script, options_.run_dir / "script.gcs", fs::copy_options::overwrite_existing);
-    std::ofstream(config_path) << runtime::to_yaml(config);
+    {
+      std::ofstream out(config_path);
+      out << runtime::to_yaml(config);
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + config_path.string() + ": check the free disk space");
+    }
 
     std::cout << "fourlegs match: domain " << *config.domain_id << ", " << comms::clock_mode_name(config.clock)
               << " clock, seed " << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
@@ -695,6 +714,7 @@ class MatchRunner {
                                                            : "failed"},
         {"ok", outcome == MatchOutcome::Finished},
         {"domain_id", *options_.config.domain_id},
+        {"match_id", options_.config.match_id},
         {"clock", comms::clock_mode_name(options_.config.clock)},
         {"hosts", runtime::hosts_mode_name(options_.config.hosts)},
         {"seed", options_.config.seed},

@@ -336,6 +336,7 @@ class GameControllerShell {
     fields["peers_lost"] = participant_.lost_peers();
     fields["memory"] = runtime::memory_usage();
     fields["faults"] = runtime::fault_status(participant_);
+    fields["match"] = runtime::match_status(participant_);
     {
       const std::lock_guard lock(inbox_mutex_);
       fields["team_messages_heard"] = heard_;

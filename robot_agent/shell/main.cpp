@@ -351,6 +351,7 @@ class RobotAgent {
             {"peers_lost", participant_.lost_peers()},
             {"memory", runtime::memory_usage()},
             {"faults", frame_faults_ ? frame_fault_status() : runtime::fault_status(participant_)},
+            {"match", runtime::match_status(participant_)},
             {"world_model", world_model_status()},
         },
         last);

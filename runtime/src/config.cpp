@@ -3,6 +3,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -165,6 +167,15 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
               section, source, prefix,
               {{"domain_id",
                 [&](const YAML::Node& n, const std::string& k) { config.domain_id = read_int(n, source, k, 0, 232); }},
+               {"id",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.match_id = read_scalar<std::string>(n, source, k, "a match id");
+                  const bool word = !config.match_id.empty() && config.match_id.size() <= 64 &&
+                                    std::all_of(config.match_id.begin(), config.match_id.end(), [](char c) {
+                                      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+                                    });
+                  if (!word) fail(source, k, "is '" + config.match_id + "', expected 1 to 64 of A-Z a-z 0-9 _ -");
+                }},
                {"clock",
                 [&](const YAML::Node& n, const std::string& k) {
                   config.clock =
@@ -300,6 +311,7 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::BeginMap;
   out << YAML::Key << "match" << YAML::Value << YAML::BeginMap;
   if (config.domain_id) out << YAML::Key << "domain_id" << YAML::Value << *config.domain_id;
+  if (!config.match_id.empty()) out << YAML::Key << "id" << YAML::Value << config.match_id;
   out << YAML::Key << "clock" << YAML::Value << std::string(comms::clock_mode_name(config.clock));
   out << YAML::Key << "seed" << YAML::Value << config.seed;
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;

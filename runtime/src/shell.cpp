@@ -71,7 +71,8 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .peer_hosts = config.peer_hosts,
           // In lock-step the plan acts per frame on the frame-stamped samples (frame_delivery.hpp),
           // not per packet beneath reliable topics, where a loss would only be a retransmission.
-          .fault_injection = config.fault_injection && config.clock == comms::ClockMode::Realtime};
+          .fault_injection = config.fault_injection && config.clock == comms::ClockMode::Realtime,
+          .match_id = config.match_id};
 }
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
@@ -118,6 +119,13 @@ void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirt
     status_dirty = true;
     if (on_lost) on_lost(peer);
   });
+}
+
+nlohmann::json match_status(const comms::Participant& participant) {
+  const auto other = participant.other_match();
+  return {{"id", participant.match_id()},
+          {"other_match_participants", other.participants},
+          {"other_match_samples_dropped", other.samples}};
 }
 
 nlohmann::json fault_status(const comms::Participant& participant) {

@@ -4,6 +4,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
@@ -19,6 +20,7 @@
 #include <cstring>
 #include <random>
 #include <stdexcept>
+#include <string_view>
 
 namespace fourlegs::comms {
 
@@ -60,10 +62,25 @@ RtpsGuidPrefix prefix_bytes(const rtps::GuidPrefix_t& prefix) {
   return bytes;
 }
 
+// A participant's user data: the match it belongs to.
+constexpr std::string_view kMatchUserDataPrefix = "fourlegs-match=";
+
+std::string match_user_data(const std::string& match_id) { return std::string(kMatchUserDataPrefix) + match_id; }
+
+// The match id a discovered participant announces, empty for none.
+std::string announced_match(const std::vector<eprosima::fastrtps::rtps::octet>& user_data) {
+  const std::string text(user_data.begin(), user_data.end());
+  return text.starts_with(kMatchUserDataPrefix) ? text.substr(kMatchUserDataPrefix.size()) : std::string();
+}
+
 dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
                                           const std::shared_ptr<FaultInjector>& fault_injector) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(options.name);
+  if (!options.match_id.empty()) {
+    const std::string announced = match_user_data(options.match_id);
+    qos.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(announced.begin(), announced.end()));
+  }
 
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->maxInitialPeersRange = kMaxParticipantsPerHost;
@@ -128,6 +145,8 @@ bool loopback_port_free(int port) {
 
 }  // namespace
 
+bool domain_in_use(int domain) { return !loopback_port_free(discovery_port(domain, 0)); }
+
 int pick_free_domain(uint32_t seed) {
   std::mt19937 random(seed);
   std::uniform_int_distribution<int> domain(1, kMaxDomainId);
@@ -143,6 +162,10 @@ class Participant::Listener : public dds::DomainParticipantListener {
   explicit Listener(Participant& owner) : owner_(owner) {}
   void on_participant_discovery(dds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
     const std::string peer = info.info.m_participantName.to_string();
+    if (owner_.of_other_match(info.info.m_guid.guidPrefix, peer, announced_match(info.info.m_userData.data_vec()),
+                              info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)) {
+      return;  // no peer of ours, and its samples are dropped
+    }
     // The mapping outlives the peer's loss: a partitioned peer's announcements must go on
     // being recognised (and dropped), or it would be rediscovered as an unknown sender.
     if (owner_.fault_injector_ && info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
@@ -226,6 +249,36 @@ FaultCounters Participant::fault_counters() const {
 bool Participant::apply_faults(const NetFaults& faults) {
   if (!fault_injector_) return false;
   return fault_injector_->apply(faults);
+}
+
+bool Participant::of_other_match(const rtps::GuidPrefix_t& prefix, const std::string& name,
+                                 const std::string& announced, bool discovered) {
+  if (options_.match_id.empty()) return false;
+  std::lock_guard lock(mutex_);
+  if (other_match_.contains(prefix)) return true;
+  if (announced == options_.match_id || !discovered) return false;
+  other_match_.insert(prefix);
+  const auto count = ++other_match_counters_.participants;
+  if (count <= 10) {
+    spdlog::warn(
+        "participant '{}' on domain {} belongs to {} (this is match {}): it is no peer, and its samples "
+        "are dropped",
+        name, options_.domain_id, announced.empty() ? "no match" : "match " + announced, options_.match_id);
+  }
+  return true;
+}
+
+bool Participant::drop_if_other_match(const rtps::GUID_t& writer) {
+  if (options_.match_id.empty()) return false;
+  std::lock_guard lock(mutex_);
+  if (!other_match_.contains(writer.guidPrefix)) return false;
+  ++other_match_counters_.samples;
+  return true;
+}
+
+OtherMatchCounters Participant::other_match() const {
+  std::lock_guard lock(mutex_);
+  return other_match_counters_;
 }
 
 void Participant::on_peer_discovered(PeerCallback callback) {

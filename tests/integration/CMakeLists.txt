@@ -2,4 +2,4 @@
 # netns) need root and skip with the reason otherwise.
 fourlegs_add_test(integration_test PREFIX integration LABEL multiprocess TIMEOUT 300 PROCESSES
   SOURCES match_test.cpp netns_test.cpp
-  LINK nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)
+  LINK fourlegs_comms nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)

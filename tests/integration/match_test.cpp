@@ -5,6 +5,8 @@
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
 
+#include <fourlegs/comms/participant.hpp>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -280,6 +282,50 @@ TEST(Match, AFullFileSystemFailsTheMatchAndNamesTheFilesLost) {
     if (entry.path().extension() != ".json") continue;
     EXPECT_TRUE(read_json(entry.path()).is_object()) << entry.path() << " is there but not a whole JSON file";
   }
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// One match per domain: a second launcher given the domain of a running match refuses to start,
+// and a simulator of another match (another match id) brought onto the domain is heard as such:
+// no referee counts its frames, and the match plays on as if it were not there.
+TEST(Match, AnotherMatchOnTheSameDomainIsRefusedOrIgnored) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "match: {clock: realtime}\n"
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 6, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const int domain = fourlegs::comms::pick_free_domain(static_cast<uint32_t>(getpid()) * 7919u);
+  const fs::path run = temp.path() / "run";
+  auto first = spawn(match_command(kBin, config, run, {"--domain", std::to_string(domain), "--no-video"}),
+                     temp.path() / "first.txt");
+  for (int i = 0; i < 500 && !fs::exists(run / "world_sim.status.json"); ++i) std::this_thread::sleep_for(20ms);
+  ASSERT_TRUE(fs::exists(run / "world_sim.status.json")) << read_text(temp.path() / "first.txt");
+
+  auto second = spawn(match_command(kBin, config, temp.path() / "second", {"--domain", std::to_string(domain)}),
+                      temp.path() / "second.txt");
+  EXPECT_EQ(exit_code(second.wait(20s)), 2);
+  const std::string refused = read_text(temp.path() / "second.txt");
+  EXPECT_NE(refused.find("domain " + std::to_string(domain) + " is in use"), std::string::npos) << refused;
+  EXPECT_FALSE(fs::exists(temp.path() / "second"));
+
+  const auto intruder_config = write_file(temp.path(), "intruder.yaml", "match: {clock: realtime, id: intruder}\n");
+  auto intruder = spawn({(kBin / "world_sim").string(), "--config", intruder_config.string(), "--domain",
+                         std::to_string(domain), "--status-file", (temp.path() / "intruder.json").string()},
+                        temp.path() / "intruder.txt");
+  EXPECT_EQ(exit_code(first.wait(60s)), 0) << read_text(temp.path() / "first.txt");
+  kill(intruder.pid, SIGTERM);
+  EXPECT_EQ(exit_code(intruder.wait(10s)), 0);
+  const json results = read_json(run / "results.json");
+  const json& referee = results["processes"]["game_controller"]["status"]["match"];
+  EXPECT_EQ(referee["id"], results["match_id"]);
+  EXPECT_EQ(results["match_id"].get<std::string>().size(), 16u);
+  EXPECT_GE(referee["other_match_participants"].get<int>(), 1) << referee.dump();
+  EXPECT_GT(referee["other_match_samples_dropped"].get<int>(), 0) << referee.dump();
+  // The intruder's clock never reached the game: 6 s of play, no more, and the game finished.
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  const int playing_ms = results["controller"]["team_statistics"]["playing_ms"].get<int>();
+  EXPECT_GE(playing_ms, 5900);
+  EXPECT_LE(playing_ms, 6100);
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 

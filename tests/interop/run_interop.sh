@@ -81,16 +81,23 @@ game: {half_duration_s: $half_secs, halves: 1, initial_s: 1, ready_s: 1, set_s: 
 EOF
 
 echo "interop: domain $domain, work dir $work_dir"
-# The reader starts first, so it is listening from the match's first sample on: its own
-# participant is up in milliseconds and discovers the match's participants as they appear.
-"$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
-  --half-secs "$half_secs" --expect-roles &
-reader_pid=$!
-
-# setsid: the launcher leads its own process group, so cleanup can stop all it started.
+# setsid: the launcher leads its own process group, so cleanup can stop all it started. It
+# starts first: it refuses an explicit domain that any DDS program (this reader too) is on.
 setsid "$launcher" match "$work_dir/match.yaml" --domain "$domain" --run-dir "$work_dir/run" \
   >"$work_dir/launcher.log" 2>&1 &
 launcher_pid=$!
+
+# The reader joins once the match's processes are up (the simulator's status file is there),
+# within the initial and ready seconds: gc/state is transient-local, and the team messages go
+# on for the whole half.
+for _ in $(seq 300); do
+  [[ -e $work_dir/run/world_sim.status.json ]] && break
+  kill -0 "$launcher_pid" 2>/dev/null || break
+  sleep 0.05
+done
+"$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
+  --half-secs "$half_secs" --expect-roles &
+reader_pid=$!
 
 # A launcher that ends (say, on a failed start) leaves nothing to read: the reader then gets
 # a short grace and is stopped, and reports what it was still missing.

@@ -184,6 +184,47 @@ TEST(Peers, DiscoveryAndLossAreReportedByName) {
   EXPECT_TRUE(watcher.alive_peers().empty());
 }
 
+// Two matches on one domain: each participant announces its match id, and a participant of
+// another match is no peer and everything its writers send is dropped and counted.
+TEST(Match, ParticipantsOfAnotherMatchAreNoPeersAndTheirSamplesAreDropped) {
+  auto of_match = [](const std::string& name, const std::string& id) {
+    ParticipantOptions with = options(name);
+    with.match_id = id;
+    return with;
+  };
+  Participant referee(of_match("game_controller", "match-a"));
+  Reader<GameState> states(referee, {.clock = ClockMode::Realtime});
+  Participant own_sim(of_match("world_sim", "match-a"));
+  Participant other_sim(of_match("world_sim", "match-b"));
+  Participant by_hand(options("robot_agent/blue/1"));  // no match id at all
+  Writer<GameState> other_writer(other_sim, {.clock = ClockMode::Realtime});
+  Writer<GameState> hand_writer(by_hand, {.clock = ClockMode::Realtime});
+  Writer<GameState> own_writer(own_sim, {.clock = ClockMode::Realtime});
+  ASSERT_TRUE(eventually([&] { return states.matched_writers() >= 3; }));
+  ASSERT_TRUE(eventually([&] { return referee.other_match().participants >= 2; }));
+  EXPECT_EQ(referee.alive_peers(), std::vector<std::string>{"world_sim"}) << "only its own match's simulator";
+  ASSERT_TRUE(other_writer.write(game_state(7)));
+  ASSERT_TRUE(hand_writer.write(game_state(8)));
+  ASSERT_TRUE(eventually([&] { return referee.other_match().samples >= 2; }));
+  ASSERT_TRUE(own_writer.write(game_state(9)));
+  const auto heard = states.wait(5000ms);
+  ASSERT_TRUE(heard);
+  EXPECT_EQ(heard->revision(), 9u) << "the other matches' states are dropped";
+  EXPECT_FALSE(states.wait(200ms));
+  EXPECT_EQ(referee.other_match().participants, 2u);
+  // A participant without a match id hears everyone, as a process run by hand does.
+  Reader<GameState> hand_reader(by_hand, {.clock = ClockMode::Realtime});
+  ASSERT_TRUE(eventually([&] { return hand_reader.matched_writers() >= 3; }));
+  EXPECT_EQ(by_hand.other_match().participants, 0u);
+}
+
+TEST(Domain, AnOccupiedDomainIsInUse) {
+  const int domain = pick_free_domain(11);
+  EXPECT_FALSE(domain_in_use(domain));
+  Participant occupant({.domain_id = domain, .name = "occupant"});
+  EXPECT_TRUE(domain_in_use(domain));
+}
+
 TEST(Domain, ResolvedFromConfigThenEnvironment) {
   ::unsetenv("FOURLEGS_DOMAIN_ID");
   EXPECT_EQ(resolve_domain_id(std::nullopt), 0);

@@ -477,6 +477,7 @@ class WorldSim {
             {"peers_lost", participant_.lost_peers()},
             {"memory", runtime::memory_usage()},
             {"faults", runtime::fault_status(participant_)},
+            {"match", runtime::match_status(participant_)},
             {"frozen_events", frozen_events_},
             {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
             {"ball_escapes", sim_.physics().ball_escapes()},

@@ -37,6 +37,10 @@ struct TeamConfig {
 
 struct MatchConfig {
   std::optional<int> domain_id;  // none: the launcher picks a free one
+  // The match's identity (match.id, 1-64 of A-Z a-z 0-9 _ -): every participant announces it,
+  // and samples from participants of another match on the same domain are dropped and counted.
+  // The launcher makes a random one when none is given; empty: processes run by hand hear all.
+  std::string match_id;
   comms::ClockMode clock = comms::ClockMode::Lockstep;
   uint32_t seed = 1;
   // DESIGN.md: loopback only by default. A robot on another host: loopback_only false and

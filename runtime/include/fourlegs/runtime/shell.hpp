@@ -74,6 +74,9 @@ nlohmann::json memory_usage();
 // What the participant's fault layer did (docs/faults.md), for status files; {"enabled":
 // false} when the match runs without fault injection.
 nlohmann::json fault_status(const comms::Participant& participant);
+// The match the participant belongs to and what it dropped from participants of other matches on
+// its domain (comms::OtherMatchCounters), for status files.
+nlohmann::json match_status(const comms::Participant& participant);
 
 // Writes `status` to `path` atomically, so the launcher never reads half a file: into a temp
 // file beside it, flushed to the disk when `durable`, then renamed over `path`. Every write, the

@@ -187,6 +187,7 @@ class Reader {
     T sample;
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
+      if (participant_.drop_if_other_match(info.sample_identity.writer_guid())) continue;
       if (auto reason = validate(sample)) {
         auto rejected = ++counters_.rejected;
         detail::report_rejected(topic_name(TopicTraits<T>::kind), *reason, rejected);

@@ -44,6 +44,17 @@ struct ParticipantOptions {
   // is plain UDP. On, the participant follows net/faults itself and intraprocess delivery is
   // turned off for the whole process, so every sample crosses the layer.
   bool fault_injection = false;
+  // The match this participant belongs to (the launcher's random id), announced in its user data.
+  // With an id, a participant of another match (another id, or none) on the same domain is no
+  // peer, and every sample its writers send is dropped and counted (Participant::other_match).
+  // Empty: a process run by hand, which hears everyone.
+  std::string match_id;
+};
+
+// What a participant of a match heard from participants of other matches on its domain.
+struct OtherMatchCounters {
+  std::uint64_t participants = 0;  // discovered, announcing another match id (or none)
+  std::uint64_t samples = 0;       // sent by their writers, dropped
 };
 
 // Fast DDS hands samples between participants of one process without any transport unless told
@@ -60,6 +71,9 @@ int resolve_domain_id(std::optional<int> configured);
 // A domain id in 1..232 whose first discovery port on loopback is free (no participant is
 // there), so parallel matches and tests never share a domain. Throws when none is found.
 int pick_free_domain(uint32_t seed);
+// Whether a DDS participant is on `domain` on this host (its first discovery port on loopback is
+// taken): a launcher given an explicit domain refuses one in use by another match.
+bool domain_in_use(int domain);
 
 class Participant {
  public:
@@ -88,6 +102,11 @@ class Participant {
   bool fault_injection() const { return options_.fault_injection; }
   // What the fault layer did so far; all zero when fault injection is off.
   FaultCounters fault_counters() const;
+  const std::string& match_id() const { return options_.match_id; }
+  // Whether a sample from this writer comes from a participant of another match: if so it is
+  // counted, and the reader drops it. Called from DDS threads.
+  bool drop_if_other_match(const eprosima::fastrtps::rtps::GUID_t& writer);
+  OtherMatchCounters other_match() const;
   // Applies a fault plan at once, as a net/faults sample would (tests, tools).
   bool apply_faults(const NetFaults& faults);
 
@@ -98,6 +117,9 @@ class Participant {
   class Listener;
   class FaultFollower;
   void peer_event(const std::string& peer, bool alive);
+  // Discovery of `prefix`: whether it is a participant of another match (then remembered).
+  bool of_other_match(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, const std::string& name,
+                      const std::string& announced, bool discovered);
 
   ParticipantOptions options_;
   std::shared_ptr<FaultInjector> fault_injector_;  // null when fault injection is off
@@ -111,6 +133,8 @@ class Participant {
   PeerCallback discovered_callback_;
   PeerCallback lost_callback_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> other_match_;  // prefixes of other matches' participants
+  OtherMatchCounters other_match_counters_;
   std::unique_ptr<FaultFollower> fault_follower_;  // the net/faults reader
 };
 
