@@ -421,6 +421,7 @@ int main(int argc, char** argv) {
         controller.journal_path = journal_path;
         controller.resume = resume;
         controller.console = console || ::isatty(STDIN_FILENO) == 1;
+        controller.realtime = config.clock == comms::ClockMode::Realtime;
         if (!script_path.empty()) {
           auto loaded = load_script(script_path);
           if (auto* errors = std::get_if<std::vector<std::string>>(&loaded)) {

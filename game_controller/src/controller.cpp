@@ -19,6 +19,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kSimRestartJumpMs = 1000;  // simulator time this far back is a restarted simulator
+// Real time: world frames come every 33 ms; none for this long is a referee gone blind.
+constexpr std::uint64_t kBlindGapMs = 500;
 // What a restarted simulator's first frame counts for: one frame period, in whole ms.
 constexpr auto kRestartedFrameMs = static_cast<std::uint64_t>(league::kFrameMs);
 constexpr double kStallNearRobotCm = 100.0;  // a stall's log line names the robots this near the ball
@@ -110,7 +112,7 @@ EventKind event_kind_of(Decision::Kind kind) {
 }
 
 Controller::Controller(ControllerOptions options)
-    : referee_(options.rules), net_plan_(options.first_net_revision, options.seed) {
+    : referee_(options.rules), net_plan_(options.first_net_revision, options.seed), realtime_(options.realtime) {
   if (options.script) {
     spdlog::info("running script {} ({} commands)", options.script->script.file,
                  options.script->script.commands.size());
@@ -230,21 +232,56 @@ std::uint64_t Controller::monotonic_sim_time(std::uint64_t raw_ms) {
 
 void Controller::judge(WorldView view, ControllerOutput& out) {
   const std::optional<std::uint64_t> previous_sim_ms = sim_time_ms_;
+  const std::uint64_t held_before_ms = held_ms_;
   sim_time_ms_ = monotonic_sim_time(view.sim_time_ms);
-  view.sim_time_ms = *sim_time_ms_;
+  if (realtime_ && previous_sim_ms && *sim_time_ms_ > *previous_sim_ms + kBlindGapMs) {
+    hold_game_clock(*previous_sim_ms, out);
+  }
+  last_world_wall_ = now_;
+  view.sim_time_ms = *sim_time_ms_ - held_ms_;  // the referee's clock: held while it was blind
   const Phase phase_before = referee_.status().phase;
   for (const auto& decision : referee_.update(view)) announce(decision, out);
-  if (previous_sim_ms && *sim_time_ms_ > *previous_sim_ms) {
-    const std::uint64_t dt_ms = *sim_time_ms_ - *previous_sim_ms;
+  if (previous_sim_ms && *sim_time_ms_ - held_ms_ > *previous_sim_ms - held_before_ms) {
+    const std::uint64_t dt_ms = (*sim_time_ms_ - held_ms_) - (*previous_sim_ms - held_before_ms);
     team_statistics_.add_play(observe(), phase_before, dt_ms);
     if (watch_stalls(view, phase_before, dt_ms)) out.status_changed = true;
   }
   for (auto& request : referee_.take_sim_requests()) out.sim_requests.push_back(request);
 }
 
+// Real time: no world frames from `last_seen_ms` until this one. The referee saw nothing of that
+// stretch, so it counts none of it: the game clock (and the penalty and state timers with it)
+// goes on by one frame, as the 2005 referee stopped the clock.
+void Controller::hold_game_clock(std::uint64_t last_seen_ms, ControllerOutput& out) {
+  const std::uint64_t gap_ms = *sim_time_ms_ - last_seen_ms;
+  const std::uint64_t held = gap_ms - std::min(gap_ms, kRestartedFrameMs);
+  held_ms_ += held;
+  ++blind_periods_;
+  longest_blind_ms_ = std::max(longest_blind_ms_, gap_ms);
+  const std::string reason = "the referee was blind for " + std::to_string(gap_ms) +
+                             " ms (no world frames from simulator time " + std::to_string(last_seen_ms) + " to " +
+                             std::to_string(*sim_time_ms_) + " ms): the game clock was held";
+  spdlog::warn("{}", reason);
+  journaled([&](Journal& journal) { journal.append_event("blind", reason, referee_.status().game_time_ms); });
+  out.status_changed = true;
+}
+
+std::uint64_t Controller::blind_now_ms() const {
+  if (!realtime_ || !last_world_wall_ || now_ <= *last_world_wall_) return 0;
+  const auto since = static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(now_ - *last_world_wall_).count());
+  return since > kBlindGapMs ? since : 0;
+}
+
+std::uint64_t Controller::script_clock_ms() {
+  script_time_ms_ = std::max(script_time_ms_, sim_time_ms_.value_or(0) + blind_now_ms());
+  return script_time_ms_;
+}
+
 ScriptObservation Controller::observe() const {
   ScriptObservation observation;
   observation.status = &referee_.status();
+  observation.blind_ms = held_ms_ + blind_now_ms();
   for (std::size_t slot = 0; slot < newest_messages_.size(); ++slot) {
     const auto& heard = newest_messages_[slot];
     if (!heard) continue;
@@ -269,7 +306,7 @@ void Controller::step_script(ControllerOutput& out) {
                  std::chrono::duration_cast<std::chrono::seconds>(kOwnKillWait).count());
     own_kill_announced_.reset();
   }
-  runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observe());
+  runner_->step(referee_.status().game_time_ms, script_clock_ms(), referee_, observe());
   collect_referee(out);
   // Journaled before anything goes to the launcher: a kill of this controller follows at once.
   journal_script_lines(runner_->take_done_lines());
@@ -391,7 +428,7 @@ void Controller::read_console(const ControllerInput& input, ControllerOutput& ou
 // Console commands run through the same executor as the script, at once.
 void Controller::step_console(ControllerOutput& out) {
   if (!console_runner_ || !sim_time_ms_ || console_runner_->finished()) return;
-  console_runner_->step(referee_.status().game_time_ms, *sim_time_ms_, referee_, observe());
+  console_runner_->step(referee_.status().game_time_ms, script_clock_ms(), referee_, observe());
   collect_referee(out);
   console_runner_->take_done_lines();  // the journal's snapshots keep what the console changed
   bool reported = carry_out(console_runner_->take_outside_actions(), "console", out);
@@ -553,6 +590,11 @@ nlohmann::json Controller::status_json() const {
       {"journal_last_error", journal_last_error_},
       {"journal_path", journal_ ? journal_->path().string() : std::string()},
       {"freezes", freezes_},
+      {"blind",
+       {{"periods", blind_periods_},
+        {"held_ms", held_ms_},
+        {"longest_ms", longest_blind_ms_},
+        {"now_ms", blind_now_ms()}}},
       {"ignored_world_inputs", referee_.ignored_inputs()},
       {"team_statistics", team_statistics_.to_json()},
       {"stalls", stall_watch_.to_json()},
@@ -634,6 +676,12 @@ nlohmann::json merge_controller_statuses(const std::vector<nlohmann::json>& inst
       merged["journal_damage"].push_back(damage);
     }
     add_team_statistics(merged["team_statistics"], status.value("team_statistics", nlohmann::json()));
+    if (const auto blind = status.value("blind", nlohmann::json()); blind.is_object()) {
+      auto& into = merged["blind"];
+      into["periods"] = count_of(into, "periods") + count_of(blind, "periods");
+      into["held_ms"] = count_of(into, "held_ms") + count_of(blind, "held_ms");
+      into["longest_ms"] = std::max(count_of(into, "longest_ms"), count_of(blind, "longest_ms"));
+    }
     const auto watch = status.value("stalls", nlohmann::json());
     if (watch.is_object()) {
       longest_s = std::max(longest_s, watch.value("longest_still_ball_s", 0.0));

@@ -474,6 +474,7 @@ void ScriptRunner::start(const script::TimedCommand& timed, uint64_t sim_time_ms
                    held_ms_ = 0;
                    last_sample_sim_ms_ = sim_time_ms;
                    last_value_ = holds(c.condition, observation);
+                   blind_at_start_ms_ = observation.blind_ms;
                  },
              },
              timed.command);
@@ -518,6 +519,19 @@ bool ScriptRunner::advance(const script::TimedCommand& timed, uint64_t sim_time_
             last_sample_sim_ms_ = std::max(last_sample_sim_ms_, until);
             last_value_ = holds(c.condition, observation);
             if (sim_time_ms < end) return false;
+            // A referee that saw no world for part of the measure cannot say what held then.
+            if (const uint64_t blind = observation.blind_ms - std::min(observation.blind_ms, blind_at_start_ms_);
+                blind > 0) {
+              const std::string text = at_line + " '" + c.label + "' over " + seconds_text(duration) +
+                                       ": no figure, the referee was blind (no world frames) for " +
+                                       seconds_text(blind) + " of it";
+              if (c.min_fraction) {
+                fail(timed.line, "FAIL " + text);
+              } else {
+                measured(timed.line, "MEASURE " + text);
+              }
+              return true;
+            }
             const double fraction = duration == 0 ? (last_value_ ? 1.0 : 0.0)
                                                   : static_cast<double>(held_ms_) / static_cast<double>(duration);
             char figure[32];

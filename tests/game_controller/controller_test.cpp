@@ -393,6 +393,87 @@ TEST(Controller, TheStatusesOfEveryInstanceAddUp) {
   EXPECT_EQ(merged["console"]["errors"], 1);
 }
 
+// Real time: world frames every 33 ms from `from_ms` to `to_ms` (simulator time = wall time).
+std::vector<ControllerOutput> frames_from(Controller& controller, uint64_t from_ms, uint64_t to_ms) {
+  std::vector<ControllerOutput> outs;
+  for (uint64_t t = from_ms; t <= to_ms; t += 33) outs.push_back(controller.step(frame(t, t)));
+  return outs;
+}
+
+ControllerOptions realtime_options(const std::string& script) {
+  ControllerOptions options = manual_options();
+  options.realtime = true;
+  options.script = script_of(script);
+  return options;
+}
+
+// A referee that sees no world frames for 45 s (a lossy link, a stopped controller) counts none
+// of that time: it holds the game clock, says so, and goes on.
+TEST(Controller, InRealTimeABlindRefereeHoldsTheGameClock) {
+  Controller controller(realtime_options("play\n"));
+  frames_from(controller, 0, 2000);
+  const uint64_t before = controller.status().game_time_ms;
+  const auto out = controller.step(frame(47000, 47000));
+  EXPECT_TRUE(out.status_changed);
+  EXPECT_LE(controller.status().game_time_ms - before, 34u) << "one frame, not the 45 s it did not see";
+  frames_from(controller, 47033, 48000);
+  EXPECT_NEAR(static_cast<double>(controller.status().game_time_ms), 3000.0, 70.0);
+  const auto status = controller.status_json();
+  EXPECT_EQ(status["blind"]["periods"], 1);
+  EXPECT_NEAR(status["blind"]["held_ms"].get<double>(), 47000.0 - 1980.0 - 33.0, 1.0);  // the last frame seen: 1980
+  EXPECT_EQ(status["blind"]["now_ms"], 0);
+
+  // In lock-step every frame comes, however late: time is counted frame by frame, never held.
+  Controller lockstep([] {
+    ControllerOptions options = manual_options();
+    options.script = script_of("play\n");
+    return options;
+  }());
+  lockstep.step(frame(0, 0));
+  lockstep.step(frame(2000, 47000));
+  EXPECT_EQ(lockstep.status().game_time_ms, 2000u);
+  EXPECT_EQ(lockstep.status_json()["blind"]["periods"], 0);
+}
+
+// The heal of a scripted total loss runs on time although the loss cut the referee off from the
+// simulator's clock: while blind, the script's clock is the wall clock.
+TEST(Controller, InRealTimeAScriptedHealRunsWhileTheRefereeIsBlind) {
+  Controller controller(realtime_options("play\nnet loss 1\nafter 3s net heal\n"));
+  std::vector<NetFaults> plans;
+  for (auto& out : frames_from(controller, 0, 500)) {
+    for (auto& plan : out.net_faults) plans.push_back(plan);
+  }
+  ASSERT_EQ(plans.size(), 1u) << "the loss";
+  // No world frames from here on; the controller still steps (the process loop) on its clock.
+  for (uint64_t wall = 600; wall <= 4500; wall += 100) {
+    ControllerInput blind;
+    blind.now = Clock::time_point{} + std::chrono::hours(1) + std::chrono::milliseconds(wall);
+    for (auto& plan : controller.step(blind).net_faults) plans.push_back(plan);
+  }
+  ASSERT_EQ(plans.size(), 2u) << "the heal ran without a world frame";
+  EXPECT_TRUE(plans[1].links().empty()) << "net heal clears every fault";
+  EXPECT_GT(controller.status_json()["blind"]["now_ms"].get<int>(), 3000);
+}
+
+// A measure over a stretch the referee did not see gives no figure, and with a minimum it fails.
+TEST(Controller, AMeasureOverABlindStretchReportsNoFigure) {
+  Controller controller(
+      realtime_options("play\nmeasure \"calm\" score is 0-0 for 3s\nmeasure \"judged\" score is 0-0 for 3s min 0.5\n"
+                       "measure \"seen\" score is 0-0 for 1s\n"));
+  frames_from(controller, 0, 1000);
+  controller.step(frame(2500, 2500));  // 1.5 s blind inside the first measure
+  frames_from(controller, 2533, 4200);
+  controller.step(frame(6000, 6000));  // blind inside the second
+  frames_from(controller, 6033, 9000);
+  const auto results = controller.status_json()["script"]["results"];
+  ASSERT_EQ(results.size(), 3u) << results.dump();
+  EXPECT_EQ(results[0]["verdict"], "measure");
+  EXPECT_NE(results[0]["text"].get<std::string>().find("no figure, the referee was blind"), std::string::npos)
+      << results[0]["text"];
+  EXPECT_EQ(results[1]["verdict"], "fail") << "a minimum cannot be judged on what was not seen";
+  EXPECT_EQ(results[2]["text"], "MEASURE line 4 'seen' held 1.000 of 1 s");
+}
+
 TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
   const testing::TempDir dir("fourlegs-script");
   auto loaded = load_script(write_script(dir, "play\ngoal purple\nexpect score is within\n"));

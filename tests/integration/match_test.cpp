@@ -807,6 +807,33 @@ TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
 // Network faults from a script go out on net/faults and act beneath DDS (docs/faults.md): a
 // robot partitioned from its team stops hearing its teammates and they stop hearing it, as the
 // `missing` each announces shows; after `net heal` they hear each other again.
+// Real time, a total loss on every link for 3 s: no world frame reaches the referee, whose clock
+// stops with them. The heal runs on the script's wall clock all the same, the referee holds the
+// game clock while blind (and says so), and the half is 10 s of play, not more.
+TEST(ScriptedMatch, ATotalLossHealsOnTimeAndTheBlindRefereeHoldsTheClock) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "match: {clock: realtime, fault_injection: true}\n"
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 10, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(),
+                                   "at 0:02 net loss 1\n"
+                                   "after 3s net heal\n"
+                                   "expect \"heard again\" alive of blue 1 within 5s\n");
+  const fs::path run = temp.path() / "run";
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 90s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  EXPECT_EQ(match.results["script"]["failed"], false) << match.results["script"].dump();
+  EXPECT_EQ(match.results["final_state"]["state"], "FINISHED");
+  const json& controller = match.results["controller"];
+  EXPECT_GE(controller["blind"]["periods"].get<int>(), 1) << controller.dump();
+  EXPECT_GE(controller["blind"]["held_ms"].get<int>(), 1000) << controller.dump();
+  const int playing_ms = controller["team_statistics"]["playing_ms"].get<int>();
+  EXPECT_GE(playing_ms, 9800) << controller.dump();
+  EXPECT_LE(playing_ms, 10200) << controller.dump();
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
 TEST(ScriptedMatch, APartitionedRobotIsMissedByItsTeamUntilHealed) {
   TempDir temp;
   const auto config = write_config(temp.path(),

@@ -92,7 +92,8 @@ struct ControllerInput {
   std::vector<ConsoleLine> console_lines;       // since the last step
   bool console_ended = false;                   // the console's input has ended
   std::optional<FrameDropouts> dropouts;        // lock-step: the newest frame's members
-  // Wall clock: only for how long a `kill controller` waits for the launcher's kill.
+  // Wall clock: how long a `kill controller` waits for the launcher's kill, and in real time
+  // the script's clock while no world frames come.
   std::chrono::steady_clock::time_point now;
 };
 
@@ -162,6 +163,10 @@ struct ControllerOptions {
   // is a JournalError, never a new game.
   bool resume = false;
   bool console = false;  // run console lines
+  // Real time (match.clock): world frames can stop coming (a lossy link, a stopped process). A
+  // gap is the referee being blind: the game clock is held (as the 2005 referee stopped it), and
+  // the script's clock goes on with the wall clock, which no network fault can cut.
+  bool realtime = false;
 };
 
 class Controller {
@@ -192,7 +197,12 @@ class Controller {
   std::uint64_t monotonic_sim_time(std::uint64_t raw_ms);
   void hear(const std::vector<HeardTeamMessage>& messages);
   void judge(WorldView view, ControllerOutput& out);
+  void hold_game_clock(std::uint64_t last_seen_ms, ControllerOutput& out);
   ScriptObservation observe() const;
+  // Real time: how long the referee has been blind now (0 while world frames come).
+  std::uint64_t blind_now_ms() const;
+  // The script's clock at this step (simulator time; see ControllerOptions::realtime).
+  std::uint64_t script_clock_ms();
   void step_script(ControllerOutput& out);
   void read_console(const ControllerInput& input, ControllerOutput& out);
   void step_console(ControllerOutput& out);
@@ -230,6 +240,13 @@ class Controller {
   std::optional<std::uint64_t> sim_time_ms_;                         // of the newest world frame
   std::optional<std::uint64_t> last_raw_sim_ms_;
   std::uint64_t sim_offset_ms_ = 0;
+  // Real time: the referee's blindness (no world frames for more than kBlindGapMs).
+  std::optional<std::chrono::steady_clock::time_point> last_world_wall_;
+  std::uint64_t held_ms_ = 0;  // simulator time the game clock was held, in all
+  std::uint64_t blind_periods_ = 0;
+  std::uint64_t longest_blind_ms_ = 0;
+  std::uint64_t script_time_ms_ = 0;  // the script's clock: simulator time, on the wall clock while blind
+  bool realtime_ = false;
   std::chrono::steady_clock::time_point now_;  // the input's wall clock
   std::optional<std::chrono::steady_clock::time_point> own_kill_announced_;
 

@@ -62,6 +62,9 @@ struct ScriptObservation {
   const GameStatus* status = nullptr;
   // By slot (league::slot_of); nullopt = never heard.
   std::array<std::optional<TeamMessageView>, kRobotSlots> team_messages{};
+  // How long the referee has been blind in all (ms of simulator time without world frames, the
+  // one going on included): a `measure` over a blind stretch reports no figure.
+  std::uint64_t blind_ms = 0;
 };
 
 // The newest team message of the robot in `slot` (league::slot_of) if it is fresh, or
@@ -155,6 +158,7 @@ class ScriptRunner {
   uint64_t held_ms_ = 0;
   uint64_t last_sample_sim_ms_ = 0;
   bool last_value_ = false;
+  std::uint64_t blind_at_start_ms_ = 0;
   std::vector<ScriptResult> results_;
   size_t results_taken_ = 0;
   std::vector<OutsideAction> outside_;
