@@ -834,6 +834,37 @@ TEST(ScriptedMatch, ATotalLossHealsOnTimeAndTheBlindRefereeHoldsTheClock) {
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 
+// Lock-step: a controller frozen for 2 s (SIGSTOP) slows the match and skips nothing: the world
+// waits for its answer, and the referee judges every frame (no freeze of its own).
+TEST(Match, InLockStepAStoppedControllerSlowsTheMatchAndSkipsNothing) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 1}}\n"
+                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const fs::path run = temp.path() / "run";
+  auto launcher = spawn(match_command(kBin, config, run, {"--no-video"}), temp.path() / "out.txt");
+  auto playing = [&] {
+    const json status = read_json(run / "game_controller.status.json");
+    return status.is_object() && status["state"] == "PLAYING" && status["secs_remaining"].get<int>() < 58;
+  };
+  for (int i = 0; i < 1000 && !playing(); ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_TRUE(playing()) << read_text(temp.path() / "out.txt");
+  const auto controller = processes_mentioning((run / "game_controller.journal").string());
+  ASSERT_EQ(controller.size(), 1u);
+  kill(controller[0], SIGSTOP);
+  std::this_thread::sleep_for(2s);
+  kill(controller[0], SIGCONT);
+  EXPECT_EQ(exit_code(launcher.wait(90s)), 0) << read_text(temp.path() / "out.txt");
+  const json results = read_json(run / "results.json");
+  const json& sim = results["processes"]["world_sim"]["status"];
+  EXPECT_GE(sim["controller_waits"].get<int>(), 1) << sim.dump();
+  EXPECT_GE(sim["controller_wait_ms"].get<int>(), 1500) << sim.dump();
+  EXPECT_EQ(sim["frozen_events"], 0);
+  EXPECT_EQ(results["controller"]["freezes"], 0) << "the world never went on without the referee";
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
 TEST(ScriptedMatch, APartitionedRobotIsMissedByItsTeamUntilHealed) {
   TempDir temp;
   const auto config = write_config(temp.path(),

@@ -35,6 +35,26 @@ TEST(FrameBarrier, WaitsForALateAnswer) {
   EXPECT_FALSE(barrier.frozen(1));
 }
 
+// The controller's slot is waited for on its own (lock-step never goes on without the referee):
+// its answer ends the wait, whatever the robots do, and a stop ends it too.
+TEST(FrameBarrier, WaitsForOneSlotAloneUntilItAnswers) {
+  FrameBarrier barrier(3);
+  barrier.set_active(0, true);
+  barrier.set_active(2, true);
+  barrier.answered(0, 4);
+  EXPECT_FALSE(barrier.wait_for_slot(2, 4, 20ms)) << "no answer yet";
+  std::thread controller([&] {
+    std::this_thread::sleep_for(50ms);
+    barrier.answered(2, 4);
+  });
+  EXPECT_TRUE(barrier.wait_for_slot(2, 4, 5000ms));
+  controller.join();
+  EXPECT_TRUE(barrier.wait_for_slot(2, 3, 0ms)) << "an answer to a later frame answers an earlier one";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(barrier.wait_for_slot(2, 9, 5000ms, [] { return true; }));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 500ms);
+}
+
 TEST(FrameBarrier, FreezesTheSilentAndStopsWaitingForThem) {
   FrameBarrier barrier(3);
   barrier.set_active(0, true);

@@ -37,6 +37,8 @@ using world_sim::kRobotSlots;
 
 constexpr auto kStatusPeriod = std::chrono::milliseconds(500);
 constexpr auto kPausedPeriod = std::chrono::milliseconds(33);
+constexpr auto kControllerWaitPoll = std::chrono::milliseconds(100);  // the frame is shown again this often
+constexpr auto kControllerWaitReport = std::chrono::seconds(5);
 constexpr auto kJoinResend = std::chrono::milliseconds(100);
 
 std::vector<int> match_slots(const runtime::MatchConfig& config) {
@@ -109,12 +111,11 @@ class WorldSim {
         wait_for_joiners();
         for (int slot : barrier_.wait(frame_, frame_timeout, [] { return runtime::shutdown_requested(); })) {
           if (slot == kControllerSlot) {
-            spdlog::warn("the game controller did not answer frame {} within {} ms: not waited for until it does",
-                         frame_, frame_timeout.count());
-          } else {
-            spdlog::warn("robot slot {} did not answer frame {} within {} ms: marked frozen", slot, frame_,
-                         frame_timeout.count());
+            wait_for_controller(frame_timeout);
+            continue;
           }
+          spdlog::warn("robot slot {} did not answer frame {} within {} ms: marked frozen", slot, frame_,
+                       frame_timeout.count());
           ++frozen_events_;
         }
         frame_timeout = std::chrono::milliseconds(config_.frame_timeout_ms);
@@ -422,6 +423,32 @@ class WorldSim {
     publish_world();
   }
 
+  // Lock-step: the referee's clock is the frame, so the world never goes on without the game
+  // controller: a slow, stopped or restarting controller slows the match and never skips game
+  // time. Meanwhile the frame is shown again, so a restarted controller learns which frame it
+  // must answer. (A controller that died for good ends the match: the launcher stops us.)
+  void wait_for_controller(std::chrono::milliseconds timeout) {
+    spdlog::warn("the game controller did not answer frame {} within {} ms: the world waits for it", frame_,
+                 timeout.count());
+    ++controller_waits_;
+    const auto started = Clock::now();
+    auto next_report = started + kControllerWaitReport;
+    const auto stop = [] { return runtime::shutdown_requested(); };
+    while (!barrier_.has_answered(kControllerSlot, frame_) && !runtime::shutdown_requested()) {
+      publish_world();
+      if (barrier_.wait_for_slot(kControllerSlot, frame_, kControllerWaitPoll, stop)) break;
+      if (Clock::now() >= next_report) {
+        spdlog::warn("still waiting for the game controller's answer to frame {} ({} s)", frame_,
+                     std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started).count());
+        next_report += kControllerWaitReport;
+      }
+      maybe_write_status();
+    }
+    controller_wait_ms_ +=
+        static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started).count());
+    status_dirty_ = true;
+  }
+
   void publish_world() {
     WorldState world =
         world_sim::world_state_from(sim_, world_sim::sim_header(frame_), last_control_revision_, last_control_error_);
@@ -479,6 +506,8 @@ class WorldSim {
             {"faults", runtime::fault_status(participant_)},
             {"match", runtime::match_status(participant_)},
             {"frozen_events", frozen_events_},
+            {"controller_waits", controller_waits_},
+            {"controller_wait_ms", controller_wait_ms_},
             {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
             {"ball_escapes", sim_.physics().ball_escapes()},
             {"frozen_now", barrier_.frozen_count()},
@@ -546,6 +575,8 @@ class WorldSim {
   std::vector<uint8_t> image_;
   uint32_t frame_ = 0;
   uint64_t frozen_events_ = 0;
+  uint64_t controller_waits_ = 0;    // frames at which the world waited for the controller past the timeout
+  uint64_t controller_wait_ms_ = 0;  // wall time it waited in all
   uint32_t last_control_revision_ = 0;
   std::string last_control_error_;
   uint64_t control_rejected_ = 0;

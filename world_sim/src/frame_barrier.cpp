@@ -67,6 +67,20 @@ std::vector<int> FrameBarrier::wait(uint32_t frame, std::chrono::milliseconds ti
   return newly_frozen;
 }
 
+bool FrameBarrier::wait_for_slot(int slot, uint32_t frame, std::chrono::milliseconds timeout,
+                                 const std::function<bool()>& stop) {
+  constexpr auto kStopPollPeriod = std::chrono::milliseconds(10);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock lock(mutex_);
+  const Slot& s = slots_.at(static_cast<size_t>(slot));
+  while (!(s.last_answer && *s.last_answer >= frame)) {
+    const auto now = std::chrono::steady_clock::now();
+    if (stop() || now >= deadline) return false;
+    changed_.wait_for(lock, std::min<std::chrono::steady_clock::duration>(kStopPollPeriod, deadline - now));
+  }
+  return true;
+}
+
 bool FrameBarrier::frozen(int slot) const {
   std::lock_guard lock(mutex_);
   return slots_.at(static_cast<size_t>(slot)).frozen;

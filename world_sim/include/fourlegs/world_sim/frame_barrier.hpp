@@ -31,6 +31,12 @@ class FrameBarrier {
   std::vector<int> wait(
       uint32_t frame, std::chrono::milliseconds timeout, const std::function<bool()>& stop = [] { return false; });
 
+  // Waits until `slot` answered `frame` (true), the timeout passes or `stop` says so (false),
+  // whatever the other slots do.
+  bool wait_for_slot(
+      int slot, uint32_t frame, std::chrono::milliseconds timeout,
+      const std::function<bool()>& stop = [] { return false; });
+
   bool frozen(int slot) const;
   int frozen_count() const;
 
