@@ -27,6 +27,8 @@ constexpr double kStallNearRobotCm = 100.0;  // a stall's log line names the rob
 // After announcing `kill controller` the script waits this long for the launcher's kill -9; a
 // controller run without a launcher then goes on with the script.
 constexpr auto kOwnKillWait = std::chrono::seconds(5);
+// How long past its restart delay the script waits for a restarted simulator (no launcher?).
+constexpr auto kNewSimWait = std::chrono::seconds(15);
 
 std::string hex_id(std::uint32_t value) {
   char text[9];
@@ -223,6 +225,7 @@ void Controller::hear(const std::vector<HeardTeamMessage>& messages) {
 std::uint64_t Controller::monotonic_sim_time(std::uint64_t raw_ms) {
   if (last_raw_sim_ms_ && raw_ms + kSimRestartJumpMs < *last_raw_sim_ms_) {
     sim_offset_ms_ += *last_raw_sim_ms_ - raw_ms + kRestartedFrameMs;
+    sim_restarted_ = true;
     spdlog::warn("simulator time went back from {} ms to {} ms: a restarted simulator; game time goes on",
                  *last_raw_sim_ms_, raw_ms);
   }
@@ -238,7 +241,13 @@ void Controller::judge(WorldView view, ControllerOutput& out) {
     hold_game_clock(*previous_sim_ms, out);
   }
   last_world_wall_ = now_;
+  if (std::exchange(sim_restarted_, false) && last_world_) {
+    restore_world(*last_world_, out);
+    restored_at_ms_ = *sim_time_ms_;
+    new_sim_due_.reset();
+  }
   view.sim_time_ms = *sim_time_ms_ - held_ms_;  // the referee's clock: held while it was blind
+  last_world_ = view;
   const Phase phase_before = referee_.status().phase;
   for (const auto& decision : referee_.update(view)) announce(decision, out);
   if (previous_sim_ms && *sim_time_ms_ - held_ms_ > *previous_sim_ms - held_before_ms) {
@@ -264,6 +273,42 @@ void Controller::hold_game_clock(std::uint64_t last_seen_ms, ControllerOutput& o
   spdlog::warn("{}", reason);
   journaled([&](Journal& journal) { journal.append_event("blind", reason, referee_.status().game_time_ms); });
   out.status_changed = true;
+}
+
+void Controller::restore_world(const WorldView& last, ControllerOutput& out) {
+  out.sim_requests.push_back({SimRequest::PlaceBall, -1, 0, {last.ball_cm.x_cm, last.ball_cm.y_cm, 0.0}});
+  int robots = 0;
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    const auto& robot = last.robots[static_cast<std::size_t>(slot)];
+    const int team = static_cast<int>(league::team_of_slot(slot));
+    const int player = league::player_of_slot(slot);
+    if (robot.active) {
+      out.sim_requests.push_back({SimRequest::PlaceRobot, team, player, robot.pose});
+      ++robots;
+    } else if (referee_.status()
+                   .players[static_cast<std::size_t>(team)][static_cast<std::size_t>(player - 1)]
+                   .penalty != league::Penalty::None) {
+      out.sim_requests.push_back({SimRequest::RemoveRobot, team, player, {}});
+    }
+  }
+  spdlog::info(
+      "a restarted simulator: the world is put back as the old one's last frame showed it (ball at "
+      "({:.1f}, {:.1f}), {} robots)",
+      last.ball_cm.x_cm, last.ball_cm.y_cm, robots);
+}
+
+bool Controller::waiting_for_new_sim() {
+  if (new_sim_due_) {
+    if (now_ < *new_sim_due_) return true;
+    spdlog::warn("script: no new simulator came after its restart (no launcher?); going on");
+    new_sim_due_.reset();
+  }
+  if (restored_at_ms_) {
+    // The answer to the new simulator's first frame put the world back; the frame after it shows it.
+    if (sim_time_ms_ && *sim_time_ms_ <= *restored_at_ms_) return true;
+    restored_at_ms_.reset();
+  }
+  return false;
 }
 
 std::uint64_t Controller::blind_now_ms() const {
@@ -306,6 +351,7 @@ void Controller::step_script(ControllerOutput& out) {
                  std::chrono::duration_cast<std::chrono::seconds>(kOwnKillWait).count());
     own_kill_announced_.reset();
   }
+  if (waiting_for_new_sim()) return;
   runner_->step(referee_.status().game_time_ms, script_clock_ms(), referee_, observe());
   collect_referee(out);
   // Journaled before anything goes to the launcher: a kill of this controller follows at once.
@@ -341,6 +387,11 @@ bool Controller::carry_out(const std::vector<OutsideAction>& actions, const char
     if ((request->kind == ProcessRequest::Kind::Kill || request->kind == ProcessRequest::Kind::KillAndRestart) &&
         request->target.kind == script::ProcessTarget::Kind::Controller) {
       own_kill_announced_ = now_;
+    }
+    if ((request->kind == ProcessRequest::Kind::Restart || request->kind == ProcessRequest::Kind::KillAndRestart) &&
+        request->target.kind == script::ProcessTarget::Kind::Simulator) {
+      // What the script says next is about the new simulator's world, not the old one's.
+      new_sim_due_ = now_ + std::chrono::milliseconds(request->delay_ms) + kNewSimWait;
     }
     ControllerEvent announced = event(event_kind_of(request->kind), action.text);
     if (request->target.kind == script::ProcessTarget::Kind::Robot) {

@@ -474,6 +474,36 @@ TEST(Controller, AMeasureOverABlindStretchReportsNoFigure) {
   EXPECT_EQ(results[2]["text"], "MEASURE line 4 'seen' held 1.000 of 1 s");
 }
 
+// After `kill sim` and its restart the script waits for the new simulator, which the controller
+// asks to put the ball and the robots back where the old one's last frame had them; the next
+// line runs on the world put back, not on the one from before the kill.
+TEST(Controller, ARestartedSimulatorGetsItsWorldBackBeforeTheScriptGoesOn) {
+  ControllerOptions options = manual_options();
+  options.script = script_of("play\nkill sim\nafter 1s restart sim\ngoal blue\n");
+  Controller controller(std::move(options));
+  auto world_at = [](uint64_t sim_ms, uint64_t wall_ms, double ball_x) {
+    ControllerInput input = frame(sim_ms, wall_ms);
+    input.world->ball_cm = {ball_x, 50.0};
+    input.world->robots[0] = {true, {10.0, 20.0, 30.0}};  // blue 1
+    return input;
+  };
+  const auto first = controller.step(world_at(5000, 0, 100.0));
+  ASSERT_EQ(events_of(first, EventKind::RobotKill).size(), 1u);
+  controller.step(world_at(5033, 100, 100.0));
+  EXPECT_EQ(controller.status().score[0], 0) << "the script waits for the new simulator";
+  const auto fresh = controller.step(world_at(0, 2000, 0.0));  // the new simulator, at kick-off
+  std::vector<std::tuple<SimRequest::Kind, int, int>> requests;
+  for (const auto& request : fresh.sim_requests) requests.emplace_back(request.kind, request.team, request.player);
+  EXPECT_EQ(requests, (std::vector<std::tuple<SimRequest::Kind, int, int>>{{SimRequest::PlaceBall, -1, 0},
+                                                                           {SimRequest::PlaceRobot, 0, 1}}));
+  ASSERT_EQ(fresh.sim_requests.size(), 2u);
+  EXPECT_EQ(fresh.sim_requests[0].place.x_cm, 100.0) << "where the old world's ball was";
+  EXPECT_EQ(fresh.sim_requests[1].place, (league::Pose{10.0, 20.0, 30.0}));
+  EXPECT_EQ(controller.status().score[0], 0) << "the frame that shows the world put back is the next one";
+  controller.step(world_at(33, 2033, 100.0));
+  EXPECT_EQ(controller.status().score[0], 1) << "the script goes on with the new simulator's world";
+}
+
 TEST(Controller, LoadScriptNamesEveryErrorWithItsPlace) {
   const testing::TempDir dir("fourlegs-script");
   auto loaded = load_script(write_script(dir, "play\ngoal purple\nexpect score is within\n"));

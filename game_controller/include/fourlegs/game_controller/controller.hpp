@@ -198,6 +198,11 @@ class Controller {
   void hear(const std::vector<HeardTeamMessage>& messages);
   void judge(WorldView view, ControllerOutput& out);
   void hold_game_clock(std::uint64_t last_seen_ms, ControllerOutput& out);
+  // A restarted simulator starts from kick-off positions: ask it to put the ball and every robot
+  // back where the old one's last frame had them.
+  void restore_world(const WorldView& last, ControllerOutput& out);
+  // Whether the script waits for a restarted simulator's world.
+  bool waiting_for_new_sim();
   ScriptObservation observe() const;
   // Real time: how long the referee has been blind now (0 while world frames come).
   std::uint64_t blind_now_ms() const;
@@ -249,6 +254,12 @@ class Controller {
   bool realtime_ = false;
   std::chrono::steady_clock::time_point now_;  // the input's wall clock
   std::optional<std::chrono::steady_clock::time_point> own_kill_announced_;
+  // A scripted kill or restart of the simulator: the script waits for the new simulator (until
+  // this wall time at the latest), and then for the frame that shows the world put back.
+  std::optional<std::chrono::steady_clock::time_point> new_sim_due_;
+  std::optional<std::uint64_t> restored_at_ms_;  // the new simulator's first frame, whose answer put the world back
+  std::optional<WorldView> last_world_;          // the newest frame judged (to put back after a restart)
+  bool sim_restarted_ = false;                   // monotonic_sim_time saw the simulator's clock go back
 
   bool resumed_ = false;
   std::string journal_damage_;
