@@ -187,6 +187,9 @@ TEST(Peers, DiscoveryAndLossAreReportedByName) {
 // Two matches on one domain: each participant announces its match id, and a participant of
 // another match is no peer and everything its writers send is dropped and counted.
 TEST(Match, ParticipantsOfAnotherMatchAreNoPeersAndTheirSamplesAreDropped) {
+  // Four participants in one process: without this, Fast DDS 2.9's intraprocess liveliness can
+  // deadlock between them (participant.hpp), which it did under ASan.
+  route_intraprocess_through_transport();
   auto of_match = [](const std::string& name, const std::string& id) {
     ParticipantOptions with = options(name);
     with.match_id = id;
