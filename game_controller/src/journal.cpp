@@ -327,7 +327,7 @@ Scan scan_journal(std::string_view content, const fs::path& path) {
         damaged(line_number, "invalid script record");
         continue;
       }
-      snapshots.push_back({line_number, {}, scan.valid_lines.size(), std::move(decoded->state)});
+      snapshots.push_back({line_number, {}, scan.valid_lines.size(), decoded->state});
       for (auto& record : decoded->lines) result.script_lines.push_back(std::move(record));
     } else if (frame.type != kEventType) {
       damaged(line_number, "unknown record type '" + std::string(frame.type) + "'");

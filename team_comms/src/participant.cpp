@@ -203,6 +203,9 @@ Participant::Participant(ParticipantOptions options)
     throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) + " is out of range: use 0 to " +
                                 std::to_string(kMaxDomainId));
   }
+  // The discovery callbacks log from DDS threads: the logger registry is made here first, on
+  // this thread, so they never race to make it.
+  spdlog::default_logger_raw();
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // Only the discovery callbacks are ours; data callbacks belong to each reader.
   const dds::StatusMask mask = dds::StatusMask::none();
