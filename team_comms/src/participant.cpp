@@ -261,6 +261,7 @@ bool Participant::of_other_match(const rtps::GuidPrefix_t& prefix, const std::st
   if (other_match_.contains(prefix)) return true;
   if (announced == options_.match_id || !discovered) return false;
   other_match_.insert(prefix);
+  any_other_match_.store(true, std::memory_order_release);
   const auto count = ++other_match_counters_.participants;
   if (count <= 10) {
     spdlog::warn(
@@ -272,7 +273,8 @@ bool Participant::of_other_match(const rtps::GuidPrefix_t& prefix, const std::st
 }
 
 bool Participant::drop_if_other_match(const rtps::GUID_t& writer) {
-  if (options_.match_id.empty()) return false;
+  // Called for every sample: no lock until a participant of another match has been seen.
+  if (options_.match_id.empty() || !any_other_match_.load(std::memory_order_acquire)) return false;
   std::lock_guard lock(mutex_);
   if (!other_match_.contains(writer.guidPrefix)) return false;
   ++other_match_counters_.samples;

@@ -9,6 +9,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <functional>
@@ -135,6 +136,7 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> other_match_;  // prefixes of other matches' participants
   OtherMatchCounters other_match_counters_;
+  std::atomic<bool> any_other_match_{false};       // other_match_ is not empty
   std::unique_ptr<FaultFollower> fault_follower_;  // the net/faults reader
 };
 
