@@ -1,3 +1,4 @@
-# The launcher (`fourlegs`) and the monitor's pictures of a match.
+# The launcher (`fourlegs`), the monitor's pictures of a match and the match log (MCAP).
 add_subdirectory(monitor)
+add_subdirectory(record)
 add_subdirectory(launcher)

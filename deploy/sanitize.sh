@@ -6,7 +6,8 @@
 #                   Fast DDS participants (every listener and sample handed over by the library's
 #                   threads), the simulator's frame barrier, the match video's encoder thread and
 #                   the console reader (runtime's InputReader, used by the controller and the
-#                   launcher): the threads every process runs, in the libraries they live in;
+#                   launcher), the match log's recorder (DDS callbacks into its writer thread):
+#                   the threads every process runs, in the libraries they live in;
 #   tsan-matches    the same folder, with whole matches of instrumented processes: the launcher,
 #                   the controller with its console, the simulator and the robots with their DDS
 #                   callbacks, a robot that dies, the match video. Not in CI: the processes under
@@ -31,8 +32,8 @@ jobs="${FOURLEGS_JOBS:-2}"
 supp="$root/deploy/sanitizers"
 
 # The threaded code's tests and the matches (see the top); integration_test brings the processes.
-readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test)
-readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.)'
+readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test record_test)
+readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.|record\.Recorder\.)'
 readonly tsan_match_tests='^integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal

@@ -13,7 +13,12 @@ packages=(
   clang-format clang-tidy
   iproute2 nftables                                                # match.hosts: netns (docs/faults.md)
   python3                                                          # deploy/tools (run-folder analysis)
+  libzstd-dev zlib1g-dev                                           # the match log: zstd chunks, CRC-32
 )
+# The match log's independent reader (tests/record/js) runs on node with packages from npm. A
+# node installed another way (with its own npm) is used as it is.
+if ! command -v node >/dev/null; then packages+=(nodejs); fi
+if ! command -v npm >/dev/null; then packages+=(npm); fi
 
 missing=()
 for package in "${packages[@]}"; do
@@ -22,8 +27,22 @@ for package in "${packages[@]}"; do
   fi
 done
 
+# The npm packages, exactly as package-lock.json pins them, into tests/record/js/node_modules;
+# again only when the lock file changed since.
+install_node_packages() {
+  local dir
+  dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/record/js"
+  if [ -f "$dir/node_modules/.package-lock.json" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
+    echo "setup: the npm packages of tests/record/js are installed"
+    return
+  fi
+  echo "setup: npm ci in tests/record/js"
+  npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: every package is installed"
+  install_node_packages
   exit 0
 fi
 
@@ -40,3 +59,4 @@ echo "setup: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -q
 "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_node_packages

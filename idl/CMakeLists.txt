@@ -33,9 +33,19 @@ foreach(name IN LISTS FOURLEGS_IDLS)
 endforeach()
 set(FOURLEGS_IDL_FILES ${idl_files} CACHE INTERNAL "IDL files")
 
-add_library(fourlegs_idl STATIC ${gen_sources})
+# Each contract's IDL as one self-contained text: the match log's omgidl schemas.
+set(schemas_source ${gen_dir}/schemas.cpp)
+add_custom_command(
+  OUTPUT ${schemas_source}
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} "-DNAMES=${FOURLEGS_IDLS}" -DOUT=${schemas_source}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/schema_text.cmake
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/schema_text.cmake
+  COMMENT "IDL schema texts"
+  VERBATIM)
+
+add_library(fourlegs_idl STATIC ${gen_sources} ${schemas_source})
 # Generated headers include each other as "common.h"; users include <fourlegs/idl/game_state.h>.
 target_include_directories(fourlegs_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated
-                                               ${gen_dir})
+                                               ${gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fourlegs_idl PUBLIC fastrtps fastcdr)
 set_target_properties(fourlegs_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,11 +1,13 @@
 // fourlegs: the match launcher. `fourlegs match [config.yaml]` plays a match with every robot,
 // the simulator and the game controller as separate processes; `fourlegs compare A B` compares
-// two runs frame by frame; `fourlegs experiment NAME` runs one of the thesis's experiments.
+// two runs frame by frame; `fourlegs experiment NAME` runs one of the thesis's experiments;
+// `fourlegs replay LOG` reads a match log.
 
 #include "compare.hpp"
 #include "experiment.hpp"
 #include "match.hpp"
 #include "netns.hpp"
+#include "replay.hpp"
 
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/game_controller/script.hpp>
@@ -84,6 +86,13 @@ int main(int argc, char** argv) {
   match->add_option("--half-secs", half_secs, "length of a half in seconds")->check(CLI::Range(1, 3600));
   match->add_option("--halves", halves, "number of halves (1 or 2)")->check(CLI::Range(1, 2));
   match->add_flag("--no-video", no_video, "do not write match.avi (final.png is still written)");
+  bool no_record = false;
+  int record_images = 0;
+  match->add_flag("--no-record", no_record, "do not write the match log match.mcap (docs/match-log.md)");
+  match
+      ->add_option("--record-images", record_images,
+                   "also record the camera images of every Nth frame in match.mcap (big: 65 KB a robot a frame)")
+      ->check(CLI::Range(1, 100000));
   match
       ->add_option("--script", script_path,
                    "run this controller script (docs/scripts.md); a failed expect fails the match")
@@ -122,7 +131,17 @@ int main(int argc, char** argv) {
   experiment->add_flag("--calibrated", calibrated,
                        "every reality-gap model at its calibrated value (reality_gap: {calibrated: true})");
   experiment->add_flag("--no-progress", quiet, "no progress bar on stderr");
+  auto* replay = app.add_subcommand("replay", "read a match log (match.mcap, docs/match-log.md)");
+  launcher::ReplayOptions replay_options;
+  std::string replay_log;
+  replay->add_option("log", replay_log, "the match log (RUN/match.mcap)")->required()->check(CLI::ExistingFile);
+  replay->add_flag("--info", replay_options.info, "say what the log holds: topics, counts, game time, damage");
+  replay->add_flag("--json", replay_options.json, "with --info: as one JSON object");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
+  if (*replay) {
+    replay_options.log = replay_log;
+    return launcher::replay(replay_options, std::cout, std::cerr);
+  }
   if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
   if (*experiment) {
     if (list) {
@@ -197,6 +216,8 @@ int main(int argc, char** argv) {
   options.run_dir = run_dir;
   options.bin_dir = own_bin_dir();
   options.video = !no_video;
+  options.record = !no_record;
+  options.record_images_every = record_images;
   options.console = console;
   if (!script_path.empty()) {
     // Nothing runs from a script that does not parse: check it before starting any process.

@@ -2,6 +2,7 @@
 
 #include "netns.hpp"
 #include "process.hpp"
+#include "progress.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/controller_idl.hpp>
@@ -9,6 +10,7 @@
 #include <fourlegs/league/game_phase.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
+#include <fourlegs/record/recorder.hpp>
 #include <fourlegs/runtime/input_reader.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
@@ -127,8 +129,8 @@ class MatchRunner {
       if (!out) throw std::runtime_error("cannot write " + config_path.string() + ": check the free disk space");
     }
 
-    std::cout << "fourlegs match: domain " << *config.domain_id << ", " << comms::clock_mode_name(config.clock)
-              << " clock, seed " << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
+    out() << "fourlegs match: domain " << *config.domain_id << ", " << comms::clock_mode_name(config.clock)
+          << " clock, seed " << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
 
     // Our own participant follows the game; it is not one of the match's processes. With
     // separate hosts it lives in the field namespace, beside the controller and the simulator.
@@ -141,6 +143,10 @@ class MatchRunner {
     comms::Reader<WorldState> world(participant, {.clock = config.clock});
     comms::Reader<GameEvent> events(participant);
     comms::Writer<SimControl> sim_control(participant);
+    // The recorder subscribes before any process starts, so the log holds the match from its
+    // first sample; it lives until finish() has stopped every process.
+    std::optional<record::Recorder> recorder;
+    if (options_.record && !start_recording(recorder, participant)) return finish(MatchOutcome::Failed);
     world_ = &world;
     events_ = &events;
     sim_control_ = &sim_control;
@@ -155,6 +161,28 @@ class MatchRunner {
   }
 
  private:
+  // Every line the launcher prints goes through these: the progress line is cleared first.
+  std::ostream& out() {
+    progress_.clear();
+    return std::cout;
+  }
+  std::ostream& err() {
+    progress_.clear();
+    return std::cerr;
+  }
+
+  void show_progress() {
+    if (!last_state_) return;
+    const auto& state = *last_state_;
+    progress_.update({.game_time_ms = state.game_time_ms(),
+                      .first_half = state.first_half(),
+                      .secs_remaining = state.secs_remaining(),
+                      .state = std::string(state_text(static_cast<int>(state.state()))),
+                      .blue = state.teams()[0].score(),
+                      .red = state.teams()[1].score()},
+                     last_world_ ? last_world_->sim_time_ms() : 0);
+  }
+
   MatchOutcome outcome_or(MatchOutcome fallback) const {
     return runtime::shutdown_requested() ? MatchOutcome::Interrupted : fallback;
   }
@@ -166,8 +194,8 @@ class MatchRunner {
     hosts_.emplace(config);
     config.loopback_only = false;
     config.peer_hosts = hosts_->addresses();
-    std::cout << "fourlegs match: separate hosts: " << config.peer_hosts.size() << " network namespaces "
-              << netns_prefix(getpid()) << "* on a bridge in " << netns_prefix(getpid()) << "sw" << std::endl;
+    out() << "fourlegs match: separate hosts: " << config.peer_hosts.size() << " network namespaces "
+          << netns_prefix(getpid()) << "* on a bridge in " << netns_prefix(getpid()) << "sw" << std::endl;
   }
 
   // The controller's net/faults plan, carried out by nftables on the bridge (netns mode only).
@@ -250,7 +278,7 @@ class MatchRunner {
       if (process.child->exit_info() || !process.child->poll()) continue;
       failures_.push_back(process.name + " " + process.child->exit_info()->describe() +
                           " (log: " + process.child->log_path() + ")");
-      std::cerr << "fourlegs match: " << failures_.back() << std::endl;
+      err() << "fourlegs match: " << failures_.back() << std::endl;
       all_running = false;
     }
     return all_running;
@@ -274,8 +302,8 @@ class MatchRunner {
       if (everyone_discovered()) {
         discovery_s_ = seconds_since(start_);
         record_namespaces();
-        std::cout << "all " << processes_.size() << " processes discovered each other in " << discovery_s_ << " s"
-                  << std::endl;
+        out() << "all " << processes_.size() << " processes discovered each other in " << discovery_s_ << " s"
+              << std::endl;
         return true;
       }
       if (Clock::now() > deadline) {
@@ -289,7 +317,7 @@ class MatchRunner {
         }
         failures_.push_back("discovery did not complete within " +
                             std::to_string(options_.config.discovery_timeout_ms) + " ms:" + late);
-        std::cerr << "fourlegs match: " << failures_.back() << std::endl;
+        err() << "fourlegs match: " << failures_.back() << std::endl;
         return false;
       }
       std::this_thread::sleep_for(kPollPeriod);
@@ -317,9 +345,8 @@ class MatchRunner {
         last_state_ = state;
         const int phase = static_cast<int>(state.state());
         if (phase != last_state || state.first_half() != last_half) {
-          std::cout << "game: " << state_text(phase) << (state.first_half() ? " (first half)" : " (second half)")
-                    << ", blue " << state.teams()[0].score() << " - " << state.teams()[1].score() << " red"
-                    << std::endl;
+          out() << "game: " << state_text(phase) << (state.first_half() ? " (first half)" : " (second half)")
+                << ", blue " << state.teams()[0].score() << " - " << state.teams()[1].score() << " red" << std::endl;
           last_state = phase;
           last_half = state.first_half();
         }
@@ -329,9 +356,10 @@ class MatchRunner {
           return true;
         }
       }
+      show_progress();
       if (Clock::now() > deadline) {
         failures_.push_back("the game did not finish within " + std::to_string(wall_timeout_s()) + " s of wall time");
-        std::cerr << "fourlegs match: " << failures_.back() << std::endl;
+        err() << "fourlegs match: " << failures_.back() << std::endl;
         return false;
       }
       std::this_thread::sleep_for(kPollPeriod);
@@ -352,9 +380,8 @@ class MatchRunner {
       if (status.is_object() && status.value("game_over", false)) return;
       std::this_thread::sleep_for(kPollPeriod);
     }
-    std::cerr << "fourlegs match: the simulator did not stop after the game within "
-              << std::chrono::duration_cast<std::chrono::seconds>(kWorldStopWait).count() << " s; stopping it"
-              << std::endl;
+    err() << "fourlegs match: the simulator did not stop after the game within "
+          << std::chrono::duration_cast<std::chrono::seconds>(kWorldStopWait).count() << " s; stopping it" << std::endl;
   }
 
   MatchProcess* find_process(const std::string& name) {
@@ -375,7 +402,7 @@ class MatchRunner {
 
   void action_failed(const std::string& what) {
     failures_.push_back(what);
-    std::cerr << "fourlegs match: " << what << std::endl;
+    err() << "fourlegs match: " << what << std::endl;
   }
 
   // What the controller asks of us, typed in gc/event's process request; console answers are
@@ -384,7 +411,7 @@ class MatchRunner {
     if (events_) {
       for (const auto& event : events_->take_all()) {
         if (event.kind() == EVENT_CONSOLE) {
-          std::cout << event.reason().to_string() << std::endl;
+          out() << event.reason().to_string() << std::endl;
           continue;
         }
         if (event.process().kind() == PROCESS_NONE) continue;
@@ -441,7 +468,7 @@ class MatchRunner {
       action_failed("'" + reason + "': " + name + " does not take part in this match");
       return;
     }
-    std::cout << "script: kill -9 " << name << std::endl;
+    out() << "script: kill -9 " << name << std::endl;
     std::lock_guard lock(console_mutex_);
     keep_last_status(*process);
     process->child->kill_now();
@@ -456,7 +483,7 @@ class MatchRunner {
       action_failed("restart: " + name + " does not take part in this match");
       return;
     }
-    std::cout << "script: restart " << name << std::endl;
+    out() << "script: restart " << name << std::endl;
     std::lock_guard lock(console_mutex_);  // the controller's stdin pipe changes
     if (process->child->running()) {
       keep_last_status(*process);
@@ -475,7 +502,7 @@ class MatchRunner {
   // The simulator stops stepping for `duration` of wall time (its clock stops with it, so the
   // game and the script stand still too).
   void stall_sim(std::chrono::milliseconds duration) {
-    std::cout << "script: stall the simulator for " << duration.count() << " ms" << std::endl;
+    out() << "script: stall the simulator for " << duration.count() << " ms" << std::endl;
     send_sim_control(SIM_PAUSE);
     stall_until_ = Clock::now() + duration;
   }
@@ -507,8 +534,7 @@ class MatchRunner {
     auto* controller = find_process(runtime::kGameControllerName);
     const int out = controller ? controller->child->stdin_fd() : -1;
     if (out >= 0 && ::write(out, chunk.data(), chunk.size()) < 0) {
-      std::cerr << "fourlegs match: console: the controller is not reading (" << std::strerror(errno) << ")"
-                << std::endl;
+      err() << "fourlegs match: console: the controller is not reading (" << std::strerror(errno) << ")" << std::endl;
     }
   }
 
@@ -521,7 +547,7 @@ class MatchRunner {
     cv::setNumThreads(0);
     video_ = std::make_unique<monitor::MatchVideo>(options_.run_dir / "match.avi",
                                                    monitor::MatchVideoOptions{.frames_per_s = kVideoFramesPerS});
-    if (!video_->is_open()) std::cerr << "fourlegs match: warning: " << video_->warning() << std::endl;
+    if (!video_->is_open()) err() << "fourlegs match: warning: " << video_->warning() << std::endl;
   }
 
   // Ground truth, best-effort every frame: keeps the latest for the final picture and offers
@@ -532,6 +558,55 @@ class MatchRunner {
       if (video_) video_->offer(world, last_state_ ? &*last_state_ : nullptr);
       last_world_ = world;
     }
+  }
+
+  bool start_recording(std::optional<record::Recorder>& recorder, comms::Participant& participant) {
+    const auto& config = options_.config;
+    try {
+      recorder.emplace(participant, record::RecorderOptions{
+                                        .path = options_.run_dir / "match.mcap",
+                                        .clock = config.clock,
+                                        .images_every_frames = options_.record_images_every,
+                                        .match_metadata = {{"match_id", config.match_id},
+                                                           {"seed", std::to_string(config.seed)},
+                                                           {"clock", std::string(comms::clock_mode_name(config.clock))},
+                                                           {"config", runtime::to_yaml(config)}}});
+    } catch (const std::exception& e) {
+      lost_file(std::string("the match log could not be started: ") + e.what());
+      return false;
+    }
+    recorder_ = &*recorder;
+    return true;
+  }
+
+  // After every process has stopped: the log is complete, or the match fails naming why.
+  void finish_recording() {
+    if (!recorder_) {
+      recording_ = {{"path", nullptr}, {"disabled", !options_.record}};
+      return;
+    }
+    const auto closing = Clock::now();
+    const bool ok = recorder_->stop();
+    const auto stats = recorder_->stats();
+    recording_ = {{"path", recorder_->path().string()},
+                  {"messages", stats.messages},
+                  {"file_bytes", stats.file_bytes},
+                  {"uncompressed_bytes", stats.uncompressed_bytes},
+                  {"chunks", stats.chunks},
+                  {"dropped", stats.dropped},
+                  {"serialise_failures", stats.serialise_failures},
+                  {"queue_peak_bytes", stats.queue_peak_bytes},
+                  {"images_every_frames", options_.record_images_every},
+                  {"close_s", seconds_since(closing)}};
+    if (!ok) {
+      recording_["error"] = stats.error;
+      lost_file("the match log " + recorder_->path().string() + " is incomplete: " + stats.error);
+    } else if (stats.dropped > 0) {
+      recording_["warning"] =
+          "the recorder's queue was full and " + std::to_string(stats.dropped) + " samples were not recorded";
+      err() << "fourlegs match: warning: " << recording_["warning"].get<std::string>() << std::endl;
+    }
+    recorder_ = nullptr;
   }
 
   void finish_pictures() {
@@ -576,7 +651,7 @@ class MatchRunner {
       pictures_["snapshot"]["warning"] = "OpenCV could not write " + snapshot.string() + ": " + e.what();
     }
     if (pictures_["snapshot"].contains("warning")) {
-      std::cerr << "fourlegs match: warning: " << pictures_["snapshot"]["warning"].get<std::string>() << std::endl;
+      err() << "fourlegs match: warning: " << pictures_["snapshot"]["warning"].get<std::string>() << std::endl;
     }
   }
 
@@ -591,7 +666,7 @@ class MatchRunner {
     }
     script_ = status["script"];
     for (const auto& result : script_.value("results", nlohmann::json::array())) {
-      std::cout << "script: " << result.value("text", std::string("(a result without text)")) << std::endl;
+      out() << "script: " << result.value("text", std::string("(a result without text)")) << std::endl;
     }
     if (script_.value("failed", true)) failures_.emplace_back("the script failed: see the FAIL lines above");
     if (!script_.value("finished", false)) failures_.emplace_back("the script had not finished when the match ended");
@@ -630,7 +705,7 @@ class MatchRunner {
 
   void lost_file(const std::string& what) {
     failures_.push_back(what);
-    std::cerr << "fourlegs match: " << what << std::endl;
+    err() << "fourlegs match: " << what << std::endl;
   }
 
   void stop_process(MatchProcess& process) {
@@ -642,8 +717,9 @@ class MatchRunner {
   }
 
   MatchOutcome finish(MatchOutcome outcome) {
+    progress_.clear();
     stop_console();
-    if (outcome == MatchOutcome::Interrupted) std::cout << "fourlegs match: interrupted, stopping" << std::endl;
+    if (outcome == MatchOutcome::Interrupted) out() << "fourlegs match: interrupted, stopping" << std::endl;
     record_namespaces_at_end();
     // The simulator is the clock: stopped first, it sends no frame that a stopping robot
     // could fail to answer. Then everyone else at once.
@@ -652,35 +728,40 @@ class MatchRunner {
     }
     for (auto& process : processes_) process.child->signal(SIGTERM);
     for (auto& process : processes_) stop_process(process);
+    finish_recording();
     finish_pictures();
     check_script();
     check_written_files();
     if (hosts_) {
       netns_ = hosts_->summary();
       netns_["launcher_inode_seen"] = launcher_netns_inode_;
-      std::cout << "separate hosts: nft dropped " << netns_["nft_dropped_packets"] << " packets" << std::endl;
+      out() << "separate hosts: nft dropped " << netns_["nft_dropped_packets"] << " packets" << std::endl;
     }
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
     // A match whose results are lost has not done its job, however it went.
     if (!write_results(outcome)) outcome = MatchOutcome::Failed;
     if (last_state_) {
-      std::cout << "final score: blue " << last_state_->teams()[0].score() << " - " << last_state_->teams()[1].score()
-                << " red" << std::endl;
+      out() << "final score: blue " << last_state_->teams()[0].score() << " - " << last_state_->teams()[1].score()
+            << " red" << std::endl;
     }
-    for (const auto& failure : failures_) std::cout << "FAILED: " << failure << std::endl;
+    for (const auto& failure : failures_) out() << "FAILED: " << failure << std::endl;
     const auto& video = pictures_["video"];
     if (video["path"].is_string()) {
-      std::cout << "video: " << video["path"].get<std::string>() << " (" << video["frames_written"] << " frames)"
-                << std::endl;
+      out() << "video: " << video["path"].get<std::string>() << " (" << video["frames_written"] << " frames)"
+            << std::endl;
+    }
+    if (recording_["path"].is_string()) {
+      out() << "match log: " << recording_["path"].get<std::string>() << " (" << recording_["file_bytes"] << " bytes)"
+            << std::endl;
     }
     if (pictures_["snapshot"]["path"].is_string()) {
-      std::cout << "final picture: " << pictures_["snapshot"]["path"].get<std::string>() << std::endl;
+      out() << "final picture: " << pictures_["snapshot"]["path"].get<std::string>() << std::endl;
     }
     if (results_error_.empty()) {
-      std::cout << "results: " << (options_.run_dir / "results.json").string() << std::endl;
+      out() << "results: " << (options_.run_dir / "results.json").string() << std::endl;
     } else {
-      std::cout << "FAILED: " << results_error_ << std::endl;
-      std::cerr << "fourlegs match: " << results_error_ << std::endl;
+      out() << "FAILED: " << results_error_ << std::endl;
+      err() << "fourlegs match: " << results_error_ << std::endl;
     }
     return outcome;
   }
@@ -725,6 +806,7 @@ class MatchRunner {
         {"processes", processes},
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
+        {"recording", recording_},
     };
     if (hosts_) result["netns"] = netns_;
     // The world's hash chain (world_sim's status; the frames are in world.fingerprint), on top.
@@ -772,9 +854,12 @@ class MatchRunner {
   bool console_ended_ = false;
   std::optional<WorldState> last_world_;
   std::unique_ptr<monitor::MatchVideo> video_;
+  record::Recorder* recorder_ = nullptr;  // lives in run()
+  nlohmann::json recording_ = nlohmann::json::object();
   nlohmann::json pictures_ = nlohmann::json::object();
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
+  ProgressLine progress_{std::cout, ::isatty(STDOUT_FILENO) == 1};
   std::optional<runtime::InputReader> console_;  // last: its thread uses the members above
 };
 

@@ -2,7 +2,11 @@
 // figures: time from launch until every process has discovered the others (target < 2 s for
 // 10 processes), resident memory per agent, and lock-step frame rate.
 //
-//   build/bin/match_bench [matches=5] [half_secs=5]
+//   build/bin/match_bench [matches=5] [half_secs=5] [--recording]
+//
+// --recording plays each seed twice, with the match log and without it (--no-record), in turns,
+// and prints what recording costs in frame rate (the target is at most 5 %) and the log's size
+// per minute of game time.
 
 #include <nlohmann/json.hpp>
 
@@ -37,8 +41,9 @@ void print_row(const std::string& name, const std::vector<double>& values, const
 int main(int argc, char** argv) {
   const int matches = argc > 1 ? std::atoi(argv[1]) : 5;
   const int half_secs = argc > 2 ? std::atoi(argv[2]) : 5;
-  if (matches < 1 || half_secs < 1) {
-    std::cerr << "usage: match_bench [matches >= 1] [half_secs >= 1]\n";
+  const bool compare_recording = argc > 3 && std::string(argv[3]) == "--recording";
+  if (matches < 1 || half_secs < 1 || (argc > 3 && !compare_recording)) {
+    std::cerr << "usage: match_bench [matches >= 1] [half_secs >= 1] [--recording]\n";
     return 2;
   }
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
@@ -46,17 +51,33 @@ int main(int argc, char** argv) {
   fs::create_directories(work);
 
   std::vector<double> discovery_s, wall_s, fps, agent_rss_mb, agent_peak_mb, sim_peak_mb;
-  for (int i = 0; i < matches; ++i) {
-    const fs::path run = work / ("run" + std::to_string(i));
+  std::vector<double> unrecorded_fps, recording_cost_percent, log_mb_per_game_minute;
+  for (int run_index = 0; run_index < (compare_recording ? 2 * matches : matches); ++run_index) {
+    // With --recording: seed i with the log, then without it, so drift in the machine's speed
+    // falls on both alike.
+    const bool unrecorded = compare_recording && run_index % 2 == 1;
+    const int i = compare_recording ? run_index / 2 : run_index;
+    const fs::path run = work / ("run" + std::to_string(run_index));
     const std::string command = (bin / "fourlegs").string() + " match " + " --half-secs " + std::to_string(half_secs) +
-                                " --halves 1 --seed " + std::to_string(i + 1) + " --run-dir " + run.string() + " > " +
-                                (work / "out.txt").string() + " 2>&1";
+                                " --halves 1 --seed " + std::to_string(i + 1) + " --run-dir " + run.string() +
+                                (unrecorded ? " --no-record" : "") + " > " + (work / "out.txt").string() + " 2>&1";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "match " << i << " failed; see " << run << "\n";
       return 1;
     }
     std::ifstream in(run / "results.json");
     const auto results = nlohmann::json::parse(in);
+    const auto& sim = results["processes"]["world_sim"]["status"];
+    const double run_fps = sim["frame"].get<double>() / results["wall_s"].get<double>();
+    if (unrecorded) {
+      unrecorded_fps.push_back(run_fps);
+      recording_cost_percent.push_back(100.0 * (1.0 - fps.back() / run_fps));
+      continue;
+    }
+    if (compare_recording) {
+      const double game_minutes = sim["sim_time_ms"].get<double>() / 60000.0;
+      log_mb_per_game_minute.push_back(results["recording"]["file_bytes"].get<double>() / 1e6 / game_minutes);
+    }
     discovery_s.push_back(results["discovery_s"].get<double>());
     wall_s.push_back(results["wall_s"].get<double>());
     for (const auto& [name, process] : results["processes"].items()) {
@@ -80,5 +101,10 @@ int main(int argc, char** argv) {
   print_row("agent resident memory at exit", agent_rss_mb, "MiB");
   print_row("agent peak resident memory", agent_peak_mb, "MiB");
   print_row("world_sim peak resident memory", sim_peak_mb, "MiB");
+  if (compare_recording) {
+    print_row("frames per wall second, no log", unrecorded_fps, "fps");
+    print_row("recording cost (same seed)", recording_cost_percent, "%");
+    print_row("match log per game minute", log_mb_per_game_minute, "MB");
+  }
   return 0;
 }

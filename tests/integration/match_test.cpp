@@ -69,6 +69,7 @@ TEST(Match, EveryAgentHearsTheControllerAndEveryTeammate) {
   const fs::path run = temp.path() / "run";
   const PlayedMatch match = play_match(kBin, config, run, {}, 120s);
   ASSERT_EQ(match.exit_code, 0) << match.output;
+  EXPECT_EQ(match.output.find('\r'), std::string::npos) << "no progress line when the output is not a terminal";
 
   const json& results = match.results;
   ASSERT_TRUE(results.is_object());

@@ -1,0 +1,188 @@
+// The match log (docs/match-log.md): a short match recorded by the launcher's recorder, read by
+// fourlegs' own reader and by an independent one (@mcap/core and Foxglove's omgidl decoder, run
+// by node), which must agree message for message; and a damaged copy, reported with its offset.
+
+#include "support/cdr.hpp"
+#include "support/launch.hpp"
+#include "support/temp_dir.hpp"
+
+#include <fourlegs/comms/topics.hpp>
+#include <fourlegs/record/mcap_reader.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <poll.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+using fourlegs::testing::exit_code;
+using fourlegs::testing::kBin;
+using fourlegs::testing::read_text;
+using fourlegs::testing::spawn;
+using fourlegs::testing::TempDir;
+using fourlegs::testing::write_file;
+
+// Where the last top-level record with `opcode` begins, walking the file's records from its header.
+size_t last_record_of(std::string_view data, fourlegs::record::Opcode opcode) {
+  size_t found = 0;
+  for (size_t at = fourlegs::record::kMagic.size(); at + 9 <= data.size();) {
+    if (static_cast<uint8_t>(data[at]) == static_cast<uint8_t>(opcode)) found = at;
+    if (static_cast<uint8_t>(data[at]) == static_cast<uint8_t>(fourlegs::record::Opcode::Footer)) break;
+    uint64_t length = 0;
+    for (size_t i = 0; i < 8; ++i) length |= static_cast<uint64_t>(static_cast<uint8_t>(data[at + 1 + i])) << (8 * i);
+    at += 9 + length;
+  }
+  return found;
+}
+
+// Runs `argv` on a pseudo-terminal, as a user's shell would, and returns its exit code (-1 when it
+// had to be killed at the deadline) and everything it wrote there.
+std::pair<int, std::string> run_on_terminal(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
+  int master = -1;
+  const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
+  if (pid == 0) {
+    std::vector<char*> args;
+    for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+    args.push_back(nullptr);
+    ::execv(args[0], args.data());
+    ::_exit(127);
+  }
+  std::string output;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  char buffer[4096];
+  while (std::chrono::steady_clock::now() < deadline) {
+    pollfd fd{master, POLLIN, 0};
+    if (::poll(&fd, 1, 100) <= 0) continue;
+    const ssize_t got = ::read(master, buffer, sizeof buffer);
+    if (got <= 0) break;  // EIO: the child and its terminal are gone
+    output.append(buffer, static_cast<size_t>(got));
+  }
+  // Its terminal closed as it exited: wait for the exit itself, up to the same deadline.
+  int status = 0;
+  pid_t done = 0;
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
+  if (done == 0) {
+    ::kill(pid, SIGINT);
+    ::waitpid(pid, &status, 0);
+    ::close(master);
+    return {-1, output};
+  }
+  ::close(master);
+  return {exit_code(status), output};
+}
+
+// The independent reader needs its npm packages, which deploy/setup.sh installs.
+void require_node_packages() {
+  ASSERT_TRUE(fs::exists(fs::path(FOURLEGS_MCAP_CHECK_DIR) / "node_modules" / "@mcap" / "core"))
+      << "the npm packages of " << FOURLEGS_MCAP_CHECK_DIR << " are missing: run deploy/setup.sh (npm ci there)";
+}
+
+TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
+  require_node_packages();
+  TempDir temp;
+  const auto config = write_file(temp.path(), "match.yaml",
+                                 "teams: {blue: {robots: 2}, red: {robots: 2}}\n"
+                                 "game: {half_duration_s: 12, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
+  const fs::path run = temp.path() / "run";
+  // On a terminal, so the progress line is drawn too.
+  const auto [code, output] = run_on_terminal(
+      {(kBin / "fourlegs").string(), "match", config.string(), "--run-dir", run.string(), "--no-video"}, 90s);
+  ASSERT_EQ(code, 0) << output;
+  EXPECT_NE(output.find("\033[Kgame 0:"), std::string::npos) << "the progress line, drawn over itself: " << output;
+  EXPECT_NE(output.find("x real time"), std::string::npos) << output;
+  EXPECT_NE(output.find("blue 0 - 0 red"), std::string::npos) << output;
+  const json results = fourlegs::testing::read_json(run / "results.json");
+  const json& recording = results["recording"];
+  ASSERT_EQ(recording["path"], (run / "match.mcap").string()) << recording.dump();
+  EXPECT_EQ(recording["dropped"], 0);
+  EXPECT_EQ(recording["file_bytes"].get<uint64_t>(), fs::file_size(run / "match.mcap"));
+
+  // fourlegs' reader: the file is whole, holds what the recorder says it wrote, and decodes.
+  std::vector<uint32_t> world_frames;
+  std::set<int> team_senders;
+  int last_phase = -1;
+  const auto contents = fourlegs::record::read_mcap(
+      run / "match.mcap", [&](const fourlegs::record::Channel& channel, const fourlegs::record::Message& message) {
+        if (channel.topic == "sim/world")
+          world_frames.push_back(fourlegs::testing::decode_cdr<fourlegs::WorldState>(message.data).header().frame());
+        if (channel.topic == "team/message") {
+          const auto team = fourlegs::testing::decode_cdr<fourlegs::TeamMessage>(message.data);
+          team_senders.insert(team.team() * 4 + team.player());
+        }
+        if (channel.topic == "gc/state")
+          last_phase = static_cast<int>(fourlegs::testing::decode_cdr<fourlegs::GameState>(message.data).state());
+        return true;
+      });
+  ASSERT_TRUE(contents.intact()) << contents.problems.front().to_string();
+  json counts = json::object();
+  for (const auto& [id, channel] : contents.channels)
+    counts[channel.topic] = contents.message_counts.count(id) ? contents.message_counts.at(id) : 0;
+  EXPECT_EQ(counts, recording["messages"]);
+  // Lock-step: sim/world is reliable, so from the first frame the recorder heard, none is missing.
+  const int sim_frames = results["processes"]["world_sim"]["status"]["frame"].get<int>();
+  ASSERT_GT(world_frames.size(), 0u);
+  EXPECT_GE(static_cast<int>(world_frames.size()), sim_frames * 9 / 10) << "frames " << sim_frames;
+  for (size_t i = 1; i < world_frames.size(); ++i) ASSERT_EQ(world_frames[i], world_frames[i - 1] + 1) << i;
+  EXPECT_EQ(team_senders, (std::set<int>{1, 2, 5, 6})) << "every robot's team messages";
+  EXPECT_EQ(last_phase, static_cast<int>(fourlegs::STATE_FINISHED));
+  EXPECT_GT(counts["robot/command"].get<int>(), sim_frames) << "four robots answer every frame";
+  EXPECT_GT(counts["gc/event"].get<int>(), 0);
+  ASSERT_EQ(contents.metadata.size(), 1u);
+  EXPECT_EQ(contents.metadata[0].values.at("match_id"), results["match_id"]);
+
+  // `fourlegs replay --info --json` reports the same.
+  auto info = spawn({(kBin / "fourlegs").string(), "replay", (run / "match.mcap").string(), "--info", "--json"},
+                    temp.path() / "info.json");
+  ASSERT_EQ(exit_code(info.wait(30s)), 0) << read_text(temp.path() / "info.json");
+  const json summary = json::parse(read_text(temp.path() / "info.json"), nullptr, false);
+  ASSERT_TRUE(summary.is_object()) << read_text(temp.path() / "info.json");
+  EXPECT_EQ(summary["topics"], counts);
+  EXPECT_TRUE(summary["intact"].get<bool>());
+
+  // The independent reader: CRCs, summary, indexes, and one decoded message of every channel.
+  const auto expected = write_file(temp.path(), "expected.json", counts.dump());
+  auto node = spawn({FOURLEGS_NODE, (fs::path(FOURLEGS_MCAP_CHECK_DIR) / "mcap_check.mjs").string(),
+                     (run / "match.mcap").string(), expected.string()},
+                    temp.path() / "node.txt");
+  ASSERT_EQ(exit_code(node.wait(60s)), 0) << read_text(temp.path() / "node.txt");
+  const std::string node_output = read_text(temp.path() / "node.txt");
+  const json checked = json::parse(node_output.substr(node_output.find('{')), nullptr, false);
+  ASSERT_TRUE(checked.is_object()) << node_output;
+  EXPECT_EQ(checked["topics"], counts);
+  EXPECT_EQ(checked["decoded"].size(),
+            counts.size() - (counts.value("sim/control", 0) == 0) - (counts.value("net/faults", 0) == 0));
+
+  // A copy cut in the middle of its last chunk: reported with the byte offset and the record,
+  // and every message before that chunk is still read.
+  const std::string bytes = read_text(run / "match.mcap");
+  const size_t last_chunk = last_record_of(bytes, fourlegs::record::Opcode::Chunk);
+  ASSERT_GT(last_chunk, 0u);
+  ASSERT_GE(contents.chunks, 2u) << "5 s of game time to a chunk";
+  const auto cut = write_file(temp.path(), "cut.mcap", bytes.substr(0, last_chunk + 100));
+  auto damaged =
+      spawn({(kBin / "fourlegs").string(), "replay", cut.string(), "--info", "--json"}, temp.path() / "cut.txt");
+  EXPECT_EQ(exit_code(damaged.wait(30s)), 1);
+  const std::string cut_output = read_text(temp.path() / "cut.txt");
+  EXPECT_NE(cut_output.find("byte " + std::to_string(last_chunk) + " (chunk)"), std::string::npos) << cut_output;
+  EXPECT_NE(cut_output.find("truncated"), std::string::npos) << cut_output;
+  const json cut_summary = json::parse(cut_output.substr(0, cut_output.find('\n')), nullptr, false);
+  ASSERT_TRUE(cut_summary.is_object()) << cut_output;
+  EXPECT_GT(cut_summary["messages"].get<uint64_t>(), 0u);
+  EXPECT_LT(cut_summary["messages"].get<uint64_t>(), contents.messages);
+}
+
+}  // namespace
