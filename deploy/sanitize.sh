@@ -33,7 +33,7 @@ supp="$root/deploy/sanitizers"
 
 # The threaded code's tests and the matches (see the top); integration_test brings the processes.
 readonly tsan_targets=(team_comms_test world_sim_test monitor_test runtime_test record_test)
-readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.MatchVideo\.|runtime\.(InputReader|LineReader)\.|record\.Recorder\.)'
+readonly tsan_tests='^(team_comms\.|world_sim\.FrameBarrier\.|monitor\.(MatchVideo|LiveServer)\.|runtime\.(InputReader|LineReader)\.|record\.Recorder\.)'
 readonly tsan_match_tests='^integration\.(Match\.(OneTeamWithFewerRobotsFromTheCommandLine|WritesAMatchVideoInGameTimeAndAFinalPicture)|WorldSim\.ARobotThatDiesNeverStopsTheSimulator|Console\.CommandsTypedIntoARunningMatchTakeEffect)$'
 
 # Configures and builds one sanitizer folder: -O1 keeps the tests' timing close to the normal

@@ -14,9 +14,12 @@ packages=(
   iproute2 nftables                                                # match.hosts: netns (docs/faults.md)
   python3                                                          # deploy/tools (run-folder analysis)
   libzstd-dev zlib1g-dev                                           # the match log: zstd chunks, CRC-32
+  libcpp-httplib-dev                                               # the live monitor's web server
+  chromium                                                         # the monitor's browser test (headless)
 )
-# The match log's independent reader (tests/record/js) runs on node with packages from npm. A
-# node installed another way (with its own npm) is used as it is.
+# The checks that run in node (tests/js: the match log's independent reader, the monitor in
+# headless Chromium) take their packages from npm. A node installed another way (with its own
+# npm) is used as it is.
 if ! command -v node >/dev/null; then packages+=(nodejs); fi
 if ! command -v npm >/dev/null; then packages+=(npm); fi
 
@@ -27,16 +30,16 @@ for package in "${packages[@]}"; do
   fi
 done
 
-# The npm packages, exactly as package-lock.json pins them, into tests/record/js/node_modules;
+# The npm packages, exactly as package-lock.json pins them, into tests/js/node_modules;
 # again only when the lock file changed since.
 install_node_packages() {
   local dir
-  dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/record/js"
+  dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/js"
   if [ -f "$dir/node_modules/.package-lock.json" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
-    echo "setup: the npm packages of tests/record/js are installed"
+    echo "setup: the npm packages of tests/js are installed"
     return
   fi
-  echo "setup: npm ci in tests/record/js"
+  echo "setup: npm ci in tests/js"
   npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error
 }
 

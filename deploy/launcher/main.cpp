@@ -101,6 +101,13 @@ int main(int argc, char** argv) {
   match->add_flag("--netns", netns,
                   "separate hosts: every robot in its own network namespace, net faults by nftables (as "
                   "match.hosts: netns; needs root)");
+  std::string monitor_port;
+  auto* monitor_option =
+      match
+          ->add_option("--monitor", monitor_port,
+                       "serve the live monitor at http://127.0.0.1:PORT/ (default 8765; 0: any free port; "
+                       "docs/monitor.md)")
+          ->expected(0, 1);
   bool console = false;
   match->add_flag("--console", console,
                   "type controller commands (docs/scripts.md) on stdin during the match; end of input ends the "
@@ -219,6 +226,16 @@ int main(int argc, char** argv) {
   options.record = !no_record;
   options.record_images_every = record_images;
   options.console = console;
+  if (monitor_option->count() > 0) {
+    try {
+      const int port = monitor_port.empty() ? launcher::kDefaultMonitorPort : std::stoi(monitor_port);
+      if (port < 0 || port > 65535) throw std::out_of_range(monitor_port);
+      options.monitor_port = port;
+    } catch (const std::exception&) {
+      std::cerr << "fourlegs match: --monitor " << monitor_port << ": give a port number 0-65535 (0: any free one)\n";
+      return 2;
+    }
+  }
   if (!script_path.empty()) {
     // Nothing runs from a script that does not parse: check it before starting any process.
     std::ifstream file(script_path);

@@ -8,6 +8,8 @@
 #include <fourlegs/game_controller/controller_idl.hpp>
 #include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/league/game_phase.hpp>
+#include <fourlegs/monitor/live_server.hpp>
+#include <fourlegs/monitor/live_state.hpp>
 #include <fourlegs/monitor/match_video.hpp>
 #include <fourlegs/monitor/top_down.hpp>
 #include <fourlegs/record/recorder.hpp>
@@ -15,7 +17,9 @@
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -41,6 +45,10 @@ namespace fs = std::filesystem;
 constexpr auto kPollPeriod = std::chrono::milliseconds(10);
 constexpr auto kWorldStopWait = std::chrono::seconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
+// The nice value of the launcher's DDS threads (make_watcher_participant).
+constexpr int kWatcherNice = 10;
+// The live monitor's frame rate, in wall time (a lock-step match runs far faster than 30 Hz).
+constexpr auto kMonitorPeriod = std::chrono::milliseconds(100);
 
 // The league's name of a game state read off the network ("UNKNOWN" for a bad code).
 std::string_view state_text(int code) {
@@ -132,10 +140,15 @@ class MatchRunner {
     out() << "fourlegs match: domain " << *config.domain_id << ", " << comms::clock_mode_name(config.clock)
           << " clock, seed " << config.seed << ", run folder " << options_.run_dir.string() << std::endl;
 
+    // The monitor listens on the host's loopback, so it is made before we enter a namespace.
+    std::optional<monitor::LiveServer> monitor;
+    if (options_.monitor_port && !start_monitor(monitor)) return finish(MatchOutcome::Failed);
     // Our own participant follows the game; it is not one of the match's processes. With
     // separate hosts it lives in the field namespace, beside the controller and the simulator.
     if (hosts_) hosts_->enter_field();
-    comms::Participant participant(runtime::participant_options(config, runtime::kLauncherName));
+    std::optional<comms::Participant> participant_slot;
+    make_watcher_participant(participant_slot, runtime::participant_options(config, runtime::kLauncherName));
+    comms::Participant& participant = *participant_slot;
     std::optional<comms::Reader<NetFaults>> net_faults;
     if (hosts_) net_faults.emplace(participant);
     net_faults_ = net_faults ? &*net_faults : nullptr;
@@ -147,6 +160,9 @@ class MatchRunner {
     // first sample; it lives until finish() has stopped every process.
     std::optional<record::Recorder> recorder;
     if (options_.record && !start_recording(recorder, participant)) return finish(MatchOutcome::Failed);
+    std::optional<comms::Reader<TeamMessage>> team_messages;
+    if (monitor_) team_messages.emplace(participant, comms::EndpointOptions{.clock = config.clock, .watcher = true});
+    team_messages_ = team_messages ? &*team_messages : nullptr;
     world_ = &world;
     events_ = &events;
     sim_control_ = &sim_control;
@@ -181,6 +197,25 @@ class MatchRunner {
                       .blue = state.teams()[0].score(),
                       .red = state.teams()[1].score()},
                      last_world_ ? last_world_->sim_time_ms() : 0);
+  }
+
+  // The launcher only watches the match (it takes no part in a frame), yet receives thousands of
+  // samples a second for the log. Its participant is made on a thread of lower priority, whose
+  // nice value every DDS thread it starts inherits, so on a busy machine that work waits for the
+  // match's processes rather than slowing them. The main thread, which starts the processes,
+  // keeps its priority: the processes do too.
+  static void make_watcher_participant(std::optional<comms::Participant>& slot, comms::ParticipantOptions options) {
+    std::exception_ptr failure;
+    std::thread maker([&] {
+      ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), kWatcherNice);
+      try {
+        slot.emplace(std::move(options));
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    maker.join();
+    if (failure) std::rethrow_exception(failure);
   }
 
   MatchOutcome outcome_or(MatchOutcome fallback) const {
@@ -242,7 +277,7 @@ class MatchRunner {
     }
     if (name == runtime::kGameControllerName) {
       argv.insert(argv.end(), {"--journal", (options_.run_dir / "game_controller.journal").string()});
-      if (options_.console) argv.emplace_back("--console");
+      if (options_.console || options_.monitor_port) argv.emplace_back("--console");
       if (!options_.script.empty()) argv.insert(argv.end(), {"--script", (options_.run_dir / "script.gcs").string()});
     }
     return argv;
@@ -256,7 +291,7 @@ class MatchRunner {
       process.child = std::make_unique<ChildProcess>(name, command_of(name, config_path, process.status_path),
                                                      (options_.run_dir / (stem + ".log")).string());
       if (name == runtime::kGameControllerName) {
-        process.child->set_stdin_pipe(options_.console);
+        process.child->set_stdin_pipe(options_.console || options_.monitor_port.has_value());
         process.child->set_restart_args({"--resume"});  // a restart goes on with the journal's game, or fails
       }
       if (hosts_) process.child->set_netns(hosts_->host_of(name).fd);
@@ -343,6 +378,7 @@ class MatchRunner {
       follow_net_faults();
       for (const auto& state : game_state.take_all()) {
         last_state_ = state;
+        if (monitor_) live_.on_game(state);
         const int phase = static_cast<int>(state.state());
         if (phase != last_state || state.first_half() != last_half) {
           out() << "game: " << state_text(phase) << (state.first_half() ? " (first half)" : " (second half)")
@@ -357,6 +393,7 @@ class MatchRunner {
         }
       }
       show_progress();
+      feed_monitor();
       if (Clock::now() > deadline) {
         failures_.push_back("the game did not finish within " + std::to_string(wall_timeout_s()) + " s of wall time");
         err() << "fourlegs match: " << failures_.back() << std::endl;
@@ -410,6 +447,7 @@ class MatchRunner {
   void carry_out_events() {
     if (events_) {
       for (const auto& event : events_->take_all()) {
+        if (monitor_) live_.on_event(event);
         if (event.kind() == EVENT_CONSOLE) {
           out() << event.reason().to_string() << std::endl;
           continue;
@@ -555,9 +593,70 @@ class MatchRunner {
   void record_world() {
     if (!world_) return;
     for (const auto& world : world_->take_all()) {
+      if (monitor_) live_.on_world(world);
       if (video_) video_->offer(world, last_state_ ? &*last_state_ : nullptr);
       last_world_ = world;
     }
+  }
+
+  bool start_monitor(std::optional<monitor::LiveServer>& server) {
+    try {
+      server.emplace(monitor::LiveServerOptions{
+          .port = *options_.monitor_port,
+          .on_console = [this](const std::string& line) { return console_line_from_page(line); }});
+    } catch (const std::exception& e) {
+      failures_.emplace_back(e.what());
+      err() << "fourlegs match: " << e.what() << std::endl;
+      return false;
+    }
+    monitor_ = &*server;
+    out() << "monitor: " << monitor_->url() << std::endl;
+    return true;
+  }
+
+  // A line typed on the monitor's page goes to the controller's console, as a line typed with
+  // --console does; the controller's answer comes back on gc/event and into the page's frames.
+  std::optional<std::string> console_line_from_page(const std::string& line) {
+    const auto parsed = script::parse_command(line);
+    if (const auto* error = std::get_if<script::ParseError>(&parsed)) return "console:" + error->to_string();
+    std::lock_guard lock(console_mutex_);
+    if (match_over_) return std::string("the match has ended");
+    auto* controller = find_process(runtime::kGameControllerName);
+    const int fd = controller && controller->child->running() ? controller->child->stdin_fd() : -1;
+    if (fd < 0) return std::string("the game controller is not running now (a restart?); send the line again");
+    const std::string text = line + "\n";
+    if (::write(fd, text.data(), text.size()) < 0) {
+      return std::string("the game controller is not reading its console (") + std::strerror(errno) + ")";
+    }
+    return std::nullopt;
+  }
+
+  // The monitor's model follows every sample the launcher takes; a frame goes to the pages at
+  // most every kMonitorPeriod of wall time.
+  void feed_monitor() {
+    if (!monitor_) return;
+    if (team_messages_) {
+      for (const auto& message : team_messages_->take_all()) live_.on_team(message);
+    }
+    const auto now = Clock::now();
+    if (now - last_monitor_frame_ < kMonitorPeriod) return;
+    last_monitor_frame_ = now;
+    monitor_->publish(live_.frame());
+  }
+
+  void finish_monitor() {
+    if (!monitor_) return;
+    monitor_->publish(live_.frame());
+    const auto stats = monitor_->stats();
+    monitor_json_ = {{"url", monitor_->url()},
+                     {"pages_served", stats.pages_served},
+                     {"streams_opened", stats.streams_opened},
+                     {"frames_published", stats.frames_published},
+                     {"frames_sent", stats.frames_sent},
+                     {"frames_dropped", stats.frames_dropped},
+                     {"refused", stats.refused},
+                     {"console_lines", stats.console_lines},
+                     {"console_refused", stats.console_refused}};
   }
 
   bool start_recording(std::optional<record::Recorder>& recorder, comms::Participant& participant) {
@@ -590,6 +689,7 @@ class MatchRunner {
     const auto stats = recorder_->stats();
     recording_ = {{"path", recorder_->path().string()},
                   {"messages", stats.messages},
+                  {"lost", stats.lost},
                   {"file_bytes", stats.file_bytes},
                   {"uncompressed_bytes", stats.uncompressed_bytes},
                   {"chunks", stats.chunks},
@@ -717,6 +817,10 @@ class MatchRunner {
   }
 
   MatchOutcome finish(MatchOutcome outcome) {
+    {
+      std::lock_guard lock(console_mutex_);
+      match_over_ = true;  // the monitor's page sends no more lines to a stopping controller
+    }
     progress_.clear();
     stop_console();
     if (outcome == MatchOutcome::Interrupted) out() << "fourlegs match: interrupted, stopping" << std::endl;
@@ -728,6 +832,7 @@ class MatchRunner {
     }
     for (auto& process : processes_) process.child->signal(SIGTERM);
     for (auto& process : processes_) stop_process(process);
+    finish_monitor();
     finish_recording();
     finish_pictures();
     check_script();
@@ -807,6 +912,7 @@ class MatchRunner {
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
         {"recording", recording_},
+        {"monitor", monitor_json_},
     };
     if (hosts_) result["netns"] = netns_;
     // The world's hash chain (world_sim's status; the frames are in world.fingerprint), on top.
@@ -852,9 +958,15 @@ class MatchRunner {
   std::optional<Clock::time_point> stall_until_;
   std::mutex console_mutex_;  // the controller's stdin, shared with the forwarding thread
   bool console_ended_ = false;
+  bool match_over_ = false;  // under console_mutex_
   std::optional<WorldState> last_world_;
   std::unique_ptr<monitor::MatchVideo> video_;
-  record::Recorder* recorder_ = nullptr;  // lives in run()
+  record::Recorder* recorder_ = nullptr;                 // lives in run()
+  monitor::LiveServer* monitor_ = nullptr;               // lives in run()
+  comms::Reader<TeamMessage>* team_messages_ = nullptr;  // lives in run(), with the monitor only
+  monitor::LiveState live_;
+  Clock::time_point last_monitor_frame_{};
+  nlohmann::json monitor_json_;
   nlohmann::json recording_ = nlohmann::json::object();
   nlohmann::json pictures_ = nlohmann::json::object();
   Clock::time_point start_ = Clock::now();

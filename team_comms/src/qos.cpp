@@ -89,6 +89,21 @@ dds::DataReaderQos reader_qos(TopicKind kind, ClockMode mode) {
   return qos;
 }
 
+dds::DataReaderQos watcher_reader_qos(TopicKind kind, ClockMode mode) {
+  dds::DataReaderQos qos = reader_qos(kind, mode);
+  switch (kind) {
+    case TopicKind::World:
+    case TopicKind::Command:
+    case TopicKind::Sensors:
+    case TopicKind::TeamMessage: qos.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS; break;
+    case TopicKind::GameState:
+    case TopicKind::GameEvent:
+    case TopicKind::SimControl:
+    case TopicKind::NetFaults: break;
+  }
+  return qos;
+}
+
 std::string team_partition(int team_colour) { return team_colour == 0 ? "team_blue" : "team_red"; }
 
 std::string robot_partition(int team_colour, int player) {

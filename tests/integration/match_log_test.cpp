@@ -87,8 +87,8 @@ std::pair<int, std::string> run_on_terminal(const std::vector<std::string>& argv
 
 // The independent reader needs its npm packages, which deploy/setup.sh installs.
 void require_node_packages() {
-  ASSERT_TRUE(fs::exists(fs::path(FOURLEGS_MCAP_CHECK_DIR) / "node_modules" / "@mcap" / "core"))
-      << "the npm packages of " << FOURLEGS_MCAP_CHECK_DIR << " are missing: run deploy/setup.sh (npm ci there)";
+  ASSERT_TRUE(fs::exists(fs::path(FOURLEGS_JS_DIR) / "node_modules" / "@mcap" / "core"))
+      << "the npm packages of " << FOURLEGS_JS_DIR << " are missing: run deploy/setup.sh (npm ci there)";
 }
 
 TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
@@ -96,9 +96,9 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
   TempDir temp;
   const auto config = write_file(temp.path(), "match.yaml",
                                  "teams: {blue: {robots: 2}, red: {robots: 2}}\n"
-                                 "game: {half_duration_s: 12, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
+                                 "game: {half_duration_s: 40, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
   const fs::path run = temp.path() / "run";
-  // On a terminal, so the progress line is drawn too.
+  // On a terminal, so the progress line is drawn too (once a second: the match lasts a few).
   const auto [code, output] = run_on_terminal(
       {(kBin / "fourlegs").string(), "match", config.string(), "--run-dir", run.string(), "--no-video"}, 90s);
   ASSERT_EQ(code, 0) << output;
@@ -132,11 +132,18 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
   for (const auto& [id, channel] : contents.channels)
     counts[channel.topic] = contents.message_counts.count(id) ? contents.message_counts.at(id) : 0;
   EXPECT_EQ(counts, recording["messages"]);
-  // Lock-step: sim/world is reliable, so from the first frame the recorder heard, none is missing.
+  // The recorder watches best-effort (it must never load the match): frames come in order, and
+  // over loopback hardly one goes missing, each counted in `lost`.
   const int sim_frames = results["processes"]["world_sim"]["status"]["frame"].get<int>();
   ASSERT_GT(world_frames.size(), 0u);
   EXPECT_GE(static_cast<int>(world_frames.size()), sim_frames * 9 / 10) << "frames " << sim_frames;
-  for (size_t i = 1; i < world_frames.size(); ++i) ASSERT_EQ(world_frames[i], world_frames[i - 1] + 1) << i;
+  size_t gaps = 0;
+  for (size_t i = 1; i < world_frames.size(); ++i) {
+    ASSERT_GT(world_frames[i], world_frames[i - 1]) << i;
+    gaps += world_frames[i] - world_frames[i - 1] - 1;
+  }
+  EXPECT_LE(gaps, world_frames.size() / 100) << recording.dump();
+  EXPECT_EQ(recording["lost"]["sim/world"].get<size_t>(), gaps) << "every missing frame is counted";
   EXPECT_EQ(team_senders, (std::set<int>{1, 2, 5, 6})) << "every robot's team messages";
   EXPECT_EQ(last_phase, static_cast<int>(fourlegs::STATE_FINISHED));
   EXPECT_GT(counts["robot/command"].get<int>(), sim_frames) << "four robots answer every frame";
@@ -155,7 +162,7 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
 
   // The independent reader: CRCs, summary, indexes, and one decoded message of every channel.
   const auto expected = write_file(temp.path(), "expected.json", counts.dump());
-  auto node = spawn({FOURLEGS_NODE, (fs::path(FOURLEGS_MCAP_CHECK_DIR) / "mcap_check.mjs").string(),
+  auto node = spawn({FOURLEGS_NODE, (fs::path(FOURLEGS_JS_DIR) / "mcap_check.mjs").string(),
                      (run / "match.mcap").string(), expected.string()},
                     temp.path() / "node.txt");
   ASSERT_EQ(exit_code(node.wait(60s)), 0) << read_text(temp.path() / "node.txt");

@@ -365,6 +365,8 @@ TEST(Match, EveryBadCommandLineExits2) {
       {launcher, "match", temp.path().string()},                          // a folder for the config
       {launcher, "match", (temp.path() / "missing.yaml").string()},       // no such file
       {launcher, "match", "--half-secs", "0"},                            // out of range
+      {launcher, "match", "--monitor", "port"},                           // not a port number
+      {launcher, "replay", "/nonexistent.mcap", "--info"},                // no such log
       {launcher, "match", "--clock", "sometimes"},                        // not a clock
       {launcher, "match", "--no-such-option"},                            // unknown
       {launcher, "compare", temp.path().string()},                        // one run only

@@ -39,6 +39,17 @@ TEST(Qos, EveryTopicHasItsProfile) {
   EXPECT_EQ(reader_qos(TopicKind::Command, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::World, ClockMode::Realtime).reliability().kind, dds::BEST_EFFORT_RELIABILITY_QOS);
   EXPECT_EQ(writer_qos(TopicKind::TeamMessage, ClockMode::Lockstep).liveliness().kind, dds::AUTOMATIC_LIVELINESS_QOS);
+  // A watcher (the recorder) takes the per-frame topics best-effort, the decisions reliably.
+  EXPECT_EQ(watcher_reader_qos(TopicKind::World, ClockMode::Lockstep).reliability().kind,
+            dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(watcher_reader_qos(TopicKind::Command, ClockMode::Lockstep).reliability().kind,
+            dds::BEST_EFFORT_RELIABILITY_QOS);
+  EXPECT_EQ(watcher_reader_qos(TopicKind::GameState, ClockMode::Lockstep).durability().kind,
+            dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(watcher_reader_qos(TopicKind::GameEvent, ClockMode::Lockstep).reliability().kind,
+            dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(watcher_reader_qos(TopicKind::World, ClockMode::Lockstep).history().depth,
+            reader_qos(TopicKind::World, ClockMode::Lockstep).history().depth);
 }
 
 TEST(Qos, TheWriterCarriesTheProfile) {

@@ -19,8 +19,11 @@ namespace {
 constexpr int kWriterNice = 10;
 // A chunk holds at most 5 s of game time: a replay seeks to within 5 s, and the launcher dying
 // mid-match loses at most the last 5 s of the log. Zstd still compresses such a chunk (about
-// 70 KB of samples) to a fifth.
+// 200 KB of samples) to 40 % (a full match: 48 MB of samples in a 19 MB file).
 constexpr uint64_t kChunkSpanNs = 5'000'000'000ULL;
+// The writer thread takes what has queued this often, not at every sample: a match delivers
+// thousands a second, and waking a thread for each cost more than writing them.
+constexpr auto kWritePeriod = std::chrono::milliseconds(50);
 
 }  // namespace
 
@@ -55,8 +58,9 @@ Recorder::Recorder(comms::Participant& participant, RecorderOptions options)
       }
       enqueue(channel, frame, std::string(reinterpret_cast<const char*>(payload.data), payload.length));
     };
-    readers_.push_back(std::make_shared<comms::Reader<T>>(participant, comms::EndpointOptions{.clock = options_.clock},
-                                                          std::move(callback)));
+    auto reader = std::make_shared<comms::Reader<T>>(
+        participant, comms::EndpointOptions{.clock = options_.clock, .watcher = true}, std::move(callback));
+    readers_.push_back({reader, topic, [reader] { return reader->counters().lost.load(); }});
   };
   make("world_state", "fourlegs::WorldState", static_cast<WorldState*>(nullptr));
   make("game_state", "fourlegs::GameState", static_cast<GameState*>(nullptr));
@@ -84,7 +88,6 @@ void Recorder::enqueue(uint16_t channel, uint32_t frame, std::string data) {
     queue_peak_bytes_ = std::max<uint64_t>(queue_peak_bytes_, queue_bytes_);
     queue_.push_back({channel, frame, std::move(data)});
   }
-  queued_.notify_one();
 }
 
 void Recorder::write_loop() {
@@ -93,8 +96,11 @@ void Recorder::write_loop() {
   while (true) {
     {
       std::unique_lock lock(mutex_);
-      queued_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty()) return;  // stopping, and everything is written
+      queued_.wait_for(lock, kWritePeriod, [&] { return stopping_; });
+      if (queue_.empty()) {
+        if (stopping_) return;  // and everything is written
+        continue;
+      }
       batch.swap(queue_);
       queue_bytes_ = 0;
     }
@@ -117,7 +123,14 @@ bool Recorder::stop() {
     std::lock_guard lock(mutex_);
     if (stopped_) return stop_result_;
   }
-  readers_.clear();  // no sample arrives after this
+  std::vector<Subscription> readers;
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& reader : readers_) lost_[reader.topic] = reader.lost();
+    readers.swap(readers_);
+  }
+  // Destroyed outside the lock: a reader's end waits for its callbacks, which take the lock.
+  readers.clear();  // no sample arrives after this
   {
     std::lock_guard lock(mutex_);
     stopping_ = true;
@@ -137,6 +150,8 @@ RecorderStats Recorder::stats() const {
   std::lock_guard lock(mutex_);
   RecorderStats stats;
   stats.messages = written_;
+  stats.lost = lost_;
+  for (const auto& reader : readers_) stats.lost[reader.topic] = reader.lost();
   stats.dropped = dropped_;
   stats.serialise_failures = serialise_failures_;
   stats.queue_peak_bytes = queue_peak_bytes_;

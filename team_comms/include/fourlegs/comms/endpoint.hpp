@@ -47,6 +47,7 @@ struct EndpointOptions {
   std::optional<int> team;                             // team/message: only this team's partition
   std::optional<int> player;                           // sim/sensors, with team: only this robot's partition
   std::optional<std::vector<std::string>> partitions;  // overrides the default partitions
+  bool watcher = false;                                // a reader that only watches: watcher_reader_qos
 };
 
 namespace detail {
@@ -128,8 +129,8 @@ class Reader {
     auto* topic = participant_.topic(std::string(topic_name(kind)), type_);
     subscriber_ = dp->create_subscriber(detail::subscriber_qos(detail::partitions_for(kind, options)));
     if (!subscriber_) throw std::runtime_error("could not create a subscriber for " + std::string(topic_name(kind)));
-    reader_ = subscriber_->create_datareader(topic, reader_qos(kind, options.clock), &listener_,
-                                             eprosima::fastdds::dds::StatusMask::all());
+    const auto qos = options.watcher ? watcher_reader_qos(kind, options.clock) : reader_qos(kind, options.clock);
+    reader_ = subscriber_->create_datareader(topic, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (!reader_) throw std::runtime_error("could not create a reader for " + std::string(topic_name(kind)));
   }
   ~Reader() {

@@ -28,6 +28,11 @@ eprosima::fastrtps::Duration_t to_dds_duration(std::chrono::milliseconds ms);
 
 eprosima::fastdds::dds::DataWriterQos writer_qos(TopicKind kind, ClockMode mode);
 eprosima::fastdds::dds::DataReaderQos reader_qos(TopicKind kind, ClockMode mode);
+// A reader that only watches (the match log's recorder): the per-frame topics best-effort, so the
+// reliable protocol's acknowledgements to it never load the writers of the match, and nothing
+// the match waits for depends on it. The decisions (game state and events, control, faults)
+// stay reliable, as they are rare and a log must not miss one.
+eprosima::fastdds::dds::DataReaderQos watcher_reader_qos(TopicKind kind, ClockMode mode);
 
 // team/message is partitioned per team, so a team hears only itself (the referee and the
 // monitor listen to both). sim/sensors is partitioned per robot, so each robot receives only

@@ -17,6 +17,7 @@
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,6 +39,7 @@ struct RecorderOptions {
 
 struct RecorderStats {
   std::map<std::string, uint64_t> messages;  // per topic, written
+  std::map<std::string, uint64_t> lost;      // per topic, samples DDS saw go missing (best-effort gaps)
   uint64_t dropped = 0;                      // the queue was full
   uint64_t serialise_failures = 0;
   uint64_t chunks = 0;
@@ -78,7 +80,13 @@ class Recorder {
   RecorderOptions options_;
   McapWriter writer_;
   std::map<uint16_t, std::string> topic_of_channel_;
-  std::vector<std::shared_ptr<void>> readers_;  // comms::Reader<T> of every topic
+  struct Subscription {
+    std::shared_ptr<void> reader;  // the comms::Reader<T> of the topic
+    std::string topic;
+    std::function<uint64_t()> lost;
+  };
+  std::vector<Subscription> readers_;     // set up in the constructor, cleared by stop()
+  std::map<std::string, uint64_t> lost_;  // the readers' last counts, once they are gone
 
   mutable std::mutex mutex_;
   std::condition_variable queued_;
