@@ -49,6 +49,15 @@ std::vector<std::string> robots_not_in_match(const game_controller::script::Scri
   return errors;
 }
 
+// --monitor's value: empty for the default port, else a number 0-65535.
+std::optional<int> parse_port(const std::string& text) {
+  if (text.empty()) return launcher::kDefaultMonitorPort;
+  if (text.size() > 5 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  const int port = std::stoi(text);
+  if (port > 65535) return std::nullopt;
+  return port;
+}
+
 std::filesystem::path own_bin_dir() {
   std::error_code error;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
@@ -138,15 +147,35 @@ int main(int argc, char** argv) {
   experiment->add_flag("--calibrated", calibrated,
                        "every reality-gap model at its calibrated value (reality_gap: {calibrated: true})");
   experiment->add_flag("--no-progress", quiet, "no progress bar on stderr");
-  auto* replay = app.add_subcommand("replay", "read a match log (match.mcap, docs/match-log.md)");
+  auto* replay = app.add_subcommand("replay", "read a match log (match.mcap): info, video, or play it in the monitor");
   launcher::ReplayOptions replay_options;
   std::string replay_log;
+  std::string replay_video;
+  std::string replay_monitor_port;
   replay->add_option("log", replay_log, "the match log (RUN/match.mcap)")->required()->check(CLI::ExistingFile);
   replay->add_flag("--info", replay_options.info, "say what the log holds: topics, counts, game time, damage");
   replay->add_flag("--json", replay_options.json, "with --info: as one JSON object");
+  replay->add_option("--video", replay_video, "render the top-down match video from the log into this file (.avi)");
+  auto* replay_monitor = replay
+                             ->add_option("--monitor", replay_monitor_port,
+                                          "play the match in the monitor at http://127.0.0.1:PORT/ (default 8765; 0: "
+                                          "any free port), with play, pause, speed and seek")
+                             ->expected(0, 1);
+  replay->add_option("--speed", replay_options.speed, "with --monitor: times game time at the start (default 1)");
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*replay) {
     replay_options.log = replay_log;
+    replay_options.video = replay_video;
+    if (replay_monitor->count() > 0) {
+      const auto port = parse_port(replay_monitor_port);
+      if (!port) {
+        std::cerr << "fourlegs replay: --monitor " << replay_monitor_port
+                  << ": give a port number 0-65535 (0: any free one)\n";
+        return 2;
+      }
+      replay_options.monitor_port = *port;
+      runtime::install_shutdown_handlers();
+    }
     return launcher::replay(replay_options, std::cout, std::cerr);
   }
   if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
@@ -227,11 +256,8 @@ int main(int argc, char** argv) {
   options.record_images_every = record_images;
   options.console = console;
   if (monitor_option->count() > 0) {
-    try {
-      const int port = monitor_port.empty() ? launcher::kDefaultMonitorPort : std::stoi(monitor_port);
-      if (port < 0 || port > 65535) throw std::out_of_range(monitor_port);
-      options.monitor_port = port;
-    } catch (const std::exception&) {
+    options.monitor_port = parse_port(monitor_port);
+    if (!options.monitor_port) {
       std::cerr << "fourlegs match: --monitor " << monitor_port << ": give a port number 0-65535 (0: any free one)\n";
       return 2;
     }

@@ -1,10 +1,14 @@
 #pragma once
-// `fourlegs replay FILE`: reads a match log (match.mcap). With --info it says what the log holds:
-// its channels and message counts, the game time it spans, and any damage, with the byte offset
-// and the record; --json gives the same as one JSON object.
+// `fourlegs replay LOG`: a match log (match.mcap, docs/match-log.md) read back.
+//   --info [--json]     what the log holds: channels and counts, the game time it spans, damage
+//   --video FILE        the top-down match video again, rendered from the log's sim/world and gc/state
+//   --monitor [PORT]    the live monitor's page (docs/monitor.md) playing the match, with play,
+//                       pause, speed and seek; Ctrl-C ends it
+// A damaged log is reported (byte offset and record) and what could be read is still used.
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 
 namespace fourlegs::launcher {
 
@@ -12,10 +16,13 @@ struct ReplayOptions {
   std::filesystem::path log;
   bool info = false;
   bool json = false;
+  std::filesystem::path video;
+  std::optional<int> monitor_port;
+  double speed = 1.0;  // of game time, at the start
 };
 
-// 0: the log was read whole; 1: it is damaged (what could be read is still reported); 2: it
-// cannot be opened, or no action was asked for.
+// 0: done and the log was whole; 1: done, but the log is damaged (what could be read was used),
+// or the video could not be written; 2: the log cannot be opened, or no action was asked for.
 int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace fourlegs::launcher

@@ -6,7 +6,7 @@ fourlegs_add_module(fourlegs_monitor
   PRIVATE opencv_imgproc opencv_imgcodecs)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 set(web_files ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.js
               ${CMAKE_CURRENT_SOURCE_DIR}/web/monitor.css)
 set(web_source ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)

@@ -2,7 +2,8 @@
 # netns) need root and skip with the reason otherwise.
 fourlegs_add_test(integration_test PREFIX integration LABEL multiprocess TIMEOUT 300 PROCESSES
   SOURCES match_test.cpp netns_test.cpp match_log_test.cpp live_monitor_match_test.cpp
-  LINK fourlegs_comms fourlegs_mcap nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio)
+  LINK fourlegs_comms fourlegs_mcap nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio
+       PkgConfig::HTTPLIB)
 # The checks in node (the match log's independent reader, the monitor in headless Chromium), with
 # the npm packages and the browser deploy/setup.sh installs.
 find_program(FOURLEGS_NODE_PROGRAM node REQUIRED)

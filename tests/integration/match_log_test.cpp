@@ -2,18 +2,21 @@
 // fourlegs' own reader and by an independent one (@mcap/core and Foxglove's omgidl decoder, run
 // by node), which must agree message for message; and a damaged copy, reported with its offset.
 
-#include "support/cdr.hpp"
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fourlegs/comms/topics.hpp>
+#include <fourlegs/record/cdr.hpp>
 #include <fourlegs/record/mcap_reader.hpp>
 
 #include <gtest/gtest.h>
+#include <httplib.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <poll.h>
 #include <pty.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -115,18 +118,18 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
   std::vector<uint32_t> world_frames;
   std::set<int> team_senders;
   int last_phase = -1;
-  const auto contents = fourlegs::record::read_mcap(
-      run / "match.mcap", [&](const fourlegs::record::Channel& channel, const fourlegs::record::Message& message) {
-        if (channel.topic == "sim/world")
-          world_frames.push_back(fourlegs::testing::decode_cdr<fourlegs::WorldState>(message.data).header().frame());
-        if (channel.topic == "team/message") {
-          const auto team = fourlegs::testing::decode_cdr<fourlegs::TeamMessage>(message.data);
-          team_senders.insert(team.team() * 4 + team.player());
-        }
-        if (channel.topic == "gc/state")
-          last_phase = static_cast<int>(fourlegs::testing::decode_cdr<fourlegs::GameState>(message.data).state());
-        return true;
-      });
+  const auto contents = fourlegs::record::read_mcap(run / "match.mcap", [&](const fourlegs::record::Channel& channel,
+                                                                            const fourlegs::record::Message& message) {
+    if (channel.topic == "sim/world")
+      world_frames.push_back(fourlegs::record::decode_cdr<fourlegs::WorldState>(message.data).value().header().frame());
+    if (channel.topic == "team/message") {
+      const auto team = fourlegs::record::decode_cdr<fourlegs::TeamMessage>(message.data).value();
+      team_senders.insert(team.team() * 4 + team.player());
+    }
+    if (channel.topic == "gc/state")
+      last_phase = static_cast<int>(fourlegs::record::decode_cdr<fourlegs::GameState>(message.data).value().state());
+    return true;
+  });
   ASSERT_TRUE(contents.intact()) << contents.problems.front().to_string();
   json counts = json::object();
   for (const auto& [id, channel] : contents.channels)
@@ -190,6 +193,90 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
   ASSERT_TRUE(cut_summary.is_object()) << cut_output;
   EXPECT_GT(cut_summary["messages"].get<uint64_t>(), 0u);
   EXPECT_LT(cut_summary["messages"].get<uint64_t>(), contents.messages);
+
+  // The video again, from the log: one frame per 0.1 s of game time, as the launcher's.
+  auto video = spawn({(kBin / "fourlegs").string(), "replay", (run / "match.mcap").string(), "--video",
+                      (temp.path() / "again.avi").string()},
+                     temp.path() / "video.txt");
+  ASSERT_EQ(exit_code(video.wait(60s)), 0) << read_text(temp.path() / "video.txt");
+  cv::VideoCapture capture((temp.path() / "again.avi").string());
+  ASSERT_TRUE(capture.isOpened());
+  const double game_s = static_cast<double>(contents.message_end_time_ns) / 1e9;
+  EXPECT_NEAR(capture.get(cv::CAP_PROP_FRAME_COUNT), game_s * 10, 3) << read_text(temp.path() / "video.txt");
+  cv::Mat picture;
+  ASSERT_TRUE(capture.read(picture));
+  EXPECT_EQ(picture.size(), cv::Size(448, 704));
+  // A damaged log still gives its video, and says it is damaged.
+  auto damaged_video =
+      spawn({(kBin / "fourlegs").string(), "replay", cut.string(), "--video", (temp.path() / "cut.avi").string()},
+            temp.path() / "cut_video.txt");
+  EXPECT_EQ(exit_code(damaged_video.wait(60s)), 1);
+  EXPECT_TRUE(cv::VideoCapture((temp.path() / "cut.avi").string()).isOpened());
+}
+
+// `fourlegs replay LOG --monitor`: the match plays into the monitor's stream, and the replay's
+// controls (pause, seek, speed; and their errors) act on it.
+TEST(MatchLog, AReplayPlaysIntoTheMonitorWithPauseSeekAndSpeed) {
+  TempDir temp;
+  const auto config = write_file(temp.path(), "match.yaml",
+                                 "teams: {blue: {robots: 1}, red: {robots: 1}}\n"
+                                 "game: {half_duration_s: 20, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n");
+  const fs::path run = temp.path() / "run";
+  const auto match = fourlegs::testing::play_match(kBin, config, run, {"--no-video"}, 90s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  auto player =
+      spawn({(kBin / "fourlegs").string(), "replay", (run / "match.mcap").string(), "--monitor", "0", "--speed", "2"},
+            temp.path() / "replay.txt");
+  int port = 0;
+  for (int i = 0; i < 200 && port == 0; ++i) {
+    const std::string text = read_text(temp.path() / "replay.txt");
+    if (const auto at = text.find("http://127.0.0.1:"); at != std::string::npos) port = std::stoi(text.substr(at + 17));
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_GT(port, 0) << read_text(temp.path() / "replay.txt");
+  httplib::Client client("127.0.0.1", port);
+  // The newest frame of the stream.
+  auto newest_frame = [&] {
+    std::string text;
+    const auto deadline = std::chrono::steady_clock::now() + 400ms;
+    client.set_read_timeout(1s);
+    client.Get("/events", [&](const char* data, size_t size) {
+      text.append(data, size);
+      return std::chrono::steady_clock::now() < deadline;
+    });
+    const auto at = text.rfind("data: {\"ball\"");
+    if (at == std::string::npos) return json();
+    return json::parse(text.substr(at + 6, text.find("\n", at) - at - 6), nullptr, false);
+  };
+  const json first = newest_frame();
+  ASSERT_TRUE(first.is_object());
+  EXPECT_TRUE(first["replay"]["playing"].get<bool>());
+  EXPECT_DOUBLE_EQ(first["replay"]["speed"].get<double>(), 2.0);
+  EXPECT_GT(first["replay"]["end_s"].get<double>(), 20.0);
+  auto control = [&](const std::string& body) { return client.Post("/control", body, "application/json"); };
+  ASSERT_EQ(control(R"({"action":"pause"})")->status, 200);
+  ASSERT_EQ(control(R"({"action":"seek","value":12.5})")->status, 200);
+  const json paused = newest_frame();
+  EXPECT_FALSE(paused["replay"]["playing"].get<bool>());
+  EXPECT_DOUBLE_EQ(paused["replay"]["position_s"].get<double>(), 12.5);
+  EXPECT_FALSE(paused["robots"].empty()) << "the state at 12.5 s: everything before it";
+  EXPECT_EQ(paused["game"]["state"], "PLAYING");
+  const json still = newest_frame();
+  EXPECT_DOUBLE_EQ(still["replay"]["position_s"].get<double>(), 12.5) << "paused";
+  ASSERT_EQ(control(R"({"action":"speed","value":8})")->status, 200);
+  ASSERT_EQ(control(R"({"action":"play"})")->status, 200);
+  std::this_thread::sleep_for(500ms);
+  const json later = newest_frame();
+  EXPECT_GT(later["replay"]["position_s"].get<double>(), 12.5 + 2.0) << "8x for half a second and more";
+  for (const std::string bad : {R"({"action":"speed","value":0})", R"({"action":"seek","value":99999})",
+                                R"({"action":"rewind"})", "not json"}) {
+    const auto answer = control(bad);
+    ASSERT_TRUE(answer);
+    EXPECT_EQ(answer->status, 400) << bad;
+    EXPECT_NE(answer->body.find("error"), std::string::npos);
+  }
+  ::kill(player.pid, SIGINT);
+  EXPECT_EQ(exit_code(player.wait(10s)), 0) << read_text(temp.path() / "replay.txt");
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 // The recorder as a subscriber over real Fast DDS: what other participants publish on the
 // match's topics lands in the MCAP file, one channel per topic with its IDL, and every message
 // decodes back (with the generated type support) into the sample that was sent.
+#include <fourlegs/record/cdr.hpp>
 #include <fourlegs/record/mcap_reader.hpp>
 #include <fourlegs/record/recorder.hpp>
 
-#include "support/cdr.hpp"
 #include "support/temp_dir.hpp"
 #include "team_comms/dds_fixture.hpp"
 
@@ -82,10 +82,11 @@ TEST(Recorder, EveryTopicIsAChannelAndEverySampleDecodesBack) {
   std::set<int> team_colours;
   const auto contents = read_mcap(path, [&](const Channel& channel, const Message& message) {
     if (channel.topic == "sim/world") {
-      worlds.push_back(testing::decode_cdr<WorldState>(message.data));
+      worlds.push_back(fourlegs::record::decode_cdr<WorldState>(message.data).value());
       EXPECT_EQ(message.log_time_ns, Recorder::log_time_ns(worlds.back().header().frame()));
     }
-    if (channel.topic == "team/message") team_colours.insert(testing::decode_cdr<TeamMessage>(message.data).team());
+    if (channel.topic == "team/message")
+      team_colours.insert(fourlegs::record::decode_cdr<TeamMessage>(message.data).value().team());
     return true;
   });
   EXPECT_TRUE(contents.intact()) << (contents.problems.empty() ? "" : contents.problems.front().to_string());
@@ -138,7 +139,7 @@ TEST(Recorder, CameraImagesAreRecordedOnlyEveryNthFrameWhenAskedFor) {
   std::vector<uint32_t> frames;
   read_mcap(dir.path() / "m.mcap", [&](const Channel& channel, const Message& message) {
     if (channel.topic == "sim/sensors") {
-      const auto frame = testing::decode_cdr<SensorFrame>(message.data);
+      const auto frame = fourlegs::record::decode_cdr<SensorFrame>(message.data).value();
       frames.push_back(frame.header().frame());
       EXPECT_EQ(frame.image_yuv422().size(), CAMERA_IMAGE_BYTES);
     }

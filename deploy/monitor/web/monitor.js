@@ -164,6 +164,10 @@ const consoleSeen = new Set();
 let seeking = false;
 function showReplay(replay) {
   document.getElementById("play").textContent = replay.playing ? "pause" : "play";
+  const speed = document.getElementById("speed");
+  if (document.activeElement !== speed && [...speed.options].some((o) => Number(o.value) === replay.speed)) {
+    speed.value = String(replay.speed);
+  }
   const seek = document.getElementById("seek");
   seek.max = replay.end_s;
   if (!seeking) seek.value = replay.position_s;
