@@ -151,11 +151,14 @@ int main(int argc, char** argv) {
   launcher::ReplayOptions replay_options;
   std::string replay_log;
   std::string replay_video;
+  std::string replay_summary;
   std::string replay_monitor_port;
   replay->add_option("log", replay_log, "the match log (RUN/match.mcap)")->required()->check(CLI::ExistingFile);
   replay->add_flag("--info", replay_options.info, "say what the log holds: topics, counts, game time, damage");
   replay->add_flag("--json", replay_options.json, "with --info: as one JSON object");
   replay->add_option("--video", replay_video, "render the top-down match video from the log into this file (.avi)");
+  replay->add_option("--summary", replay_summary,
+                     "draw the match's score, attackers, localisation error and penalties over time into this PNG");
   auto* replay_monitor = replay
                              ->add_option("--monitor", replay_monitor_port,
                                           "play the match in the monitor at http://127.0.0.1:PORT/ (default 8765; 0: "
@@ -166,6 +169,7 @@ int main(int argc, char** argv) {
   if (*replay) {
     replay_options.log = replay_log;
     replay_options.video = replay_video;
+    replay_options.summary = replay_summary;
     if (replay_monitor->count() > 0) {
       const auto port = parse_port(replay_monitor_port);
       if (!port) {

@@ -3,6 +3,7 @@
 #include "netns.hpp"
 #include "process.hpp"
 #include "progress.hpp"
+#include "replay.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/game_controller/controller_idl.hpp>
@@ -682,6 +683,7 @@ class MatchRunner {
   void finish_recording() {
     if (!recorder_) {
       recording_ = {{"path", nullptr}, {"disabled", !options_.record}};
+      pictures_["summary"] = {{"path", nullptr}, {"warning", "drawn from the match log, and there is none"}};
       return;
     }
     const auto closing = Clock::now();
@@ -707,6 +709,19 @@ class MatchRunner {
       err() << "fourlegs match: warning: " << recording_["warning"].get<std::string>() << std::endl;
     }
     recorder_ = nullptr;
+    write_summary_picture();
+  }
+
+  // summary.png, from the finished log: score, attackers, localisation error and penalties over
+  // the match. Without a log (--no-record) there is none.
+  void write_summary_picture() {
+    const fs::path png = options_.run_dir / "summary.png";
+    if (const auto error = write_summary(options_.run_dir / "match.mcap", png)) {
+      pictures_["summary"] = {{"path", nullptr}, {"warning", *error}};
+      err() << "fourlegs match: warning: no summary picture: " << *error << std::endl;
+      return;
+    }
+    pictures_["summary"] = {{"path", png.string()}};
   }
 
   void finish_pictures() {
@@ -859,6 +874,9 @@ class MatchRunner {
       out() << "match log: " << recording_["path"].get<std::string>() << " (" << recording_["file_bytes"] << " bytes)"
             << std::endl;
     }
+    if (pictures_.contains("summary") && pictures_["summary"]["path"].is_string()) {
+      out() << "summary: " << pictures_["summary"]["path"].get<std::string>() << std::endl;
+    }
     if (pictures_["snapshot"]["path"].is_string()) {
       out() << "final picture: " << pictures_["snapshot"]["path"].get<std::string>() << std::endl;
     }
@@ -911,6 +929,7 @@ class MatchRunner {
         {"processes", processes},
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
+        {"summary", pictures_.value("summary", nlohmann::json())},
         {"recording", recording_},
         {"monitor", monitor_json_},
     };

@@ -3,11 +3,13 @@
 #include <fourlegs/monitor/live_server.hpp>
 #include <fourlegs/monitor/live_state.hpp>
 #include <fourlegs/monitor/match_video.hpp>
+#include <fourlegs/monitor/summary.hpp>
 #include <fourlegs/record/cdr.hpp>
 #include <fourlegs/record/mcap_reader.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -116,6 +118,31 @@ bool render_video(const Loaded& loaded, const std::filesystem::path& path, std::
   const auto stats = video.stats();
   out << "video: " << path.string() << " (" << stats.frames_written << " frames, " << video.codec() << ")\n";
   return stats.frames_written > 0;
+}
+
+std::optional<std::string> summary_of(const Loaded& loaded, const std::filesystem::path& png) {
+  monitor::MatchSummary summary;
+  for (const auto& sample : loaded.samples) {
+    switch (sample.kind) {
+      case Kind::World:
+        if (auto world = record::decode_cdr<WorldState>(sample.data)) summary.on_world(*world);
+        break;
+      case Kind::Game:
+        if (auto game = record::decode_cdr<GameState>(sample.data)) summary.on_game(*game);
+        break;
+      case Kind::Team:
+        if (auto message = record::decode_cdr<TeamMessage>(sample.data)) summary.on_team(*message);
+        break;
+      case Kind::Event: break;
+    }
+  }
+  summary.finish();
+  try {
+    if (!cv::imwrite(png.string(), summary.render())) return "OpenCV could not write " + png.string();
+  } catch (const cv::Exception& e) {
+    return "OpenCV could not write " + png.string() + ": " + e.what();
+  }
+  return std::nullopt;
 }
 
 // Plays the samples into a LiveState at `speed` times game time; the page's controls change it.
@@ -236,9 +263,9 @@ int serve_replay(const Loaded& loaded, const ReplayOptions& options, std::ostrea
 }  // namespace
 
 int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
-  if (!options.info && options.video.empty() && !options.monitor_port) {
+  if (!options.info && options.video.empty() && options.summary.empty() && !options.monitor_port) {
     err << "fourlegs replay: say what to do with " << options.log.string()
-        << ": --info, --video FILE or --monitor [PORT]\n";
+        << ": --info, --video FILE, --summary FILE or --monitor [PORT]\n";
     return 2;
   }
   if (options.speed <= 0 || options.speed > kMaxSpeed) {
@@ -257,10 +284,26 @@ int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
   for (const auto& problem : contents.problems) err << options.log.string() << ": " << problem.to_string() << "\n";
   bool ok = contents.intact();
   if (!options.video.empty()) ok = render_video(loaded, options.video, out, err) && ok;
+  if (!options.summary.empty()) {
+    if (const auto error = summary_of(loaded, options.summary)) {
+      err << "fourlegs replay: " << *error << "\n";
+      ok = false;
+    } else {
+      out << "summary: " << options.summary.string() << "\n";
+    }
+  }
   if (options.monitor_port) {
     if (const int code = serve_replay(loaded, options, out, err); code != 0) return code;
   }
   return ok ? 0 : 1;
+}
+
+std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png) {
+  try {
+    return summary_of(load(log), png);
+  } catch (const record::McapError& e) {
+    return e.what();
+  }
 }
 
 }  // namespace fourlegs::launcher

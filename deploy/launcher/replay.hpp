@@ -2,6 +2,7 @@
 // `fourlegs replay LOG`: a match log (match.mcap, docs/match-log.md) read back.
 //   --info [--json]     what the log holds: channels and counts, the game time it spans, damage
 //   --video FILE        the top-down match video again, rendered from the log's sim/world and gc/state
+//   --summary FILE      the pictures of the match (score, attackers, localisation error, penalties)
 //   --monitor [PORT]    the live monitor's page (docs/monitor.md) playing the match, with play,
 //                       pause, speed and seek; Ctrl-C ends it
 // A damaged log is reported (byte offset and record) and what could be read is still used.
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 
 namespace fourlegs::launcher {
 
@@ -17,6 +19,7 @@ struct ReplayOptions {
   bool info = false;
   bool json = false;
   std::filesystem::path video;
+  std::filesystem::path summary;
   std::optional<int> monitor_port;
   double speed = 1.0;  // of game time, at the start
 };
@@ -24,5 +27,9 @@ struct ReplayOptions {
 // 0: done and the log was whole; 1: done, but the log is damaged (what could be read was used),
 // or the video could not be written; 2: the log cannot be opened, or no action was asked for.
 int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
+
+// The summary pictures (monitor::MatchSummary) of the match in `log`, written to `png`. Returns
+// why not, or nullopt when written (from a damaged log too: what could be read).
+std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png);
 
 }  // namespace fourlegs::launcher

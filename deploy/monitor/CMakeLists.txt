@@ -1,7 +1,8 @@
-# Pictures of a match from ground truth (the top-down rendering and the match video), and the
-# live monitor: its model of the match, its web server and its page (web/).
+# Pictures of a match from ground truth (the top-down rendering, the match video and the
+# summary plots), and the live monitor: its model of the match, its web server and its page
+# (web/).
 fourlegs_add_module(fourlegs_monitor
-  SOURCES src/top_down.cpp src/match_video.cpp
+  SOURCES src/top_down.cpp src/match_video.cpp src/summary.cpp
   PUBLIC fourlegs_league fourlegs_idl opencv_core opencv_videoio
   PRIVATE opencv_imgproc opencv_imgcodecs)
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <poll.h>
@@ -113,6 +114,11 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
   ASSERT_EQ(recording["path"], (run / "match.mcap").string()) << recording.dump();
   EXPECT_EQ(recording["dropped"], 0);
   EXPECT_EQ(recording["file_bytes"].get<uint64_t>(), fs::file_size(run / "match.mcap"));
+  // The summary pictures, drawn from the log once the match is over.
+  ASSERT_EQ(results["summary"]["path"], (run / "summary.png").string()) << results["summary"].dump();
+  const cv::Mat summary_picture = cv::imread((run / "summary.png").string());
+  ASSERT_FALSE(summary_picture.empty());
+  EXPECT_EQ(summary_picture.cols, 1200);
 
   // fourlegs' reader: the file is whole, holds what the recorder says it wrote, and decodes.
   std::vector<uint32_t> world_frames;

@@ -1,13 +1,16 @@
-// The live monitor's model and server without a match: frames built from hand-made samples
+// The live monitor's model and server, and the summary pictures, without a match: frames built from hand-made samples
 // (beliefs turned into the world frame, localisation error, penalties, console answers), the
 // page and the event stream over real HTTP on 127.0.0.1, the console's checks, and a page that
 // stops reading, which costs frames (counted) and never the publisher.
 #include <fourlegs/monitor/live_server.hpp>
 #include <fourlegs/monitor/live_state.hpp>
+#include <fourlegs/monitor/summary.hpp>
+#include <fourlegs/monitor/top_down.hpp>
 
 #include <httplib.h>
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -243,6 +246,80 @@ TEST(LiveServer, APageThatStopsReadingCostsFramesNeverThePublisher) {
   EXPECT_GT(stats.frames_dropped, 100u) << "the stalled page's frames are dropped and counted";
   EXPECT_LT(stats.frames_sent, 300u) << "what the sockets' buffers held, no more";
   ::close(fd);
+}
+
+}  // namespace
+}  // namespace fourlegs::monitor
+
+namespace fourlegs::monitor {
+namespace {
+
+GameState game_at(uint32_t frame, int blue, int red, int red_2_penalty) {
+  GameState game;
+  game.header().frame(frame);
+  game.teams()[0].score(static_cast<uint16_t>(blue));
+  game.teams()[1].score(static_cast<uint16_t>(red));
+  game.teams()[1].players()[1].penalty(static_cast<uint16_t>(red_2_penalty));
+  return game;
+}
+
+TeamMessage said(uint8_t team, uint8_t player, uint32_t frame, uint8_t role, float x_cm, float y_cm) {
+  TeamMessage message;
+  message.team(team);
+  message.player(player);
+  message.header().frame(frame);
+  message.role(role);
+  message.self().pose().x_cm(x_cm);
+  message.self().pose().y_cm(y_cm);
+  return message;
+}
+
+// Ten seconds of a made-up match: a goal for blue at 4 s, blue with two attackers from 6 s, red 2
+// penalised from 3 s to 7 s, and blue 1 believing itself 30 cm from where it is.
+TEST(MatchSummary, KeepsTheScoreAttackersErrorsAndPenaltiesOverTime) {
+  MatchSummary summary;
+  for (uint32_t frame = 0; frame <= 300; frame += 3) {
+    WorldState world = world_with_robots();
+    world.header().frame(frame);
+    for (uint8_t slot = 0; slot < 8; ++slot) world.robots()[slot].active(true);
+    summary.on_world(world);
+    const double t = frame / 30.0;
+    summary.on_game(game_at(frame, t >= 4 ? 1 : 0, 0, t >= 3 && t < 7 ? 2 : 0));
+    // Blue 1 (slot 0, truly at (50, 60)) says it is at (80, 60); blue 2 and red 1 attack, blue 3
+    // joins them at 6 s.
+    summary.on_team(said(0, 1, frame, 5, 80, 60));
+    summary.on_team(said(0, 2, frame, 1, 51, 60));
+    summary.on_team(said(0, 3, frame, t >= 6 ? 1 : 2, 52, 60));
+    summary.on_team(said(1, 1, frame, 1, 363 - 54, 542 - 60));
+  }
+  summary.finish();
+  ASSERT_EQ(summary.score().size(), 2u);
+  EXPECT_NEAR(summary.score()[1].time_s, 4.0, 0.11);
+  EXPECT_EQ(summary.score()[1].blue, 1);
+  ASSERT_GE(summary.attackers().size(), 10u);
+  EXPECT_EQ(summary.attackers()[3].attackers, (std::array<int, 2>{1, 1}));
+  EXPECT_EQ(summary.attackers()[8].attackers, (std::array<int, 2>{2, 1}));
+  ASSERT_FALSE(summary.errors(0).empty());
+  EXPECT_NEAR(summary.errors(0)[5].error_cm, 30.0, 1e-3);
+  EXPECT_NEAR(summary.errors(4)[5].error_cm, 0.0, 1e-3) << "red's belief turned into the world frame";
+  ASSERT_EQ(summary.penalties().size(), 1u);
+  EXPECT_EQ(summary.penalties()[0].slot, 5);
+  EXPECT_NEAR(summary.penalties()[0].start_s, 3.0, 0.11);
+  EXPECT_NEAR(summary.penalties()[0].end_s, 7.0, 0.11);
+
+  const cv::Mat picture = summary.render();
+  EXPECT_EQ(picture.cols, 1200);
+  EXPECT_GT(picture.rows, 800);
+  // The blue team's colour is drawn (score, attackers and the errors).
+  cv::Mat blue;
+  cv::inRange(picture, kBlueTeamColour, kBlueTeamColour, blue);
+  EXPECT_GT(cv::countNonZero(blue), 200);
+}
+
+TEST(MatchSummary, AMatchWithNothingHeardStillDraws) {
+  MatchSummary summary;
+  summary.finish();
+  EXPECT_FALSE(summary.render().empty());
 }
 
 }  // namespace
