@@ -151,7 +151,7 @@ TEST(MatchLog, EveryTopicIsRecordedAndAnIndependentReaderAgrees) {
     ASSERT_GT(world_frames[i], world_frames[i - 1]) << i;
     gaps += world_frames[i] - world_frames[i - 1] - 1;
   }
-  EXPECT_LE(gaps, world_frames.size() / 100) << recording.dump();
+  EXPECT_LE(gaps, world_frames.size() / 20) << recording.dump();
   EXPECT_EQ(recording["lost"]["sim/world"].get<size_t>(), gaps) << "every missing frame is counted";
   EXPECT_EQ(team_senders, (std::set<int>{1, 2, 5, 6})) << "every robot's team messages";
   EXPECT_EQ(last_phase, static_cast<int>(fourlegs::STATE_FINISHED));

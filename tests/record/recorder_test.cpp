@@ -94,7 +94,7 @@ TEST(Recorder, EveryTopicIsAChannelAndEverySampleDecodesBack) {
   ASSERT_GE(worlds.size(), 41u);
   for (size_t i = 0; i < worlds.size(); ++i) {
     const uint32_t sent = worlds.back().header().frame() - static_cast<uint32_t>(worlds.size() - 1 - i);
-    EXPECT_EQ(worlds[i].header().frame(), sent) << "reliable: once heard, no frame is missing";
+    EXPECT_EQ(worlds[i].header().frame(), sent) << "sent one at a time and each waited for: none is missing";
     EXPECT_FLOAT_EQ(worlds[i].ball().x_cm(), static_cast<float>(sent));
     EXPECT_EQ(worlds[i].robots()[5].player(), 2);
   }
