@@ -1,8 +1,8 @@
 // The live monitor of a running match in a real browser: `fourlegs match --monitor 0` in real
 // time, Debian's headless Chromium driven by playwright-core (tests/js/monitor_check.mjs)
 // checks the page, a robot's mark moving, a console goal changing the score on the page and a
-// bad line's error shown there, and keeps a screenshot in the run folder; meanwhile a client
-// that opens the stream and never reads costs frames, counted in results.json, and nothing else.
+// bad line's error shown there, and keeps a screenshot (the build's tests/integration/live_monitor.png); meanwhile a
+// client that opens the stream and never reads costs frames, counted in results.json, and nothing else.
 
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
@@ -96,8 +96,14 @@ TEST(LiveMonitor, APageInChromiumFollowsTheMatchAndItsConsoleActs) {
   EXPECT_EQ(checked["loads"]["mode"], "live");
   EXPECT_NE(checked["a bad console line shows its error"].get<std::string>().find("gaol"), std::string::npos);
   const cv::Mat picture = cv::imread(screenshot.string());
-  ASSERT_FALSE(picture.empty()) << "the screenshot is kept in the run folder";
+  ASSERT_FALSE(picture.empty()) << "the screenshot is in the run folder";
   EXPECT_EQ(picture.cols, 1280);
+  // The run folder goes with the test's temp folder; the screenshot is kept beside the test
+  // program, for whoever wants to see what the browser saw.
+  std::error_code kept;
+  fs::copy_file(screenshot, fs::path(FOURLEGS_TEST_OUTPUT_DIR) / "live_monitor.png",
+                fs::copy_options::overwrite_existing, kept);
+  EXPECT_FALSE(kept) << kept.message();
 
   const json results = read_json(run / "results.json");
   ASSERT_TRUE(results.is_object());
