@@ -98,6 +98,28 @@ void print_info(const std::filesystem::path& log, const record::McapContents& co
   for (const auto& [topic, count] : summary["topics"].items()) out << "  " << topic << ": " << count << "\n";
 }
 
+// Decodes a sample and hands it to `sink` (a LiveState, a MatchSummary): its on_world, on_game,
+// on_team and, when it has one, on_event. A sample that does not decode is skipped.
+template <class Sink>
+void feed(const Sample& sample, Sink& sink) {
+  switch (sample.kind) {
+    case Kind::World:
+      if (auto world = record::decode_cdr<WorldState>(sample.data)) sink.on_world(*world);
+      break;
+    case Kind::Game:
+      if (auto game = record::decode_cdr<GameState>(sample.data)) sink.on_game(*game);
+      break;
+    case Kind::Team:
+      if (auto message = record::decode_cdr<TeamMessage>(sample.data)) sink.on_team(*message);
+      break;
+    case Kind::Event:
+      if constexpr (requires(const GameEvent& event) { sink.on_event(event); }) {
+        if (auto event = record::decode_cdr<GameEvent>(sample.data)) sink.on_event(*event);
+      }
+      break;
+  }
+}
+
 // The top-down video again: every sim/world sample, with the game state in force at its time.
 bool render_video(const Loaded& loaded, const std::filesystem::path& path, std::ostream& out, std::ostream& err) {
   // Not a live match: nothing to leave CPU to, and no frame may be dropped.
@@ -122,20 +144,7 @@ bool render_video(const Loaded& loaded, const std::filesystem::path& path, std::
 
 std::optional<std::string> summary_of(const Loaded& loaded, const std::filesystem::path& png) {
   monitor::MatchSummary summary;
-  for (const auto& sample : loaded.samples) {
-    switch (sample.kind) {
-      case Kind::World:
-        if (auto world = record::decode_cdr<WorldState>(sample.data)) summary.on_world(*world);
-        break;
-      case Kind::Game:
-        if (auto game = record::decode_cdr<GameState>(sample.data)) summary.on_game(*game);
-        break;
-      case Kind::Team:
-        if (auto message = record::decode_cdr<TeamMessage>(sample.data)) summary.on_team(*message);
-        break;
-      case Kind::Event: break;
-    }
-  }
+  for (const auto& sample : loaded.samples) feed(sample, summary);
   summary.finish();
   try {
     if (!cv::imwrite(png.string(), summary.render())) return "OpenCV could not write " + png.string();
@@ -204,23 +213,6 @@ class Player {
   }
 
  private:
-  static void feed(const Sample& sample, monitor::LiveState& live) {
-    switch (sample.kind) {
-      case Kind::World:
-        if (auto world = record::decode_cdr<WorldState>(sample.data)) live.on_world(*world);
-        break;
-      case Kind::Game:
-        if (auto game = record::decode_cdr<GameState>(sample.data)) live.on_game(*game);
-        break;
-      case Kind::Team:
-        if (auto message = record::decode_cdr<TeamMessage>(sample.data)) live.on_team(*message);
-        break;
-      case Kind::Event:
-        if (auto event = record::decode_cdr<GameEvent>(sample.data)) live.on_event(*event);
-        break;
-    }
-  }
-
   const std::vector<Sample>& samples_;
   const uint64_t end_ns_;
   std::mutex mutex_;
