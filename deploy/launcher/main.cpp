@@ -1,13 +1,14 @@
 // fourlegs: the match launcher. `fourlegs match [config.yaml]` plays a match with every robot,
 // the simulator and the game controller as separate processes; `fourlegs compare A B` compares
 // two runs frame by frame; `fourlegs experiment NAME` runs one of the thesis's experiments;
-// `fourlegs replay LOG` reads a match log.
+// `fourlegs replay LOG` reads a match log; `fourlegs sweep PLAN` plays many matches.
 
 #include "compare.hpp"
 #include "experiment.hpp"
 #include "match.hpp"
 #include "netns.hpp"
 #include "replay.hpp"
+#include "sweep.hpp"
 
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/game_controller/script.hpp>
@@ -15,6 +16,8 @@
 #include <fourlegs/runtime/shutdown.hpp>
 
 #include <spdlog/spdlog.h>
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
@@ -165,6 +168,28 @@ int main(int argc, char** argv) {
                                           "any free port), with play, pause, speed and seek")
                              ->expected(0, 1);
   replay->add_option("--speed", replay_options.speed, "with --monitor: times game time at the start (default 1)");
+  auto* sweep = app.add_subcommand("sweep", "play a plan of many matches, here or on Slurm (docs/sweeps.md)");
+  launcher::SweepOptions sweep_options;
+  std::string sweep_plan;
+  std::string sweep_out;
+  bool sweep_no_wait = false;
+  std::optional<int> sweep_task;
+  sweep->add_option("plan", sweep_plan, "the sweep plan (YAML)")->check(CLI::ExistingFile);
+  sweep->add_option("--out", sweep_out, "the sweep's folder: one run folder per match, and its summary");
+  sweep
+      ->add_option("--engine", sweep_options.engine, "local (this machine; the default) or slurm (an sbatch array job)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep->add_option("--jobs", sweep_options.jobs, "local: matches played at once (default: the plan's jobs, else 1)")
+      ->check(CLI::Range(1, 256));
+  sweep->add_flag("--no-wait", sweep_no_wait, "slurm: submit and return the job id without waiting");
+  sweep->add_option("--task", sweep_task, "play run INDEX of the plan only (what each Slurm array task runs)")
+      ->check(CLI::Range(0, 10000000))
+      ->group("");
+  auto* sweep_summary = sweep->add_subcommand("summary", "summarise a sweep's folder: table, CSV, plots, tests");
+  std::string summary_dir;
+  sweep_summary->add_option("dir", summary_dir, "the sweep's folder (--out of `fourlegs sweep`)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   if (const auto code = runtime::parse_command_line(app, argc, argv)) return *code;
   if (*replay) {
     replay_options.log = replay_log;
@@ -181,6 +206,22 @@ int main(int argc, char** argv) {
       runtime::install_shutdown_handlers();
     }
     return launcher::replay(replay_options, std::cout, std::cerr);
+  }
+  if (*sweep) {
+    if (*sweep_summary) return launcher::sweep_summary(summary_dir, std::cout, std::cerr);
+    if (sweep_plan.empty() || sweep_out.empty()) {
+      std::cerr << "fourlegs sweep: give a plan and --out DIR (`fourlegs sweep PLAN --out DIR`), or `fourlegs sweep "
+                   "summary DIR`\n";
+      return 2;
+    }
+    sweep_options.plan = sweep_plan;
+    sweep_options.out = sweep_out;
+    sweep_options.wait = !sweep_no_wait;
+    sweep_options.task = sweep_task;
+    sweep_options.bin_dir = own_bin_dir();
+    sweep_options.progress = ::isatty(STDERR_FILENO) == 1;
+    runtime::install_shutdown_handlers();
+    return launcher::run_sweep(sweep_options, std::cout, std::cerr);
   }
   if (*compare) return launcher::compare_runs(run_a, run_b, std::cout, std::cerr);
   if (*experiment) {

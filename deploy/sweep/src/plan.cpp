@@ -1,0 +1,408 @@
+#include <fourlegs/league/robot_id.hpp>
+#include <fourlegs/sweep/plan.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace fourlegs::sweep {
+
+namespace {
+
+// Where a plan's words are: the plan file and a line, for every message.
+struct Place {
+  std::string source;
+  std::string where(int line) const { return source + ":" + std::to_string(line); }
+  std::string where(const YAML::Node& node) const { return where(node.Mark().line + 1); }
+};
+
+[[noreturn]] void fail(const Place& place, const YAML::Node& at, const std::string& key, const std::string& what) {
+  throw PlanError(place.where(at) + ": '" + key + "' " + what);
+}
+
+template <class T>
+T scalar(const Place& place, const YAML::Node& node, const std::string& key, const std::string& expected) {
+  if (!node.IsScalar()) fail(place, node, key, "must be " + expected);
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(place, node, key, "is '" + node.Scalar() + "', expected " + expected);
+  }
+}
+
+int integer(const Place& place, const YAML::Node& node, const std::string& key, int low, int high) {
+  const int value = scalar<int>(place, node, key, "an integer");
+  if (value < low || value > high) {
+    fail(place, node, key,
+         "is " + std::to_string(value) + ", expected " + std::to_string(low) + " to " + std::to_string(high));
+  }
+  return value;
+}
+
+bool is_word(const std::string& text) {
+  return !text.empty() && text.size() <= 64 && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+  });
+}
+
+using Handler = std::function<void(const YAML::Node& value, const std::string& key)>;
+
+// Each key of a mapping to its handler; unknown keys, keys that are not words and keys given
+// twice are errors (YAML would let the last of two win in silence).
+void read_map(const Place& place, const YAML::Node& map, const std::string& prefix,
+              const std::map<std::string, Handler>& handlers) {
+  if (!map.IsMap()) fail(place, map, prefix.empty() ? "(the plan)" : prefix, "must be a mapping of keys to values");
+  std::set<std::string> seen;
+  for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) {
+      fail(place, entry.first, prefix.empty() ? "(top level)" : prefix, "has a key that is not a word");
+    }
+    const std::string name = entry.first.Scalar();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    if (!seen.insert(name).second) fail(place, entry.first, key, "is given twice; keep one");
+    const auto handler = handlers.find(name);
+    if (handler == handlers.end()) {
+      std::string known;
+      for (const auto& [candidate, unused] : handlers) known += (known.empty() ? "" : ", ") + candidate;
+      fail(place, entry.first, key, "is not a plan setting (known here: " + known + ")");
+    }
+    handler->second(entry.second, key);
+  }
+}
+
+std::vector<std::uint32_t> read_seeds(const Place& place, const YAML::Node& node, const std::string& key) {
+  const std::string expected = "a seed (3), a range (1-20) or a list of them ([1-10, 15])";
+  std::vector<std::uint32_t> seeds;
+  auto add = [&](const YAML::Node& item) {
+    const auto parsed = item.IsScalar() ? parse_seed_item(item.Scalar()) : std::nullopt;
+    if (!parsed) fail(place, item, key, "has '" + (item.IsScalar() ? item.Scalar() : "?") + "', expected " + expected);
+    for (const auto seed : *parsed) {
+      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) {
+        fail(place, item, key, "names seed " + std::to_string(seed) + " twice; use repeats: for more matches a seed");
+      }
+      seeds.push_back(seed);
+    }
+  };
+  if (node.IsSequence()) {
+    for (const auto& item : node) add(item);
+  } else {
+    add(node);
+  }
+  if (seeds.empty()) fail(place, node, key, "names no seed; give " + expected);
+  return seeds;
+}
+
+// Deep merge: `over`'s keys replace or extend `base`'s, mapping by mapping.
+void merge_into(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string key = entry.first.Scalar();
+    YAML::Node target = base[key];
+    if (target.IsMap() && entry.second.IsMap()) {
+      merge_into(target, entry.second);
+    } else {
+      base[key] = YAML::Clone(entry.second);
+    }
+  }
+}
+
+// A config section of the plan, checked leaf by leaf by the match config's reader so an error
+// names the plan's line; the sweep owns the seed and the domain of every match.
+void check_config_leaves(const Place& place, const YAML::Node& node, const std::vector<std::string>& path) {
+  if (!node.IsMap()) {
+    std::string key;
+    for (const auto& part : path) key += (key.empty() ? "" : ".") + part;
+    fail(place, node, key.empty() ? "config" : key, "must be a mapping of match config sections (match, game, ...)");
+  }
+  for (const auto& entry : node) {
+    std::vector<std::string> here = path;
+    here.push_back(entry.first.IsScalar() ? entry.first.Scalar() : "?");
+    const std::string key = [&] {
+      std::string joined;
+      for (std::size_t i = 1; i < here.size(); ++i) joined += (joined.empty() ? "" : ".") + here[i];
+      return joined;
+    }();
+    if (key == "match.seed") fail(place, entry.first, "config." + key, "is set by the plan's seeds: remove it");
+    if (key == "match.domain_id") {
+      fail(place, entry.first, "config." + key, "is chosen by the sweep, a free one per match: remove it");
+    }
+    const bool teams = here.size() == 2 && here[1] == "teams";
+    if (entry.second.IsMap() && !teams) {
+      check_config_leaves(place, entry.second, here);
+      continue;
+    }
+    // The leaf alone, in its sections, through the match config's reader.
+    YAML::Node doc = YAML::Clone(entry.second);
+    for (std::size_t i = here.size(); i-- > 1;) {
+      YAML::Node parent(YAML::NodeType::Map);
+      parent[here[i]] = doc;
+      doc = parent;
+    }
+    YAML::Emitter out;
+    out << doc;
+    try {
+      (void)runtime::parse_match_config(out.c_str(), place.where(entry.first));
+    } catch (const runtime::ConfigError& e) {
+      throw PlanError(e.what());
+    }
+  }
+}
+
+std::filesystem::path existing_file(const Place& place, const YAML::Node& node, const std::string& key,
+                                    const std::filesystem::path& dir) {
+  const auto text = scalar<std::string>(place, node, key, "a file path");
+  if (text.empty()) return {};
+  std::filesystem::path path = text;
+  if (path.is_relative()) path = dir / path;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    fail(place, node, key,
+         "is '" + text + "', which is not a file (" + path.string() + "; paths are from the plan's folder)");
+  }
+  return std::filesystem::weakly_canonical(path);
+}
+
+// The base config as a YAML mapping with its teams written out, so a variant's team settings
+// change a team and never drop the other one.
+YAML::Node base_node(const Place& place, const YAML::Node& at, const std::filesystem::path& base) {
+  YAML::Node node(YAML::NodeType::Map);
+  runtime::MatchConfig config;
+  if (!base.empty()) {
+    std::ifstream file(base);
+    std::stringstream text;
+    text << file.rdbuf();
+    try {
+      config = runtime::parse_match_config(text.str(), base.string());
+      node = YAML::Load(text.str());
+    } catch (const std::exception& e) {
+      fail(place, at, "base", std::string("names a config that does not load: ") + e.what());
+    }
+  }
+  if (!node["teams"]) {
+    YAML::Node teams(YAML::NodeType::Map);
+    for (const auto& team : config.teams) {
+      YAML::Node settings(YAML::NodeType::Map);
+      settings["robots"] = team.robots;
+      settings["behaviour"] = std::string(league::behaviour_name(team.behaviour));
+      teams[std::string(league::team_name(team.colour))] = settings;
+    }
+    node["teams"] = teams;
+  }
+  return node;
+}
+
+struct Defaults {
+  std::filesystem::path base;
+  YAML::Node base_at;
+  YAML::Node config;  // the plan's config: over the base, under each variant's
+  std::filesystem::path script;
+  std::vector<std::uint32_t> seeds;
+  int repeats = 1;
+};
+
+Variant read_variant(const Place& place, const YAML::Node& node, const Defaults& defaults,
+                     const std::filesystem::path& dir, int position) {
+  Variant variant;
+  variant.line = node.Mark().line + 1;
+  variant.seeds = defaults.seeds;
+  variant.repeats = defaults.repeats;
+  variant.script = defaults.script;
+  const std::string prefix = "variants[" + std::to_string(position) + "]";
+  YAML::Node config = YAML::Clone(defaults.config);
+  if (!config.IsMap()) config = YAML::Node(YAML::NodeType::Map);
+  std::map<std::string, std::string> behaviours;
+  auto behaviour = [&](const std::string& colour) {
+    return [&, colour](const YAML::Node& n, const std::string& k) {
+      const auto word = scalar<std::string>(place, n, k, "thesis or baseline");
+      if (!league::behaviour_from_name(word)) fail(place, n, k, "is '" + word + "', expected thesis or baseline");
+      behaviours[colour] = word;
+    };
+  };
+  read_map(
+      place, node, prefix,
+      {{"name",
+        [&](const YAML::Node& n, const std::string& k) {
+          variant.name = scalar<std::string>(place, n, k, "a name");
+          if (!is_word(variant.name)) {
+            fail(place, n, k, "is '" + variant.name + "', expected 1 to 64 of A-Z a-z 0-9 _ - (it names folders)");
+          }
+        }},
+       {"blue", behaviour("blue")},
+       {"red", behaviour("red")},
+       {"config",
+        [&](const YAML::Node& n, const std::string&) {
+          check_config_leaves(place, n, {"config"});
+          merge_into(config, n);
+        }},
+       {"script", [&](const YAML::Node& n, const std::string& k) { variant.script = existing_file(place, n, k, dir); }},
+       {"seeds", [&](const YAML::Node& n, const std::string& k) { variant.seeds = read_seeds(place, n, k); }},
+       {"repeats",
+        [&](const YAML::Node& n, const std::string& k) { variant.repeats = integer(place, n, k, 1, 1000); }}});
+  if (variant.name.empty()) fail(place, node, prefix, "has no name: give each variant a name (it names its folder)");
+  YAML::Node merged = base_node(place, defaults.base_at, defaults.base);
+  merge_into(merged, config);
+  for (const auto& [colour, word] : behaviours) {
+    if (!merged["teams"][colour]) {
+      fail(place, node, prefix + "." + colour, "sets a team the base config does not have; add it to the base");
+    }
+    merged["teams"][colour]["behaviour"] = word;
+  }
+  YAML::Emitter out;
+  out << merged;
+  variant.config_yaml = std::string(out.c_str()) + "\n";
+  try {
+    variant.config = runtime::parse_match_config(variant.config_yaml,
+                                                 place.where(variant.line) + ": variant '" + variant.name + "'");
+  } catch (const runtime::ConfigError& e) {
+    throw PlanError(e.what());
+  }
+  return variant;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::uint32_t>> parse_seed_item(const std::string& text) {
+  auto number = [](const std::string& part) -> std::optional<std::uint32_t> {
+    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) {
+      return std::nullopt;
+    }
+    return static_cast<std::uint32_t>(std::stoul(part));
+  };
+  const auto dash = text.find('-');
+  if (dash == std::string::npos) {
+    const auto seed = number(text);
+    if (!seed) return std::nullopt;
+    return std::vector<std::uint32_t>{*seed};
+  }
+  const auto first = number(text.substr(0, dash));
+  const auto last = number(text.substr(dash + 1));
+  if (!first || !last || *last < *first || *last - *first >= 100000) return std::nullopt;
+  std::vector<std::uint32_t> seeds;
+  for (std::uint32_t seed = *first; seed <= *last; ++seed) seeds.push_back(seed);
+  return seeds;
+}
+
+Plan parse_plan(const std::string& text, const std::string& source, const std::filesystem::path& dir) {
+  const Place place{source};
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw PlanError(place.where(e.mark.line + 1) + ": not valid YAML (column " + std::to_string(e.mark.column + 1) +
+                    "): " + e.msg);
+  }
+  if (!root.IsMap()) {
+    throw PlanError(source + ": is not a sweep plan: give a mapping with variants: (docs/sweeps.md)");
+  }
+  Plan plan;
+  Defaults defaults;
+  defaults.seeds = {1};
+  defaults.config = YAML::Node(YAML::NodeType::Map);
+  YAML::Node variants;
+  read_map(
+      place, root, "",
+      {{"name",
+        [&](const YAML::Node& n, const std::string& k) {
+          plan.name = scalar<std::string>(place, n, k, "a name");
+          if (!is_word(plan.name)) fail(place, n, k, "is '" + plan.name + "', expected 1 to 64 of A-Z a-z 0-9 _ -");
+        }},
+       {"base",
+        [&](const YAML::Node& n, const std::string& k) {
+          defaults.base = existing_file(place, n, k, dir);
+          defaults.base_at = n;
+        }},
+       {"seeds", [&](const YAML::Node& n, const std::string& k) { defaults.seeds = read_seeds(place, n, k); }},
+       {"repeats",
+        [&](const YAML::Node& n, const std::string& k) { defaults.repeats = integer(place, n, k, 1, 1000); }},
+       {"script",
+        [&](const YAML::Node& n, const std::string& k) { defaults.script = existing_file(place, n, k, dir); }},
+       {"config",
+        [&](const YAML::Node& n, const std::string&) {
+          check_config_leaves(place, n, {"config"});
+          defaults.config = YAML::Clone(n);
+        }},
+       {"video",
+        [&](const YAML::Node& n, const std::string& k) { plan.video = scalar<bool>(place, n, k, "true or false"); }},
+       {"record",
+        [&](const YAML::Node& n, const std::string& k) { plan.record = scalar<bool>(place, n, k, "true or false"); }},
+       {"jobs", [&](const YAML::Node& n, const std::string& k) { plan.jobs = integer(place, n, k, 1, 256); }},
+       {"slurm",
+        [&](const YAML::Node& n, const std::string& prefix) {
+          auto& slurm = plan.slurm;
+          auto text_of = [&](std::string& field) {
+            return [&](const YAML::Node& v, const std::string& k) { field = scalar<std::string>(place, v, k, "text"); };
+          };
+          read_map(
+              place, n, prefix,
+              {{"cpus_per_task", [&](const YAML::Node& v,
+                                     const std::string& k) { slurm.cpus_per_task = integer(place, v, k, 1, 1024); }},
+               {"time_limit", text_of(slurm.time_limit)},
+               {"partition", text_of(slurm.partition)},
+               {"mem", text_of(slurm.mem)},
+               {"max_parallel", [&](const YAML::Node& v,
+                                    const std::string& k) { slurm.max_parallel = integer(place, v, k, 0, 100000); }},
+               {"setup", text_of(slurm.setup)}});
+        }},
+       {"variants", [&](const YAML::Node& n, const std::string&) { variants = n; }}});
+  if (!variants || !variants.IsSequence() || variants.size() == 0) {
+    throw PlanError((variants ? place.where(variants) : source) +
+                    ": 'variants' must be a list of at least one variant, each with a name (docs/sweeps.md)");
+  }
+  if (plan.name.empty()) plan.name = std::filesystem::path(source).stem().string();
+  if (!is_word(plan.name)) plan.name = "sweep";
+  int position = 0;
+  for (const auto& node : variants) {
+    Variant variant = read_variant(place, node, defaults, dir, position++);
+    if (plan.find_variant(variant.name)) {
+      throw PlanError(place.where(variant.line) + ": variant '" + variant.name +
+                      "' is named twice; give every variant its own name");
+    }
+    plan.variants.push_back(std::move(variant));
+  }
+  return plan;
+}
+
+Plan load_plan(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw PlanError(file.string() + ": cannot open the sweep plan (check the path)");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto absolute = std::filesystem::absolute(file);
+  Plan plan = parse_plan(text.str(), file.string(), absolute.parent_path());
+  plan.file = absolute;
+  return plan;
+}
+
+std::vector<RunSpec> Plan::runs() const {
+  std::vector<RunSpec> runs;
+  for (const auto& variant : variants) {
+    for (const auto seed : variant.seeds) {
+      for (int repeat = 0; repeat < variant.repeats; ++repeat) {
+        RunSpec run;
+        run.index = static_cast<int>(runs.size());
+        run.variant = variant.name;
+        run.seed = seed;
+        run.repeat = repeat;
+        std::string leaf = "seed-" + std::to_string(seed);
+        if (variant.repeats > 1) leaf += "-r" + std::to_string(repeat + 1);
+        run.dir = std::filesystem::path(variant.name) / leaf;
+        runs.push_back(std::move(run));
+      }
+    }
+  }
+  return runs;
+}
+
+const Variant* Plan::find_variant(const std::string& variant_name) const {
+  for (const auto& variant : variants) {
+    if (variant.name == variant_name) return &variant;
+  }
+  return nullptr;
+}
+
+}  // namespace fourlegs::sweep
