@@ -16,6 +16,10 @@ packages=(
   libzstd-dev zlib1g-dev                                           # the match log: zstd chunks, CRC-32
   libcpp-httplib-dev                                               # the live monitor's web server
   chromium                                                         # the monitor's browser test (headless)
+  # `fourlegs sweep --engine slurm` and its test's single-node cluster (deploy/tools/slurm_local.sh):
+  # the daemons, clients and munge of slurm-wlm, without the metapackage's 30 other packages
+  # (-dev headers, MPI and database plugins) that a sweep never uses.
+  slurmctld slurmd slurm-client munge
 )
 # The checks that run in node (tests/js: the match log's independent reader, the monitor in
 # headless Chromium) take their packages from npm. A node installed another way (with its own

@@ -11,7 +11,8 @@ find_program(FOURLEGS_CHROMIUM_PROGRAM chromium REQUIRED)
 target_compile_definitions(integration_test PRIVATE FOURLEGS_NODE="${FOURLEGS_NODE_PROGRAM}"
                                                     FOURLEGS_JS_DIR="${PROJECT_SOURCE_DIR}/tests/js"
                                                     FOURLEGS_CHROMIUM="${FOURLEGS_CHROMIUM_PROGRAM}"
-                                                    FOURLEGS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+                                                    FOURLEGS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                                                    FOURLEGS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Match.EveryBadCommandLineExits2 runs the calibration tool too: build it with the tests, also in
 # the sanitizer folders, which build only the processes and the tests.
 add_dependencies(integration_test colour_calibrate)

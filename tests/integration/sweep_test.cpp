@@ -1,6 +1,8 @@
 // `fourlegs sweep` on this machine: a plan of short matches played two at once, killed in the
 // middle and resumed by the same command, which plays only what is not complete; a failed match
-// is listed with its reason; the summary of the folder. Real launchers, real matches.
+// is listed with its reason; the summary of the folder. And on Slurm: a real single-node cluster
+// (munged, slurmctld and slurmd as root in a temp folder, deploy/tools/slurm_local.sh) runs the
+// sweep as an sbatch array job. Real launchers, real matches, real Slurm.
 
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
@@ -12,7 +14,9 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <thread>
 
 namespace {
@@ -44,8 +48,11 @@ const char* const kPlan = R"(name: resume
 seeds: 1-2
 jobs: 2
 config:
-  game: {half_duration_s: 20, halves: 1}
+  game: {half_duration_s: 10, halves: 1}
   teams: {blue: {robots: 2}, red: {robots: 2}}
+slurm:
+  cpus_per_task: 1
+  time_limit: "00:10:00"
 variants:
   - name: thesis
   - name: baseline
@@ -81,10 +88,12 @@ TEST(Sweep, LocalSweepResumesAfterAKillAndIsSummarised) {
   const auto second = exit_code(spawn(command, dir.path() / "second.txt").wait(300s));
   const std::string said = read_text(dir.path() / "second.txt");
   EXPECT_EQ(second, 0) << said;
-  EXPECT_NE(said.find(std::to_string(done_before.size()) + " complete already, " +
-                      std::to_string(runs.size() - done_before.size()) + " to play"),
-            std::string::npos)
-      << said;
+  // (A match of the killed sweep that was in its last frames may have finished meanwhile.)
+  std::smatch counts;
+  ASSERT_TRUE(std::regex_search(said, counts, std::regex(R"((\d+) complete already, (\d+) to play)"))) << said;
+  EXPECT_GE(std::stoul(counts[1]), done_before.size()) << said;
+  EXPECT_GE(std::stoul(counts[2]), 1u) << said;
+  EXPECT_EQ(std::stoul(counts[1]) + std::stoul(counts[2]), runs.size()) << said;
   EXPECT_NE(said.find("4 of 4 matches complete"), std::string::npos) << said;
   for (const auto& run : runs) EXPECT_TRUE(finished(run)) << run << "\n" << said;
   EXPECT_EQ(identity(done_before[0] / "results.json"), kept) << "a complete match was played again";
@@ -160,6 +169,96 @@ TEST(Sweep, BadPlansAndFoldersExit2WithTheReason) {
                           .wait(30s)),
             2);
   EXPECT_NE(read_text(dir.path() / "summary.txt").find("sweep.json"), std::string::npos);
+}
+
+// A private Slurm cluster for one test, stopped (with whatever is left of its jobs) at the end.
+class SlurmCluster {
+ public:
+  static const fs::path& script() {
+    static const fs::path path = fs::path(FOURLEGS_SOURCE_DIR) / "deploy/tools/slurm_local.sh";
+    return path;
+  }
+  // Why it cannot run here, or "" when it can.
+  static std::string unavailable(const fs::path& scratch) {
+    const fs::path said = scratch / "available.txt";
+    const std::string command = "bash '" + script().string() + "' available > '" + said.string() + "' 2>&1";
+    return std::system(command.c_str()) == 0 ? "" : read_text(said);
+  }
+  explicit SlurmCluster(fs::path dir) : dir_(std::move(dir)) {
+    const fs::path said = dir_.string() + ".start.txt";
+    const std::string command =
+        "bash '" + script().string() + "' start '" + dir_.string() + "' 2 > '" + said.string() + "' 2>&1";
+    started_ = std::system(command.c_str()) == 0;
+    start_output_ = read_text(said);
+    if (started_) ::setenv("SLURM_CONF", (dir_ / "slurm.conf").c_str(), 1);
+  }
+  ~SlurmCluster() {
+    const std::string command = "bash '" + script().string() + "' stop '" + dir_.string() + "' > /dev/null 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << "slurm_local.sh stop " << dir_;
+    ::unsetenv("SLURM_CONF");
+  }
+  SlurmCluster(const SlurmCluster&) = delete;
+  SlurmCluster& operator=(const SlurmCluster&) = delete;
+  bool started() const { return started_; }
+  const std::string& start_output() const { return start_output_; }
+
+ private:
+  fs::path dir_;
+  bool started_ = false;
+  std::string start_output_;
+};
+
+TEST(Sweep, SlurmArrayJobPlaysTheSweepOnASingleNodeCluster) {
+  TempDir dir("fourlegs-slurm");
+  // munged wants every folder above its socket searchable by all (mkdtemp makes 0700).
+  fs::permissions(dir.path(),
+                  fs::perms::group_exec | fs::perms::others_exec | fs::perms::group_read | fs::perms::others_read,
+                  fs::perm_options::add);
+  if (const auto why = SlurmCluster::unavailable(dir.path()); !why.empty()) {
+    GTEST_SKIP() << "no single-node Slurm here (deploy/setup.sh installs it; it runs as root): " << why;
+  }
+  const fs::path plan = write_file(dir.path(), "plan.yaml", kPlan);
+  const fs::path out = dir.path() / "out";
+  {
+    SlurmCluster cluster(dir.path() / "cluster");
+    ASSERT_TRUE(cluster.started()) << cluster.start_output();
+    const std::vector<std::string> command = {
+        (kBin / "fourlegs").string(), "sweep", plan.string(), "--out", out.string(), "--engine", "slurm"};
+    const int code = exit_code(spawn(command, dir.path() / "slurm.txt").wait(400s));
+    const std::string said = read_text(dir.path() / "slurm.txt");
+    ASSERT_EQ(code, 0) << said << read_text(out / "slurm/task-0.out");
+    EXPECT_NE(said.find("submitted Slurm job "), std::string::npos) << said;
+    EXPECT_NE(said.find("4 of 4 matches complete"), std::string::npos) << said;
+    const std::string sbatch = read_text(out / "slurm/sweep.sbatch");
+    EXPECT_NE(sbatch.find("#SBATCH --array=0-3\n"), std::string::npos) << sbatch;
+    EXPECT_NE(sbatch.find("#SBATCH --cpus-per-task=1\n"), std::string::npos) << sbatch;
+    for (const char* run : {"thesis/seed-1", "thesis/seed-2", "baseline/seed-1", "baseline/seed-2"}) {
+      EXPECT_TRUE(finished(out / run)) << run << "\n" << said;
+      // Each task wrote its own output; the task played its match as `sweep --task`.
+      EXPECT_TRUE(fs::exists(out / run / "launcher.log")) << run;
+    }
+    // --no-wait: the job id at once; the same command afterwards finds the match complete.
+    const fs::path more = write_file(dir.path(), "more.yaml", std::string(kPlan) + "  - name: extra\n    seeds: 5\n");
+    const std::vector<std::string> no_wait = {
+        (kBin / "fourlegs").string(), "sweep", more.string(), "--out", out.string(), "--engine", "slurm", "--no-wait"};
+    ASSERT_EQ(exit_code(spawn(no_wait, dir.path() / "no_wait.txt").wait(60s)), 0)
+        << read_text(dir.path() / "no_wait.txt");
+    const std::string submitted = read_text(dir.path() / "no_wait.txt");
+    EXPECT_NE(submitted.find("4 complete already, 1 to play"), std::string::npos) << submitted;
+    EXPECT_NE(submitted.find("squeue -j "), std::string::npos) << submitted;
+    const auto deadline = std::chrono::steady_clock::now() + 300s;
+    while (!finished(out / "extra/seed-5") && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(500ms);
+    }
+    EXPECT_TRUE(finished(out / "extra/seed-5")) << read_text(out / "slurm/task-4.out");
+    EXPECT_NE(read_text(out / "slurm/sweep.sbatch").find("#SBATCH --array=4\n"), std::string::npos);
+  }
+  auto summary = spawn({(kBin / "fourlegs").string(), "sweep", "summary", out.string()}, dir.path() / "summary.txt");
+  ASSERT_EQ(exit_code(summary.wait(60s)), 0) << read_text(dir.path() / "summary.txt");
+  const std::string table = read_text(dir.path() / "summary.txt");
+  EXPECT_NE(table.find("| thesis | 2 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| extra | 1 | 0 |"), std::string::npos) << table;
+  EXPECT_TRUE(processes_mentioning(dir.path().string()).empty());
 }
 
 }  // namespace
