@@ -4,6 +4,7 @@
 
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
+#include "support/terminal.hpp"
 
 #include <fourlegs/comms/topics.hpp>
 #include <fourlegs/record/cdr.hpp>
@@ -34,6 +35,7 @@ using json = nlohmann::json;
 using fourlegs::testing::exit_code;
 using fourlegs::testing::kBin;
 using fourlegs::testing::read_text;
+using fourlegs::testing::run_on_terminal;
 using fourlegs::testing::spawn;
 using fourlegs::testing::TempDir;
 using fourlegs::testing::write_file;
@@ -49,44 +51,6 @@ size_t last_record_of(std::string_view data, fourlegs::record::Opcode opcode) {
     at += 9 + length;
   }
   return found;
-}
-
-// Runs `argv` on a pseudo-terminal, as a user's shell would, and returns its exit code (-1 when it
-// had to be killed at the deadline) and everything it wrote there.
-std::pair<int, std::string> run_on_terminal(const std::vector<std::string>& argv, std::chrono::seconds timeout) {
-  int master = -1;
-  const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
-  if (pid == 0) {
-    std::vector<char*> args;
-    for (const auto& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
-  }
-  std::string output;
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  char buffer[4096];
-  while (std::chrono::steady_clock::now() < deadline) {
-    pollfd fd{master, POLLIN, 0};
-    if (::poll(&fd, 1, 100) <= 0) continue;
-    const ssize_t got = ::read(master, buffer, sizeof buffer);
-    if (got <= 0) break;  // EIO: the child and its terminal are gone
-    output.append(buffer, static_cast<size_t>(got));
-  }
-  // Its terminal closed as it exited: wait for the exit itself, up to the same deadline.
-  int status = 0;
-  pid_t done = 0;
-  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(10ms);
-  }
-  if (done == 0) {
-    ::kill(pid, SIGINT);
-    ::waitpid(pid, &status, 0);
-    ::close(master);
-    return {-1, output};
-  }
-  ::close(master);
-  return {exit_code(status), output};
 }
 
 // The independent reader needs its npm packages, which deploy/setup.sh installs.

@@ -6,6 +6,7 @@
 
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
+#include "support/terminal.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,7 @@ using fourlegs::testing::kBin;
 using fourlegs::testing::processes_mentioning;
 using fourlegs::testing::read_json;
 using fourlegs::testing::read_text;
+using fourlegs::testing::run_on_terminal;
 using fourlegs::testing::spawn;
 using fourlegs::testing::TempDir;
 using fourlegs::testing::write_file;
@@ -85,9 +87,11 @@ TEST(Sweep, LocalSweepResumesAfterAKillAndIsSummarised) {
 
   // The same command again: it waits for the killed sweep's matches to stop (their folders stay
   // locked until they have), and plays only the matches that are not complete.
-  const auto second = exit_code(spawn(command, dir.path() / "second.txt").wait(300s));
-  const std::string said = read_text(dir.path() / "second.txt");
+  // On a terminal, as a user runs it: with the progress line.
+  const auto [second, said] = run_on_terminal(command, 300s);
   EXPECT_EQ(second, 0) << said;
+  EXPECT_TRUE(std::regex_search(said, std::regex(R"(\] [1-4]/4 done, [0-2] running, 0 failed, about \d+ s left)")))
+      << said;
   // (A match of the killed sweep that was in its last frames may have finished meanwhile.)
   std::smatch counts;
   ASSERT_TRUE(std::regex_search(said, counts, std::regex(R"((\d+) complete already, (\d+) to play)"))) << said;
