@@ -114,6 +114,38 @@ TEST(SweepPlan, ErrorsNameTheFileTheLineAndTheKey) {
   }
 }
 
+TEST(SweepPlan, AMatrixPlaysEveryCombination) {
+  TempDir dir;
+  write(dir.path(), "goal.gcs", "at 5 expect state PLAYING\n");
+  const Plan plan = load_plan(write(dir.path(), "plan.yaml", R"(seeds: 1-2
+variants:
+  - name: reference
+matrix:
+  blue: [thesis, baseline]
+  config.game.half_duration_s: [60, 120]
+  script: [goal.gcs]
+)"));
+  ASSERT_EQ(plan.variants.size(), 5u);
+  EXPECT_EQ(plan.variants[0].name, "reference");
+  EXPECT_EQ(plan.variants[1].name, "blue-thesis_half_duration_s-60_script-goal");
+  EXPECT_EQ(plan.variants[2].name, "blue-thesis_half_duration_s-120_script-goal");
+  EXPECT_EQ(plan.variants[3].name, "blue-baseline_half_duration_s-60_script-goal");
+  EXPECT_EQ(plan.variants[4].name, "blue-baseline_half_duration_s-120_script-goal");
+  EXPECT_EQ(plan.variants[3].config.teams[0].behaviour, league::Behaviour::Baseline);
+  EXPECT_EQ(plan.variants[3].config.half_duration_s, 60);
+  EXPECT_EQ(plan.variants[4].config.half_duration_s, 120);
+  EXPECT_EQ(plan.variants[4].script, fs::canonical(dir.path() / "goal.gcs"));
+  EXPECT_EQ(plan.variants[4].seeds.size(), 2u);
+  EXPECT_EQ(plan.runs().size(), 10u);
+
+  // A bad value names its own line.
+  const std::string file = (dir.path() / "plan.yaml").string();
+  const std::string error = error_of(dir, "matrix:\n  config.game.half_duration_s:\n    - 60\n    - 99999\n");
+  EXPECT_NE(error.find(file + ":4: 'game.half_duration_s' is 99999"), std::string::npos) << error;
+  const std::string unknown = error_of(dir, "matrix:\n  colour: [blue]\n");
+  EXPECT_NE(unknown.find(file + ":2: 'matrix.colour' is not a matrix dimension"), std::string::npos) << unknown;
+}
+
 TEST(SweepPlan, SeedItems) {
   EXPECT_EQ(parse_seed_item("3"), (std::vector<std::uint32_t>{3}));
   EXPECT_EQ(parse_seed_item("2-4"), (std::vector<std::uint32_t>{2, 3, 4}));

@@ -205,6 +205,30 @@ struct Defaults {
   int repeats = 1;
 };
 
+// The variant's match config: the base, the plan's and the variant's settings, its teams'
+// behaviours; written as the launcher will read it and checked by the match config's reader.
+void finish_variant(const Place& place, Variant& variant, const YAML::Node& config,
+                    const std::map<std::string, std::string>& behaviours, const Defaults& defaults) {
+  YAML::Node merged = base_node(place, defaults.base_at, defaults.base);
+  merge_into(merged, config);
+  for (const auto& [colour, word] : behaviours) {
+    if (!merged["teams"][colour]) {
+      throw PlanError(place.where(variant.line) + ": variant '" + variant.name + "' sets " + colour +
+                      "'s behaviour, and the base config has no " + colour + " team; add it to the base");
+    }
+    merged["teams"][colour]["behaviour"] = word;
+  }
+  YAML::Emitter out;
+  out << merged;
+  variant.config_yaml = std::string(out.c_str()) + "\n";
+  try {
+    variant.config = runtime::parse_match_config(variant.config_yaml,
+                                                 place.where(variant.line) + ": variant '" + variant.name + "'");
+  } catch (const runtime::ConfigError& e) {
+    throw PlanError(e.what());
+  }
+}
+
 Variant read_variant(const Place& place, const YAML::Node& node, const Defaults& defaults,
                      const std::filesystem::path& dir, int position) {
   Variant variant;
@@ -244,24 +268,120 @@ Variant read_variant(const Place& place, const YAML::Node& node, const Defaults&
        {"repeats",
         [&](const YAML::Node& n, const std::string& k) { variant.repeats = integer(place, n, k, 1, 1000); }}});
   if (variant.name.empty()) fail(place, node, prefix, "has no name: give each variant a name (it names its folder)");
-  YAML::Node merged = base_node(place, defaults.base_at, defaults.base);
-  merge_into(merged, config);
-  for (const auto& [colour, word] : behaviours) {
-    if (!merged["teams"][colour]) {
-      fail(place, node, prefix + "." + colour, "sets a team the base config does not have; add it to the base");
-    }
-    merged["teams"][colour]["behaviour"] = word;
+  finish_variant(place, variant, config, behaviours, defaults);
+  return variant;
+}
+
+// A word made of a matrix value, for the variant's name: "thesis", "300", "goal" (a script's stem).
+std::string name_part(const std::string& text) {
+  std::string part;
+  for (const char c : text) {
+    part += std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' ? c : '-';
+  }
+  return part;
+}
+
+// One value of a matrix dimension: its part of the variant's name and what it sets.
+struct Choice {
+  std::string name;
+  std::function<void(Variant&, YAML::Node& config, std::map<std::string, std::string>& behaviours)> apply;
+};
+
+// A config.SECTION.KEY value: the leaf at that path, checked now with the value's line.
+Choice config_choice(const Place& place, const YAML::Node& value, const std::string& dimension,
+                     const std::string& key) {
+  if (dimension == "config.match.seed" || dimension == "config.match.domain_id") {
+    fail(place, value, key, "is the sweep's to set: remove it");
+  }
+  std::vector<std::string> path;
+  std::stringstream parts(dimension.substr(std::string("config.").size()));
+  for (std::string part; std::getline(parts, part, '.');) path.push_back(part);
+  YAML::Node setting = YAML::Clone(value);
+  std::reverse(path.begin(), path.end());  // wrapped from the key outwards
+  for (const auto& section : path) {
+    YAML::Node parent(YAML::NodeType::Map);
+    parent[section] = setting;
+    setting = parent;
   }
   YAML::Emitter out;
-  out << merged;
-  variant.config_yaml = std::string(out.c_str()) + "\n";
+  out << setting;
   try {
-    variant.config = runtime::parse_match_config(variant.config_yaml,
-                                                 place.where(variant.line) + ": variant '" + variant.name + "'");
+    (void)runtime::parse_match_config(out.c_str(), place.where(value));
   } catch (const runtime::ConfigError& e) {
     throw PlanError(e.what());
   }
-  return variant;
+  return {
+      name_part(path.front()) + "-" + name_part(value.Scalar()),
+      [setting](Variant&, YAML::Node& config, std::map<std::string, std::string>&) { merge_into(config, setting); }};
+}
+
+// `matrix:` every combination of its dimensions' values is a variant, named by them
+// ("blue-thesis_half_duration_s-300"). A dimension is blue, red, script or config.SECTION.KEY.
+std::vector<Variant> read_matrix(const Place& place, const YAML::Node& node, const Defaults& defaults,
+                                 const std::filesystem::path& dir) {
+  if (!node.IsMap() || node.size() == 0) {
+    fail(place, node, "matrix", "must map a dimension (blue, red, script, config.SECTION.KEY) to a list of values");
+  }
+  std::vector<std::vector<Choice>> dimensions;
+  for (const auto& entry : node) {
+    const std::string dimension = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+    const std::string key = "matrix." + dimension;
+    if (!entry.second.IsSequence() || entry.second.size() == 0) {
+      fail(place, entry.first, key, "must be a list of at least one value, e.g. [thesis, baseline]");
+    }
+    std::vector<Choice> choices;
+    for (const auto& value : entry.second) {
+      const auto text = scalar<std::string>(place, value, key, "a value");
+      if (dimension == "blue" || dimension == "red") {
+        if (!league::behaviour_from_name(text))
+          fail(place, value, key, "has '" + text + "', expected thesis or baseline");
+        choices.push_back({dimension + "-" + name_part(text),
+                           [dimension, text](Variant&, YAML::Node&, std::map<std::string, std::string>& behaviours) {
+                             behaviours[dimension] = text;
+                           }});
+      } else if (dimension == "script") {
+        const auto script = existing_file(place, value, key, dir);
+        choices.push_back(
+            {"script-" + name_part(script.stem().string()),
+             [script](Variant& v, YAML::Node&, std::map<std::string, std::string>&) { v.script = script; }});
+      } else if (dimension.rfind("config.", 0) == 0 && dimension.size() > std::string("config.").size()) {
+        choices.push_back(config_choice(place, value, dimension, key));
+      } else {
+        fail(place, entry.first, key, "is not a matrix dimension (blue, red, script, or config.SECTION.KEY)");
+      }
+    }
+    dimensions.push_back(std::move(choices));
+  }
+  std::vector<Variant> variants;
+  std::vector<std::size_t> at(dimensions.size(), 0);
+  for (bool more = true; more;) {
+    Variant variant;
+    variant.line = node.Mark().line + 1;
+    variant.seeds = defaults.seeds;
+    variant.repeats = defaults.repeats;
+    variant.script = defaults.script;
+    YAML::Node config = YAML::Clone(defaults.config);
+    if (!config.IsMap()) config = YAML::Node(YAML::NodeType::Map);
+    std::map<std::string, std::string> behaviours;
+    for (std::size_t d = 0; d < dimensions.size(); ++d) {
+      const Choice& choice = dimensions[d][at[d]];
+      variant.name += (variant.name.empty() ? "" : "_") + choice.name;
+      choice.apply(variant, config, behaviours);
+    }
+    if (variant.name.size() > 64) variant.name.resize(64);
+    finish_variant(place, variant, config, behaviours, defaults);
+    variants.push_back(std::move(variant));
+    // The next combination: the last dimension turns fastest.
+    more = false;
+    for (std::size_t d = dimensions.size(); d-- > 0;) {
+      if (++at[d] < dimensions[d].size()) {
+        more = true;
+        break;
+      }
+      at[d] = 0;
+    }
+  }
+  return variants;
 }
 
 }  // namespace
@@ -304,6 +424,9 @@ Plan parse_plan(const std::string& text, const std::string& source, const std::f
   defaults.seeds = {1};
   defaults.config = YAML::Node(YAML::NodeType::Map);
   YAML::Node variants;
+  YAML::Node matrix;
+  bool has_variants = false;
+  bool has_matrix = false;
   read_map(
       place, root, "",
       {{"name",
@@ -348,16 +471,35 @@ Plan parse_plan(const std::string& text, const std::string& source, const std::f
                                     const std::string& k) { slurm.max_parallel = integer(place, v, k, 0, 100000); }},
                {"setup", text_of(slurm.setup)}});
         }},
-       {"variants", [&](const YAML::Node& n, const std::string&) { variants = n; }}});
-  if (!variants || !variants.IsSequence() || variants.size() == 0) {
-    throw PlanError((variants ? place.where(variants) : source) +
-                    ": 'variants' must be a list of at least one variant, each with a name (docs/sweeps.md)");
+       {"variants",
+        [&](const YAML::Node& n, const std::string&) {
+          variants = n;
+          has_variants = true;
+        }},
+       {"matrix", [&](const YAML::Node& n, const std::string&) {
+          matrix = n;
+          has_matrix = true;
+        }}});
+  if (has_variants && !variants.IsSequence()) {
+    throw PlanError(place.where(variants) +
+                    ": 'variants' must be a list of variants, each with a name (docs/sweeps.md)");
+  }
+  if ((!has_variants || variants.size() == 0) && !has_matrix) {
+    throw PlanError(source +
+                    ": 'variants' must be a list of at least one variant, each with a name, or give a matrix: "
+                    "(docs/sweeps.md)");
   }
   if (plan.name.empty()) plan.name = std::filesystem::path(source).stem().string();
   if (!is_word(plan.name)) plan.name = "sweep";
+  std::vector<Variant> all;
   int position = 0;
-  for (const auto& node : variants) {
-    Variant variant = read_variant(place, node, defaults, dir, position++);
+  if (has_variants) {
+    for (const auto& node : variants) all.push_back(read_variant(place, node, defaults, dir, position++));
+  }
+  if (has_matrix) {
+    for (auto& variant : read_matrix(place, matrix, defaults, dir)) all.push_back(std::move(variant));
+  }
+  for (auto& variant : all) {
     if (plan.find_variant(variant.name)) {
       throw PlanError(place.where(variant.line) + ": variant '" + variant.name +
                       "' is named twice; give every variant its own name");
