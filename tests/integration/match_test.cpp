@@ -362,17 +362,23 @@ TEST(Match, EveryBadCommandLineExits2) {
   TempDir temp;
   const std::string launcher = (kBin / "fourlegs").string();
   const std::vector<std::vector<std::string>> bad{
-      {launcher, "match", temp.path().string()},                          // a folder for the config
-      {launcher, "match", (temp.path() / "missing.yaml").string()},       // no such file
-      {launcher, "match", "--half-secs", "0"},                            // out of range
-      {launcher, "match", "--monitor", "port"},                           // not a port number
-      {launcher, "replay", "/nonexistent.mcap", "--info"},                // no such log
-      {launcher, "match", "--clock", "sometimes"},                        // not a clock
-      {launcher, "match", "--no-such-option"},                            // unknown
-      {launcher, "compare", temp.path().string()},                        // one run only
-      {launcher},                                                         // no subcommand
-      {(kBin / "world_sim").string(), "--config", temp.path().string()},  // a shell, a folder
-      {(kBin / "colour_calibrate").string(), "--images", "0"},            // the calibration tool
+      {launcher, "match", temp.path().string()},                     // a folder for the config
+      {launcher, "match", (temp.path() / "missing.yaml").string()},  // no such file
+      {launcher, "match", "--half-secs", "0"},                       // out of range
+      {launcher, "match", "--monitor", "port"},                      // not a port number
+      {launcher, "replay", "/nonexistent.mcap", "--info"},           // no such log
+      {launcher, "match", "--clock", "sometimes"},                   // not a clock
+      {launcher, "match", "--no-such-option"},                       // unknown
+      {launcher, "compare", temp.path().string()},                   // one run only
+      {launcher},                                                    // no subcommand
+      {launcher, "sweep", (temp.path() / "missing.yaml").string(), "--out", temp.path().string()},  // no plan
+      {launcher, "sweep", temp.path().string()},                           // a folder for the plan, no --out
+      {launcher, "sweep", "summary", (temp.path() / "nowhere").string()},  // no such folder
+      {launcher, "sweep", "summary", temp.path().string()},                // a folder without sweep.json
+      {launcher, "sweep", "--engine", "cloud"},                            // not an engine
+      {launcher, "sweep", "--jobs", "0"},                                  // out of range
+      {(kBin / "world_sim").string(), "--config", temp.path().string()},   // a shell, a folder
+      {(kBin / "colour_calibrate").string(), "--images", "0"},             // the calibration tool
       {(kBin / "colour_calibrate").string(), "--no-such-option"},
   };
   for (const auto& argv : bad) {
