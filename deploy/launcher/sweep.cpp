@@ -146,9 +146,7 @@ class RunLock {
   int fd_;
 };
 
-fs::path lock_path(const fs::path& out, const sweep::RunSpec& run) {
-  return out / ".locks" / (std::to_string(run.index) + ".lock");
-}
+fs::path lock_path(const fs::path& out, const sweep::RunSpec& run) { return sweep::run_lock_path(out, run.dir); }
 
 // A domain no running match of ours has and no other DDS program uses, from `start` on.
 int free_domain(int start, const std::set<int>& taken) {
@@ -189,7 +187,7 @@ struct Running {
 // Nullopt when the folder is still locked by an earlier sweep's match that is stopping.
 std::optional<Running> start_match(const SweepOptions& options, const sweep::Plan& plan, const sweep::RunSpec& run,
                                    int domain) {
-  fs::create_directories(options.out / ".locks");
+  fs::create_directories(lock_path(options.out, run).parent_path());
   auto lock = RunLock::try_take(lock_path(options.out, run));
   if (!lock) return std::nullopt;
   const fs::path dir = options.out / run.dir;

@@ -112,8 +112,8 @@ TEST(Sweep, LocalSweepResumesAfterAKillAndIsSummarised) {
   const int summary_code = exit_code(summary.wait(60s));
   const std::string table = read_text(dir.path() / "summary.txt");
   ASSERT_EQ(summary_code, 0) << table;
-  EXPECT_NE(table.find("| thesis | 2 | 0 |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| baseline | 2 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| thesis | 2 | 0 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| baseline | 2 | 0 | 0 |"), std::string::npos) << table;
   EXPECT_NE(table.find("thesis - baseline:"), std::string::npos) << table;
   EXPECT_NE(table.find("paired t-test over 2 seeds"), std::string::npos) << table;
   const std::string csv = read_text(out / "summary/matches.csv");
@@ -260,8 +260,8 @@ TEST(Sweep, SlurmArrayJobPlaysTheSweepOnASingleNodeCluster) {
   auto summary = spawn({(kBin / "fourlegs").string(), "sweep", "summary", out.string()}, dir.path() / "summary.txt");
   ASSERT_EQ(exit_code(summary.wait(60s)), 0) << read_text(dir.path() / "summary.txt");
   const std::string table = read_text(dir.path() / "summary.txt");
-  EXPECT_NE(table.find("| thesis | 2 | 0 |"), std::string::npos) << table;
-  EXPECT_NE(table.find("| extra | 1 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| thesis | 2 | 0 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| extra | 1 | 0 | 0 |"), std::string::npos) << table;
   EXPECT_TRUE(processes_mentioning(dir.path().string()).empty());
 }
 

@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -71,7 +75,13 @@ TEST(SweepSummary, RowsPerVariantWithIntervalsAndAPairedComparison) {
   sweep.run("b", 4, json{{"outcome", "failed"}, {"failures", {"world_sim exited with code 1"}}});
   sweep.run("b", 5, std::nullopt, "fourlegs match: domain 9 is in use\n");
   sweep.run("b", 6, std::nullopt);
+  // A match being played: its folder's lock is held (here by the test, as a launcher would).
+  sweep.run("b", 7, std::nullopt, "game: PLAYING (first half)\n");
+  fs::create_directories(run_lock_path(sweep.dir.path(), "b/seed-7").parent_path());
+  const int lock = ::open(run_lock_path(sweep.dir.path(), "b/seed-7").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  ASSERT_EQ(::flock(lock, LOCK_EX | LOCK_NB), 0);
   const SweepSummary summary = sweep.summarise();
+  ::close(lock);
   EXPECT_EQ(summary.name, "made-by-hand");
   ASSERT_EQ(summary.variants.size(), 2u);
   const auto& a = summary.variants[0];
@@ -90,7 +100,7 @@ TEST(SweepSummary, RowsPerVariantWithIntervalsAndAPairedComparison) {
   const auto& b = summary.variants[1];
   EXPECT_EQ(b.finished, 3);
   EXPECT_EQ(b.failed, 2);
-  EXPECT_EQ(b.missing, 1);
+  EXPECT_EQ(b.missing, 2);
   EXPECT_EQ(b.wins, 1);
   EXPECT_EQ(b.draws, 1);
   EXPECT_EQ(b.losses, 1);
@@ -106,10 +116,12 @@ TEST(SweepSummary, RowsPerVariantWithIntervalsAndAPairedComparison) {
   EXPECT_EQ(summary.matches[7].status, MatchStatus::Failed);
   EXPECT_NE(summary.matches[7].reason.find("domain 9 is in use"), std::string::npos);
   EXPECT_EQ(summary.matches[8].status, MatchStatus::Missing);
+  EXPECT_EQ(summary.matches[9].status, MatchStatus::Running);
+  EXPECT_EQ(summary.matches[9].reason, "being played");
 
   std::ostringstream text;
   print_summary(summary, text);
-  EXPECT_NE(text.str().find("| a | 3 | 0 | 3-0-0 | 4.67 ["), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("| a | 3 | 0 | 0 | 3-0-0 | 4.67 ["), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("paired t-test over 3 seeds"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("b/seed-4 (failed): world_sim exited with code 1"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("b/seed-6 (missing): not played yet"), std::string::npos) << text.str();
@@ -124,7 +136,7 @@ TEST(SweepSummary, RowsPerVariantWithIntervalsAndAPairedComparison) {
   for (std::string line; std::getline(csv, line); ++lines) {
     EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;  // failed rows keep the columns
   }
-  EXPECT_EQ(lines, 9);
+  EXPECT_EQ(lines, 10);
   EXPECT_NE(header.find("blue_leaving_the_field"), std::string::npos);
   for (const char* plot : {"goal_difference.png", "attackers.png"}) {
     const cv::Mat image = cv::imread((sweep.dir.path() / "summary" / plot).string());

@@ -1,5 +1,9 @@
 #include <fourlegs/sweep/summary.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -155,6 +159,7 @@ std::string status_name(MatchStatus status) {
     case MatchStatus::Finished: return "finished";
     case MatchStatus::Failed: return "failed";
     case MatchStatus::Missing: return "missing";
+    case MatchStatus::Running: return "running";
   }
   return "?";
 }
@@ -305,6 +310,18 @@ int MatchRow::blue_penalties_total() const {
   return total;
 }
 
+fs::path run_lock_path(const fs::path& sweep_dir, const fs::path& run_dir) {
+  return sweep_dir / ".locks" / (run_dir.string() + ".lock");
+}
+
+bool run_locked(const fs::path& sweep_dir, const fs::path& run_dir) {
+  const int fd = ::open(run_lock_path(sweep_dir, run_dir).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;  // never locked: never played by a sweep
+  const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
 bool results_complete(const fs::path& results_json) {
   const auto results = read_json_file(results_json);
   return results && results->is_object() && results->value("outcome", std::string()) == "finished" &&
@@ -326,6 +343,11 @@ MatchRow read_match(const fs::path& sweep_dir, const std::string& variant, std::
     return row;
   }
   const auto results = read_json_file(run / "results.json");
+  if ((!results || results->value("outcome", std::string()) != "finished") && run_locked(sweep_dir, dir)) {
+    row.status = MatchStatus::Running;
+    row.reason = "being played";
+    return row;
+  }
   if (!results || !results->is_object()) {
     row.status = MatchStatus::Failed;
     const std::string said = last_line(run / "launcher.log");
@@ -367,7 +389,7 @@ SweepSummary summarise(std::string name, std::vector<MatchRow> matches, const st
       if (row.variant != v.name) continue;
       if (row.status == MatchStatus::Finished) rows.push_back(&row);
       if (row.status == MatchStatus::Failed) ++v.failed;
-      if (row.status == MatchStatus::Missing) ++v.missing;
+      if (row.status == MatchStatus::Missing || row.status == MatchStatus::Running) ++v.missing;
     }
     v.finished = static_cast<int>(rows.size());
     for (const auto* row : rows) {
@@ -457,16 +479,17 @@ void print_summary(const SweepSummary& summary, std::ostream& out) {
   out << "## Sweep " << summary.name << "\n\n"
       << "Means per match with their 95 % confidence intervals (Student's t); blue is the variant's team, "
          "\"for\" is blue's.\n\n";
-  out << "| variant | matches | failed | won-drawn-lost | goals for | goals against | goal difference | exactly one "
+  out << "| variant | finished | failed | to play | won-drawn-lost | goals for | goals against | goal difference | "
+         "exactly one "
          "attacker | none | two or more | blue penalties | grabs | grab success | speed |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& v : summary.variants) {
-    out << "| " << v.name << " | " << v.finished << " | " << v.failed + v.missing << " | " << v.wins << "-" << v.draws
-        << "-" << v.losses << " | " << with_interval(v.goals_for, 2) << " | " << with_interval(v.goals_against, 2)
-        << " | " << with_interval(v.goal_difference, 2) << " | " << with_interval(v.one_attacker, 1, 100.0, " %")
-        << " | " << with_interval(v.no_attacker, 1, 100.0, " %") << " | "
-        << with_interval(v.two_plus_attackers, 1, 100.0, " %") << " | " << with_interval(v.blue_penalties, 1) << " | "
-        << with_interval(v.grabs, 1) << " | " << with_interval(v.grab_success, 1, 100.0, " %") << " | "
+    out << "| " << v.name << " | " << v.finished << " | " << v.failed << " | " << v.missing << " | " << v.wins << "-"
+        << v.draws << "-" << v.losses << " | " << with_interval(v.goals_for, 2) << " | "
+        << with_interval(v.goals_against, 2) << " | " << with_interval(v.goal_difference, 2) << " | "
+        << with_interval(v.one_attacker, 1, 100.0, " %") << " | " << with_interval(v.no_attacker, 1, 100.0, " %")
+        << " | " << with_interval(v.two_plus_attackers, 1, 100.0, " %") << " | " << with_interval(v.blue_penalties, 1)
+        << " | " << with_interval(v.grabs, 1) << " | " << with_interval(v.grab_success, 1, 100.0, " %") << " | "
         << with_interval(v.speed, 1, 1.0, "x") << " |\n";
   }
   if (!summary.penalty_codes.empty()) {

@@ -17,7 +17,8 @@
 
 namespace fourlegs::sweep {
 
-enum class MatchStatus { Finished, Failed, Missing };
+// Missing: not played yet; Running: its folder's lock is held (a match is being played there).
+enum class MatchStatus { Finished, Failed, Missing, Running };
 
 // One match of the sweep as its run folder tells it.
 struct MatchRow {
@@ -48,6 +49,10 @@ struct MatchRow {
 
 // A run folder's results.json says the match ran to its end.
 bool results_complete(const std::filesystem::path& results_json);
+// The lock a match holds on its run folder while its launcher or any of its processes runs
+// (DIR/.locks/<variant>/<seed folder>.lock), and whether some process holds it now.
+std::filesystem::path run_lock_path(const std::filesystem::path& sweep_dir, const std::filesystem::path& run_dir);
+bool run_locked(const std::filesystem::path& sweep_dir, const std::filesystem::path& run_dir);
 // Reads <sweep>/<dir>/results.json into a row (status Missing or Failed, with the reason, when it
 // cannot). `game_s` is the match's planned game time.
 MatchRow read_match(const std::filesystem::path& sweep_dir, const std::string& variant, std::uint32_t seed, int repeat,
@@ -57,7 +62,7 @@ struct VariantSummary {
   std::string name;
   int finished = 0;
   int failed = 0;
-  int missing = 0;
+  int missing = 0;  // not played yet, or being played
   int wins = 0;
   int draws = 0;
   int losses = 0;
