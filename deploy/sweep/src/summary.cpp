@@ -195,12 +195,13 @@ double nice_step(double span) {
 void draw_axes(Axes& axes, const std::string& title, const std::string& y_label, double scale,
                const std::vector<std::string>& names, int decimals) {
   auto& image = axes.image;
-  cv::putText(image, title, {axes.area.x, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.55, kInk, 1, cv::LINE_AA);
+  cv::putText(image, title, {axes.area.x, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
   const double step = nice_step(axes.high - axes.low);
   for (double tick = std::ceil(axes.low / step) * step; tick <= axes.high + 1e-9; tick += step) {
     const int y = axes.y(tick);
     cv::line(image, {axes.area.x, y}, {axes.area.x + axes.area.width, y}, kGrid, 1);
-    cv::putText(image, fixed(tick * scale, decimals), {axes.area.x - 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk, 1,
+    const double label = std::fabs(tick) < 1e-9 ? 0.0 : tick * scale;  // no "-0"
+    cv::putText(image, fixed(label, decimals), {axes.area.x - 52, y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kInk, 1,
                 cv::LINE_AA);
   }
   cv::rectangle(image, axes.area, kInk, 1);
@@ -225,10 +226,10 @@ void write_png(const cv::Mat& image, const fs::path& path) {
 }
 
 void goal_difference_plot(const SweepSummary& summary, const fs::path& path) {
-  Axes axes{cv::Mat(420, std::max(480, 120 + 150 * static_cast<int>(summary.variants.size())), CV_8UC3,
+  Axes axes{cv::Mat(440, std::max(640, 120 + 150 * static_cast<int>(summary.variants.size())), CV_8UC3,
                     cv::Scalar(255, 255, 255)),
             {}};
-  axes.area = cv::Rect(70, 50, axes.image.cols - 100, axes.image.rows - 100);
+  axes.area = cv::Rect(70, 64, axes.image.cols - 100, axes.image.rows - 114);
   double low = 0;
   double high = 0;
   for (const auto& row : summary.matches) {
@@ -240,8 +241,8 @@ void goal_difference_plot(const SweepSummary& summary, const fs::path& path) {
   axes.high = high + 1;
   std::vector<std::string> names;
   for (const auto& v : summary.variants) names.push_back(v.name);
-  draw_axes(axes, summary.name + ": goal difference (blue - red) per match, mean and 95% interval", "goal difference",
-            1.0, names, 0);
+  draw_axes(axes, summary.name + ": goal difference per match (grey), mean and 95% interval", "blue - red", 1.0, names,
+            0);
   cv::line(axes.image, {axes.area.x, axes.y(0)}, {axes.area.x + axes.area.width, axes.y(0)}, kInk, 1);
   for (std::size_t i = 0; i < summary.variants.size(); ++i) {
     const auto& variant = summary.variants[i];
@@ -261,15 +262,15 @@ void goal_difference_plot(const SweepSummary& summary, const fs::path& path) {
 }
 
 void attackers_plot(const SweepSummary& summary, const fs::path& path) {
-  const int width = std::max(640, 160 + 220 * static_cast<int>(summary.variants.size()));
-  cv::Mat image(420, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int width = std::max(700, 160 + 220 * static_cast<int>(summary.variants.size()));
+  cv::Mat image(440, width, CV_8UC3, cv::Scalar(255, 255, 255));
   std::vector<std::string> names;
   for (const auto& v : summary.variants) names.push_back(v.name);
   // Left: exactly one attacker (the thesis's goal: one robot goes to the ball), right: none and
   // two or more, on their own scale, since they are a few percent.
   const int half = width / 2;
-  Axes one{image, cv::Rect(70, 50, half - 100, 320), 0, 1};
-  Axes other{image, cv::Rect(half + 60, 50, half - 90, 320), 0, 0.05};
+  Axes one{image, cv::Rect(70, 64, half - 100, 320), 0, 1};
+  Axes other{image, cv::Rect(half + 60, 64, half - 90, 320), 0, 0.05};
   double lowest = 1.0;
   double highest_other = 0.01;
   for (const auto& v : summary.variants) {
@@ -280,7 +281,7 @@ void attackers_plot(const SweepSummary& summary, const fs::path& path) {
   one.low = std::max(0.0, std::floor((lowest - 0.02) * 20.0) / 20.0);
   other.high = std::ceil(highest_other * 1.2 * 100.0) / 100.0;
   draw_axes(one, "exactly one blue attacker", "% of playing time", 100.0, names, 0);
-  draw_axes(other, "none (grey) and two or more (blue)", "% of playing time", 100.0, names, 1);
+  draw_axes(other, "none (grey), two or more (blue)", "% of playing time", 100.0, names, 1);
   for (std::size_t i = 0; i < summary.variants.size(); ++i) {
     const auto& v = summary.variants[i];
     if (v.one_attacker.n == 0) continue;
