@@ -415,6 +415,11 @@ int run_slurm(const SweepOptions& options, const sweep::Plan& plan, const std::v
            "--engine local\n";
     return 2;
   }
+  // What earlier tries left in the folders of the matches to play goes now, so a results.json
+  // seen while the job runs is this job's.
+  for (const auto& run : pending) {
+    if (!sweep::run_locked(options.out, run.dir)) fs::remove_all(options.out / run.dir);
+  }
   const fs::path script = write_sbatch_script(options, plan, pending);
   std::vector<std::string> argv = {sbatch->string(), "--parsable"};
   if (options.wait) argv.emplace_back("--wait");
@@ -436,6 +441,7 @@ int run_slurm(const SweepOptions& options, const sweep::Plan& plan, const std::v
     return std::optional<std::string>();
   };
   int done = total - static_cast<int>(pending.size());
+  int failed = 0;
   while (!submit.poll()) {
     if (runtime::shutdown_requested()) {
       submit.stop(std::chrono::seconds(5));
@@ -450,16 +456,18 @@ int run_slurm(const SweepOptions& options, const sweep::Plan& plan, const std::v
           << std::endl;
     }
     int started = 0;
-    int failed = 0;
     for (const auto& run : pending) {
       if (reported.contains(run.index)) continue;
       if (fs::exists(options.out / run.dir / "launcher.log")) ++started;
-      if (!sweep::results_complete(options.out / run.dir / "results.json")) continue;
+      // The launcher writes results.json last, finished or failed.
+      if (!fs::exists(options.out / run.dir / "results.json")) continue;
+      const auto row = read_run(options, plan, run);
       reported.insert(run.index);
       ++done;
+      if (row.status != sweep::MatchStatus::Finished) ++failed;
+      --started;
       progress.clear();
-      out << "[" << done << "/" << total << "] " << run.dir.string() << ": "
-          << finished_line(read_run(options, plan, run)) << std::endl;
+      out << "[" << done << "/" << total << "] " << run.dir.string() << ": " << finished_line(row) << std::endl;
     }
     progress.draw(done, started, failed, std::nullopt);
     runtime::wait_for_shutdown(std::chrono::milliseconds(500));
@@ -480,8 +488,7 @@ int run_slurm(const SweepOptions& options, const sweep::Plan& plan, const std::v
   for (const auto& run : pending) {
     if (reported.contains(run.index)) continue;
     const auto row = read_run(options, plan, run);
-    out << "[" << (row.status == sweep::MatchStatus::Finished ? ++done : done) << "/" << total << "] "
-        << run.dir.string() << ": " << finished_line(row) << std::endl;
+    out << "[" << ++done << "/" << total << "] " << run.dir.string() << ": " << finished_line(row) << std::endl;
   }
   return finish(options, plan, out);
 }
@@ -499,6 +506,22 @@ int run_task(const SweepOptions& options, const sweep::Plan& plan, std::ostream&
     return 2;
   }
   const auto& run = runs[static_cast<std::size_t>(*options.task)];
+  // The plan may have changed since the job was submitted: the task plays the run sweep.json
+  // (written at submission) names at its index, or none.
+  try {
+    const auto description = nlohmann::json::parse(read_text(options.out / "sweep.json"));
+    const auto& described = description.at("runs").at(static_cast<std::size_t>(*options.task));
+    if (described.at("dir").get<std::string>() != run.dir.string()) {
+      err << "fourlegs sweep: --task " << *options.task << ": the plan now puts " << run.dir.string()
+          << " there, and the submitted sweep " << described.at("dir").get<std::string>()
+          << "; the plan changed after submission: submit it again\n";
+      return 2;
+    }
+  } catch (const nlohmann::json::exception& e) {
+    err << "fourlegs sweep: " << (options.out / "sweep.json").string() << " has no run " << *options.task << " ("
+        << e.what() << "); submit the sweep again\n";
+    return 2;
+  }
   if (sweep::results_complete(options.out / run.dir / "results.json")) {
     out << run.dir.string() << ": already complete" << std::endl;
     return 0;
