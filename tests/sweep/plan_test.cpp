@@ -102,6 +102,8 @@ TEST(SweepPlan, ErrorsNameTheFileTheLineAndTheKey) {
       {"variants:\n  - blue: thesis\n", ":2:", "has no name"},
       {"base: nowhere.yaml\nvariants: [{name: a}]\n", ":1:", "'base' is 'nowhere.yaml', which is not a file"},
       {"slurm: {cpus: 4}\nvariants: [{name: a}]\n", ":1:", "'slurm.cpus' is not a plan setting"},
+      {"slurm:\n  mem: 2 GB\nvariants: [{name: a}]\n", ":2:", "'slurm.mem' is '2 GB', expected a memory size"},
+      {"slurm:\n  time_limit: \"1h\\n#SBATCH --x\"\nvariants: [{name: a}]\n", ":2:", "'slurm.time_limit' is '1h"},
       {"name: x\n", "", "'variants' must be a list of at least one variant"},
       {"variants: [{name: a}\n", ":2:", "not valid YAML"},
       {"variants:\n  - name: a\n    config: {match: {hosts: netns, fault_injection: true}}\n",
@@ -164,6 +166,9 @@ TEST(SweepPlan, TheShippedEvaluationPlanLoads) {
   EXPECT_EQ(plan.variants[0].config.halves, 2);
   EXPECT_EQ(plan.variants[0].config.teams[0].behaviour, league::Behaviour::Thesis);
   EXPECT_EQ(plan.variants[0].config.teams[1].behaviour, league::Behaviour::Baseline);
+  EXPECT_EQ(plan.slurm.cpus_per_task, 2);
+  EXPECT_EQ(plan.slurm.time_limit, "00:30:00");
+  EXPECT_EQ(plan.jobs, 1);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -460,13 +461,23 @@ Plan parse_plan(const std::string& text, const std::string& source, const std::f
           auto text_of = [&](std::string& field) {
             return [&](const YAML::Node& v, const std::string& k) { field = scalar<std::string>(place, v, k, "text"); };
           };
+          // What goes into an #SBATCH line must be one word of Slurm's syntax.
+          auto slurm_word = [&](std::string& field, const char* pattern, const std::string& expected) {
+            return [&field, &place, pattern, expected](const YAML::Node& v, const std::string& k) {
+              field = scalar<std::string>(place, v, k, expected);
+              if (!field.empty() && !std::regex_match(field, std::regex(pattern))) {
+                fail(place, v, k, "is '" + field + "', expected " + expected);
+              }
+            };
+          };
           read_map(
               place, n, prefix,
               {{"cpus_per_task", [&](const YAML::Node& v,
                                      const std::string& k) { slurm.cpus_per_task = integer(place, v, k, 1, 1024); }},
-               {"time_limit", text_of(slurm.time_limit)},
-               {"partition", text_of(slurm.partition)},
-               {"mem", text_of(slurm.mem)},
+               {"time_limit", slurm_word(slurm.time_limit, R"((\d+-)?\d+(:\d+){0,2})",
+                                         "a Slurm time limit such as 00:30:00, 90 or 1-00:00:00")},
+               {"partition", slurm_word(slurm.partition, R"([A-Za-z0-9_.,-]+)", "a partition name (or names, a,b)")},
+               {"mem", slurm_word(slurm.mem, R"(\d+[KMGT]?)", "a memory size such as 1G or 800M")},
                {"max_parallel", [&](const YAML::Node& v,
                                     const std::string& k) { slurm.max_parallel = integer(place, v, k, 0, 100000); }},
                {"setup", text_of(slurm.setup)}});
