@@ -4,6 +4,7 @@
 #include <fourlegs/actuation/actuator.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/game_phase.hpp>
 #include <fourlegs/localisation/world_model_builder.hpp>
 #include <fourlegs/perception/vision_pipeline.hpp>
 #include <fourlegs/skill/ball_tracking.hpp>
@@ -65,7 +66,7 @@ SpinOutcome spin_and_track(std::uint32_t seed, double ball_distance_cm, bool hea
   actuation::Actuator actuator;
   localisation::GameInfo game;
   game.heard = true;
-  game.state = 3;  // PLAYING
+  game.state = static_cast<int>(league::GamePhase::Playing);
   tracker.set_action_hint(skill::ActionHint::Spin, 1);
   skill::TrackOptions options;
   options.heading_clip = heading_clip;

@@ -1,5 +1,6 @@
 #include <fourlegs/league/robot_id.hpp>
 #include <fourlegs/runtime/config.hpp>
+#include <fourlegs/runtime/yaml_mapping.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -40,35 +41,13 @@ int read_int(const YAML::Node& node, const std::string& source, const std::strin
   return value;
 }
 
-using Handler = std::function<void(const YAML::Node&, const std::string& key)>;
+using Handler = KeyHandler;
 
-// Walks a mapping, dispatching each key to its handler and rejecting unknown keys, keys that
-// are not plain words and keys given twice (YAML would let the last one win in silence).
 void read_section(const YAML::Node& section, const std::string& source, const std::string& prefix,
                   const std::map<std::string, Handler>& handlers) {
-  if (!section.IsMap()) fail(source, prefix, "must be a mapping of keys to values");
-  std::map<std::string, int> seen_at_line;
-  for (const auto& entry : section) {
-    const int line = entry.first.Mark().line + 1;
-    if (!entry.first.IsScalar()) {
-      fail(source, prefix.empty() ? "(top level)" : prefix,
-           "has a key at line " + std::to_string(line) + " that is not a plain word; write key: value");
-    }
-    const std::string name = entry.first.as<std::string>();
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (const auto first = seen_at_line.find(name); first != seen_at_line.end()) {
-      fail(source, key,
-           "is given twice, at lines " + std::to_string(first->second) + " and " + std::to_string(line) + "; keep one");
-    }
-    seen_at_line.emplace(name, line);
-    auto it = handlers.find(name);
-    if (it == handlers.end()) {
-      std::string known;
-      for (const auto& [candidate, handler] : handlers) known += (known.empty() ? "" : ", ") + candidate;
-      fail(source, key, "is not a known setting (known here: " + known + ")");
-    }
-    it->second(entry.second, key);
-  }
+  read_mapping(
+      section, prefix, handlers,
+      [&source](const YAML::Node&, const std::string& key, const std::string& what) { fail(source, key, what); });
 }
 
 // A scalar that must be one of a few words, parsed into its enum by `parse`.

@@ -1,4 +1,5 @@
 #include <fourlegs/league/robot_id.hpp>
+#include <fourlegs/runtime/yaml_mapping.hpp>
 #include <fourlegs/sweep/plan.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -52,29 +53,14 @@ bool is_word(const std::string& text) {
   });
 }
 
-using Handler = std::function<void(const YAML::Node& value, const std::string& key)>;
+using Handler = runtime::KeyHandler;
 
-// Each key of a mapping to its handler; unknown keys, keys that are not words and keys given
-// twice are errors (YAML would let the last of two win in silence).
 void read_map(const Place& place, const YAML::Node& map, const std::string& prefix,
               const std::map<std::string, Handler>& handlers) {
-  if (!map.IsMap()) fail(place, map, prefix.empty() ? "(the plan)" : prefix, "must be a mapping of keys to values");
-  std::set<std::string> seen;
-  for (const auto& entry : map) {
-    if (!entry.first.IsScalar()) {
-      fail(place, entry.first, prefix.empty() ? "(top level)" : prefix, "has a key that is not a word");
-    }
-    const std::string name = entry.first.Scalar();
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    if (!seen.insert(name).second) fail(place, entry.first, key, "is given twice; keep one");
-    const auto handler = handlers.find(name);
-    if (handler == handlers.end()) {
-      std::string known;
-      for (const auto& [candidate, unused] : handlers) known += (known.empty() ? "" : ", ") + candidate;
-      fail(place, entry.first, key, "is not a plan setting (known here: " + known + ")");
-    }
-    handler->second(entry.second, key);
-  }
+  runtime::read_mapping(
+      map, prefix, handlers,
+      [&place](const YAML::Node& at, const std::string& key, const std::string& what) { fail(place, at, key, what); },
+      "is not a plan setting");
 }
 
 std::vector<std::uint32_t> read_seeds(const Place& place, const YAML::Node& node, const std::string& key) {
