@@ -3,6 +3,7 @@
 #include "process.hpp"
 
 #include <fourlegs/comms/participant.hpp>
+#include <fourlegs/league/hash.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 #include <fourlegs/sweep/plan.hpp>
 #include <fourlegs/sweep/summary.hpp>
@@ -35,15 +36,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// FNV-1a: a variant's config, to tell whether the runs already in DIR were played with it.
+// A variant's config, to tell whether the runs already in DIR were played with it.
 std::string fingerprint(const std::string& text) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (const unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ULL;
-  }
   std::ostringstream out;
-  out << std::hex << std::setw(16) << std::setfill('0') << hash;
+  out << std::hex << std::setw(16) << std::setfill('0') << league::fnv1a(text);
   return out.str();
 }
 

@@ -1,4 +1,5 @@
 #include <fourlegs/comms/fault_layer.hpp>
+#include <fourlegs/league/hash.hpp>
 #include <fourlegs/league/robot_id.hpp>
 
 #include <algorithm>
@@ -12,15 +13,6 @@ namespace {
 constexpr std::string_view kAgentPrefix = "robot_agent/";
 constexpr std::string_view kControllerName = "game_controller";       // runtime's kGameControllerName
 constexpr std::string_view kMonitorName = "game_controller/monitor";  // runtime's kGameControllerMonitorName
-
-uint64_t fnv1a(std::string_view text) {
-  uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
 
 uint64_t splitmix64(uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -195,7 +187,8 @@ FaultPlan::FaultPlan(NetFaults faults, std::string receiver_name)
 FaultPlan::Link& FaultPlan::link(const std::string& sender_name) {
   auto it = links_.find(sender_name);
   if (it != links_.end()) return it->second;
-  const uint64_t seed = splitmix64(faults_.seed() ^ splitmix64(fnv1a(receiver_name_) ^ (fnv1a(sender_name) << 1)));
+  const uint64_t seed =
+      splitmix64(faults_.seed() ^ splitmix64(league::fnv1a(receiver_name_) ^ (league::fnv1a(sender_name) << 1)));
   Link created{link_effect(faults_, endpoint_of(sender_name), receiver_), std::mt19937_64(seed)};
   if (sender_name == receiver_name_) created.effect.reset();
   return links_.emplace(sender_name, created).first->second;
