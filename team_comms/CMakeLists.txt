@@ -2,6 +2,7 @@
 # layer beneath DDS (docs/faults.md).
 fourlegs_add_module(fourlegs_comms
   SOURCES src/topics.cpp src/qos.cpp src/validation.cpp src/participant.cpp src/endpoint.cpp src/fault_layer.cpp src/frame_delivery.cpp
-          src/fault_transport.cpp
+          src/security.cpp
+          src/fault_transport.cpp src/identity.cpp
   PUBLIC fourlegs_idl fastrtps spdlog::spdlog
-  PRIVATE fourlegs_league)
+  PRIVATE fourlegs_league nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@
 #include <fourlegs/monitor/top_down.hpp>
 #include <fourlegs/record/recorder.hpp>
 #include <fourlegs/runtime/input_reader.hpp>
+#include <fourlegs/runtime/match_security.hpp>
 #include <fourlegs/runtime/shell.hpp>
 #include <fourlegs/runtime/shutdown.hpp>
 
@@ -44,6 +45,7 @@ using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(10);
+constexpr auto kControllerReadPeriod = std::chrono::milliseconds(50);  // its status, for the end of the match
 constexpr auto kWorldStopWait = std::chrono::seconds(10);
 constexpr auto kStopGrace = std::chrono::milliseconds(3000);
 // The nice value of the launcher's DDS threads (make_watcher_participant).
@@ -126,8 +128,16 @@ class MatchRunner {
     // heard as such, and dropped (participant.hpp).
     if (config.match_id.empty()) config.match_id = random_match_id();
     if (options_.run_dir.empty()) options_.run_dir = default_run_dir(*config.domain_id);
+    // Who is who (identity.hpp): every process of the match, and this launcher's own participant,
+    // takes a sample claiming process X only from the pid the launcher started as X. Set before
+    // any thread is made, so every child inherits it.
+    process_table_path_ = options_.run_dir / "processes.json";
+    ::setenv(runtime::kProcessTableVariable, process_table_path_.c_str(), 1);
     fs::create_directories(options_.run_dir);
+    // Decided on the user's network settings, before separate hosts change them for the processes.
+    config.security = runtime::security_on(config);
     if (config.hosts == runtime::HostsMode::Netns) make_hosts();
+    if (*config.security && !make_security()) return finish(MatchOutcome::Failed);
     const fs::path config_path = options_.run_dir / "config.yaml";
     if (!options_.script.empty())
       fs::copy_file(options_.script, options_.run_dir / "script.gcs", fs::copy_options::overwrite_existing);
@@ -166,6 +176,7 @@ class MatchRunner {
     team_messages_ = team_messages ? &*team_messages : nullptr;
     world_ = &world;
     events_ = &events;
+    game_state_ = &game_state;
     sim_control_ = &sim_control;
     if (options_.video) open_video();
 
@@ -303,6 +314,47 @@ class MatchRunner {
         return false;
       }
       processes_.push_back(std::move(process));
+      if (!write_process_table()) return false;
+    }
+    return true;
+  }
+
+  // match.security: the CA (or the user's), an identity per process and the signed documents in
+  // RUN/security, which every process's config then names (docs/security.md).
+  bool make_security() {
+    auto& config = options_.config;
+    const fs::path folder = fs::absolute(options_.run_dir / "security");
+    std::optional<runtime::UserCa> ca;
+    if (!config.security_ca_certificate.empty())
+      ca = runtime::UserCa{config.security_ca_certificate, config.security_ca_key};
+    const auto started = Clock::now();
+    const auto identities = runtime::security_identities(runtime::match_processes(config));
+    if (const auto error = runtime::make_match_security(folder, identities, *config.domain_id, ca)) {
+      failures_.push_back("DDS Security: " + *error);
+      err() << "fourlegs match: " << failures_.back() << std::endl;
+      return false;
+    }
+    config.security_dir = folder.string();
+    security_s_ = seconds_since(started);
+    out() << "security: " << identities.size() << " identities signed by " << (ca ? "your CA" : "the match's CA")
+          << " in " << folder.string() << std::endl;
+    return true;
+  }
+
+  // processes.json: the pid of each process this launcher runs now (identity.hpp). The
+  // controller's instrument participant lives in the controller's process.
+  bool write_process_table() {
+    std::map<std::string, std::uint32_t> pids{{runtime::kLauncherName, static_cast<std::uint32_t>(::getpid())}};
+    for (const auto& process : processes_) {
+      if (process.child->pid() <= 0) continue;
+      const auto pid = static_cast<std::uint32_t>(process.child->pid());
+      pids[process.name] = pid;
+      if (process.name == runtime::kGameControllerName) pids[runtime::kGameControllerMonitorName] = pid;
+    }
+    if (const auto error = comms::write_process_table(process_table_path_, pids)) {
+      failures_.push_back("the process table: " + *error);
+      err() << "fourlegs match: " << failures_.back() << std::endl;
+      return false;
     }
     return true;
   }
@@ -347,7 +399,7 @@ class MatchRunner {
         for (const auto& process : processes_) {
           const auto status = read_json(process.status_path);
           if (!status.is_object())
-            late += " " + process.name + " (no status yet)";
+            late += " " + process.name + " (no status yet in " + process.status_path.string() + ")";
           else if (!status["peers_missing"].empty())
             late += " " + process.name + " (misses " + status["peers_missing"].dump() + ")";
         }
@@ -387,11 +439,11 @@ class MatchRunner {
           last_state = phase;
           last_half = state.first_half();
         }
-        if (state.state() == STATE_FINISHED) {
-          wait_for_the_world_to_stop();
-          record_world();
-          return true;
-        }
+      }
+      if (controller_says_finished()) {
+        wait_for_the_world_to_stop();
+        record_world();
+        return true;
       }
       show_progress();
       feed_monitor();
@@ -403,6 +455,30 @@ class MatchRunner {
       std::this_thread::sleep_for(kPollPeriod);
     }
     return false;
+  }
+
+  // The end of the match is the controller's word, from the process the launcher started (its
+  // status file), never a gc/state sample: anyone on the network can send one (docs/security.md).
+  bool controller_says_finished() {
+    const auto now = Clock::now();
+    if (now - last_controller_read_ < kControllerReadPeriod) return false;
+    last_controller_read_ = now;
+    const MatchProcess* controller = find_process(runtime::kGameControllerName);
+    if (!controller) return false;
+    const auto status = read_json(controller->status_path);
+    if (!status.is_object() || !status.contains("state") || !status["state"].is_string()) return false;
+    return status["state"].get<std::string>() == league::game_phase_name(league::GamePhase::Finished);
+  }
+
+  // The game as the controller's last status (of its last instance) left it: state, half, score.
+  nlohmann::json controller_final_state() const {
+    for (const auto& process : processes_) {
+      if (process.name != runtime::kGameControllerName) continue;
+      const auto status = read_json(process.status_path);
+      if (!status.is_object() || !status.contains("state") || !status.contains("score")) return nullptr;
+      return {{"state", status["state"]}, {"first_half", status.value("first_half", true)}, {"score", status["score"]}};
+    }
+    return nullptr;
   }
 
   // Lock-step: the simulator stops d frames after the game has finished, once every robot has
@@ -535,6 +611,7 @@ class MatchRunner {
       return;
     }
     ++process->restarts;
+    write_process_table();
     if (console_ended_) process->child->close_stdin();
   }
 
@@ -860,9 +937,9 @@ class MatchRunner {
     if (outcome == MatchOutcome::Finished && !failures_.empty()) outcome = MatchOutcome::Failed;
     // A match whose results are lost has not done its job, however it went.
     if (!write_results(outcome)) outcome = MatchOutcome::Failed;
-    if (last_state_) {
-      out() << "final score: blue " << last_state_->teams()[0].score() << " - " << last_state_->teams()[1].score()
-            << " red" << std::endl;
+    if (const auto final_state = controller_final_state(); final_state.is_object()) {
+      out() << "final score: blue " << final_state["score"].value("blue", 0) << " - "
+            << final_state["score"].value("red", 0) << " red" << std::endl;
     }
     for (const auto& failure : failures_) out() << "FAILED: " << failure << std::endl;
     const auto& video = pictures_["video"];
@@ -887,6 +964,16 @@ class MatchRunner {
       err() << "fourlegs match: " << results_error_ << std::endl;
     }
     return outcome;
+  }
+
+  // What the launcher's own readers dropped (a forged gc/state or gc/event among them).
+  nlohmann::json launcher_rejections() const {
+    std::vector<runtime::ReaderCounts> readers;
+    if (game_state_) readers.push_back({game_state_->topic(), &game_state_->counters()});
+    if (events_) readers.push_back({events_->topic(), &events_->counters()});
+    if (world_) readers.push_back({world_->topic(), &world_->counters()});
+    if (team_messages_) readers.push_back({team_messages_->topic(), &team_messages_->counters()});
+    return runtime::rejected_status(readers);
   }
 
   // Returns false, with results_error_ set, when results.json could not be written.
@@ -923,6 +1010,7 @@ class MatchRunner {
         {"hosts", runtime::hosts_mode_name(options_.config.hosts)},
         {"seed", options_.config.seed},
         {"discovery_s", discovery_s_},
+        {"security", {{"on", runtime::security_on(options_.config)}, {"setup_s", security_s_}}},
         {"wall_s", seconds_since(start_)},
         {"failures", failures_},
         {"script", script_},
@@ -932,6 +1020,7 @@ class MatchRunner {
         {"summary", pictures_.value("summary", nlohmann::json())},
         {"recording", recording_},
         {"monitor", monitor_json_},
+        {"rejected", launcher_rejections()},
     };
     if (hosts_) result["netns"] = netns_;
     // The world's hash chain (world_sim's status; the frames are in world.fingerprint), on top.
@@ -947,12 +1036,8 @@ class MatchRunner {
       result["controller"] = game_controller::merge_controller_statuses(instances);
       result["stalls"] = result["controller"]["stalls"];
     }
-    if (last_state_) {
-      result["final_state"] = {
-          {"state", state_text(static_cast<int>(last_state_->state()))},
-          {"first_half", last_state_->first_half()},
-          {"score", {{"blue", last_state_->teams()[0].score()}, {"red", last_state_->teams()[1].score()}}}};
-    }
+    // The final state is the controller's (its status), not what a gc/state sample said.
+    if (const auto final_state = controller_final_state(); final_state.is_object()) result["final_state"] = final_state;
     const auto error = runtime::write_status_file((options_.run_dir / "results.json").string(), result, true);
     results_error_ = error.value_or("");
     return !error;
@@ -968,9 +1053,12 @@ class MatchRunner {
   std::vector<std::string> failures_;
   std::string results_error_;  // why results.json could not be written
   nlohmann::json script_;
-  std::optional<GameState> last_state_;
-  comms::Reader<WorldState>* world_ = nullptr;  // lives in run()
-  comms::Reader<GameEvent>* events_ = nullptr;  // lives in run()
+  std::optional<GameState> last_state_;  // for the progress line, the video and the monitor only
+  fs::path process_table_path_;
+  Clock::time_point last_controller_read_{};
+  comms::Reader<WorldState>* world_ = nullptr;      // lives in run()
+  comms::Reader<GameEvent>* events_ = nullptr;      // lives in run()
+  comms::Reader<GameState>* game_state_ = nullptr;  // lives in run()
   comms::Writer<SimControl>* sim_control_ = nullptr;
   uint32_t sim_control_revision_ = 0;
   std::vector<PendingRestart> pending_restarts_;
@@ -990,6 +1078,7 @@ class MatchRunner {
   nlohmann::json pictures_ = nlohmann::json::object();
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
+  double security_s_ = 0;  // making the security folder
   ProgressLine progress_{std::cout, ::isatty(STDOUT_FILENO) == 1};
   std::optional<runtime::InputReader> console_;  // last: its thread uses the members above
 };

@@ -337,6 +337,8 @@ class GameControllerShell {
     fields["memory"] = runtime::memory_usage();
     fields["faults"] = runtime::fault_status(participant_);
     fields["match"] = runtime::match_status(participant_);
+    fields["rejected"] = runtime::rejected_status(
+        {{world_.topic(), &world_.counters()}, {team_messages_.topic(), &team_messages_.counters()}});
     {
       const std::lock_guard lock(inbox_mutex_);
       fields["team_messages_heard"] = heard_;

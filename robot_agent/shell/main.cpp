@@ -352,6 +352,10 @@ class RobotAgent {
             {"memory", runtime::memory_usage()},
             {"faults", frame_faults_ ? frame_fault_status() : runtime::fault_status(participant_)},
             {"match", runtime::match_status(participant_)},
+            {"rejected", runtime::rejected_status({{sensors_.topic(), &sensors_.counters()},
+                                                   {game_state_.topic(), &game_state_.counters()},
+                                                   {team_inbox_.topic(), &team_inbox_.counters()},
+                                                   {faults_.topic(), &faults_.counters()}})},
             {"world_model", world_model_status()},
         },
         last);

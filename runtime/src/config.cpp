@@ -193,6 +193,22 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                   for (const auto& host : n)
                     config.peer_hosts.push_back(read_scalar<std::string>(host, source, k, "an IPv4 address"));
                 }},
+               {"security",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.security = read_scalar<bool>(n, source, k, "on or off");
+                }},
+               {"security_dir",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.security_dir = read_scalar<std::string>(n, source, k, "a folder");
+                }},
+               {"security_ca_certificate",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.security_ca_certificate = read_scalar<std::string>(n, source, k, "a PEM file");
+                }},
+               {"security_ca_key",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.security_ca_key = read_scalar<std::string>(n, source, k, "a PEM file");
+                }},
                {"discovery_timeout_ms", integer(config.discovery_timeout_ms, 100, 600000)},
                {"wall_timeout_s", integer(config.wall_timeout_s, 0, 86400)}});
         }},
@@ -246,6 +262,8 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
   return config;
 }
 
+bool security_on(const MatchConfig& config) { return config.security.value_or(!config.loopback_only); }
+
 void check_match_config(const MatchConfig& config, const std::string& source) {
   static const std::set<std::string> levels{"trace", "debug", "info", "warn", "error"};
   if (!levels.contains(config.log_level)) {
@@ -257,6 +275,10 @@ void check_match_config(const MatchConfig& config, const std::string& source) {
   if (config.teams.empty()) fail(source, "teams", "must name at least one team");
   if (const auto why = world_sim::check_reality_gap(config.reality_gap)) throw ConfigError(source + ": " + *why);
   check_hosts(config, source);
+  if (config.security_ca_certificate.empty() != config.security_ca_key.empty()) {
+    fail(source, config.security_ca_key.empty() ? "match.security_ca_key" : "match.security_ca_certificate",
+         "is missing: a CA of your own needs both its certificate and its key");
+  }
   for (const auto& host : config.peer_hosts) {
     int a = 0, b = 0, c = 0, d = 0;
     char rest = 0;
@@ -298,6 +320,12 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
   out << YAML::Key << "radio_delay_frames" << YAML::Value << config.radio_delay_frames;
   out << YAML::Key << "hosts" << YAML::Value << std::string(hosts_mode_name(config.hosts));
+  if (config.security) out << YAML::Key << "security" << YAML::Value << *config.security;
+  if (!config.security_dir.empty()) out << YAML::Key << "security_dir" << YAML::Value << config.security_dir;
+  if (!config.security_ca_certificate.empty()) {
+    out << YAML::Key << "security_ca_certificate" << YAML::Value << config.security_ca_certificate;
+  }
+  if (!config.security_ca_key.empty()) out << YAML::Key << "security_ca_key" << YAML::Value << config.security_ca_key;
   if (!config.peer_hosts.empty()) out << YAML::Key << "peer_hosts" << YAML::Value << YAML::Flow << config.peer_hosts;
   out << YAML::Key << "discovery_timeout_ms" << YAML::Value << config.discovery_timeout_ms;
   out << YAML::Key << "wall_timeout_s" << YAML::Value << config.wall_timeout_s;

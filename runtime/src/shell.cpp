@@ -37,16 +37,10 @@ MatchConfig load_config(const ShellOptions& options) {
 }
 
 std::string agent_name(league::Team team, int player) {
-  return "robot_agent/" + std::string(league::team_name(team)) + "/" + std::to_string(player);
+  return comms::robot_agent_name(static_cast<unsigned>(team), static_cast<unsigned>(player));
 }
 
-std::string file_stem(const std::string& process_name) {
-  std::string stem = process_name;
-  for (char& c : stem) {
-    if (c == '/') c = '_';
-  }
-  return stem;
-}
+std::string file_stem(const std::string& process_name) { return comms::identity_file_stem(process_name); }
 
 std::vector<std::string> match_processes(const MatchConfig& config) {
   std::vector<std::string> names{kWorldSimName, kGameControllerName};
@@ -72,7 +66,15 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           // In lock-step the plan acts per frame on the frame-stamped samples (frame_delivery.hpp),
           // not per packet beneath reliable topics, where a loss would only be a retransmission.
           .fault_injection = config.fault_injection && config.clock == comms::ClockMode::Realtime,
-          .match_id = config.match_id};
+          .match_id = config.match_id,
+          .process_table = process_table_path(),
+          .security =
+              security_on(config) ? std::optional(comms::security_files_in(config.security_dir, name)) : std::nullopt};
+}
+
+std::string process_table_path() {
+  const char* path = std::getenv(kProcessTableVariable);
+  return path ? std::string(path) : std::string();
 }
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
@@ -119,6 +121,20 @@ void watch_peers(comms::Participant& participant, std::atomic<bool>& status_dirt
     status_dirty = true;
     if (on_lost) on_lost(peer);
   });
+}
+
+nlohmann::json rejected_status(const std::vector<ReaderCounts>& readers) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& reader : readers) {
+    auto& topic = out[std::string(reader.topic)];
+    if (!topic.is_object()) topic = {{"total", 0}, {"by_reason", nlohmann::json::object()}};
+    topic["total"] = topic["total"].get<uint64_t>() + reader.counters->rejected.load();
+    auto& by_reason = topic["by_reason"];
+    for (const auto& [reason, count] : reader.counters->rejected_by.counts()) {
+      by_reason[reason] = by_reason.value(reason, uint64_t{0}) + count;
+    }
+  }
+  return out;
 }
 
 nlohmann::json match_status(const comms::Participant& participant) {

@@ -1,4 +1,5 @@
 #include <fourlegs/comms/fault_layer.hpp>
+#include <fourlegs/comms/identity.hpp>
 #include <fourlegs/league/hash.hpp>
 #include <fourlegs/league/robot_id.hpp>
 
@@ -9,10 +10,6 @@
 namespace fourlegs::comms {
 
 namespace {
-
-constexpr std::string_view kAgentPrefix = "robot_agent/";
-constexpr std::string_view kControllerName = "game_controller";       // runtime's kGameControllerName
-constexpr std::string_view kMonitorName = "game_controller/monitor";  // runtime's kGameControllerMonitorName
 
 uint64_t splitmix64(uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -28,10 +25,10 @@ double unit_draw(std::mt19937_64& random) { return static_cast<double>(random() 
 }  // namespace
 
 FaultEndpoint endpoint_of(std::string_view name) {
-  if (name == kControllerName) return {.controller = true};
-  if (name == kMonitorName) return {.instrument = true};
-  if (!name.starts_with(kAgentPrefix)) return {};
-  name.remove_prefix(kAgentPrefix.size());
+  if (name == kGameControllerName) return {.controller = true};
+  if (name == kGameControllerMonitorName) return {.instrument = true};
+  if (!name.starts_with(kRobotAgentPrefix)) return {};
+  name.remove_prefix(kRobotAgentPrefix.size());
   const auto slash = name.find('/');
   if (slash == std::string_view::npos) return {};
   const auto colour = name.substr(0, slash);

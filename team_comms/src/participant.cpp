@@ -88,6 +88,7 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
   std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> transport = udp;
   if (fault_injector) transport = make_fault_transport(transport, fault_injector);
   if (options.transport_decorator) transport = options.transport_decorator(transport);
+  if (options.security) add_security(qos, *options.security);
   // Builtin transports include shared memory; only UDP is used (see qos.cpp).
   qos.transport().use_builtin_transports = false;
   qos.transport().user_transports.push_back(transport);
@@ -166,6 +167,16 @@ class Participant::Listener : public dds::DomainParticipantListener {
                               info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT)) {
       return;  // no peer of ours, and its samples are dropped
     }
+    switch (info.status) {
+      case rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT:
+        owner_.track_peer(info.info.m_guid.guidPrefix, peer, true);
+        break;
+      case rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT:
+      case rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT:
+        owner_.track_peer(info.info.m_guid.guidPrefix, peer, false);
+        break;
+      default: break;
+    }
     // The mapping outlives the peer's loss: a partitioned peer's announcements must go on
     // being recognised (and dropped), or it would be rediscovered as an unknown sender.
     if (owner_.fault_injector_ && info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
@@ -198,7 +209,15 @@ class Participant::FaultFollower {
 Participant::Participant(ParticipantOptions options)
     : options_(std::move(options)),
       fault_injector_(options_.fault_injection ? std::make_shared<FaultInjector>(options_.name) : nullptr),
-      listener_(std::make_unique<Listener>(*this)) {
+      listener_(std::make_unique<Listener>(*this)),
+      process_table_(options_.process_table.empty() ? nullptr
+                                                    : std::make_unique<ProcessTable>(options_.process_table)) {
+  if (options_.security) {
+    if (auto missing = check_security_files(*options_.security)) {
+      throw std::runtime_error("the DDS Security files of '" + options_.name + "': " + *missing +
+                               " (match.security_dir names the folder the launcher made)");
+    }
+  }
   if (options_.domain_id < 0 || options_.domain_id > kMaxDomainId) {
     throw std::invalid_argument("domain id " + std::to_string(options_.domain_id) + " is out of range: use 0 to " +
                                 std::to_string(kMaxDomainId));
@@ -224,6 +243,8 @@ Participant::Participant(ParticipantOptions options)
                              std::to_string(options_.domain_id) +
                              ": every participant slot is taken or the loopback interface is down");
   }
+  // It may read what it writes itself.
+  track_peer(participant_->guid().guidPrefix, options_.name, true);
   if (!fault_injector_) return;
   // Its own messages (discovery sent to its own slot) are never faulted, and not unknown.
   fault_injector_->learn_peer(prefix_bytes(participant_->guid().guidPrefix), options_.name);
@@ -279,6 +300,73 @@ bool Participant::drop_if_other_match(const rtps::GUID_t& writer) {
   if (!other_match_.contains(writer.guidPrefix)) return false;
   ++other_match_counters_.samples;
   return true;
+}
+
+namespace {
+
+// Fast DDS's GUID prefix: vendor (2 bytes), host (2), the low 16 bits of the process id (2, little
+// endian), random (2), participant id (4). Another vendor's prefix says nothing of a process.
+std::optional<std::uint16_t> process_id_bits(const rtps::GuidPrefix_t& prefix) {
+  if (prefix.value[0] != rtps::c_VendorId_eProsima[0] || prefix.value[1] != rtps::c_VendorId_eProsima[1]) {
+    return std::nullopt;
+  }
+  return static_cast<std::uint16_t>(prefix.value[4] | (prefix.value[5] << 8));
+}
+
+}  // namespace
+
+void Participant::track_peer(const rtps::GuidPrefix_t& prefix, const std::string& name, bool alive) {
+  std::lock_guard lock(identity_mutex_);
+  if (alive) {
+    peers_[prefix] = {name, true};
+    return;
+  }
+  if (auto it = peers_.find(prefix); it != peers_.end()) it->second.alive = false;
+  // A lost participant's name is free again: its restarted process takes it.
+  if (auto it = bound_.find(name); it != bound_.end() && it->second == prefix) bound_.erase(it);
+}
+
+std::optional<bool> Participant::launcher_started(const std::string& name, const rtps::GuidPrefix_t& prefix) {
+  if (!process_table_) return std::nullopt;
+  const auto pid = process_table_->pid_of(name);
+  const auto bits = process_id_bits(prefix);
+  if (!pid || !bits) return std::nullopt;
+  return static_cast<std::uint16_t>(*pid & 0xffffu) == *bits;
+}
+
+Invalid Participant::check_sender(const SenderClaim& claim, const rtps::GUID_t& writer) {
+  if (options_.match_id.empty()) return std::nullopt;  // a process run by hand hears everyone
+  std::lock_guard lock(identity_mutex_);
+  const auto peer = peers_.find(writer.guidPrefix);
+  const std::string name = peer == peers_.end() ? std::string() : peer->second.name;
+  auto refuse = [&](const std::string& reason) -> Invalid {
+    if (refused_.insert(writer.guidPrefix).second) {
+      spdlog::warn("refusing the samples of participant '{}' that claims to be '{}': {}", name, claim.writer, reason);
+    }
+    return "sender " + reason;
+  };
+  if (!claim.allows(name)) {
+    return refuse("is not '" + claim.writer + "': the sample comes from participant '" +
+                  (name.empty() ? std::string("(undiscovered)") : name) + "'");
+  }
+  const auto started = launcher_started(name, writer.guidPrefix);
+  if (started == false) return refuse("'" + name + "' is not the process the launcher started under that name");
+  auto bound = bound_.find(name);
+  if (bound == bound_.end()) {
+    bound_.emplace(name, writer.guidPrefix);
+    return std::nullopt;
+  }
+  if (bound->second == writer.guidPrefix) return std::nullopt;
+  // Another participant of the same name: the launcher's restart of the process (its table says
+  // so), or an impostor while the first is alive.
+  const auto first = peers_.find(bound->second);
+  const bool first_alive = first != peers_.end() && first->second.alive;
+  if (started == true || !first_alive) {
+    bound->second = writer.guidPrefix;
+    refused_.erase(writer.guidPrefix);
+    return std::nullopt;
+  }
+  return refuse("a second participant calls itself '" + name + "' while the first is alive");
 }
 
 OtherMatchCounters Participant::other_match() const {

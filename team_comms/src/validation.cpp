@@ -1,5 +1,9 @@
 #include <fourlegs/comms/validation.hpp>
+#include <fourlegs/league/field.hpp>
+#include <fourlegs/league/formations.hpp>
 #include <fourlegs/league/robot_id.hpp>
+#include <fourlegs/league/roles.hpp>
+#include <fourlegs/league/time_to_reach_ball.hpp>
 
 #include <cmath>
 #include <initializer_list>
@@ -11,7 +15,10 @@ namespace {
 
 constexpr unsigned kMaxPenaltyCode = 9;        // DAMAGE, reference-facts
 constexpr unsigned kNobody = 255;              // "no robot" in world-state fields
-constexpr float kMaxFieldCoordinateCm = 2000;  // far beyond the carpet: a broken pose
+constexpr float kMaxFieldCoordinateCm = 2000;  // far beyond the carpet: a broken pose (a removed robot is parked there)
+constexpr unsigned kLastRole = static_cast<unsigned>(league::Role::Goalie);
+constexpr unsigned kLastFormation = league::kFormationNames.size() - 1;
+constexpr unsigned kAllPlayersMask = (1u << league::kPlayersPerTeam) - 1;
 
 // Collects the first reason a message is invalid; later checks are skipped.
 class Checker {
@@ -27,6 +34,24 @@ class Checker {
   }
   Checker& pose(std::string_view field, const Pose2D& pose) {
     return coordinate(field, pose.x_cm()).coordinate(field, pose.y_cm()).finite(field, pose.heading_deg());
+  }
+  // A position a robot or the simulator states: within league::kStatedArea.
+  Checker& stated(std::string_view field, float x_cm, float y_cm) {
+    finite(field, x_cm).finite(field, y_cm);
+    if (!reason_ && !league::kStatedArea.contains({x_cm, y_cm})) {
+      fail(field, "is (" + std::to_string(x_cm) + ", " + std::to_string(y_cm) + ") cm, more than " +
+                      std::to_string(static_cast<int>(league::kStatedAreaMarginCm)) + " cm beyond the carpet");
+    }
+    return *this;
+  }
+  Checker& stated_pose(std::string_view field, const Pose2D& pose) {
+    return stated(field, pose.x_cm(), pose.y_cm()).finite(field, pose.heading_deg());
+  }
+  // A variance: finite and at least 0.
+  Checker& variance(std::string_view field, float value) {
+    finite(field, value);
+    if (!reason_ && value < 0) fail(field, "is " + std::to_string(value) + ", a variance below 0");
+    return *this;
   }
   Checker& in_range(std::string_view field, double value, double low, double high) {
     if (!reason_ && !(value >= low && value <= high)) {
@@ -73,6 +98,7 @@ Invalid validate(const GameState& msg) {
   for (unsigned t = 0; t < 2; ++t) {
     const auto& team = msg.teams()[t];
     check.that(team.team_colour() == t, "teams[i].team_colour must equal i (0 blue, 1 red)");
+    check.in_range("teams[].formation", team.formation(), 0, kLastFormation);
     for (const auto& player : team.players()) {
       check.in_range("teams[].players[].penalty", player.penalty(), 0, kMaxPenaltyCode);
     }
@@ -103,12 +129,19 @@ Invalid validate(const TeamMessage& msg) {
   Checker check;
   check.header(msg.header())
       .robot(msg.team(), msg.player())
-      .pose("self.pose", msg.self().pose())
-      .finite("self.position_variance", msg.self().position_variance())
-      .finite("self.heading_variance", msg.self().heading_variance())
-      .coordinate("ball.x_cm", msg.ball().x_cm())
-      .coordinate("ball.y_cm", msg.ball().y_cm())
-      .finite("ball.variance", msg.ball().variance());
+      .stated_pose("self.pose", msg.self().pose())
+      .variance("self.position_variance", msg.self().position_variance())
+      .variance("self.heading_variance", msg.self().heading_variance())
+      .in_range("time_to_reach_ball_ms", msg.time_to_reach_ball_ms(), league::kTimeToReachBallMinMs,
+                league::kTimeToReachClipMs)
+      .in_range("role", msg.role(), 0, kLastRole)
+      .in_range("formation", msg.formation(), 0, kLastFormation)
+      .in_range("missing_players", msg.missing_players(), 0, kAllPlayersMask)
+      .stated("ball", msg.ball().x_cm(), msg.ball().y_cm())
+      .variance("ball.variance", msg.ball().variance());
+  if (msg.game_state() != GAME_STATE_NOT_HEARD) {
+    check.in_range("game_state", msg.game_state(), 0, static_cast<unsigned>(STATE_FINISHED));
+  }
   return check.result();
 }
 
@@ -161,9 +194,16 @@ Invalid validate(const WorldState& msg) {
       .finite("ball.vy_cm_s", ball.vy_cm_s())
       .finite("ball.vz_cm_s", ball.vz_cm_s())
       .robot_or_nobody("last_touch", msg.last_touch_team(), msg.last_touch_player())
-      .robot_or_nobody("holder", msg.holder_team(), msg.holder_player());
+      .robot_or_nobody("holder", msg.holder_team(), msg.holder_player())
+      .stated("ball", ball.x_cm(), ball.y_cm());
   for (const auto& robot : msg.robots()) {
-    check.robot(robot.team(), robot.player()).pose("robots[].pose", robot.pose());
+    check.robot(robot.team(), robot.player());
+    // A removed robot is parked off the carpet, out of everyone's way.
+    if (robot.active()) {
+      check.stated_pose("robots[].pose", robot.pose());
+    } else {
+      check.pose("robots[].pose", robot.pose());
+    }
   }
   for (const auto& contact : msg.contacts()) {
     check.team("contacts[].team_a", contact.team_a()).player("contacts[].player_a", contact.player_a());

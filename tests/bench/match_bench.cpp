@@ -2,11 +2,14 @@
 // figures: time from launch until every process has discovered the others (target < 2 s for
 // 10 processes), resident memory per agent, and lock-step frame rate.
 //
-//   build/bin/match_bench [matches=5] [half_secs=5] [--recording]
+//   build/bin/match_bench [matches=5] [half_secs=5] [--recording | --security]
 //
 // --recording plays each seed twice, with the match log and without it (--no-record), in turns,
 // and prints what recording costs in frame rate (the target is at most 5 %) and the log's size
 // per minute of game time.
+// --security plays each seed twice, plain and with match.security on (DDS Security, in turns),
+// and prints discovery and frame rate of both, what security costs, and the time the launcher
+// takes to make the match's certificates (docs/security.md).
 
 #include <nlohmann/json.hpp>
 
@@ -42,24 +45,32 @@ int main(int argc, char** argv) {
   const int matches = argc > 1 ? std::atoi(argv[1]) : 5;
   const int half_secs = argc > 2 ? std::atoi(argv[2]) : 5;
   const bool compare_recording = argc > 3 && std::string(argv[3]) == "--recording";
-  if (matches < 1 || half_secs < 1 || (argc > 3 && !compare_recording)) {
-    std::cerr << "usage: match_bench [matches >= 1] [half_secs >= 1] [--recording]\n";
+  const bool compare_security = argc > 3 && std::string(argv[3]) == "--security";
+  if (matches < 1 || half_secs < 1 || (argc > 3 && !compare_recording && !compare_security) || argc > 4) {
+    std::cerr << "usage: match_bench [matches >= 1] [half_secs >= 1] [--recording | --security]\n";
     return 2;
   }
+  const bool paired = compare_recording || compare_security;
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
   const fs::path work = fs::temp_directory_path() / ("fourlegs-bench-" + std::to_string(getpid()));
   fs::create_directories(work);
+  const fs::path secure_config = work / "secure.yaml";
+  std::ofstream(secure_config) << "match: {security: on}\n";
 
   std::vector<double> discovery_s, wall_s, fps, agent_rss_mb, agent_peak_mb, sim_peak_mb;
   std::vector<double> unrecorded_fps, recording_cost_percent, log_mb_per_game_minute;
-  for (int run_index = 0; run_index < (compare_recording ? 2 * matches : matches); ++run_index) {
-    // With --recording: seed i with the log, then without it, so drift in the machine's speed
-    // falls on both alike.
-    const bool unrecorded = compare_recording && run_index % 2 == 1;
-    const int i = compare_recording ? run_index / 2 : run_index;
+  std::vector<double> secure_discovery_s, secure_fps, security_cost_percent, security_setup_s;
+  for (int run_index = 0; run_index < (paired ? 2 * matches : matches); ++run_index) {
+    // With --recording: seed i with the log, then without it; with --security: plain, then
+    // secure. So drift in the machine's speed falls on both alike.
+    const bool second = paired && run_index % 2 == 1;
+    const bool unrecorded = compare_recording && second;
+    const bool secure = compare_security && second;
+    const int i = paired ? run_index / 2 : run_index;
     const fs::path run = work / ("run" + std::to_string(run_index));
-    const std::string command = (bin / "fourlegs").string() + " match " + " --half-secs " + std::to_string(half_secs) +
-                                " --halves 1 --seed " + std::to_string(i + 1) + " --run-dir " + run.string() +
+    const std::string command = (bin / "fourlegs").string() + " match " + (secure ? secure_config.string() : "") +
+                                " --half-secs " + std::to_string(half_secs) + " --halves 1 --seed " +
+                                std::to_string(i + 1) + " --run-dir " + run.string() +
                                 (unrecorded ? " --no-record" : "") + " > " + (work / "out.txt").string() + " 2>&1";
     if (std::system(command.c_str()) != 0) {
       std::cerr << "match " << i << " failed; see " << run << "\n";
@@ -72,6 +83,13 @@ int main(int argc, char** argv) {
     if (unrecorded) {
       unrecorded_fps.push_back(run_fps);
       recording_cost_percent.push_back(100.0 * (1.0 - fps.back() / run_fps));
+      continue;
+    }
+    if (secure) {
+      secure_fps.push_back(run_fps);
+      secure_discovery_s.push_back(results["discovery_s"].get<double>());
+      security_cost_percent.push_back(100.0 * (1.0 - run_fps / fps.back()));
+      security_setup_s.push_back(results["security"]["setup_s"].get<double>());
       continue;
     }
     if (compare_recording) {
@@ -105,6 +123,12 @@ int main(int argc, char** argv) {
     print_row("frames per wall second, no log", unrecorded_fps, "fps");
     print_row("recording cost (same seed)", recording_cost_percent, "%");
     print_row("match log per game minute", log_mb_per_game_minute, "MB");
+  }
+  if (compare_security) {
+    print_row("discovery, secure", secure_discovery_s, "s");
+    print_row("frames per wall second, secure", secure_fps, "fps");
+    print_row("security cost (same seed)", security_cost_percent, "%");
+    print_row("making the certificates", security_setup_s, "s");
   }
   return 0;
 }

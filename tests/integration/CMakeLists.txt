@@ -1,7 +1,7 @@
 # The launcher and the processes together over real DDS; the separate-hosts tests (match.hosts:
 # netns) need root and skip with the reason otherwise.
 fourlegs_add_test(integration_test PREFIX integration LABEL multiprocess TIMEOUT 300 PROCESSES
-  SOURCES match_test.cpp netns_test.cpp match_log_test.cpp live_monitor_match_test.cpp sweep_test.cpp
+  SOURCES match_test.cpp netns_test.cpp match_log_test.cpp live_monitor_match_test.cpp sweep_test.cpp forgery_test.cpp
   LINK fourlegs_comms fourlegs_mcap nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_videoio
        PkgConfig::HTTPLIB)
 # The checks in node (the match log's independent reader, the monitor in headless Chromium), with

@@ -191,3 +191,31 @@ TEST(MatchConfig, PeerHostsNeedLoopbackOffAndValidAddresses) {
 
 }  // namespace
 }  // namespace fourlegs::runtime
+
+namespace fourlegs::runtime {
+namespace {
+
+TEST(MatchConfig, SecurityIsOnAcrossHostsUnlessSaidAndRoundTrips) {
+  EXPECT_FALSE(security_on(MatchConfig{})) << "one host: off by default";
+  const auto across = parse_match_config("match: {loopback_only: false, peer_hosts: [192.0.2.7]}\n", "m.yaml");
+  EXPECT_TRUE(security_on(across)) << "across hosts: on by default";
+  const auto on = parse_match_config("match: {security: on, security_dir: /tmp/x}\n", "m.yaml");
+  EXPECT_TRUE(security_on(on));
+  const auto again = parse_match_config(to_yaml(on), "again.yaml");
+  EXPECT_TRUE(security_on(again));
+  EXPECT_EQ(again.security_dir, "/tmp/x");
+  EXPECT_FALSE(security_on(parse_match_config("match: {security: off, loopback_only: false}\n", "m.yaml")));
+}
+
+TEST(MatchConfig, AUserCaNeedsItsCertificateAndItsKey) {
+  try {
+    parse_match_config("match: {security_ca_certificate: ca.pem}\n", "m.yaml");
+    FAIL() << "a CA without its key was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("match.security_ca_key"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_match_config("match: {security: perhaps}\n", "m.yaml"), ConfigError);
+}
+
+}  // namespace
+}  // namespace fourlegs::runtime

@@ -206,17 +206,17 @@ TEST(Match, ParticipantsOfAnotherMatchAreNoPeersAndTheirSamplesAreDropped) {
     with.match_id = id;
     return with;
   };
-  Participant referee(of_match("game_controller", "match-a"));
+  Participant referee(of_match("robot_agent/blue/2", "match-a"));
   Reader<GameState> states(referee, {.clock = ClockMode::Realtime});
-  Participant own_sim(of_match("world_sim", "match-a"));
-  Participant other_sim(of_match("world_sim", "match-b"));
-  Participant by_hand(options("robot_agent/blue/1"));  // no match id at all
-  Writer<GameState> other_writer(other_sim, {.clock = ClockMode::Realtime});
+  Participant own_controller(of_match("game_controller", "match-a"));
+  Participant other_controller(of_match("game_controller", "match-b"));
+  Participant by_hand(options("game_controller"));  // no match id at all
+  Writer<GameState> other_writer(other_controller, {.clock = ClockMode::Realtime});
   Writer<GameState> hand_writer(by_hand, {.clock = ClockMode::Realtime});
-  Writer<GameState> own_writer(own_sim, {.clock = ClockMode::Realtime});
+  Writer<GameState> own_writer(own_controller, {.clock = ClockMode::Realtime});
   ASSERT_TRUE(eventually([&] { return states.matched_writers() >= 3; }));
   ASSERT_TRUE(eventually([&] { return referee.other_match().participants >= 2; }));
-  EXPECT_EQ(referee.alive_peers(), std::vector<std::string>{"world_sim"}) << "only its own match's simulator";
+  EXPECT_EQ(referee.alive_peers(), std::vector<std::string>{"game_controller"}) << "only its own match's controller";
   ASSERT_TRUE(other_writer.write(game_state(7)));
   ASSERT_TRUE(hand_writer.write(game_state(8)));
   ASSERT_TRUE(eventually([&] { return referee.other_match().samples >= 2; }));

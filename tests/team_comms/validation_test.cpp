@@ -14,6 +14,18 @@ using testing::team_message;
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
+// A valid world: eight robots in their slots, nobody has touched or holds the ball.
+WorldState world_of_eight() {
+  WorldState world;
+  for (size_t slot = 0; slot < 8; ++slot) {
+    world.robots()[slot].team(static_cast<uint8_t>(slot / 4));
+    world.robots()[slot].player(static_cast<uint8_t>(slot % 4 + 1));
+  }
+  world.last_touch_team(255);
+  world.holder_team(255);
+  return world;
+}
+
 TEST(Validation, AcceptsAWellFormedTeamMessage) { EXPECT_FALSE(validate(team_message(0, 3))); }
 
 TEST(Validation, RejectsNaNPose) {
@@ -109,13 +121,7 @@ TEST(Validation, NetFaultsLossMustBeAProbability) {
 }
 
 TEST(Validation, WorldStateAllowsNobodyHoldingTheBall) {
-  WorldState world;
-  for (size_t slot = 0; slot < 8; ++slot) {
-    world.robots()[slot].team(static_cast<uint8_t>(slot / 4));
-    world.robots()[slot].player(static_cast<uint8_t>(slot % 4 + 1));
-  }
-  world.last_touch_team(255);
-  world.holder_team(255);
+  WorldState world = world_of_eight();
   EXPECT_FALSE(validate(world));
   world.holder_team(0);
   world.holder_player(9);
@@ -130,6 +136,75 @@ TEST(Validation, SimControlChecksTheRobotOnlyForRobotCommands) {
   EXPECT_TRUE(validate(control));  // team 0 player 0 is nobody
   control.player(3);
   EXPECT_FALSE(validate(control));
+}
+
+// The forged fields measured against a live match (docs/security.md): each is dropped, and the
+// reason names its field, which is how status.json counts it.
+TEST(Validation, EveryDeclaredTeamMessageRangeIsEnforced) {
+  struct Case {
+    const char* field;
+    void (*spoil)(TeamMessage&);
+  };
+  const Case cases[] = {
+      {"role", [](TeamMessage& m) { m.role(200); }},
+      {"role", [](TeamMessage& m) { m.role(6); }},
+      {"time_to_reach_ball_ms", [](TeamMessage& m) { m.time_to_reach_ball_ms(-32768); }},
+      {"time_to_reach_ball_ms", [](TeamMessage& m) { m.time_to_reach_ball_ms(-10801); }},
+      {"self.position_variance", [](TeamMessage& m) { m.self().position_variance(-1); }},
+      {"self.heading_variance", [](TeamMessage& m) { m.self().heading_variance(-0.5f); }},
+      {"ball.variance", [](TeamMessage& m) { m.ball().variance(-3); }},
+      {"self.pose", [](TeamMessage& m) { m.self().pose().x_cm(1500); }},
+      {"self.pose", [](TeamMessage& m) { m.self().pose().y_cm(-400); }},
+      {"ball", [](TeamMessage& m) { m.ball().y_cm(900); }},
+      {"formation", [](TeamMessage& m) { m.formation(2); }},
+      {"missing_players", [](TeamMessage& m) { m.missing_players(0x10); }},
+      {"game_state", [](TeamMessage& m) { m.game_state(7); }},
+  };
+  for (const auto& c : cases) {
+    auto message = team_message(0, 2);
+    c.spoil(message);
+    const auto reason = validate(message);
+    ASSERT_TRUE(reason) << c.field;
+    EXPECT_EQ(rejection_field(*reason), c.field) << *reason;
+  }
+}
+
+TEST(Validation, WhatARealRobotSaysIsAccepted) {
+  auto grabbing = team_message(1, 3);
+  grabbing.time_to_reach_ball_ms(-10800);  // attacker and grabbing bonuses, nothing else (7.4.1)
+  grabbing.role(static_cast<uint8_t>(5));
+  grabbing.formation(1);
+  grabbing.missing_players(0x0F);
+  grabbing.game_state(GAME_STATE_NOT_HEARD);
+  grabbing.self().pose().x_cm(-19);  // on the carpet beside a touch line
+  grabbing.ball().x_cm(650);         // a ball rolled off the carpet, as far as the simulator lets it
+  grabbing.time_to_reach_ball_ms(32767);
+  EXPECT_FALSE(validate(grabbing)) << *validate(grabbing);
+}
+
+TEST(Validation, GameStateFormationsAndWorldPosesHaveTheirRanges) {
+  auto state = game_state(1);
+  state.teams()[1].formation(3);
+  const auto reason = validate(state);
+  ASSERT_TRUE(reason);
+  EXPECT_EQ(rejection_field(*reason), "teams[].formation");
+
+  WorldState world = world_of_eight();
+  world.robots()[2].pose().x_cm(-700);  // a removed robot is parked off the carpet
+  EXPECT_FALSE(validate(world));
+  world.robots()[2].active(true);
+  ASSERT_TRUE(validate(world));
+  EXPECT_EQ(rejection_field(*validate(world)), "robots[].pose");
+  world.robots()[2].active(false);
+  world.ball().x_cm(1200);
+  ASSERT_TRUE(validate(world));
+  EXPECT_EQ(rejection_field(*validate(world)), "ball");
+}
+
+TEST(Validation, TheReasonsFieldIsItsFirstWord) {
+  EXPECT_EQ(rejection_field("role is 200.000000, outside [0, 5]"), "role");
+  EXPECT_EQ(rejection_field("refused to send: self.pose is not a finite number"), "self.pose");
+  EXPECT_EQ(rejection_field("sender is not 'robot_agent/blue/2'"), "sender");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <fourlegs/actuation/actuator_command_idl.hpp>
+#include <fourlegs/league/field.hpp>
 #include <fourlegs/stack/robot_idl.hpp>
 
 #include <algorithm>
@@ -115,9 +116,14 @@ std::optional<localisation::TeammateReport> teammate_report_from(const ::fourleg
   message.missing_players(missing);
   message.game_state(share.game_state ? static_cast<std::uint8_t>(std::clamp(*share.game_state, 0, 254))
                                       : GAME_STATE_NOT_HEARD);
-  message.ball().valid(share.ball_valid);
-  message.ball().x_cm(static_cast<float>(share.ball.x_cm));
-  message.ball().y_cm(static_cast<float>(share.ball.y_cm));
+  // A ball believed beyond league::kStatedArea is a broken estimate: every reader would drop the
+  // whole message for it, so it is said at the area's edge and not valid.
+  const league::Rect& area = league::kStatedArea;
+  const league::Point ball{std::clamp(share.ball.x_cm, area.min_x_cm, area.max_x_cm),
+                           std::clamp(share.ball.y_cm, area.min_y_cm, area.max_y_cm)};
+  message.ball().valid(share.ball_valid && ball.x_cm == share.ball.x_cm && ball.y_cm == share.ball.y_cm);
+  message.ball().x_cm(static_cast<float>(ball.x_cm));
+  message.ball().y_cm(static_cast<float>(ball.y_cm));
   message.ball().variance(static_cast<float>(share.ball_variance_cm2));
   message.activity(share.activity.substr(0, kActivityLimit));
   return message;

@@ -66,7 +66,7 @@ constexpr double kGoalWallThicknessCm = 4.0;
 // no referee would let it roll) is put back at rest at the nearest point inside the field lines. Both are counted: they
 // mark physics going wrong, not play.
 constexpr double kBallMaxSpeedCmS = 600.0;
-constexpr double kBallEscapeMarginCm = 300.0;
+constexpr double kBallEscapeMarginCm = league::kStatedAreaMarginCm;  // a ball left lying can be stated
 
 constexpr double kRobotCentreHeightCm = (kRobotBottomCm + kRobotTopCm) / 2.0;
 

@@ -97,6 +97,13 @@ inline constexpr GoalMouth kTargetGoalMouth{kLeftPostXCm, kRightPostXCm, kFieldL
 inline constexpr Rect kFieldRect{0.0, 0.0, kFieldWidthCm, kFieldLengthCm};
 inline constexpr Rect kCarpetRect{-kCarpetSideMarginCm, -kCarpetEndMarginCm, kFieldWidthCm + kCarpetSideMarginCm,
                                   kFieldLengthCm + kCarpetEndMarginCm};
+// Where a pose or a ball position that a message states may lie: the carpet and a margin, as far
+// as the simulator lets a ball roll before it puts it back (its ball guard). Further out is a
+// broken estimate or a forged sample, and every reader drops it.
+inline constexpr double kStatedAreaMarginCm = 300.0;
+inline constexpr Rect kStatedArea{
+    kCarpetRect.min_x_cm - kStatedAreaMarginCm, kCarpetRect.min_y_cm - kStatedAreaMarginCm,
+    kCarpetRect.max_x_cm + kStatedAreaMarginCm, kCarpetRect.max_y_cm + kStatedAreaMarginCm};
 inline constexpr Rect kOwnGoalInterior{kLeftPostXCm, -kGoalDepthCm, kRightPostXCm, 0.0};
 inline constexpr Rect kTargetGoalInterior{kLeftPostXCm, kFieldLengthCm, kRightPostXCm, kFieldLengthCm + kGoalDepthCm};
 inline constexpr Rect kOwnGoalBox{MIN_GOALBOX_EDGE_X, 0.0, MAX_GOALBOX_EDGE_X, kGoalBoxDepthCm};

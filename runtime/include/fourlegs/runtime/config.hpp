@@ -35,6 +35,10 @@ struct TeamConfig {
   league::Behaviour behaviour = league::Behaviour::Thesis;
 };
 
+struct MatchConfig;
+// Whether the match runs with DDS Security: match.security, or its default.
+bool security_on(const MatchConfig& config);
+
 struct MatchConfig {
   std::optional<int> domain_id;  // none: the launcher picks a free one
   // The match's identity (match.id, 1-64 of A-Z a-z 0-9 _ -): every participant announces it,
@@ -57,6 +61,16 @@ struct MatchConfig {
   // 0 is not possible: a frame's messages are made while the frame is stepped.
   int radio_delay_frames = 1;
   HostsMode hosts = HostsMode::Loopback;
+  // DDS Security (docs/security.md): every participant authenticates with the match's CA,
+  // discovery is encrypted and each process may write only its own topics. security_dir: the
+  // match's security folder (the launcher makes it in the run folder and sets this for its
+  // processes); security_ca_*: the user's own CA, for a match across hosts. Unset: on for a
+  // match across hosts (loopback_only false), off on one host, where it costs a third of the
+  // frame rate and guards against nobody but the host's own users (docs/security.md).
+  std::optional<bool> security;
+  std::string security_dir;
+  std::string security_ca_certificate;
+  std::string security_ca_key;
   std::vector<TeamConfig> teams{{league::Team::Blue, 4, league::Behaviour::Thesis},
                                 {league::Team::Red, 4, league::Behaviour::Baseline}};
 

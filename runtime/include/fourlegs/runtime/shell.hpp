@@ -2,6 +2,7 @@
 // What every process shell shares: its command line, config overrides, the names of the
 // processes of a match, and the status file the launcher reads.
 
+#include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/runtime/config.hpp>
 
@@ -36,15 +37,15 @@ MatchConfig load_config(const ShellOptions& options);
 
 // Participant names, which are also the identities in logs: "world_sim", "game_controller",
 // "robot_agent/blue/2".
-inline constexpr const char* kWorldSimName = "world_sim";
-inline constexpr const char* kGameControllerName = "game_controller";
+inline constexpr const char* kWorldSimName = comms::kWorldSimName.data();
+inline constexpr const char* kGameControllerName = comms::kGameControllerName.data();
 // The controller's second participant, its instrument: it reads team messages (for script
 // conditions and statistics) and publishes net/faults. It is not the referee, and the fault
 // layer never faults it: a net command naming `controller` cuts the referee's data (gc/state,
 // thesis 7.5's "game controller data") but not this tap, so a script can still watch a robot
 // it has cut off, and every robot hears the fault plan change (a heal always arrives).
-inline constexpr const char* kGameControllerMonitorName = "game_controller/monitor";
-inline constexpr const char* kLauncherName = "fourlegs";
+inline constexpr const char* kGameControllerMonitorName = comms::kGameControllerMonitorName.data();
+inline constexpr const char* kLauncherName = comms::kLauncherName.data();
 std::string agent_name(league::Team team, int player);
 // File-system friendly form: "robot_agent_blue_2".
 std::string file_stem(const std::string& process_name);
@@ -53,8 +54,12 @@ std::vector<std::string> match_processes(const MatchConfig& config);
 // The processes of the match other than `self`: whom `self` must discover.
 std::vector<std::string> peers_of(const MatchConfig& config, const std::string& self);
 
-// The DDS participant of process `name` in this match: domain and network from the config.
+// The DDS participant of process `name` in this match: domain and network from the config, and
+// the launcher's process table (identity.hpp) from the environment.
 comms::ParticipantOptions participant_options(const MatchConfig& config, const std::string& name);
+// The launcher sets this for the processes it starts: the path of its processes.json.
+inline constexpr const char* kProcessTableVariable = "FOURLEGS_PROCESS_TABLE";
+std::string process_table_path();
 
 // Runs a process shell around `body`: parses the command line, loads the config (exit 2 with
 // a message naming the problem), installs the SIGINT/SIGTERM handlers, ties the process to
@@ -77,6 +82,13 @@ nlohmann::json fault_status(const comms::Participant& participant);
 // The match the participant belongs to and what it dropped from participants of other matches on
 // its domain (comms::OtherMatchCounters), for status files.
 nlohmann::json match_status(const comms::Participant& participant);
+// The samples a process's readers dropped, per topic and reason (comms::RejectionTally), for
+// status files: {"team/message": {"total": 3, "by_reason": {"role": 1, "sender": 2}}, ...}.
+struct ReaderCounts {
+  std::string_view topic;
+  const comms::EndpointCounters* counters;
+};
+nlohmann::json rejected_status(const std::vector<ReaderCounts>& readers);
 
 // Writes `status` to `path` atomically, so the launcher never reads half a file: into a temp
 // file beside it, flushed to the disk when `durable`, then renamed over `path`. Every write, the

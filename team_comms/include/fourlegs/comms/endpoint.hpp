@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -28,6 +29,20 @@
 
 namespace fourlegs::comms {
 
+// Rejected samples by reason: the field a validation rule named ("role", "self.pose"), or
+// "sender" for the identity check. Thread-safe.
+class RejectionTally {
+ public:
+  void add(std::string_view reason);
+  std::map<std::string, uint64_t> counts() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, uint64_t, std::less<>> counts_;
+};
+// The reason's first word, the field it names (validation.hpp).
+std::string_view rejection_field(std::string_view reason);
+
 // Per-endpoint counters; readable from any thread while the endpoint runs.
 struct EndpointCounters {
   std::atomic<uint64_t> sent{0};
@@ -35,6 +50,9 @@ struct EndpointCounters {
   std::atomic<uint64_t> rejected{0};    // dropped by the validation hook (or refused on write)
   std::atomic<uint64_t> lost{0};        // reported lost by DDS (best-effort gaps)
   std::atomic<uint64_t> overflowed{0};  // dropped because the wait queue was full
+  RejectionTally rejected_by;           // `rejected`, by reason
+  // Counts and reports (rate-limited) one rejected sample of `topic`.
+  void reject(std::string_view topic, const std::string& reason);
 };
 
 struct CounterSnapshot {
@@ -82,8 +100,7 @@ class Writer {
   bool write(const T& sample) {
     if (validate_outgoing_) {
       if (auto reason = validate(sample)) {
-        auto rejected = ++counters_.rejected;
-        detail::report_rejected(topic_name(TopicTraits<T>::kind), "refused to send: " + *reason, rejected);
+        counters_.reject(topic_name(TopicTraits<T>::kind), "refused to send: " + *reason);
         return false;
       }
     }
@@ -167,6 +184,7 @@ class Reader {
     return static_cast<size_t>(status.current_count);
   }
   const EndpointCounters& counters() const { return counters_; }
+  static std::string_view topic() { return topic_name(TopicTraits<T>::kind); }
   eprosima::fastdds::dds::DataReader* raw() const { return reader_; }
 
  private:
@@ -189,9 +207,10 @@ class Reader {
     while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (participant_.drop_if_other_match(info.sample_identity.writer_guid())) continue;
-      if (auto reason = validate(sample)) {
-        auto rejected = ++counters_.rejected;
-        detail::report_rejected(topic_name(TopicTraits<T>::kind), *reason, rejected);
+      auto reason = validate(sample);
+      if (!reason) reason = participant_.check_sender(sender_claim(sample), info.sample_identity.writer_guid());
+      if (reason) {
+        counters_.reject(topic_name(TopicTraits<T>::kind), *reason);
         continue;
       }
       ++counters_.received;

@@ -3,6 +3,9 @@
 // callbacks driven by the participant lease (a killed process is reported lost).
 
 #include <fourlegs/comms/fault_layer.hpp>
+#include <fourlegs/comms/identity.hpp>
+#include <fourlegs/comms/security.hpp>
+#include <fourlegs/comms/validation.hpp>
 
 #include <fastdds/rtps/transport/TransportDescriptorInterface.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -50,6 +53,11 @@ struct ParticipantOptions {
   // peer, and every sample its writers send is dropped and counted (Participant::other_match).
   // Empty: a process run by hand, which hears everyone.
   std::string match_id;
+  // The launcher's processes.json (identity.hpp): with a match id, a sample claiming process X is
+  // taken only from X's pid there. Empty: from the first participant named X (identity.hpp).
+  std::string process_table;
+  // DDS Security (security.hpp, docs/security.md): this participant's files, or none (plain DDS).
+  std::optional<SecurityFiles> security;
 };
 
 // What a participant of a match heard from participants of other matches on its domain.
@@ -108,6 +116,9 @@ class Participant {
   // counted, and the reader drops it. Called from DDS threads.
   bool drop_if_other_match(const eprosima::fastrtps::rtps::GUID_t& writer);
   OtherMatchCounters other_match() const;
+  // Identity check (identity.hpp): why the sample of `writer`, which claims `claim`, is not
+  // taken; nullopt when it is, and always for a participant of no match. Called from DDS threads.
+  Invalid check_sender(const SenderClaim& claim, const eprosima::fastrtps::rtps::GUID_t& writer);
   // Applies a fault plan at once, as a net/faults sample would (tests, tools).
   bool apply_faults(const NetFaults& faults);
 
@@ -121,6 +132,17 @@ class Participant {
   // Discovery of `prefix`: whether it is a participant of another match (then remembered).
   bool of_other_match(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, const std::string& name,
                       const std::string& announced, bool discovered);
+
+  // Discovery of `prefix` (`alive`) or its loss: the names the identity check knows.
+  void track_peer(const eprosima::fastrtps::rtps::GuidPrefix_t& prefix, const std::string& name, bool alive);
+  // Whether the participant `prefix` is the process the launcher started as `name`: nullopt when
+  // no table names it (or the prefix carries no process id).
+  std::optional<bool> launcher_started(const std::string& name, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+
+  struct PeerRecord {
+    std::string name;
+    bool alive = true;
+  };
 
   ParticipantOptions options_;
   std::shared_ptr<FaultInjector> fault_injector_;  // null when fault injection is off
@@ -136,8 +158,13 @@ class Participant {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> other_match_;  // prefixes of other matches' participants
   OtherMatchCounters other_match_counters_;
-  std::atomic<bool> any_other_match_{false};       // other_match_ is not empty
-  std::unique_ptr<FaultFollower> fault_follower_;  // the net/faults reader
+  std::atomic<bool> any_other_match_{false};  // other_match_ is not empty
+  std::mutex identity_mutex_;                 // guards the four below
+  std::map<eprosima::fastrtps::rtps::GuidPrefix_t, PeerRecord> peers_;
+  std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> bound_;  // name -> the participant it is
+  std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;             // logged once each
+  std::unique_ptr<ProcessTable> process_table_;                          // null without one
+  std::unique_ptr<FaultFollower> fault_follower_;                        // the net/faults reader
 };
 
 }  // namespace fourlegs::comms

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "fourlegs/league/frames.hpp"
+#include "fourlegs/league/time_to_reach_ball.hpp"
 
 // Time to reach ball and time to reach position, thesis 7.4.1 and 7.4.2, with the constants of
 // reference-facts ("Time to reach ball"):
@@ -20,11 +21,11 @@ inline constexpr int kObstacleDelayMinPoints = 5;  // fewer points between robot
 inline constexpr double kObstacleDelayPerPointMs = 10.0;
 inline constexpr int kObstacleOverflowPoints = 100;   // a count above this ...
 inline constexpr int kObstacleOverflowCountsAs = 50;  // ... counts as this
-inline constexpr double kAttackerBonusMs = -800.0;
-inline constexpr double kGrabbingBonusMs = -10000.0;
+using league::kAttackerBonusMs;
+using league::kGrabbingBonusMs;
 inline constexpr int kLostBallGraceFrames = 15;
 inline constexpr double kLostBallPenaltyFactor = 2.0;
-inline constexpr double kTimeToReachClipMs = 32767.0;  // the team message's short
+using league::kTimeToReachClipMs;
 
 struct TimeToReachBallInput {
   league::Pose self;                // global, heading in degrees

@@ -1,0 +1,36 @@
+#pragma once
+// DDS Security for a participant (docs/security.md): the builtin plugins of Fast DDS (PKI-DH
+// authentication, Access-Permissions, AES-GCM-GMAC), configured from one participant's files.
+
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace fourlegs::comms {
+
+// One participant's credentials and the match's signed documents.
+struct SecurityFiles {
+  std::filesystem::path ca_certificate;  // the identity CA, also the permissions CA
+  std::filesystem::path certificate;     // this participant's identity, signed by the CA
+  std::filesystem::path private_key;     // its key (mode 0600)
+  std::filesystem::path governance;      // the match's governance, signed by the CA (S/MIME)
+  std::filesystem::path permissions;     // the grants of every identity, signed by the CA
+};
+
+// The files of `identity` ("robot_agent/blue/2") in a match's security folder (the launcher's
+// layout: ca.pem, governance.p7s, permissions.p7s, and <file stem>.pem / .key per identity).
+SecurityFiles security_files_in(const std::filesystem::path& folder, const std::string& identity);
+// The subject of an identity's certificate: CN is the file stem ("robot_agent_blue_2", a '/' is
+// a separator in OpenSSL's -subj), O is "fourlegs". As OpenSSL prints it, "CN=...,O=fourlegs".
+std::string identity_subject(const std::string& identity);
+// "robot_agent/blue/2" -> "robot_agent_blue_2".
+std::string identity_file_stem(const std::string& identity);
+
+// The first file that is missing or unreadable, named with what it is for.
+std::optional<std::string> check_security_files(const SecurityFiles& files);
+// Turns the builtin plugins on in `qos` with these files.
+void add_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const SecurityFiles& files);
+
+}  // namespace fourlegs::comms

@@ -1,0 +1,56 @@
+#include <fourlegs/comms/security.hpp>
+
+#include <fstream>
+
+namespace fourlegs::comms {
+
+namespace fs = std::filesystem;
+
+std::string identity_file_stem(const std::string& identity) {
+  std::string stem = identity;
+  for (char& c : stem) {
+    if (c == '/') c = '_';
+  }
+  return stem;
+}
+
+std::string identity_subject(const std::string& identity) {
+  return "CN=" + identity_file_stem(identity) + ",O=fourlegs";
+}
+
+SecurityFiles security_files_in(const fs::path& folder, const std::string& identity) {
+  const std::string stem = identity_file_stem(identity);
+  return {.ca_certificate = folder / "ca.pem",
+          .certificate = folder / (stem + ".pem"),
+          .private_key = folder / (stem + ".key"),
+          .governance = folder / "governance.p7s",
+          .permissions = folder / "permissions.p7s"};
+}
+
+std::optional<std::string> check_security_files(const SecurityFiles& files) {
+  const std::pair<const fs::path*, const char*> needed[] = {
+      {&files.ca_certificate, "the match's CA certificate"},   {&files.certificate, "this participant's certificate"},
+      {&files.private_key, "this participant's private key"},  {&files.governance, "the signed governance document"},
+      {&files.permissions, "the signed permissions document"},
+  };
+  for (const auto& [path, what] : needed) {
+    if (!std::ifstream(*path)) return "cannot read " + path->string() + " (" + what + ")";
+  }
+  return std::nullopt;
+}
+
+void add_security(eprosima::fastdds::dds::DomainParticipantQos& qos, const SecurityFiles& files) {
+  auto file = [](const fs::path& path) { return "file://" + fs::absolute(path).string(); };
+  auto& properties = qos.properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file(files.ca_certificate));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(files.certificate));
+  properties.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(files.private_key));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file(files.ca_certificate));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file(files.governance));
+  properties.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(files.permissions));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace fourlegs::comms
