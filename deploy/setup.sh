@@ -15,6 +15,7 @@ packages=(
   python3                                                          # deploy/tools (run-folder analysis)
   libzstd-dev zlib1g-dev                                           # the match log: zstd chunks, CRC-32
   libcpp-httplib-dev                                               # the live monitor's web server
+  openssl libssl-dev                                               # match.security: certificates (docs/security.md)
   chromium                                                         # the monitor's browser test (headless)
   # `fourlegs sweep --engine slurm` and its test's single-node cluster (deploy/tools/slurm_local.sh):
   # the daemons, clients and munge of slurm-wlm, without the metapackage's 30 other packages

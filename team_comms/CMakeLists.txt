@@ -5,4 +5,4 @@ fourlegs_add_module(fourlegs_comms
           src/security.cpp
           src/fault_transport.cpp src/identity.cpp
   PUBLIC fourlegs_idl fastrtps spdlog::spdlog
-  PRIVATE fourlegs_league nlohmann_json::nlohmann_json)
+  PRIVATE fourlegs_league nlohmann_json::nlohmann_json OpenSSL::Crypto)

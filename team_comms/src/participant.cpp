@@ -334,6 +334,17 @@ std::optional<bool> Participant::launcher_started(const std::string& name, const
   return static_cast<std::uint16_t>(*pid & 0xffffu) == *bits;
 }
 
+std::optional<bool> Participant::authenticated_as(const std::string& name, const rtps::GuidPrefix_t& prefix) {
+  if (!options_.security) return std::nullopt;
+  auto known = certified_.find(name);
+  if (known == certified_.end()) {
+    const auto folder = options_.security->ca_certificate.parent_path();
+    known = certified_.emplace(name, certified_prefix(security_files_in(folder, name).certificate)).first;
+  }
+  if (!known->second) return std::nullopt;
+  return std::equal(known->second->begin(), known->second->end(), prefix.value);
+}
+
 Invalid Participant::check_sender(const SenderClaim& claim, const rtps::GUID_t& writer) {
   if (options_.match_id.empty()) return std::nullopt;  // a process run by hand hears everyone
   std::lock_guard lock(identity_mutex_);
@@ -348,6 +359,9 @@ Invalid Participant::check_sender(const SenderClaim& claim, const rtps::GUID_t& 
   if (!claim.allows(name)) {
     return refuse("is not '" + claim.writer + "': the sample comes from participant '" +
                   (name.empty() ? std::string("(undiscovered)") : name) + "'");
+  }
+  if (authenticated_as(name, writer.guidPrefix) == false) {
+    return refuse("'" + name + "' has not authenticated as '" + name + "': its GUID is not of that certificate");
   }
   const auto started = launcher_started(name, writer.guidPrefix);
   if (started == false) return refuse("'" + name + "' is not the process the launcher started under that name");

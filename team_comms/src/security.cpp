@@ -1,6 +1,12 @@
 #include <fourlegs/comms/security.hpp>
 
+#include <openssl/evp.h>
+#include <openssl/pem.h>
+#include <openssl/x509.h>
+
+#include <cstdio>
 #include <fstream>
+#include <memory>
 
 namespace fourlegs::comms {
 
@@ -25,6 +31,25 @@ SecurityFiles security_files_in(const fs::path& folder, const std::string& ident
           .private_key = folder / (stem + ".key"),
           .governance = folder / "governance.p7s",
           .permissions = folder / "permissions.p7s"};
+}
+
+std::optional<CertifiedPrefix> certified_prefix(const fs::path& certificate) {
+  const std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(certificate.c_str(), "r"), &std::fclose);
+  if (!file) return std::nullopt;
+  const std::unique_ptr<X509, void (*)(X509*)> cert(PEM_read_X509(file.get(), nullptr, nullptr, nullptr), &X509_free);
+  if (!cert) return std::nullopt;
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int length = 0;
+  if (X509_NAME_digest(X509_get_subject_name(cert.get()), EVP_sha256(), digest.data(), &length) != 1 || length < 6) {
+    return std::nullopt;
+  }
+  // The digest shifted right by one bit behind a leading 1.
+  CertifiedPrefix prefix{};
+  prefix[0] = static_cast<std::uint8_t>(0x80u | (digest[0] >> 1));
+  for (std::size_t i = 1; i < prefix.size(); ++i) {
+    prefix[i] = static_cast<std::uint8_t>(((digest[i - 1] << 7) | (digest[i] >> 1)) & 0xffu);
+  }
+  return prefix;
 }
 
 std::optional<std::string> check_security_files(const SecurityFiles& files) {

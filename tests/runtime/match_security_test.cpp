@@ -197,5 +197,43 @@ TEST_F(SecureDds, ARedRobotsCredentialsCannotPublishBluesMessagesOrTheGameState)
   EXPECT_EQ(states.matched_writers(), 0u);
 }
 
+// A participant's name is not authenticated, its GUID is (DDS Security 9.3.3): red 1's
+// credentials under blue 1's name cannot send blue 1's commands, though no blue 1 is there.
+TEST_F(SecureDds, ANameIsTakenOnlyWithItsCertificate) {
+  comms::Participant sim(secure("world_sim"));
+  comms::Reader<ActuatorCommand> commands(sim);
+  comms::Participant impostor(secure("robot_agent/blue/1", "robot_agent/red/1"));
+  comms::Writer<ActuatorCommand> forged(impostor);
+  comms::Participant red(secure("robot_agent/red/1"));
+  comms::Writer<ActuatorCommand> own(red);
+  ASSERT_TRUE(eventually([&] { return commands.matched_writers() == 2 && forged.matched_readers() == 1; }));
+  ASSERT_TRUE(eventually([&] { return own.matched_readers() == 1; }));
+  ActuatorCommand command;
+  command.team(0);
+  command.player(1);
+  command.walk().cmd_type("sss");
+  ASSERT_TRUE(forged.write(command));
+  ASSERT_TRUE(eventually([&] { return commands.counters().rejected_by.counts().contains("sender"); }));
+  command.team(1);
+  ASSERT_TRUE(own.write(command));
+  const auto heard = commands.wait(5000ms);
+  ASSERT_TRUE(heard) << "red 1 under its own name and certificate is heard";
+  EXPECT_EQ(heard->team(), 1);
+  EXPECT_FALSE(commands.wait(200ms));
+}
+
+TEST(CertifiedPrefix, IsTheSubjectsHashBehindALeadingBit) {
+  TempFolder temp;
+  const fs::path folder = temp.path() / "security";
+  ASSERT_FALSE(make_match_security(folder, {"world_sim", "game_controller"}, 3, std::nullopt));
+  const auto sim = comms::certified_prefix(folder / "world_sim.pem");
+  const auto controller = comms::certified_prefix(folder / "game_controller.pem");
+  ASSERT_TRUE(sim && controller);
+  EXPECT_NE(*sim, *controller);
+  EXPECT_EQ((*sim)[0] & 0x80, 0x80);
+  EXPECT_FALSE(comms::certified_prefix(folder / "governance.xml")) << "not a certificate";
+  EXPECT_FALSE(comms::certified_prefix(folder / "missing.pem"));
+}
+
 }  // namespace
 }  // namespace fourlegs::runtime

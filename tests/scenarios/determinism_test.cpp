@@ -96,7 +96,11 @@ const json& status(const PlayedRun& run, const std::string& process) {
 
 // Everything two runs of one seed must share: the world frame for frame, the journal line for
 // line, and the game's and every robot's fields in results.json (wall-clock ones aside).
-void expect_identical(const TempDir& temp, const PlayedRun& a, const PlayedRun& b) {
+// `killed`: a robot the script kills. The controller counts the team messages it hears as they
+// arrive, and how many a killed robot still sent depends on when the signal landed (the world
+// does not wait for it), so that one count is a wall-clock figure; the messages its steps used
+// (frame_delivery) are not.
+void expect_identical(const TempDir& temp, const PlayedRun& a, const PlayedRun& b, const std::string& killed = "") {
   const auto [code, printed] = compare(temp, a, b);
   EXPECT_EQ(code, 0) << printed;
   EXPECT_EQ(a.results["fingerprint"], b.results["fingerprint"]);
@@ -107,9 +111,17 @@ void expect_identical(const TempDir& temp, const PlayedRun& a, const PlayedRun& 
   const std::string journal = file_text(a.dir / "game_controller.journal");
   EXPECT_GT(journal.size(), 1000u);
   EXPECT_EQ(journal, file_text(b.dir / "game_controller.journal")) << "the journals differ";
-  for (const char* field : {"decisions", "score", "team_statistics", "team_messages_heard", "frame_delivery"}) {
+  for (const char* field : {"decisions", "score", "team_statistics", "frame_delivery"}) {
     EXPECT_EQ(status(a, "game_controller")[field], status(b, "game_controller")[field]) << field;
   }
+  json heard_a = status(a, "game_controller")["team_messages_heard"];
+  json heard_b = status(b, "game_controller")["team_messages_heard"];
+  if (!killed.empty()) {
+    heard_a.erase(killed);
+    heard_b.erase(killed);
+  }
+  EXPECT_EQ(heard_a, heard_b) << "team_messages_heard";
+  EXPECT_GE(heard_a.size(), 7u) << "the controller heard the robots";
   for (const char* robot : kRobots) {
     for (const char* field : {"frames", "teammates_heard", "team_messages_sent", "world_model"}) {
       EXPECT_EQ(status(a, robot)[field], status(b, robot)[field]) << robot << " " << field;
@@ -161,7 +173,7 @@ TEST(Determinism, AScriptedKillRestartAndStallRepeat) {
       "at 0:40 stall sim 1s\n";
   const PlayedRun a = play(temp, "a", one_minute, script);
   const PlayedRun b = play(temp, "b", one_minute, script);
-  expect_identical(temp, a, b);
+  expect_identical(temp, a, b, "robot_agent/blue/2");
   EXPECT_EQ(a.results["processes"]["robot_agent/blue/2"]["restarts"], 1);
   EXPECT_EQ(a.results["script"]["failed"], false) << a.results["script"].dump();
 }

@@ -207,5 +207,33 @@ TEST(Validation, TheReasonsFieldIsItsFirstWord) {
   EXPECT_EQ(rejection_field("sender is not 'robot_agent/blue/2'"), "sender");
 }
 
+// gc/event: the controller's decisions and its requests of the launcher.
+TEST(Validation, GameEventsHaveTheirCodesAndARobotForARobotRequest) {
+  GameEvent event;
+  event.team(255);
+  EXPECT_FALSE(validate(event));
+  const auto field_of = [](const GameEvent& e) { return std::string(rejection_field(*validate(e))); };
+  auto bad = event;
+  bad.kind(static_cast<GameEventKind>(40));
+  EXPECT_EQ(field_of(bad), "kind");
+  bad = event;
+  bad.penalty(50);
+  EXPECT_EQ(field_of(bad), "penalty");
+  bad = event;
+  bad.place().x_cm(kNaN);
+  EXPECT_EQ(field_of(bad), "place");
+  bad = event;
+  bad.team(3);
+  EXPECT_EQ(field_of(bad), "team");
+  bad = event;
+  bad.process().kind(PROCESS_KILL);
+  bad.process().target(TARGET_ROBOT);
+  bad.process().team(0);
+  bad.process().player(7);  // kill robot blue 7
+  EXPECT_EQ(field_of(bad), "player");
+  bad.process().player(2);
+  EXPECT_FALSE(validate(bad));
+}
+
 }  // namespace
 }  // namespace fourlegs::comms

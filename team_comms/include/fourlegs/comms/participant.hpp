@@ -138,6 +138,9 @@ class Participant {
   // Whether the participant `prefix` is the process the launcher started as `name`: nullopt when
   // no table names it (or the prefix carries no process id).
   std::optional<bool> launcher_started(const std::string& name, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
+  // Secure: whether `prefix` is of a participant authenticated as `name` (its certificate in the
+  // match's security folder); nullopt when that certificate is not there (another host's).
+  std::optional<bool> authenticated_as(const std::string& name, const eprosima::fastrtps::rtps::GuidPrefix_t& prefix);
 
   struct PeerRecord {
     std::string name;
@@ -159,11 +162,12 @@ class Participant {
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> other_match_;  // prefixes of other matches' participants
   OtherMatchCounters other_match_counters_;
   std::atomic<bool> any_other_match_{false};  // other_match_ is not empty
-  std::mutex identity_mutex_;                 // guards the four below
+  std::mutex identity_mutex_;                 // guards the five below
   std::map<eprosima::fastrtps::rtps::GuidPrefix_t, PeerRecord> peers_;
   std::map<std::string, eprosima::fastrtps::rtps::GuidPrefix_t> bound_;  // name -> the participant it is
   std::set<eprosima::fastrtps::rtps::GuidPrefix_t> refused_;             // logged once each
   std::unique_ptr<ProcessTable> process_table_;                          // null without one
+  std::map<std::string, std::optional<CertifiedPrefix>> certified_;      // secure: name -> its certificate's prefix
   std::unique_ptr<FaultFollower> fault_follower_;                        // the net/faults reader
 };
 

@@ -4,6 +4,8 @@
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -27,6 +29,13 @@ SecurityFiles security_files_in(const std::filesystem::path& folder, const std::
 std::string identity_subject(const std::string& identity);
 // "robot_agent/blue/2" -> "robot_agent_blue_2".
 std::string identity_file_stem(const std::string& identity);
+
+// The first 6 bytes of the GUID prefix of any participant authenticated with `certificate`: DDS
+// Security 1.1, 9.3.3, makes them a 1 bit and 47 bits of the SHA-256 of the certificate's
+// subject name. So a reader can tell which identity a secure participant proved it has.
+// Nullopt when the file cannot be read as a certificate.
+using CertifiedPrefix = std::array<std::uint8_t, 6>;
+std::optional<CertifiedPrefix> certified_prefix(const std::filesystem::path& certificate);
 
 // The first file that is missing or unreadable, named with what it is for.
 std::optional<std::string> check_security_files(const SecurityFiles& files);
