@@ -360,17 +360,18 @@ Invalid Participant::check_sender(const SenderClaim& claim, const rtps::GUID_t& 
     return refuse("is not '" + claim.writer + "': the sample comes from participant '" +
                   (name.empty() ? std::string("(undiscovered)") : name) + "'");
   }
+  auto bound = bound_.find(name);
+  // The participant the name is bound to passed the checks below when it was bound.
+  if (bound != bound_.end() && bound->second == writer.guidPrefix) return std::nullopt;
   if (authenticated_as(name, writer.guidPrefix) == false) {
     return refuse("'" + name + "' has not authenticated as '" + name + "': its GUID is not of that certificate");
   }
   const auto started = launcher_started(name, writer.guidPrefix);
   if (started == false) return refuse("'" + name + "' is not the process the launcher started under that name");
-  auto bound = bound_.find(name);
   if (bound == bound_.end()) {
     bound_.emplace(name, writer.guidPrefix);
     return std::nullopt;
   }
-  if (bound->second == writer.guidPrefix) return std::nullopt;
   // Another participant of the same name: the launcher's restart of the process (its table says
   // so), or an impostor while the first is alive.
   const auto first = peers_.find(bound->second);
