@@ -793,7 +793,7 @@ class MatchRunner {
   // the match. Without a log (--no-record) there is none.
   void write_summary_picture() {
     const fs::path png = options_.run_dir / "summary.png";
-    if (const auto error = write_summary(options_.run_dir / "match.mcap", png)) {
+    if (const auto error = write_summary(options_.run_dir / "match.mcap", png, &localisation_)) {
       pictures_["summary"] = {{"path", nullptr}, {"warning", *error}};
       err() << "fourlegs match: warning: no summary picture: " << *error << std::endl;
       return;
@@ -1018,6 +1018,7 @@ class MatchRunner {
         {"video", pictures_.value("video", nlohmann::json())},
         {"snapshot", pictures_.value("snapshot", nlohmann::json())},
         {"summary", pictures_.value("summary", nlohmann::json())},
+        {"localisation", localisation_},
         {"recording", recording_},
         {"monitor", monitor_json_},
         {"rejected", launcher_rejections()},
@@ -1076,6 +1077,7 @@ class MatchRunner {
   nlohmann::json monitor_json_;
   nlohmann::json recording_ = nlohmann::json::object();
   nlohmann::json pictures_ = nlohmann::json::object();
+  nlohmann::json localisation_;  // from the match log (write_summary); null without one
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
   double security_s_ = 0;  // making the security folder

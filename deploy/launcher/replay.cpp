@@ -142,10 +142,26 @@ bool render_video(const Loaded& loaded, const std::filesystem::path& path, std::
   return stats.frames_written > 0;
 }
 
-std::optional<std::string> summary_of(const Loaded& loaded, const std::filesystem::path& png) {
+nlohmann::json localisation_json(const monitor::MatchSummary& summary) {
+  nlohmann::json out = {{"lost_cm", monitor::MatchSummary::kLostCm}, {"long_s", monitor::MatchSummary::kLostLongS}};
+  for (int team = 0; team < 2; ++team) {
+    const auto figures = summary.localisation(team);
+    out[team == 0 ? "blue" : "red"] = {{"samples", figures.samples},
+                                       {"median_cm", figures.median_cm},
+                                       {"p95_cm", figures.p95_cm},
+                                       {"max_cm", figures.max_cm},
+                                       {"longest_lost_s", figures.longest_lost_s},
+                                       {"long_lost_runs", figures.long_lost_runs}};
+  }
+  return out;
+}
+
+std::optional<std::string> summary_of(const Loaded& loaded, const std::filesystem::path& png,
+                                      nlohmann::json* localisation = nullptr) {
   monitor::MatchSummary summary;
   for (const auto& sample : loaded.samples) feed(sample, summary);
   summary.finish();
+  if (localisation) *localisation = localisation_json(summary);
   try {
     if (!cv::imwrite(png.string(), summary.render())) return "OpenCV could not write " + png.string();
   } catch (const cv::Exception& e) {
@@ -290,9 +306,10 @@ int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err) {
   return ok ? 0 : 1;
 }
 
-std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png) {
+std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png,
+                                         nlohmann::json* localisation) {
   try {
-    return summary_of(load(log), png);
+    return summary_of(load(log), png, localisation);
   } catch (const record::McapError& e) {
     return e.what();
   }

@@ -7,6 +7,8 @@
 //                       pause, speed and seek; Ctrl-C ends it
 // A damaged log is reported (byte offset and record) and what could be read is still used.
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -29,7 +31,10 @@ struct ReplayOptions {
 int replay(const ReplayOptions& options, std::ostream& out, std::ostream& err);
 
 // The summary pictures (monitor::MatchSummary) of the match in `log`, written to `png`. Returns
-// why not, or nullopt when written (from a damaged log too: what could be read).
-std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png);
+// why not, or nullopt when written (from a damaged log too: what could be read). With
+// `localisation`, also its localisation figures per team (MatchSummary::localisation):
+// {lost_cm, long_s, blue: {samples, median_cm, p95_cm, max_cm, longest_lost_s, long_lost_runs}, red}.
+std::optional<std::string> write_summary(const std::filesystem::path& log, const std::filesystem::path& png,
+                                         nlohmann::json* localisation = nullptr);
 
 }  // namespace fourlegs::launcher

@@ -109,6 +109,7 @@ EventKind event_kind_of(Decision::Kind kind) {
     case Decision::Formation: return EventKind::Formation;
     case Decision::KickOff: return EventKind::KickOff;
     case Decision::BallPlaced: return EventKind::BallPlaced;
+    case Decision::RobotPlaced: return EventKind::RobotPlaced;
   }
   return EventKind::Script;
 }
@@ -647,7 +648,7 @@ nlohmann::json Controller::status_json() const {
         {"longest_ms", longest_blind_ms_},
         {"now_ms", blind_now_ms()}}},
       {"ignored_world_inputs", referee_.ignored_inputs()},
-      {"team_statistics", team_statistics_.to_json()},
+      {"team_statistics", team_statistics_.to_json(referee_.kick_off_positions())},
       {"stalls", stall_watch_.to_json()},
       {"net_faults",
        {{"revision", net_plan_.revision()}, {"links", net_plan_.links().size()}, {"errors", net_errors_}}},
@@ -695,6 +696,10 @@ void add_team_statistics(nlohmann::json& total, const nlohmann::json& instance) 
       into["attackers_ms"][bucket] =
           count_of(into["attackers_ms"], bucket) + count_of(from.value("attackers_ms", nlohmann::json()), bucket);
     }
+    const auto kick_off = from.value("kick_off_positions", nlohmann::json::object());
+    into["kick_off_positions"] = kick_off_positions_json(
+        count_of(into.value("kick_off_positions", nlohmann::json::object()), "robots") + count_of(kick_off, "robots"),
+        count_of(into.value("kick_off_positions", nlohmann::json::object()), "placed") + count_of(kick_off, "placed"));
     if (!into.contains("penalties")) into["penalties"] = nlohmann::json::object();
     const auto penalties = from.value("penalties", nlohmann::json::object());
     for (const auto& [name, count] : penalties.items()) {

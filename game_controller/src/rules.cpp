@@ -87,6 +87,7 @@ const char* decision_kind_name(Decision::Kind kind) {
     case Decision::Formation: return "formation";
     case Decision::KickOff: return "kick_off";
     case Decision::BallPlaced: return "ball_placed";
+    case Decision::RobotPlaced: return "robot_placed";
   }
   return "unknown";
 }
@@ -136,6 +137,10 @@ void Referee::enter_phase(Phase phase, const std::string& reason) {
   const Phase from = status_.phase;
   status_.phase = phase;
   phase_elapsed_ms_ = 0;
+  all_in_place_ms_ = 0;
+  // The robots of the first READY stand where their handlers put them; the tally counts the
+  // READYs after a goal or half time, in which they walk.
+  if (phase == Phase::Ready) count_ready_ = from != Phase::Initial;
   decide(Decision::StateChange, printf_string("%s -> %s: %s", phase_name(from), phase_name(phase), reason.c_str()));
 }
 
@@ -229,6 +234,30 @@ void Referee::apply_penalty(int slot, Penalty penalty, const std::string& reason
     release(slot, printf_string("%s served the penalty", robot_label(slot).c_str()));
 }
 
+namespace {
+
+// Where the referee puts a robot (for the kick-off, back from a penalty): `place`, or the nearest
+// spot beside it (along the goal line's direction, within the field) that no other robot
+// occupies. Two robots put onto each other lock together in the simulator (two returned at
+// the same moment walked off the carpet as one).
+league::Pose free_place(league::Pose place, const std::vector<Point>& occupied) {
+  const auto clear = [&](double x_cm) {
+    return std::all_of(occupied.begin(), occupied.end(), [&](const Point& other) {
+      return std::hypot(other.x_cm - x_cm, other.y_cm - place.y_cm) >= kPlacementClearanceCm;
+    });
+  };
+  for (int step = 0; step <= 8; ++step) {
+    const int ring = (step + 1) / 2;  // 0, 1, 1, 2, 2, ...: right and left of the spot in turn
+    const double offset = kPlacementClearanceCm * static_cast<double>(ring) * (step % 2 == 0 ? 1.0 : -1.0);
+    const double x_cm = place.x_cm + offset;
+    if (x_cm < kPlacementClearanceCm || x_cm > league::kFieldWidthCm - kPlacementClearanceCm) continue;
+    if (clear(x_cm)) return {x_cm, place.y_cm, place.heading_deg};
+  }
+  return place;
+}
+
+}  // namespace
+
 void Referee::release(int slot, const std::string& reason) {
   const Team team = team_of_slot(slot);
   const int player = player_of_slot(slot);
@@ -241,7 +270,18 @@ void Referee::release(int slot, const std::string& reason) {
   decision.team = code(team);
   decision.player = player;
   decision.penalty = static_cast<uint16_t>(served);
-  decision.place = return_pose_world(team);
+  // Clear of the robots on the field (as last seen) and of the ones placed in this frame.
+  std::vector<Point> occupied;
+  for (int other = 0; other < kRobotSlots; ++other) {
+    const auto& pose = last_pose_[static_cast<size_t>(other)];
+    if (other != slot && pose) occupied.push_back({pose->x_cm, pose->y_cm});
+  }
+  for (const SimRequest& request : sim_requests_) {
+    if (request.kind == SimRequest::ReturnRobot || request.kind == SimRequest::PlaceRobot) {
+      occupied.push_back({request.place.x_cm, request.place.y_cm});
+    }
+  }
+  decision.place = free_place(return_pose_world(team), occupied);
   sim_requests_.push_back({SimRequest::ReturnRobot, code(team), player, decision.place});
 }
 
@@ -341,6 +381,68 @@ void Referee::watch_goalie_pushing(const WorldView& view, uint64_t dt_ms) {
   }
 }
 
+void Referee::judge_ready(const WorldView& view, uint64_t dt_ms) {
+  std::array<bool, kRobotSlots> judged{};
+  std::array<bool, kRobotSlots> in_place{};
+  bool any = false;
+  bool all = true;
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    const RobotView& robot = view.robots[slot];
+    if (!robot.active || !league::is_finite(robot.pose) || !on_field(slot)) continue;
+    const Team team = team_of_slot(slot);
+    const bool kicking_off = code(team) == status_.kick_off_team;
+    judged[slot] = true;
+    in_place[slot] =
+        league::in_kick_off_position(league::world_to_team(robot.pose, team), player_of_slot(slot), kicking_off);
+    any = true;
+    all = all && in_place[slot];
+  }
+  all_in_place_ms_ = any && all ? all_in_place_ms_ + dt_ms : 0;
+  const bool limit =
+      config_.ready_limit_s > 0 && phase_elapsed_ms_ >= static_cast<uint64_t>(config_.ready_limit_s) * 1000;
+  const bool everyone_in_place = config_.auto_advance && all_in_place_ms_ >= kReadySettleMs;
+  if (!limit && !everyone_in_place) return;
+
+  // Robots that stay where they are keep their spots; each placed robot takes one.
+  std::vector<Point> occupied;
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    const RobotView& robot = view.robots[slot];
+    if (robot.active && league::is_finite(robot.pose) && on_field(slot) && (!judged[slot] || in_place[slot])) {
+      occupied.push_back({robot.pose.x_cm, robot.pose.y_cm});
+    }
+  }
+  int placed = 0;
+  for (int slot = 0; slot < kRobotSlots; ++slot) {
+    if (!judged[slot]) continue;
+    const Team team = team_of_slot(slot);
+    if (count_ready_) ++kick_off_tally_.robots[code(team)];
+    if (in_place[slot]) continue;
+    if (count_ready_) ++kick_off_tally_.placed[code(team)];
+    ++placed;
+    const int player = player_of_slot(slot);
+    const league::Pose place = free_place(
+        league::team_to_world(league::kickoff_position(player, code(team) == status_.kick_off_team), team), occupied);
+    occupied.push_back({place.x_cm, place.y_cm});
+    const league::Pose& at = view.robots[slot].pose;
+    Decision& decision =
+        decide(Decision::RobotPlaced,
+               printf_string("%s was not in its kick-off position at the READY limit: at (%.1f, %.1f), %.0f cm from "
+                             "where it is placed, (%.1f, %.1f)",
+                             robot_label(slot).c_str(), at.x_cm, at.y_cm,
+                             std::hypot(at.x_cm - place.x_cm, at.y_cm - place.y_cm), place.x_cm, place.y_cm));
+    decision.team = code(team);
+    decision.player = player;
+    decision.place = place;
+    sim_requests_.push_back({SimRequest::PlaceRobot, code(team), player, place});
+  }
+  sim_requests_.push_back({SimRequest::PlaceBall, -1, 0, {league::kFieldCentre.x_cm, league::kFieldCentre.y_cm, 0.0}});
+  const std::string kicker = team_label(status_.kick_off_team);
+  enter_phase(Phase::Set,
+              limit ? printf_string("the READY limit of %d s is over; %d robots placed for %s's kick-off",
+                                    config_.ready_limit_s, placed, kicker.c_str())
+                    : printf_string("every robot is in its kick-off position for %s's kick-off", kicker.c_str()));
+}
+
 void Referee::judge_robots(const WorldView& view) {
   if (status_.phase != Phase::Playing) return;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
@@ -426,14 +528,7 @@ std::vector<Decision> Referee::update(const WorldView& view) {
         enter_phase(Phase::Ready, "the initial time is over");
       }
       break;
-    case Phase::Ready:
-      if (config_.ready_limit_s > 0 && phase_s_ms >= static_cast<uint64_t>(config_.ready_limit_s) * 1000) {
-        // The referee places robots not in legal kick-off positions; the simulator does it all.
-        sim_requests_.push_back({SimRequest::ResetKickoff, status_.kick_off_team, 0, {}});
-        enter_phase(Phase::Set, printf_string("the READY limit of %d s is over; robots placed for %s's kick-off",
-                                              config_.ready_limit_s, team_label(status_.kick_off_team).c_str()));
-      }
-      break;
+    case Phase::Ready: judge_ready(checked, dt_ms); break;
     case Phase::Set:
       if (config_.auto_advance && phase_s_ms >= static_cast<uint64_t>(config_.set_s) * 1000) {
         enter_phase(Phase::Playing, "the set time is over");

@@ -22,7 +22,14 @@ void TeamStatistics::add_decision(const Decision& decision) {
   ++penalties_[static_cast<std::size_t>(decision.team)][decision.penalty];
 }
 
-nlohmann::json TeamStatistics::to_json() const {
+nlohmann::json kick_off_positions_json(std::uint64_t robots, std::uint64_t placed) {
+  return {{"robots", robots},
+          {"placed", placed},
+          {"in_place_fraction",
+           robots == 0 ? 0.0 : static_cast<double>(robots - std::min(placed, robots)) / static_cast<double>(robots)}};
+}
+
+nlohmann::json TeamStatistics::to_json(const KickOffTally& kick_off) const {
   nlohmann::json out = {{"playing_ms", playing_ms_}};
   for (int team = 0; team < 2; ++team) {
     const auto& buckets = attackers_ms_[static_cast<std::size_t>(team)];
@@ -36,6 +43,8 @@ nlohmann::json TeamStatistics::to_json() const {
         {"exactly_one_attacker_fraction",
          playing_ms_ == 0 ? 0.0 : static_cast<double>(buckets[1]) / static_cast<double>(playing_ms_)},
         {"penalties", penalties},
+        {"kick_off_positions", kick_off_positions_json(kick_off.robots[static_cast<std::size_t>(team)],
+                                                       kick_off.placed[static_cast<std::size_t>(team)])},
     };
   }
   return out;

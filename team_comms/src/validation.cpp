@@ -109,7 +109,7 @@ Invalid validate(const GameState& msg) {
 Invalid validate(const GameEvent& msg) {
   Checker check;
   check.header(msg.header())
-      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_CONSOLE))
+      .in_range("kind", static_cast<unsigned>(msg.kind()), 0, static_cast<unsigned>(EVENT_ROBOT_PLACED))
       .in_range("penalty", msg.penalty(), 0, kMaxPenaltyCode)
       .in_range("verdict", static_cast<unsigned>(msg.verdict()), 0, static_cast<unsigned>(VERDICT_MEASURE))
       .in_range("process.kind", static_cast<unsigned>(msg.process().kind()), 0,

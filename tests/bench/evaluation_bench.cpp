@@ -4,7 +4,11 @@
 // fraction of playing time with exactly one blue attacker (and with none or two or more), the
 // ball-holding penalties, the grab success rate, the stalls (issue 14: PLAYING time with the
 // ball within 20 cm of one spot; the count over 10 s and the longest), the speed against real
-// time and the agents' peak resident memory.
+// time, the agents' peak resident memory, and the robots that walked to their kick-off
+// positions in READY by themselves (the READYs after goals and half time; the referee places
+// the others at the READY limit), and blue's localisation against the truth (results.json's
+// "localisation": the median and 95th percentile error of each match, and the runs of team
+// messages more than 1 m off).
 //
 //   build/bin/evaluation_bench [matches=10] [half_secs=600] [keep_dir] [match config]
 //
@@ -16,7 +20,10 @@
 //
 // Targets (issue 7): the thesis's team wins at least 8 of 10; exactly one attacker at least
 // 90 % of playing time; no ball-holding penalties; at least 5 times faster than real time;
-// every agent under 100 MB resident; and (issue 14) no stall over 20 s. Each target is printed
+// every agent under 100 MB resident; (issue 14) no stall over 20 s; and at least 90 % of the
+// robots judged at the ends of READY in place by themselves; blue's median localisation error at
+// most 10 cm and its 95th percentile at most 40 cm in every match, no error over 1 m lasting
+// more than 3 s, and at most one illegal-defender or leaving call a match. Each target is printed
 // PASS or FAIL; exit 1 on a FAIL. Every stall over 10 s is listed with its start and place.
 
 #include <nlohmann/json.hpp>
@@ -56,6 +63,14 @@ struct Totals {
   int stalls = 0;              // over 10 s
   double longest_still_s = 0;  // the longest stall of any match
   std::vector<std::string> stall_lines;
+  int kick_off_robots[2] = {0, 0};  // blue, red: robots judged at the ends of READY
+  int kick_off_placed[2] = {0, 0};  // ... and placed by the referee
+  // Blue's localisation against the truth (results.json "localisation", from the match log).
+  double worst_median_cm = 0;
+  double worst_p95_cm = 0;
+  double longest_lost_s = 0;
+  int long_lost_runs = 0;
+  int lost_penalties = 0;  // blue's illegal defender and leaving the field calls
 };
 
 constexpr double kLongestStallTargetS = 20.0;
@@ -122,6 +137,27 @@ int main(int argc, char** argv) {
         if (team == 0) blue_penalties += count.get<int>();
       }
     }
+    // Every controller instance's count (a restarted controller counts afresh).
+    const auto& merged = results["controller"]["team_statistics"];
+    for (int team = 0; team < 2; ++team) {
+      const auto kick_off = merged.value(team == 0 ? "blue" : "red", nlohmann::json::object())
+                                .value("kick_off_positions", nlohmann::json::object());
+      total.kick_off_robots[team] += kick_off.value("robots", 0);
+      total.kick_off_placed[team] += kick_off.value("placed", 0);
+    }
+    const auto blue_loc =
+        results.value("localisation", nlohmann::json::object()).value("blue", nlohmann::json::object());
+    total.worst_median_cm = std::max(total.worst_median_cm, blue_loc.value("median_cm", 0.0));
+    total.worst_p95_cm = std::max(total.worst_p95_cm, blue_loc.value("p95_cm", 0.0));
+    total.longest_lost_s = std::max(total.longest_lost_s, blue_loc.value("longest_lost_s", 0.0));
+    total.long_lost_runs += blue_loc.value("long_lost_runs", 0);
+    total.lost_penalties +=
+        stats["blue"]["penalties"].value("illegal_defender", 0) + stats["blue"]["penalties"].value("leaving", 0);
+    std::printf(
+        "      blue localisation: median %.1f cm, p95 %.1f cm, longest over 1 m %.1f s, %d runs over 1 m longer than 3 "
+        "s\n",
+        blue_loc.value("median_cm", 0.0), blue_loc.value("p95_cm", 0.0), blue_loc.value("longest_lost_s", 0.0),
+        blue_loc.value("long_lost_runs", 0));
     double attempts = 0;
     double grabs = 0;
     double peak_mb = 0;
@@ -182,6 +218,21 @@ int main(int argc, char** argv) {
   std::printf("stalls over 10 s: %d; the longest still ball: %.1f s\n", total.stalls, total.longest_still_s);
   for (const auto& line : total.stall_lines) std::printf("  stall %s\n", line.c_str());
   std::printf("speed: %.1f x real time; agents' peak resident memory at most %.1f MB\n", speed, total.agent_peak_mb);
+  const int kick_off_robots = total.kick_off_robots[0] + total.kick_off_robots[1];
+  const int kick_off_placed = total.kick_off_placed[0] + total.kick_off_placed[1];
+  const double in_place =
+      kick_off_robots > 0 ? static_cast<double>(kick_off_robots - kick_off_placed) / kick_off_robots : 1.0;
+  std::printf(
+      "kick-off positions after goals and half time: %d of %d robots in place by themselves (%.1f %%); "
+      "placed by the referee: blue %d of %d, red %d of %d\n",
+      kick_off_robots - kick_off_placed, kick_off_robots, 100.0 * in_place, total.kick_off_placed[0],
+      total.kick_off_robots[0], total.kick_off_placed[1], total.kick_off_robots[1]);
+
+  std::printf(
+      "blue localisation (each match against the truth): worst median %.1f cm, worst 95th percentile %.1f cm; "
+      "%d runs over 1 m longer than 3 s, the longest %.1f s; illegal defender and leaving calls %.1f a match\n",
+      total.worst_median_cm, total.worst_p95_cm, total.long_lost_runs, total.longest_lost_s,
+      static_cast<double>(total.lost_penalties) / std::max(1, matches));
 
   bool pass = true;
   auto check = [&](bool ok, const std::string& what) {
@@ -194,5 +245,10 @@ int main(int argc, char** argv) {
   check(total.longest_still_s <= kLongestStallTargetS, "no stall over 20 s");
   check(speed >= 5.0, "at least 5 times faster than real time");
   check(total.agent_peak_mb < 100.0, "every agent under 100 MB resident");
+  check(in_place >= 0.9, "at least 90 % of robots walk to their kick-off positions by themselves");
+  check(total.worst_median_cm <= 10.0, "blue's median localisation error at most 10 cm in every match");
+  check(total.worst_p95_cm <= 40.0, "blue's 95th percentile localisation error at most 40 cm in every match");
+  check(total.long_lost_runs == 0, "no blue localisation error over 1 m lasting more than 3 s");
+  check(total.lost_penalties <= matches, "blue penalised for illegal defender or leaving at most once a match");
   return pass ? 0 : 1;
 }

@@ -361,7 +361,8 @@ TEST(Controller, TheStatusesOfEveryInstanceAddUp) {
   const auto first = nlohmann::json::parse(R"({
     "decisions": 7, "freezes": 1, "journal_failures": 0, "journal_damage": "",
     "team_statistics": {"playing_ms": 3000,
-      "blue": {"attackers_ms": {"zero": 0, "one": 3000, "two_or_more": 0}, "penalties": {"pushing": 1}},
+      "blue": {"attackers_ms": {"zero": 0, "one": 3000, "two_or_more": 0}, "penalties": {"pushing": 1},
+               "kick_off_positions": {"robots": 8, "placed": 1, "in_place_fraction": 0.875}},
       "red": {"attackers_ms": {"zero": 3000, "one": 0, "two_or_more": 0}, "penalties": {}}},
     "stalls": {"longest_still_ball_s": 12.5, "stalls_over_10s": 1, "radius_cm": 20, "report_s": 10,
                "stalls": [{"start_s": 1.0}]},
@@ -369,7 +370,8 @@ TEST(Controller, TheStatusesOfEveryInstanceAddUp) {
   const auto second = nlohmann::json::parse(R"({
     "decisions": 5, "freezes": 0, "journal_failures": 2, "journal_damage": "line 9: checksum mismatch",
     "team_statistics": {"playing_ms": 1000,
-      "blue": {"attackers_ms": {"zero": 0, "one": 0, "two_or_more": 1000}, "penalties": {"pushing": 2, "goalie": 1}},
+      "blue": {"attackers_ms": {"zero": 0, "one": 0, "two_or_more": 1000}, "penalties": {"pushing": 2, "goalie": 1},
+               "kick_off_positions": {"robots": 4, "placed": 2, "in_place_fraction": 0.5}},
       "red": {"attackers_ms": {"zero": 0, "one": 1000, "two_or_more": 0}, "penalties": {}}},
     "stalls": {"longest_still_ball_s": 3.0, "stalls_over_10s": 0, "stalls": []}})");
   const auto merged = merge_controller_statuses({first, nlohmann::json(), second});
@@ -386,6 +388,10 @@ TEST(Controller, TheStatusesOfEveryInstanceAddUp) {
   EXPECT_DOUBLE_EQ(statistics["red"]["exactly_one_attacker_fraction"].get<double>(), 0.25);
   EXPECT_EQ(statistics["blue"]["penalties"]["pushing"], 3);
   EXPECT_EQ(statistics["blue"]["penalties"]["goalie"], 1);
+  EXPECT_EQ(statistics["blue"]["kick_off_positions"]["robots"], 12);
+  EXPECT_EQ(statistics["blue"]["kick_off_positions"]["placed"], 3);
+  EXPECT_DOUBLE_EQ(statistics["blue"]["kick_off_positions"]["in_place_fraction"].get<double>(), 0.75);
+  EXPECT_EQ(statistics["red"]["kick_off_positions"]["robots"], 0) << "an instance without the count adds nothing";
   EXPECT_DOUBLE_EQ(merged["stalls"]["longest_still_ball_s"].get<double>(), 12.5);
   EXPECT_EQ(merged["stalls"]["stalls_over_10s"], 1);
   EXPECT_EQ(merged["stalls"]["radius_cm"], 20);

@@ -100,14 +100,168 @@ TEST_F(RulesTest, AutoAdvancesInitialReadySetPlaying) {
   referee_.take_sim_requests();
   run_for(30);
   EXPECT_EQ(referee_.status().phase, Phase::Set);
-  // READY limit: the referee places the robots for the kicking-off team.
+  // READY limit: the calm world's robots stand away from their kick-off positions, so the
+  // referee places each of them there, and puts the ball back at the centre.
   const auto requests = referee_.take_sim_requests();
-  ASSERT_EQ(requests.size(), 1u);
-  EXPECT_EQ(requests[0].kind, SimRequest::ResetKickoff);
-  EXPECT_EQ(requests[0].team, 0);
+  ASSERT_EQ(requests.size(), 9u);
+  for (int i = 0; i < 8; ++i) {
+    const SimRequest& request = requests[static_cast<size_t>(i)];
+    EXPECT_EQ(request.kind, SimRequest::PlaceRobot);
+    const auto team = static_cast<Team>(request.team);
+    const Pose expected = league::team_to_world(league::kickoff_position(request.player, team == Team::Blue), team);
+    EXPECT_DOUBLE_EQ(request.place.x_cm, expected.x_cm);
+    EXPECT_DOUBLE_EQ(request.place.y_cm, expected.y_cm);
+  }
+  EXPECT_EQ(requests[8].kind, SimRequest::PlaceBall);
+  EXPECT_EQ(of_kind(all_, Decision::RobotPlaced).size(), 8u);
   run_for(1000);
   EXPECT_EQ(referee_.status().phase, Phase::Playing);
   EXPECT_EQ(of_kind(all_, Decision::StateChange).size(), 3u);
+}
+
+// Every robot at its kick-off position for `kicking_off`'s kick-off, at `sim_time_ms`.
+WorldView kick_off_world(Team kicking_off, uint64_t sim_time_ms) {
+  WorldView view = calm_world();
+  view.sim_time_ms = sim_time_ms;
+  for (int team = 0; team < 2; ++team) {
+    for (int player = 1; player <= 4; ++player) {
+      const auto colour = static_cast<Team>(team);
+      view.robots[slot(team, player)].pose =
+          league::team_to_world(league::kickoff_position(player, colour == kicking_off), colour);
+    }
+  }
+  return view;
+}
+
+TEST_F(RulesTest, ReadyEndsOnceEveryRobotIsInItsKickOffPosition) {
+  step(0);
+  run_for(1020);
+  ASSERT_EQ(referee_.status().phase, Phase::Ready);
+  // Blue 3 is still walking: READY goes on.
+  world_ = kick_off_world(Team::Blue, world_.sim_time_ms);
+  world_.robots[slot(0, 3)].pose.y_cm -= 40.0;
+  run_for(1000);
+  EXPECT_EQ(referee_.status().phase, Phase::Ready);
+  // It arrives within the tolerance; after kReadySettleMs the referee calls SET and places nobody.
+  world_.robots[slot(0, 3)].pose.y_cm += 20.0;
+  run_for(kReadySettleMs - 2 * kFrameMs);
+  EXPECT_EQ(referee_.status().phase, Phase::Ready);
+  referee_.take_sim_requests();
+  run_for(3 * kFrameMs);
+  EXPECT_EQ(referee_.status().phase, Phase::Set);
+  const auto requests = referee_.take_sim_requests();
+  EXPECT_FALSE(has_request(requests, SimRequest::PlaceRobot));
+  EXPECT_TRUE(has_request(requests, SimRequest::PlaceBall));
+  EXPECT_TRUE(of_kind(all_, Decision::RobotPlaced).empty());
+  EXPECT_NE(of_kind(all_, Decision::StateChange).back().reason.find("every robot is in its kick-off position"),
+            std::string::npos);
+}
+
+TEST_F(RulesTest, AtTheReadyLimitOnlyTheRobotsOutOfPlaceArePlacedAndCounted) {
+  start_playing();
+  ASSERT_FALSE(referee_.goal(0));  // red kicks off next
+  step();
+  ASSERT_EQ(referee_.status().phase, Phase::Ready);
+  world_ = kick_off_world(Team::Red, world_.sim_time_ms);
+  world_.robots[slot(0, 2)].pose = {100.0, 400.0, 0.0};  // blue 2 is stuck in red's half
+  world_.robots[slot(1, 4)].active = false;              // red 4 is off the field: not judged
+  referee_.take_sim_requests();
+  run_for(3000);
+  ASSERT_EQ(referee_.status().phase, Phase::Set);
+  const auto placed = of_kind(all_, Decision::RobotPlaced);
+  ASSERT_EQ(placed.size(), 1u);
+  EXPECT_EQ(placed[0].team, 0);
+  EXPECT_EQ(placed[0].player, 2);
+  EXPECT_NE(placed[0].reason.find("blue 2 was not in its kick-off position"), std::string::npos);
+  const auto requests = referee_.take_sim_requests();
+  ASSERT_EQ(requests.size(), 2u);
+  EXPECT_EQ(requests[0].kind, SimRequest::PlaceRobot);
+  EXPECT_EQ(requests[0].team, 0);
+  EXPECT_EQ(requests[0].player, 2);
+  EXPECT_EQ(requests[1].kind, SimRequest::PlaceBall);
+  const KickOffTally& tally = referee_.kick_off_positions();
+  EXPECT_EQ(tally.robots[0], 4u);
+  EXPECT_EQ(tally.placed[0], 1u);
+  EXPECT_EQ(tally.robots[1], 3u);
+  EXPECT_EQ(tally.placed[1], 0u);
+}
+
+TEST_F(RulesTest, ARobotIsNeverPlacedOntoAnother) {
+  step(0);
+  run_for(1020);
+  ASSERT_EQ(referee_.status().phase, Phase::Ready);
+  // Red 3 wandered onto blue 2's kick-off spot, and blue 2 is far away. Both are placed, and
+  // neither onto the other nor onto a robot that stays.
+  world_ = kick_off_world(Team::Blue, world_.sim_time_ms);
+  const Pose blue_2_spot = league::team_to_world(league::kickoff_position(2, true), Team::Blue);
+  world_.robots[slot(1, 3)].pose = blue_2_spot;
+  world_.robots[slot(0, 2)].pose = {60.0, 400.0, 0.0};
+  referee_.take_sim_requests();
+  run_for(3000);
+  ASSERT_EQ(referee_.status().phase, Phase::Set);
+  std::vector<Point> places;
+  for (int s = 0; s < league::kRobotSlots; ++s) {
+    if (s != slot(0, 2) && s != slot(1, 3)) places.push_back({world_.robots[s].pose.x_cm, world_.robots[s].pose.y_cm});
+  }
+  int placed = 0;
+  for (const SimRequest& request : referee_.take_sim_requests()) {
+    if (request.kind != SimRequest::PlaceRobot) continue;
+    ++placed;
+    for (const Point& other : places) {
+      EXPECT_GE(std::hypot(other.x_cm - request.place.x_cm, other.y_cm - request.place.y_cm), kPlacementClearanceCm)
+          << team_label(request.team) << " " << request.player << " placed onto a robot";
+    }
+    places.push_back({request.place.x_cm, request.place.y_cm});
+  }
+  EXPECT_EQ(placed, 2);
+}
+
+TEST(RulesReturn, TwoRobotsBackFromPenaltiesInTheSameFrameAreNotPutOntoEachOther) {
+  RulesConfig config = short_game();
+  config.penalty_duration_s = 2;
+  Referee referee(config);
+  WorldView view = calm_world();
+  referee.update(view);
+  ASSERT_FALSE(referee.set_phase(Phase::Playing));
+  ASSERT_FALSE(referee.penalise(1, 2, Penalty::BallHolding));
+  ASSERT_FALSE(referee.penalise(1, 4, Penalty::IllegalDefender));
+  view.robots[slot(1, 2)].active = false;  // the simulator took them off
+  view.robots[slot(1, 4)].active = false;
+  referee.take_sim_requests();
+  std::vector<SimRequest> returns;
+  for (int i = 0; i < 100 && returns.size() < 2; ++i) {
+    view.sim_time_ms += kFrameMs;
+    referee.update(view);
+    for (const SimRequest& request : referee.take_sim_requests()) {
+      if (request.kind == SimRequest::ReturnRobot) returns.push_back(request);
+    }
+  }
+  ASSERT_EQ(returns.size(), 2u);
+  const Pose usual = return_pose_world(Team::Red);
+  EXPECT_DOUBLE_EQ(returns[0].place.x_cm, usual.x_cm) << "the first goes to the usual spot";
+  const double apart =
+      std::hypot(returns[0].place.x_cm - returns[1].place.x_cm, returns[0].place.y_cm - returns[1].place.y_cm);
+  EXPECT_GE(apart, kPlacementClearanceCm);
+  EXPECT_DOUBLE_EQ(returns[1].place.y_cm, usual.y_cm) << "beside it, along the halfway line";
+}
+
+TEST_F(RulesTest, TheFirstReadyIsNotCounted) {
+  step(0);
+  run_for(5000);
+  ASSERT_NE(referee_.status().phase, Phase::Ready);
+  EXPECT_EQ(of_kind(all_, Decision::RobotPlaced).size(), 8u);
+  EXPECT_EQ(referee_.kick_off_positions().robots[0], 0u);
+  EXPECT_EQ(referee_.kick_off_positions().placed[0], 0u);
+}
+
+TEST(KickOffPosition, WithinTheTolerance) {
+  const Pose position = league::kickoff_position(2, true);
+  EXPECT_TRUE(league::in_kick_off_position(position, 2, true));
+  EXPECT_TRUE(league::in_kick_off_position({position.x_cm + 29.0, position.y_cm, 0.0}, 2, true));
+  EXPECT_FALSE(league::in_kick_off_position({position.x_cm + 31.0, position.y_cm, 0.0}, 2, true));
+  EXPECT_FALSE(league::in_kick_off_position(position, 2, false));  // the receiving side's position is elsewhere
+  EXPECT_FALSE(league::in_kick_off_position(position, 5, true));
+  EXPECT_FALSE(league::in_kick_off_position({std::nan(""), 0.0, 0.0}, 1, true));
 }
 
 TEST_F(RulesTest, ClockRunsOnlyWhilePlaying) {
@@ -157,7 +311,7 @@ TEST(RulesManual, ReadyLimitAppliesWithoutAutoAdvance) {
   view.sim_time_ms += 3000;
   referee.update(view);
   EXPECT_EQ(referee.status().phase, Phase::Set);
-  EXPECT_TRUE(has_request(referee.take_sim_requests(), SimRequest::ResetKickoff));
+  EXPECT_TRUE(has_request(referee.take_sim_requests(), SimRequest::PlaceRobot));
   view.sim_time_ms += 60000;
   referee.update(view);
   EXPECT_EQ(referee.status().phase, Phase::Set);

@@ -656,6 +656,44 @@ TEST(ScriptedMatch, ExpectsThatHoldPassAndTheMatchSucceeds) {
   EXPECT_TRUE(fs::exists(run / "script.gcs"));
 }
 
+// READY as in 2005: after a goal the robots walk to their kick-off positions by themselves,
+// the referee calls SET once they are all there and places by hand only those that are not
+// in place at the READY limit, and counts both in results.json.
+TEST(ScriptedMatch, AfterAGoalTheRobotsWalkToTheirKickOffPositions) {
+  TempDir temp;
+  const auto config = write_config(temp.path(),
+                                   "teams: {blue: {robots: 4}, red: {robots: 4}}\n"
+                                   "game: {half_duration_s: 60, halves: 1, initial_s: 0, set_s: 1}\n");
+  const fs::path script = temp.path() / "game.gcs";
+  std::ofstream(script) << "at 0:20 goal blue\n"
+                           "expect state is ready within 1s\n"
+                           "wait until state is set within 50s\n"
+                           "finish\n";
+  const fs::path run = temp.path() / "run";
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 240s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& statistics = match.results["controller"]["team_statistics"];
+  int robots = 0;
+  int placed = 0;
+  for (const char* team : {"blue", "red"}) {
+    const json& kick_off = statistics[team]["kick_off_positions"];
+    ASSERT_TRUE(kick_off.is_object()) << statistics.dump();
+    robots += kick_off["robots"].get<int>();
+    placed += kick_off["placed"].get<int>();
+  }
+  EXPECT_GE(robots, 7) << "every robot on the field is judged once (a penalised one is not)";
+  // The target is 90 % (evaluation_bench measures it over whole matches); one READY may lose
+  // a mislocalised robot or two.
+  EXPECT_LE(placed, 2) << statistics.dump();
+  const std::string log = read_text(run / "game_controller.log");
+  if (placed == 0) {
+    EXPECT_NE(log.find("READY -> SET: every robot is in its kick-off position"), std::string::npos) << log;
+  } else {
+    EXPECT_NE(log.find("was not in its kick-off position at the READY limit"), std::string::npos) << log;
+    EXPECT_NE(log.find("READY -> SET: the READY limit of 45 s is over"), std::string::npos) << log;
+  }
+}
+
 TEST(ScriptedMatch, AFailedExpectFailsTheMatchAndSaysWhy) {
   TempDir temp;
   const auto config = write_config(temp.path(),

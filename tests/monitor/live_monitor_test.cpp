@@ -316,6 +316,37 @@ TEST(MatchSummary, KeepsTheScoreAttackersErrorsAndPenaltiesOverTime) {
   EXPECT_GT(cv::countNonZero(blue), 200);
 }
 
+// Blue 1 is 150 cm off from 2 s to 6 s (one long run), blue 2 is 150 cm off from 7 s until
+// its penalty at 8 s ends the run (a short one); blue 3 is always right; red 1 always 20 cm off.
+TEST(MatchSummary, MeasuresLocalisationAgainstTheTruthAndTheRunsOfALostRobot) {
+  MatchSummary summary;
+  for (uint32_t frame = 0; frame <= 300; frame += 5) {
+    WorldState world = world_with_robots();
+    world.header().frame(frame);
+    for (uint8_t slot = 0; slot < 8; ++slot) world.robots()[slot].active(true);
+    summary.on_world(world);
+    const double t = frame / 30.0;
+    summary.on_team(said(0, 1, frame, 5, t >= 2 && t < 6 ? 200 : 50, 60));  // truly at (50, 60)
+    TeamMessage second = said(0, 2, frame, 1, t >= 7 ? 201 : 51, 60);
+    second.penalised(t >= 8);
+    summary.on_team(second);
+    summary.on_team(said(0, 3, frame, 2, 52, 60));
+    summary.on_team(said(1, 1, frame, 1, 363 - 54, 542 - 80));
+  }
+  summary.finish();
+  const auto blue = summary.localisation(0);
+  EXPECT_EQ(blue.samples, 61u + 48u + 61u) << "a penalised robot's messages are left out";
+  EXPECT_NEAR(blue.median_cm, 0.0, 1e-3);
+  EXPECT_NEAR(blue.p95_cm, 150.0, 1e-3);
+  EXPECT_NEAR(blue.max_cm, 150.0, 1e-3);
+  EXPECT_NEAR(blue.longest_lost_s, 4.0, 0.2) << "from the first message off to the first one back";
+  EXPECT_EQ(blue.long_lost_runs, 1) << "blue 2's run ended with its penalty, at 1 s";
+  const auto red = summary.localisation(1);
+  EXPECT_NEAR(red.median_cm, 20.0, 1e-3);
+  EXPECT_EQ(red.long_lost_runs, 0);
+  EXPECT_EQ(summary.localisation(2).samples, 0u);
+}
+
 TEST(MatchSummary, AMatchWithNothingHeardStillDraws) {
   MatchSummary summary;
   summary.finish();

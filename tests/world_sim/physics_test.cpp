@@ -524,3 +524,41 @@ TEST(PhysicsBallGuard, ABallFarBeyondTheCarpetIsPutBackOnItsEdgeAtRest) {
 }
 
 }  // namespace
+
+namespace {
+
+// The robot guard: two robots put onto each other (a placement onto a robot that stands there)
+// are pushed apart no faster than kRobotMaxSpeedCmS allows, so neither is shot off the carpet
+// (beyond the stated area sim/world is refused, and a lock-step match would wait for a world
+// frame that never comes).
+TEST(PhysicsRobotGuard, TwoRobotsPlacedOntoEachOtherAreNotShotAway) {
+  fourlegs::world_sim::Physics physics(5);
+  physics.place_robot(1, {181.5, 200.0, 90.0});
+  physics.place_robot(6, {182.0, 201.0, 270.0});
+  double fastest_cm_s = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    physics.step_frame();
+    for (int slot : {1, 6}) fastest_cm_s = std::max(fastest_cm_s, physics.robot(slot).velocity_cm_s.norm());
+  }
+  EXPECT_LE(fastest_cm_s, 150.0 + 1e-6);
+  for (int slot : {1, 6}) {
+    const auto pose = physics.robot(slot).pose;
+    EXPECT_LT(std::hypot(pose.x_cm - 181.5, pose.y_cm - 200.0), 100.0) << "slot " << slot << " flew off";
+  }
+  EXPECT_EQ(physics.robot_escapes(), 0u);
+}
+
+TEST(PhysicsRobotGuard, ARobotFarBeyondTheCarpetIsPutBackOnItsEdge) {
+  fourlegs::world_sim::Physics physics(6);
+  physics.place_robot(2, {100.0, -900.0, 90.0});
+  physics.step_frame();
+  EXPECT_EQ(physics.robot_escapes(), 1u);
+  EXPECT_NEAR(physics.robot(2).pose.y_cm, fourlegs::league::kCarpetRect.min_y_cm, 1.0);
+  EXPECT_NEAR(physics.robot(2).pose.x_cm, 100.0, 1.0);
+  // Walking about the field is left alone.
+  for (int i = 0; i < 60; ++i) physics.step_frame();
+  EXPECT_EQ(physics.robot_escapes(), 1u);
+  EXPECT_EQ(physics.robot_speed_clamps(), 0u);
+}
+
+}  // namespace

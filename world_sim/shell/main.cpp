@@ -513,6 +513,8 @@ class WorldSim {
             {"controller_wait_ms", controller_wait_ms_},
             {"ball_speed_clamps", sim_.physics().ball_speed_clamps()},
             {"ball_escapes", sim_.physics().ball_escapes()},
+            {"robot_speed_clamps", sim_.physics().robot_speed_clamps()},
+            {"robot_escapes", sim_.physics().robot_escapes()},
             {"frozen_now", barrier_.frozen_count()},
             {"controller", {{"waited_for", with_controller_}, {"frozen", barrier_.frozen(kControllerSlot)}}},
             {"sensors", {{"sent", sensors_sent}}},

@@ -152,7 +152,10 @@ void MatchSummary::on_team(const TeamMessage& message) {
   advance_to(time_s);
   const auto slot = static_cast<size_t>(message.team() * 4 + message.player() - 1);
   heard_[slot] = {time_s, message.role()};
-  if (!world_ || message.penalised() || !world_->robots()[slot].active()) return;
+  if (!world_ || message.penalised() || !world_->robots()[slot].active()) {
+    end_lost_run(slot, last_lost_s_[slot]);
+    return;
+  }
   const auto team = lg::team_from_code(message.team()).value_or(lg::Team::Blue);
   const auto& pose = message.self().pose();
   const auto believed = lg::team_to_world(lg::Point{pose.x_cm(), pose.y_cm()}, team);
@@ -161,9 +164,43 @@ void MatchSummary::on_team(const TeamMessage& message) {
   if (!std::isfinite(error)) return;
   error_sum_[slot] += error;
   ++error_count_[slot];
+  errors_cm_[slot / 4].push_back(error);
+  if (error > kLostCm) {
+    if (!lost_since_s_[slot]) lost_since_s_[slot] = time_s;
+    last_lost_s_[slot] = time_s;
+  } else {
+    end_lost_run(slot, time_s);
+  }
+}
+
+void MatchSummary::end_lost_run(std::size_t slot, double end_s) {
+  auto& since = lost_since_s_[slot];
+  if (!since) return;
+  lost_runs_s_[slot / 4].push_back(std::max(0.0, end_s - *since));
+  since.reset();
+}
+
+MatchSummary::LocalisationFigures MatchSummary::localisation(int team) const {
+  LocalisationFigures figures;
+  if (team < 0 || team > 1) return figures;
+  std::vector<double> errors = errors_cm_[static_cast<std::size_t>(team)];
+  figures.samples = errors.size();
+  if (!errors.empty()) {
+    std::sort(errors.begin(), errors.end());
+    auto at = [&](double q) { return errors[static_cast<std::size_t>(q * static_cast<double>(errors.size() - 1))]; };
+    figures.median_cm = at(0.5);
+    figures.p95_cm = at(0.95);
+    figures.max_cm = errors.back();
+  }
+  for (const double run_s : lost_runs_s_[static_cast<std::size_t>(team)]) {
+    figures.longest_lost_s = std::max(figures.longest_lost_s, run_s);
+    if (run_s > kLostLongS) ++figures.long_lost_runs;
+  }
+  return figures;
 }
 
 void MatchSummary::finish() {
+  for (std::size_t slot = 0; slot < lost_since_s_.size(); ++slot) end_lost_run(slot, last_lost_s_[slot]);
   for (auto& open : open_penalty_) {
     if (!open) continue;
     open->end_s = now_s_;

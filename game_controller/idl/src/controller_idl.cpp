@@ -22,6 +22,8 @@ std::optional<Phase> phase_of_code(std::uint8_t code) {
 
 GameEventKind idl_kind(EventKind kind) { return static_cast<GameEventKind>(kind); }
 static_assert(static_cast<int>(EventKind::Console) == EVENT_CONSOLE, "EventKind follows the IDL's GameEventKind");
+static_assert(static_cast<int>(EventKind::RobotPlaced) == EVENT_ROBOT_PLACED,
+              "EventKind follows the IDL's GameEventKind");
 static_assert(static_cast<int>(EventKind::Journal) == EVENT_JOURNAL, "EventKind follows the IDL's GameEventKind");
 static_assert(static_cast<int>(EventKind::NetworkFault) == EVENT_NETWORK_FAULT,
               "EventKind follows the IDL's GameEventKind");

@@ -67,6 +67,11 @@ constexpr double kGoalWallThicknessCm = 4.0;
 // mark physics going wrong, not play.
 constexpr double kBallMaxSpeedCmS = 600.0;
 constexpr double kBallEscapeMarginCm = league::kStatedAreaMarginCm;  // a ball left lying can be stated
+// A robot never walks faster than about 50 cm/s; ODE separating two overlapping boxes (a robot
+// placed onto another) can shoot one off at metres a second: such a speed is cut to this, and a
+// robot that still ends up beyond where sim/world may state it is put back on the carpet's edge.
+constexpr double kRobotMaxSpeedCmS = 150.0;
+constexpr double kRobotEscapeMarginCm = league::kStatedAreaMarginCm;
 
 constexpr double kRobotCentreHeightCm = (kRobotBottomCm + kRobotTopCm) / 2.0;
 
@@ -166,6 +171,8 @@ struct Physics::Impl {
   uint64_t holding_substeps = 0;
   uint64_t ball_speed_clamps = 0;  // guard_ball()
   uint64_t ball_escapes = 0;
+  uint64_t robot_speed_clamps = 0;
+  uint64_t robot_escapes = 0;
   std::optional<int> last_touch;
   std::array<std::array<bool, kRobotSlots>, kRobotSlots> touching{};
   std::vector<RobotContact> contacts;
@@ -515,11 +522,41 @@ struct Physics::Impl {
     dWorldQuickStep(world, dt_s);
     dJointGroupEmpty(contact_group);
     for (Robot& robot : robots) {
-      if (robot.on_field) keep_upright(robot);
+      if (!robot.on_field) continue;
+      keep_upright(robot);
+      guard_robot(robot);
     }
     snap_held_ball();
     guard_ball();
     ++substep;
+  }
+
+  void guard_robot(Robot& robot) {
+    const dReal* v = dBodyGetLinearVel(robot.body);
+    const double speed_cm_s = std::hypot(v[0], v[1]) * kCmPerMetre;
+    if (!std::isfinite(speed_cm_s)) {
+      dBodySetLinearVel(robot.body, 0, 0, 0);
+      dBodySetAngularVel(robot.body, 0, 0, 0);
+      ++robot_speed_clamps;
+    } else if (speed_cm_s > kRobotMaxSpeedCmS) {
+      const double scale = kRobotMaxSpeedCmS / speed_cm_s;
+      dBodySetLinearVel(robot.body, v[0] * scale, v[1] * scale, 0);
+      ++robot_speed_clamps;
+    }
+    const dReal* p = dBodyGetPosition(robot.body);
+    const league::Point at{p[0] * kCmPerMetre, p[1] * kCmPerMetre};
+    const league::Rect& carpet = league::kCarpetRect;
+    const bool escaped =
+        !std::isfinite(at.x_cm) || !std::isfinite(at.y_cm) || at.x_cm < carpet.min_x_cm - kRobotEscapeMarginCm ||
+        at.x_cm > carpet.max_x_cm + kRobotEscapeMarginCm || at.y_cm < carpet.min_y_cm - kRobotEscapeMarginCm ||
+        at.y_cm > carpet.max_y_cm + kRobotEscapeMarginCm;
+    if (!escaped) return;
+    const double yaw = yaw_of(robot.body);
+    const league::Point back{
+        std::isfinite(at.x_cm) ? std::clamp(at.x_cm, carpet.min_x_cm, carpet.max_x_cm) : league::kFieldCentre.x_cm,
+        std::isfinite(at.y_cm) ? std::clamp(at.y_cm, carpet.min_y_cm, carpet.max_y_cm) : league::kFieldCentre.y_cm};
+    set_body_pose(robot, {back.x_cm, back.y_cm, std::isfinite(yaw) ? league::rad_to_deg(yaw) : 90.0});
+    ++robot_escapes;
   }
 
   void guard_ball() {
@@ -732,6 +769,8 @@ uint64_t Physics::sim_time_ms() const { return impl_->frame * 1000 / 30; }
 uint64_t Physics::frame() const { return impl_->frame; }
 uint64_t Physics::ball_speed_clamps() const { return impl_->ball_speed_clamps; }
 uint64_t Physics::ball_escapes() const { return impl_->ball_escapes; }
+uint64_t Physics::robot_speed_clamps() const { return impl_->robot_speed_clamps; }
+uint64_t Physics::robot_escapes() const { return impl_->robot_escapes; }
 
 void Physics::place_ball(league::Point position) {
   check_finite(std::isfinite(position.x_cm) && std::isfinite(position.y_cm), "the ball position");

@@ -124,6 +124,7 @@ enum class EventKind : std::uint8_t {
   Journal,
   SimStall,
   Console,
+  RobotPlaced,
 };
 
 EventKind event_kind_of(Decision::Kind kind);

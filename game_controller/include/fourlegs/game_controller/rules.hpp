@@ -14,9 +14,14 @@
 // - Half time: the team that did not kick off the first half kicks off the next one (halves
 //   alternate); the game goes straight to READY with the ball placed at the centre. After the
 //   last half: FINISHED. Penalties carry over and keep counting in the next half's PLAYING.
-// - READY limit (ready_limit_s, 0 = none; applies with and without auto_advance): the referee
-//   places the robots (SimRequest ResetKickoff for the kicking-off team), then SET. A manual
-//   READY -> SET does not reset the robots.
+// - READY (league/kickoff.hpp): the robots walk to their kick-off positions themselves. With
+//   auto_advance the referee calls SET once every active robot on the field has been in its
+//   position (league::in_kick_off_position) for kReadySettleMs. At the READY limit
+//   (ready_limit_s, 0 = none; with and without auto_advance) it places by hand only the robots
+//   not in place (a RobotPlaced decision and a PlaceRobot request each; at its kick-off position,
+//   or beside it when another robot stands there, kPlacementClearanceCm), then SET. Either way the
+//   ball goes back to the centre. Penalised robots are off the field and not judged. A manual
+//   READY -> SET places nobody. kick_off_positions() counts the robots judged and placed.
 // - A goal or a ball out is decided only in PLAYING, once per event: it is latched until the
 //   ball is seen back in play (out of the goal / inside the ball-out limits).
 // - Ball out: the exit point is the last ball position whose centre was on or inside the
@@ -38,7 +43,9 @@
 // - Only active, unpenalised robots with finite poses are judged; one penalty per robot at a
 //   time, checked in the order ball holding, goalie pushing, illegal defender, leaving.
 // - A penalised robot returns at (W/2 + 60, L/2 - 30) in its team frame facing the target goal
-//   (world: blue (241.5, 241), red (121.5, 301)), in its own half by the halfway line.
+//   (world: blue (241.5, 241), red (121.5, 301)), in its own half by the halfway line; when a
+//   robot stands there (or another returns in the same frame), beside it, kPlacementClearanceCm
+//   along the halfway line's direction.
 // - Reason strings name the touch lines in the world (blue's) frame: left = x 0, right = x W;
 //   goal lines by their goal's colour (blue at y 0, yellow at y L).
 // - The ball's height is not judged (the 2005 lines are judged on the ground); it is only
@@ -48,6 +55,7 @@
 #include <fourlegs/game_controller/phase.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/league/penalties.hpp>
 
 #include <array>
@@ -68,14 +76,18 @@ inline constexpr league::Pose kReturnPoseTeamFrame = league::kPenaltyReturnPoseT
 inline constexpr double kKeepingMaxSpeedCmS = 10.0;
 inline constexpr double kSpeedSmoothingS = 0.5;      // time constant of the smoothed robot speed
 inline constexpr double kPlacementSpeedCmS = 200.0;  // a pose moving faster was placed, not walked
+inline constexpr uint64_t kReadySettleMs = 500;      // every robot in place this long ends READY
+// A robot placed by the referee keeps this far (centre to centre) from every other robot: a
+// robot's length and a margin.
+inline constexpr double kPlacementClearanceCm = league::kRobotFootprintLengthCm + 10.0;
 
 struct RulesConfig {
   int half_duration_s = league::kHalfDurationS;
   int halves = 2;
-  int initial_s = 1;         // INITIAL before READY, with auto_advance
-  int ready_limit_s = 45;    // READY time limit; 0 = no limit
-  int set_s = 5;             // SET before PLAYING, with auto_advance
-  bool auto_advance = true;  // false: the shell drives INITIAL -> READY and SET -> PLAYING
+  int initial_s = 1;                         // INITIAL before READY, with auto_advance
+  int ready_limit_s = league::kReadyLimitS;  // READY time limit; 0 = no limit
+  int set_s = 5;                             // SET before PLAYING, with auto_advance
+  bool auto_advance = true;                  // false: the shell drives INITIAL -> READY and SET -> PLAYING
   int penalty_duration_s = league::kPenaltyDurationS;
   uint32_t ball_holding_limit_ms = league::kBallHoldingLimitMs;
   uint32_t goalie_pushing_limit_ms = league::kGoaliePushingLimitMs;
@@ -123,7 +135,7 @@ struct GameStatus {
 
 struct Decision {
   // The first six follow the IDL's GameEventKind.
-  enum Kind { StateChange, Goal, BallOut, Penalty, Unpenalise, Formation, KickOff, BallPlaced };
+  enum Kind { StateChange, Goal, BallOut, Penalty, Unpenalise, Formation, KickOff, BallPlaced, RobotPlaced };
   Kind kind = StateChange;
   uint32_t revision = 0;
   uint64_t game_time_ms = 0;
@@ -144,6 +156,14 @@ struct SimRequest {
 };
 
 using CommandError = std::optional<std::string>;  // nothing = done
+
+// The ends of READY this referee judged, per team (0 blue, 1 red): the robots on the field and
+// the ones it placed by hand because they were not in their kick-off positions. The first
+// READY of a game is left out: its robots stand where their handlers put them.
+struct KickOffTally {
+  std::array<uint32_t, 2> robots{};
+  std::array<uint32_t, 2> placed{};
+};
 
 // Everything the referee's future depends on, so a restarted controller (the journal,
 // journal.hpp) goes on with the same score, half, time and penalties.
@@ -177,6 +197,9 @@ class Referee {
   const GameStatus& status() const { return status_; }
   const RulesConfig& config() const { return config_; }
   uint64_t ignored_inputs() const { return ignored_inputs_; }
+  // Counted by this referee since it was made (a restored one starts afresh, like the
+  // controller's other statistics).
+  const KickOffTally& kick_off_positions() const { return kick_off_tally_; }
 
   RefereeSnapshot snapshot() const;
   // Pending decisions and sim requests are dropped: they were handed out before the snapshot.
@@ -209,6 +232,7 @@ class Referee {
   void judge_robots(const WorldView& view);
   void watch_chins(const WorldView& view, bool ball_valid, uint64_t dt_ms);
   void watch_goalie_pushing(const WorldView& view, uint64_t dt_ms);
+  void judge_ready(const WorldView& view, uint64_t dt_ms);
   bool on_field(int slot) const;
   uint64_t half_ms() const;
   void refresh_secs();
@@ -227,6 +251,9 @@ class Referee {
   bool goal_latched_ = false;
   bool out_latched_ = false;
   uint64_t ignored_inputs_ = 0;
+  uint64_t all_in_place_ms_ = 0;  // READY: how long every robot has been in place, without a break
+  bool count_ready_ = false;      // this READY goes into kick_off_tally_ (not the first one)
+  KickOffTally kick_off_tally_;
   // PLAYING time each robot has kept the ball under its chin while hardly moving, without a
   // break (league::is_ball_at_chin, kKeepingMaxSpeedCmS); each robot's speed over the ground,
   // smoothed, from its last pose. Not journaled: a restart forgets at most one 3 s count.

@@ -37,6 +37,8 @@ constexpr double kBaselineKickHeadingDeg = 15.0;
 // UPenn side swipes: the ball within the action's activate distance and this heading.
 constexpr double kSwipeMaxAbsHeadingDeg = 20.0;
 
+}  // namespace
+
 std::vector<Point> obstacles_local(const WorldModel& model) {
   std::vector<Point> points;
   points.reserve(model.visual_obstacles.size() + model.gps_obstacles.size());
@@ -46,8 +48,6 @@ std::vector<Point> obstacles_local(const WorldModel& model) {
   }
   return points;
 }
-
-}  // namespace
 
 void Player::State::watch_progress(const WorldModel& model, Point ball) {
   const bool near = model.ball.distance_cm <= skill::kNoProgressBallDistanceCm;

@@ -134,7 +134,28 @@ void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator
     return;
   }
   const Pose kickoff = league::kickoff_position(player, model.game.own_kick_off);
-  actuator.walk(walk_to_target(model.self.pose, {{kickoff.x_cm, kickoff.y_cm}, kickoff.heading_deg}));
+  // Every kick-off position is on the field: the walk there stays on it (the field guard; the
+  // own goal box is no foul in READY). Two robots locked together walked off the carpet.
+  actuator.walk(
+      guard_walk(guard_pose(model), ready_walk(model, {{kickoff.x_cm, kickoff.y_cm}, kickoff.heading_deg}), false));
+}
+
+actuation::WalkCommand Player::State::ready_walk(const WorldModel& model, const WalkTarget& target) const {
+  // Far from its position the robot walks around the robots in its way with dodgy dog (6.2.5):
+  // on the way back from the other half after a goal, the robots standing at their kick-off
+  // positions are in the middle of its path.
+  const Point local = league::global_to_local(model.self.pose, target.position);
+  const double distance_cm = std::hypot(local.x_cm, local.y_cm);
+  if (distance_cm <= kNearTargetCm) return walk_to_target(model.self.pose, target);
+  const std::vector<Point> obstacles = obstacles_local(model);
+  const double diversion_deg = dodgy_dog_diversion_deg(local, obstacles).value_or(0.0);
+  if (diversion_deg == 0.0) return walk_to_target(model.self.pose, target);
+  // Walk toward the clear direction instead, a step of kNearTargetCm + 1 ahead so the far
+  // branch of walk_to_target steers there.
+  const double way_rad = league::deg_to_rad(league::local_heading_deg(local) + diversion_deg);
+  const double step_cm = kNearTargetCm + 1.0;
+  const Point step_local{-step_cm * std::sin(way_rad), step_cm * std::cos(way_rad)};
+  return walk_to_target(model.self.pose, {league::local_to_global(model.self.pose, step_local), std::nullopt});
 }
 
 bool Player::State::escape_pin(const WorldModel& model, actuation::Actuator& actuator) {

@@ -11,6 +11,7 @@
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/roles.hpp>
 #include <fourlegs/localisation/world_model.hpp>
+#include <fourlegs/player/locomotion.hpp>
 #include <fourlegs/player/player.hpp>
 #include <fourlegs/role/back_off.hpp>
 #include <fourlegs/skill/action_selection.hpp>
@@ -22,6 +23,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fourlegs::player {
 
@@ -32,6 +34,10 @@ inline constexpr int kStuckFrames = 10;
 
 // The walk of a back-off move (6.2.1, 6.3.2, and the ready phase's paw back-off).
 actuation::WalkCommand back_off_walk(role::BackOffMove move);
+
+// The obstacle points dodgy dog steers around (6.2.5), in the robot frame: what the camera sees
+// now and the shared obstacle map's cells of some confidence.
+std::vector<league::Point> obstacles_local(const localisation::WorldModel& model);
 
 struct Player::State {
   league::Team team;
@@ -102,6 +108,7 @@ struct Player::State {
   bool escape_pin(const localisation::WorldModel& model, actuation::Actuator& actuator);
   void watch_progress(const localisation::WorldModel& model, league::Point ball);
   void ready(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  actuation::WalkCommand ready_walk(const localisation::WorldModel& model, const WalkTarget& target) const;
   void play(const localisation::WorldModel& model, actuation::Actuator& actuator);
   // 7.6 distributed ball finding; true when it decided the frame.
   bool distributed_ball_finding(const localisation::WorldModel& model, actuation::Actuator& actuator);

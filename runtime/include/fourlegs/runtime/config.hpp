@@ -6,6 +6,7 @@
 #include <fourlegs/comms/qos.hpp>
 #include <fourlegs/league/behaviour.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/world_sim/reality_gap.hpp>
 
 #include <cstdint>
@@ -77,9 +78,9 @@ struct MatchConfig {
   // game controller
   int half_duration_s = 600;
   int halves = 2;
-  int initial_s = 1;  // time in INITIAL before READY
-  int ready_s = 2;    // READY time limit
-  int set_s = 1;      // SET before PLAYING
+  int initial_s = 1;                   // time in INITIAL before READY
+  int ready_s = league::kReadyLimitS;  // READY time limit: robots walk to their kick-off positions
+  int set_s = 1;                       // SET before PLAYING
 
   // simulator
   int frame_timeout_ms = 250;      // lock-step: a robot silent this long is marked frozen

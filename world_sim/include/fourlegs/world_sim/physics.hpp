@@ -148,6 +148,10 @@ class Physics {
   // its edge at rest.
   uint64_t ball_speed_clamps() const;
   uint64_t ball_escapes() const;
+  // A robot shot off faster than any walk (ODE separating overlapping bodies) slowed, and one
+  // put back on the carpet from beyond where sim/world may state it.
+  uint64_t robot_speed_clamps() const;
+  uint64_t robot_escapes() const;
 
   // Referee's hands (sim/control). Positions and velocities that are not finite numbers throw
   // std::invalid_argument and change nothing. The ball is put on the carpet at rest, released

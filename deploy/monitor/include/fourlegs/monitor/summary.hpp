@@ -12,6 +12,7 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -43,6 +44,23 @@ class MatchSummary {
     double start_s;
     double end_s;
   };
+
+  // Localisation against the truth over the match, per team, from every team message of an
+  // active, unpenalised robot (the believed position it says against where it is).
+  static constexpr double kLostCm = 100.0;   // a message this far off is a lost robot
+  static constexpr double kLostLongS = 3.0;  // ... and a run of them this long is a long one
+  struct LocalisationFigures {
+    std::size_t samples = 0;
+    double median_cm = 0.0;
+    double p95_cm = 0.0;
+    double max_cm = 0.0;
+    // One robot's runs of messages more than kLostCm off, from the first of them to the first
+    // message back within it (or the robot's penalty, or the end): the longest, and how many
+    // lasted longer than kLostLongS.
+    double longest_lost_s = 0.0;
+    int long_lost_runs = 0;
+  };
+  LocalisationFigures localisation(int team) const;
 
   void on_world(const WorldState& world);
   void on_game(const GameState& game);
@@ -77,6 +95,11 @@ class MatchSummary {
   std::array<std::vector<Error>, 8> errors_;
   std::vector<Penalty> penalties_;
   std::array<std::optional<Penalty>, 8> open_penalty_;
+  void end_lost_run(std::size_t slot, double end_s);
+  std::array<std::vector<double>, 2> errors_cm_;       // by colour, every message
+  std::array<std::optional<double>, 8> lost_since_s_;  // a run of lost messages goes on since
+  std::array<double, 8> last_lost_s_{};
+  std::array<std::vector<double>, 2> lost_runs_s_;  // by colour, every run's length
 };
 
 }  // namespace fourlegs::monitor
