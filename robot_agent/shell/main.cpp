@@ -378,7 +378,8 @@ class RobotAgent {
             {"escapes", stack_.player().escapes()},
             {"no_progress_reselections", stack_.player().no_progress_reselections()},
             {"grabs", {{"attempts", stack_.player().grab_attempts()}, {"successes", stack_.player().grabs()}}},
-            {"guarded_walks", stack_.player().guarded_walks()}};
+            {"guarded_walks", stack_.player().guarded_walks()},
+            {"localisation_glances", stack_.player().localisation_glances()}};
   }
 
   runtime::MatchConfig config_;

@@ -156,14 +156,43 @@ TEST(SkillScenario, DodgesAStationaryRobotInTheWay) {
 }
 
 TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
-  const Tally tally = run_scenario("keep the ball in near an edge", [](std::uint32_t seed) {
+  int goals = 0;
+  const Tally tally = run_scenario("keep the ball in near an edge", [&](std::uint32_t seed) {
     SimTeam team(seed, {kBlue2});
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> along(220.0, 380.0);
     const double y = along(rng);
     team.place_robot(kBlue2, {60.0, y - 60.0, 100.0});
     team.place_ball({25.0, y});
-    // Success: the robot reaches the ball and the ball never leaves the field for 12 s.
+    // Success: the robot reaches the ball and the ball does not leave the field for 12 s, but
+    // into the target goal: a goal is the best of outcomes, not a ball out (7 of 20 runs, which
+    // start nearer that goal, end in one; the referee gives a goal, not a throw-in).
+    bool touched = false;
+    const auto scored = [&] { return league::ball_in_goal(team.ball_world()) == league::FieldEnd::Target; };
+    Outcome outcome = play(team, 30 * 12, [&] {
+      if (league::is_ball_out_of_field(team.ball_world())) return true;
+      touched = touched || team.sim().physics().last_touch() == kBlue2;
+      return false;
+    });
+    outcome.success = touched && (!league::is_ball_out_of_field(team.ball_world()) || scored());
+    if (scored()) ++goals;
+    return outcome;
+  });
+  std::printf("[scenario] keep the ball in near an edge: %d of the runs end in a goal\n", goals);
+  // Issue 22's target: 17 of 20.
+  EXPECT_GE(tally.successes, 17);
+  EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
+}
+
+// The same at the right touch line in the own half, where no run can end in a goal.
+TEST(SkillScenario, KeepsTheBallInNearAnEdgeInItsOwnHalf) {
+  const Tally tally = run_scenario("keep the ball in near an edge, own half", [](std::uint32_t seed) {
+    SimTeam team(seed, {kBlue2});
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> along(120.0, 260.0);
+    const double y = along(rng);
+    team.place_robot(kBlue2, {league::kFieldWidthCm - 60.0, y - 60.0, 80.0});
+    team.place_ball({league::kFieldWidthCm - 25.0, y});
     bool touched = false;
     Outcome outcome = play(team, 30 * 12, [&] {
       if (league::is_ball_out_of_field(team.ball_world())) return true;
@@ -173,7 +202,7 @@ TEST(SkillScenario, KeepsTheBallInNearAnEdge) {
     outcome.success = touched && !league::is_ball_out_of_field(team.ball_world());
     return outcome;
   });
-  EXPECT_GE(tally.successes, 12);
+  EXPECT_GE(tally.successes, 17);
   EXPECT_LT(tally.max_holding_ms, kBallHoldingLimitMs);
 }
 

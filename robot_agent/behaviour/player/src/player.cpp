@@ -129,6 +129,9 @@ void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator
   // backs off first (the paw back off of 6.3.2).
   paw_back_off = role::update_paw_back_off(paw_back_off, model.body.paw_left, model.body.paw_right);
   track_head(model, actuator, false);
+  // On the way, and once there, glances at the own half's beacons (the goalie's active
+  // localisation, goalie.cpp): a robot confidently off does not stand off its position.
+  if (goalie_glance(model, actuator)) activity = "ready: active localisation";
   if (paw_back_off.move != role::BackOffMove::None) {
     actuator.walk(back_off_walk(paw_back_off.move));
     return;
@@ -285,6 +288,7 @@ std::uint64_t Player::still_frames() const { return state_->last_step_frame - st
 
 std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
 std::uint64_t Player::guarded_walks() const { return state_->guarded_walks; }
+std::uint64_t Player::localisation_glances() const { return state_->goalie_glances; }
 std::uint64_t Player::grabs() const { return state_->grabs; }
 std::uint64_t Player::dodges() const { return state_->dodges; }
 

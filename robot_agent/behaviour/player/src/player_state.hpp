@@ -85,6 +85,11 @@ struct Player::State {
   std::optional<std::uint64_t> last_active_localisation_frame;
   int active_localisation_frames_left = 0;
   std::optional<league::Point> active_localisation_beacon;
+  // The goalie's glances at its own half's beacons (goalie.cpp).
+  std::optional<std::uint64_t> last_goalie_glance_frame;
+  int goalie_glance_frames_left = 0;
+  std::vector<league::Point> goalie_glance_beacons;
+  std::uint64_t goalie_glances = 0;
   int ball_seen_in_row = 0;
   int stuck_frames = 0;
   int ball_finding_rotation = 0;  // 7.6 with fewer than three finders: positions tried in vain
@@ -108,6 +113,8 @@ struct Player::State {
   bool escape_pin(const localisation::WorldModel& model, actuation::Actuator& actuator);
   void watch_progress(const localisation::WorldModel& model, league::Point ball);
   void ready(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  // The goalie's active localisation: true while it glances at a beacon (it has the head).
+  bool goalie_glance(const localisation::WorldModel& model, actuation::Actuator& actuator);
   actuation::WalkCommand ready_walk(const localisation::WorldModel& model, const WalkTarget& target) const;
   void play(const localisation::WorldModel& model, actuation::Actuator& actuator);
   // 7.6 distributed ball finding; true when it decided the frame.

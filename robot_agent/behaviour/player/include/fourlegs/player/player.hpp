@@ -82,6 +82,8 @@ class Player {
   std::uint64_t grab_attempts() const;
   // Frames in which the field guard (locomotion.hpp guard_walk) changed the walk.
   std::uint64_t guarded_walks() const;
+  // Glances at the own half's beacons (the goalie's and the ready phase's active localisation).
+  std::uint64_t localisation_glances() const;
   std::uint64_t grabs() const;
   // Dodges started with the ball under the chin (Algorithm 4.5 PerformDodge's counter leaving 0),
   // for the dodge experiment of 4.4.2.
