@@ -176,7 +176,9 @@ void expect_the_controllers_match(const json& results) {
   EXPECT_NE(results["final_state"]["score"]["blue"], 9);
   EXPECT_EQ(results["final_state"]["state"], "FINISHED");
   const json& sim = results["processes"]["world_sim"]["status"];
-  EXPECT_GE(sim["sim_time_ms"].get<uint64_t>(), 43000u) << "the match ended before its time";
+  // INITIAL 1 s, READY (over once every robot stands in its kick-off position, at least
+  // 0.5 s), SET 1 s and the 40 s half.
+  EXPECT_GE(sim["sim_time_ms"].get<uint64_t>(), 42500u) << "the match ended before its time";
   const uint64_t published = controller["states_published"].get<uint64_t>();
   for (const std::string team : {"blue", "red"}) {
     for (int player = 1; player <= 4; ++player) {

@@ -30,10 +30,12 @@ constexpr double kGoalieLinedUpMaxAheadCm = 45.0;
 // goalie moved 80 cm along its goal line stayed that far off, confidently. So while the ball
 // is far and slow it glances at the two beacons of its own half, nearer first, each for
 // kGoalieGlanceFrames, every kGoalieGlanceEveryFrames: close landmarks, whose distances and
-// bearings tell the place apart from the heading.
+// bearings tell the place apart from the heading. Only with the ball beyond 250 cm: from
+// 150 cm a goalie glancing away from a throw-in near its goal kept the ball still for 20 s
+// (StallScenario.AfterAThrowInNearTheOpponentsGoalOnTheRight).
 constexpr int kGoalieGlanceFrames = 12;
 constexpr std::uint64_t kGoalieGlanceEveryFrames = 120;
-constexpr double kGoalieGlanceMinBallDistanceCm = 150.0;
+constexpr double kGoalieGlanceMinBallDistanceCm = 250.0;
 constexpr double kGoalieGlanceMaxBallSpeedCmS = 30.0;
 constexpr int kGoalieGlanceMaxBallLostFrames = 15;
 constexpr double kGoalieBeaconLookHeightCm = 20.0;
