@@ -88,8 +88,9 @@ std::vector<TeamConfig> read_teams(const YAML::Node& node, const std::string& so
         entry.second, source, prefix,
         {{"robots", [&](const YAML::Node& n, const std::string& k) { team.robots = read_int(n, source, k, 1, 4); }},
          {"behaviour", [&](const YAML::Node& n, const std::string& k) {
-            team.behaviour = read_word<league::Behaviour>(
-                n, source, k, "thesis or baseline", [](std::string_view w) { return league::behaviour_from_name(w); });
+            team.behaviour =
+                read_word<league::Behaviour>(n, source, k, std::string(league::kBehaviourNames),
+                                             [](std::string_view w) { return league::behaviour_from_name(w); });
           }}});
     teams.push_back(team);
   }

@@ -114,9 +114,14 @@ TEST(MatchConfig, WordsBecomeEnumsWhenTheFileIsRead) {
   EXPECT_NE(hosts.find("match.hosts"), std::string::npos) << hosts;
   EXPECT_NE(hosts.find("'cloud'"), std::string::npos) << hosts;
   EXPECT_NE(hosts.find("loopback"), std::string::npos) << hosts;
+  // The strong opponent (league/behaviour.hpp) by its word, and back through YAML.
+  const auto strong = parse_match_config("teams: {red: {behaviour: strong}}\n", "s.yaml");
+  ASSERT_EQ(strong.teams.size(), 1u);
+  EXPECT_EQ(strong.teams[0].behaviour, league::Behaviour::Strong);
+  EXPECT_EQ(parse_match_config(to_yaml(strong), "again.yaml").teams[0].behaviour, league::Behaviour::Strong);
   const auto behaviour = error_of("teams: {blue: {behaviour: clever}}");
   EXPECT_NE(behaviour.find("teams.blue.behaviour"), std::string::npos) << behaviour;
-  EXPECT_NE(behaviour.find("thesis or baseline"), std::string::npos) << behaviour;
+  EXPECT_NE(behaviour.find("thesis, strong or baseline"), std::string::npos) << behaviour;
   EXPECT_NE(error_of("teams: {Blue: {robots: 2}}").find("blue or red"), std::string::npos)
       << "colours are lower case, as everywhere in the config";
 }

@@ -96,7 +96,7 @@ TEST(SweepPlan, ErrorsNameTheFileTheLineAndTheKey) {
       {"variants:\n  - name: a\n    config: {match: {seed: 4}}\n",
        ":3:", "'config.match.seed' is set by the plan's seeds"},
       {"variants:\n  - name: a\n    blue: champion\n",
-       ":3:", "'variants[0].blue' is 'champion', expected thesis or baseline"},
+       ":3:", "'variants[0].blue' is 'champion', expected thesis, strong or baseline"},
       {"variants:\n  - name: a b\n", ":2:", "'variants[0].name' is 'a b'"},
       {"variants:\n  - name: a\n  - name: a\n", ":3:", "variant 'a' is named twice"},
       {"variants:\n  - blue: thesis\n", ":2:", "has no name"},

@@ -229,8 +229,9 @@ Variant read_variant(const Place& place, const YAML::Node& node, const Defaults&
   std::map<std::string, std::string> behaviours;
   auto behaviour = [&](const std::string& colour) {
     return [&, colour](const YAML::Node& n, const std::string& k) {
-      const auto word = scalar<std::string>(place, n, k, "thesis or baseline");
-      if (!league::behaviour_from_name(word)) fail(place, n, k, "is '" + word + "', expected thesis or baseline");
+      const auto word = scalar<std::string>(place, n, k, std::string(league::kBehaviourNames));
+      if (!league::behaviour_from_name(word))
+        fail(place, n, k, "is '" + word + "', expected " + std::string(league::kBehaviourNames));
       behaviours[colour] = word;
     };
   };
@@ -321,7 +322,7 @@ std::vector<Variant> read_matrix(const Place& place, const YAML::Node& node, con
       const auto text = scalar<std::string>(place, value, key, "a value");
       if (dimension == "blue" || dimension == "red") {
         if (!league::behaviour_from_name(text))
-          fail(place, value, key, "has '" + text + "', expected thesis or baseline");
+          fail(place, value, key, "has '" + text + "', expected " + std::string(league::kBehaviourNames));
         choices.push_back({dimension + "-" + name_part(text),
                            [dimension, text](Variant&, YAML::Node&, std::map<std::string, std::string>& behaviours) {
                              behaviours[dimension] = text;

@@ -3,6 +3,7 @@
 // shares. The world models are hand-made; the decisions are the real ones.
 
 #include <fourlegs/actuation/actuator.hpp>
+#include <fourlegs/formation/wireless_down.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/kickoff.hpp>
 #include <fourlegs/player/locomotion.hpp>
@@ -81,7 +82,7 @@ const league::Point kBall{180, 300};
 const league::Pose kFarFromBall{60, 60, 90};
 
 TEST(PlayerRoles, PlayerOneIsAlwaysTheGoalie) {
-  for (BehaviourKind kind : {BehaviourKind::Thesis, BehaviourKind::Baseline}) {
+  for (BehaviourKind kind : {BehaviourKind::Thesis, BehaviourKind::Baseline, BehaviourKind::Strong}) {
     Player goalie(league::Team::Blue, 1, kind);
     step(goalie, model_at(1, 1, kNearBall, kBall));
     EXPECT_EQ(goalie.role(), Role::Goalie);
@@ -98,6 +99,17 @@ TEST(PlayerRoles, TheBaselineHasFixedRoles) {
   step(two, model_at(1, 2, kFarFromBall, kBall));
   EXPECT_EQ(two.role(), Role::Attacker);
   EXPECT_EQ(four.role(), Role::Defender);
+}
+
+TEST(PlayerRoles, TheStrongOpponentKeepsAGoalieTwoAttackersAndADefender) {
+  // The wireless-down roles of 7.5, whoever is nearest the ball.
+  for (int number = 1; number <= 4; ++number) {
+    Player player(league::Team::Red, number, BehaviourKind::Strong);
+    WorldModel model = model_at(1, number, number == 4 ? kNearBall : kFarFromBall, kBall);
+    put(model, teammate(number == 2 ? 3 : 2, 1, kNearBall, 100, Role::Attacker));
+    step(player, model);
+    EXPECT_EQ(player.role(), formation::wireless_down_role(number).value()) << "player " << number;
+  }
 }
 
 TEST(PlayerRoles, AloneNearTheBallItAttacks) {
@@ -397,6 +409,88 @@ TEST(PlayerFreezeGuards, TheFieldGuardTrustsANearBallInSightOverThePose) {
   model.ball.visible = false;
   const auto held = step(blind, model);
   EXPECT_LE(held.walk.forward_cm_s(), 0.5);
+}
+
+// The strong opponent (strong.cpp): one action from the thesis's skills, a charge at an
+// opponent's ball, a defender that clears.
+// A model whose ball is also the percept (the grab approach and the charge read the view).
+WorldModel seen(std::uint64_t frame, int number, league::Pose self, league::Point ball) {
+  WorldModel model = model_at(frame, number, self, ball);
+  model.ball.last_visual.seen = true;
+  model.ball.last_visual.local = model.ball.local;
+  model.ball.last_visual.distance_cm = model.ball.distance_cm;
+  model.ball.last_visual.heading_deg = model.ball.heading_deg;
+  model.ball.last_visual_local = model.ball.local;
+  model.ball.weighted_valid = true;
+  model.ball.weighted_local = model.ball.local;
+  model.ball.weighted_distance_cm = model.ball.distance_cm;
+  model.ball.weighted_heading_deg = model.ball.heading_deg;
+  return model;
+}
+
+// Obstacle points in a red or blue uniform just beyond the ball: a robot at it.
+void robot_at_ball(WorldModel& model, bool opponent) {
+  const league::Point ball = model.ball.local;
+  for (double x : {-6.0, -2.0, 2.0, 6.0})
+    model.visual_obstacles.push_back({{ball.x_cm + x, ball.y_cm + 12.0}, !opponent, opponent});
+}
+
+TEST(PlayerStrong, TheAttackerGrabsAndTurnsToTheTargetGoal) {
+  // Ahead of it the ball; its only action is the grab dribble along the attack direction to the
+  // target goal, whatever 5.3 would choose for the thesis's attacker.
+  Player player(league::Team::Red, 2, BehaviourKind::Strong);
+  step(player, seen(1, 2, {100.0, 200.0, 0.0}, {160.0, 200.0}));
+  EXPECT_NE(player.activity().find("GRAB_DRIBBLE_DAD (strong: grab, turn to the target goal"), std::string::npos)
+      << player.activity();
+}
+
+TEST(PlayerStrong, AnOpponentAtTheBallIsChargedWithAPawKick) {
+  const league::Pose self{180.0, 250.0, 90.0};
+  const league::Point ball{180.0, 268.0};  // 18 cm ahead, inside the paw kick's reach
+  Player charging(league::Team::Red, 3, BehaviourKind::Strong);
+  WorldModel model = seen(1, 3, self, ball);
+  robot_at_ball(model, true);
+  const auto out = step(charging, model);
+  EXPECT_NE(charging.activity().find("charge the opponent's ball"), std::string::npos) << charging.activity();
+  EXPECT_EQ(out.kick, actuation::Kick::PawKick);
+  EXPECT_GT(out.walk.forward_cm_s(), 0.0) << "it walks into the holder";
+
+  // A teammate's uniform there, or no robot at all: the grab approach, no kick.
+  for (bool teammate_there : {true, false}) {
+    Player grabbing(league::Team::Red, 3, BehaviourKind::Strong);
+    WorldModel calm = seen(1, 3, self, ball);
+    if (teammate_there) robot_at_ball(calm, false);
+    const auto calm_out = step(grabbing, calm);
+    EXPECT_EQ(grabbing.activity().find("charge"), std::string::npos) << grabbing.activity();
+    EXPECT_EQ(calm_out.kick, actuation::Kick::None);
+  }
+  // A teammate that holds the ball is not charged, whatever the view shows.
+  Player patient(league::Team::Red, 3, BehaviourKind::Strong);
+  WorldModel held = seen(1, 3, self, ball);
+  robot_at_ball(held, true);
+  TeammateReport holder = teammate(2, 1, {180.0, 290.0, 270.0}, 0, Role::Attacker);
+  holder.has_grabbed_ball = true;
+  put(held, holder);
+  step(patient, held);
+  EXPECT_EQ(patient.activity().find("charge"), std::string::npos) << patient.activity();
+}
+
+TEST(PlayerStrong, TheDefenderClearsABallInItsOwnHalfAndNotBeyond) {
+  const league::Pose self{180.0, 150.0, 90.0};
+  Player clearing(league::Team::Red, 4, BehaviourKind::Strong);
+  step(clearing, seen(1, 4, self, {180.0, 230.0}));
+  EXPECT_EQ(clearing.role(), Role::Defender);
+  EXPECT_EQ(clearing.activity().rfind("strong defender: clear", 0), 0u) << clearing.activity();
+
+  // Past the half-way line it stays the defender of 6.5; so does the thesis's, near or far.
+  Player staying(league::Team::Red, 4, BehaviourKind::Strong);
+  step(staying, seen(1, 4, {180.0, 250.0, 90.0}, {180.0, league::FIELD_LENGTH / 2.0 + 40.0}));
+  EXPECT_EQ(staying.activity().find("clear"), std::string::npos) << staying.activity();
+  Player thesis(league::Team::Red, 4, BehaviourKind::Thesis);
+  WorldModel model = seen(1, 4, self, {180.0, 230.0});
+  put(model, teammate(3, 1, {180.0, 220.0, 90.0}, 100, Role::Attacker));
+  step(thesis, model);
+  EXPECT_EQ(thesis.activity().find("clear"), std::string::npos) << thesis.activity();
 }
 
 }  // namespace

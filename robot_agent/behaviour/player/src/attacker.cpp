@@ -61,7 +61,7 @@ void Player::State::watch_progress(const WorldModel& model, Point ball) {
 
 double Player::State::attacker_dodgy_dog_deg(const WorldModel& model, double forward_cm_s, double left_cm_s,
                                              double ball_distance_cm) const {
-  if (behaviour != BehaviourKind::Thesis) return 0.0;
+  if (behaviour == BehaviourKind::Baseline) return 0.0;
   role::DodgyDogTriggerInput trigger;
   trigger.has_grabbed_ball = grabber.is_grabbed();
   trigger.started_grab_motion = grabber.grabbing_counter() > 0;
@@ -228,9 +228,13 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
   reselect.has_grabbed_ball = grabber.is_grabbed();
   reselect.started_kicking = actuator.kick_busy();
   if (!fallback_action && role::should_reselect_action(reselect)) {
-    const skill::AttackerSituation situation = attacker_situation(
-        model, grabber.is_grabbed(), skill::is_ball_contested(contested_ball_inputs(model)).contested);
-    if (!skill::validate(situation)) action = skill::select_action(situation);
+    if (behaviour == BehaviourKind::Strong) {
+      action = strong_action(ball);
+    } else {
+      const skill::AttackerSituation situation = attacker_situation(
+          model, grabber.is_grabbed(), skill::is_ball_contested(contested_ball_inputs(model)).contested);
+      if (!skill::validate(situation)) action = skill::select_action(situation);
+    }
   }
   if (!action) {
     activity = "attacker: chase (no action)";

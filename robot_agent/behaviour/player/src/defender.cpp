@@ -17,7 +17,8 @@ using localisation::WorldModel;
 
 void Player::State::defender(const WorldModel& model, actuation::Actuator& actuator) {
   const Point spot = role::defender_position(best_ball(model));
-  if (behaviour == BehaviourKind::Thesis && role::should_defender_block(defender_block_input(model, spot))) {
+  if (behaviour == BehaviourKind::Strong && strong_defender_clears(model, actuator)) return;
+  if (behaviour != BehaviourKind::Baseline && role::should_defender_block(defender_block_input(model, spot))) {
     // 6.5.2: step sideways into the ball's path.
     track_head(model, actuator, false);
     const auto& limits = actuation::walk_speed_limits(actuation::WalkType::SkellipticalFast);

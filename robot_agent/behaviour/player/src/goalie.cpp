@@ -29,49 +29,50 @@ constexpr double kGoalieLinedUpMaxAheadCm = 45.0;
 // landmarks are far: facing up the field, a heading error explains their bearings away, and a
 // goalie moved 80 cm along its goal line stayed that far off, confidently. So while the ball
 // is far and slow it glances at the two beacons of its own half, nearer first, each for
-// kGoalieGlanceFrames, every kGoalieGlanceEveryFrames: close landmarks, whose distances and
+// kLocalisationGlanceFrames, every kLocalisationGlanceEveryFrames: close landmarks, whose distances and
 // bearings tell the place apart from the heading. Only with the ball beyond 250 cm: from
 // 150 cm a goalie glancing away from a throw-in near its goal kept the ball still for 20 s
 // (StallScenario.AfterAThrowInNearTheOpponentsGoalOnTheRight).
-constexpr int kGoalieGlanceFrames = 12;
-constexpr std::uint64_t kGoalieGlanceEveryFrames = 120;
-constexpr double kGoalieGlanceMinBallDistanceCm = 250.0;
-constexpr double kGoalieGlanceMaxBallSpeedCmS = 30.0;
-constexpr int kGoalieGlanceMaxBallLostFrames = 15;
+constexpr int kLocalisationGlanceFrames = 12;
+constexpr std::uint64_t kLocalisationGlanceEveryFrames = 120;
+constexpr double kLocalisationGlanceMinBallDistanceCm = 250.0;
+constexpr double kLocalisationGlanceMaxBallSpeedCmS = 30.0;
+constexpr int kLocalisationGlanceMaxBallLostFrames = 15;
 constexpr double kGoalieBeaconLookHeightCm = 20.0;
 
 }  // namespace
 
-bool Player::State::goalie_glance(const WorldModel& model, actuation::Actuator& actuator) {
+bool Player::State::localisation_glance(const WorldModel& model, actuation::Actuator& actuator) {
   const std::uint64_t frame = model.frame;
   const double ball_speed = std::hypot(model.ball.velocity_global_cm_s.x_cm, model.ball.velocity_global_cm_s.y_cm);
-  const bool ball_quiet =
-      model.ball.distance_cm >= kGoalieGlanceMinBallDistanceCm && ball_speed <= kGoalieGlanceMaxBallSpeedCmS;
+  const bool ball_quiet = model.ball.distance_cm >= kLocalisationGlanceMinBallDistanceCm &&
+                          ball_speed <= kLocalisationGlanceMaxBallSpeedCmS;
   // A ball that comes on (as the world model still follows it) ends a glance at once.
-  if (goalie_glance_frames_left > 0 && !ball_quiet) goalie_glance_frames_left = 0;
-  if (goalie_glance_frames_left == 0) {
-    const bool due = !last_goalie_glance_frame || frame >= *last_goalie_glance_frame + kGoalieGlanceEveryFrames;
-    if (!due || !ball_quiet || model.ball.lost_frames > kGoalieGlanceMaxBallLostFrames) return false;
+  if (localisation_glance_frames_left > 0 && !ball_quiet) localisation_glance_frames_left = 0;
+  if (localisation_glance_frames_left == 0) {
+    const bool due =
+        !last_localisation_glance_frame || frame >= *last_localisation_glance_frame + kLocalisationGlanceEveryFrames;
+    if (!due || !ball_quiet || model.ball.lost_frames > kLocalisationGlanceMaxBallLostFrames) return false;
     // The own half's two beacons, the nearer first.
-    goalie_glance_beacons.clear();
+    localisation_glance_beacons.clear();
     for (const league::Beacon& beacon : league::beacons_in_team_frame(team)) {
-      if (beacon.position.y_cm < league::kFieldLengthCm / 2.0) goalie_glance_beacons.push_back(beacon.position);
+      if (beacon.position.y_cm < league::kFieldLengthCm / 2.0) localisation_glance_beacons.push_back(beacon.position);
     }
     const Point self = self_point(model);
-    std::sort(goalie_glance_beacons.begin(), goalie_glance_beacons.end(), [&](const Point& a, const Point& b) {
-      return league::distance_cm(self, a) < league::distance_cm(self, b);
-    });
-    goalie_glance_frames_left = kGoalieGlanceFrames * static_cast<int>(goalie_glance_beacons.size());
-    last_goalie_glance_frame = frame;
-    ++goalie_glances;
+    std::sort(
+        localisation_glance_beacons.begin(), localisation_glance_beacons.end(),
+        [&](const Point& a, const Point& b) { return league::distance_cm(self, a) < league::distance_cm(self, b); });
+    localisation_glance_frames_left = kLocalisationGlanceFrames * static_cast<int>(localisation_glance_beacons.size());
+    last_localisation_glance_frame = frame;
+    ++localisation_glances;
   }
-  if (goalie_glance_frames_left <= 0 || goalie_glance_beacons.empty()) return false;
-  const int total = kGoalieGlanceFrames * static_cast<int>(goalie_glance_beacons.size());
-  const auto index = static_cast<std::size_t>((total - goalie_glance_frames_left) / kGoalieGlanceFrames);
-  --goalie_glance_frames_left;
-  actuator.look_at_robot_local(league::global_to_local(model.self.pose, goalie_glance_beacons[index]),
+  if (localisation_glance_frames_left <= 0 || localisation_glance_beacons.empty()) return false;
+  const int total = kLocalisationGlanceFrames * static_cast<int>(localisation_glance_beacons.size());
+  const auto index = static_cast<std::size_t>((total - localisation_glance_frames_left) / kLocalisationGlanceFrames);
+  --localisation_glance_frames_left;
+  actuator.look_at_robot_local(league::global_to_local(model.self.pose, localisation_glance_beacons[index]),
                                kGoalieBeaconLookHeightCm);
-  if (goalie_glance_frames_left == 0) tracker.set_action_hint(skill::ActionHint::Scan, frame);
+  if (localisation_glance_frames_left == 0) tracker.set_action_hint(skill::ActionHint::Scan, frame);
   return true;
 }
 
@@ -126,7 +127,7 @@ void Player::State::goalie(const WorldModel& model, actuation::Actuator& actuato
         return;
       }
       const Pose spot = role::goalie_position(input.ball_global);
-      if (goalie_glance(model, actuator)) activity = "goalie: active localisation";
+      if (localisation_glance(model, actuator)) activity = "goalie: active localisation";
       actuator.walk(walk_to_target(model.self.pose, {{spot.x_cm, spot.y_cm}, spot.heading_deg}));
       return;
     }

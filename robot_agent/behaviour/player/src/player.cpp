@@ -95,8 +95,9 @@ void Player::State::decide_role(const WorldModel& model) {
   Role next = Role::None;
   if (player == role::kGoaliePlayer) {
     next = Role::Goalie;
-  } else if (behaviour == BehaviourKind::Baseline) {
-    // The baseline's fixed roles, like the thesis's wireless-down roles (7.5): 2 and 3 attack.
+  } else if (behaviour != BehaviourKind::Thesis) {
+    // The baseline's and the strong opponent's fixed roles, the thesis's wireless-down roles
+    // (7.5): 2 and 3 attack, 4 defends.
     next = formation::wireless_down_role(player).value_or(Role::Attacker);
   } else {
     fill_role_decision_input(model, {player, time_to_reach_ball.total_ms, grabber.is_grabbed(), wireless_down},
@@ -131,7 +132,7 @@ void Player::State::ready(const WorldModel& model, actuation::Actuator& actuator
   track_head(model, actuator, false);
   // On the way, and once there, glances at the own half's beacons (the goalie's active
   // localisation, goalie.cpp): a robot confidently off does not stand off its position.
-  if (goalie_glance(model, actuator)) activity = "ready: active localisation";
+  if (localisation_glance(model, actuator)) activity = "ready: active localisation";
   if (paw_back_off.move != role::BackOffMove::None) {
     actuator.walk(back_off_walk(paw_back_off.move));
     return;
@@ -202,6 +203,8 @@ void Player::State::play(const WorldModel& model, actuation::Actuator& actuator)
     case Role::Attacker:
       if (behaviour == BehaviourKind::Baseline) {
         chase(model, actuator, true);
+      } else if (behaviour == BehaviourKind::Strong) {
+        strong_attacker(model, actuator);
       } else {
         attacker(model, actuator);
       }
@@ -236,7 +239,7 @@ void Player::State::step(const WorldModel& model, actuation::Actuator& actuator)
       // A field player pinned (pressed and still for 2 s) walks out first, the baseline's too:
       // a baseline chaser stuck on a beacon beside the ball hid it from everyone for 40 s.
       if (role == Role::Goalie || !escape_pin(model, actuator)) play(model, actuator);
-      if (behaviour == BehaviourKind::Thesis) {
+      if (behaviour != BehaviourKind::Baseline) {
         // Whatever the role chose, the walk stays on the field and out of the own goal box.
         const actuation::WalkCommand& chosen = actuator.walk_command();
         const actuation::WalkCommand guarded = guard_walk(guard_pose(model), chosen, player != role::kGoaliePlayer);
@@ -288,7 +291,7 @@ std::uint64_t Player::still_frames() const { return state_->last_step_frame - st
 
 std::uint64_t Player::grab_attempts() const { return state_->grab_attempts; }
 std::uint64_t Player::guarded_walks() const { return state_->guarded_walks; }
-std::uint64_t Player::localisation_glances() const { return state_->goalie_glances; }
+std::uint64_t Player::localisation_glances() const { return state_->localisation_glances; }
 std::uint64_t Player::grabs() const { return state_->grabs; }
 std::uint64_t Player::dodges() const { return state_->dodges; }
 

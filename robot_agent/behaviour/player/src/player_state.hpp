@@ -85,11 +85,11 @@ struct Player::State {
   std::optional<std::uint64_t> last_active_localisation_frame;
   int active_localisation_frames_left = 0;
   std::optional<league::Point> active_localisation_beacon;
-  // The goalie's glances at its own half's beacons (goalie.cpp).
-  std::optional<std::uint64_t> last_goalie_glance_frame;
-  int goalie_glance_frames_left = 0;
-  std::vector<league::Point> goalie_glance_beacons;
-  std::uint64_t goalie_glances = 0;
+  // The glances at the own half's beacons of the goalie, and of every robot in READY (goalie.cpp).
+  std::optional<std::uint64_t> last_localisation_glance_frame;
+  int localisation_glance_frames_left = 0;
+  std::vector<league::Point> localisation_glance_beacons;
+  std::uint64_t localisation_glances = 0;
   int ball_seen_in_row = 0;
   int stuck_frames = 0;
   int ball_finding_rotation = 0;  // 7.6 with fewer than three finders: positions tried in vain
@@ -113,14 +113,20 @@ struct Player::State {
   bool escape_pin(const localisation::WorldModel& model, actuation::Actuator& actuator);
   void watch_progress(const localisation::WorldModel& model, league::Point ball);
   void ready(const localisation::WorldModel& model, actuation::Actuator& actuator);
-  // The goalie's active localisation: true while it glances at a beacon (it has the head).
-  bool goalie_glance(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  // The goalie's active localisation, and every robot's in READY: true while it glances at a beacon (it has
+  // the head).
+  bool localisation_glance(const localisation::WorldModel& model, actuation::Actuator& actuator);
   actuation::WalkCommand ready_walk(const localisation::WorldModel& model, const WalkTarget& target) const;
   void play(const localisation::WorldModel& model, actuation::Actuator& actuator);
   // 7.6 distributed ball finding; true when it decided the frame.
   bool distributed_ball_finding(const localisation::WorldModel& model, actuation::Actuator& actuator);
 
   void attacker(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  // The strong opponent (strong.cpp): its attacker, the one action it selects, and its
+  // defender's clearing; the last is true when it decided the frame.
+  void strong_attacker(const localisation::WorldModel& model, actuation::Actuator& actuator);
+  static skill::AttackerAction strong_action(league::Point ball);
+  bool strong_defender_clears(const localisation::WorldModel& model, actuation::Actuator& actuator);
   bool attacker_sub_behaviours(const localisation::WorldModel& model, actuation::Actuator& actuator);
   void perform_action(const localisation::WorldModel& model, actuation::Actuator& actuator);
   void chase(const localisation::WorldModel& model, actuation::Actuator& actuator, bool kick_when_close);

@@ -21,7 +21,7 @@
 
 namespace fourlegs::player {
 
-// Which team plays (league/behaviour.hpp): the thesis's, or the baseline opponent of the
+// Which team plays (league/behaviour.hpp): the thesis's, the strong opponent, or the baseline opponent of the
 // evaluation (a plain ball-chasing team with fixed roles and no grabbing, like pre-2005 play).
 using BehaviourKind = league::Behaviour;
 
