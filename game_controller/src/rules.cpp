@@ -403,13 +403,10 @@ void Referee::judge_ready(const WorldView& view, uint64_t dt_ms) {
   const bool everyone_in_place = config_.auto_advance && all_in_place_ms_ >= kReadySettleMs;
   if (!limit && !everyone_in_place) return;
 
-  // Robots that stay where they are keep their spots; each placed robot takes one.
+  // Robots in place stay where they are and keep their spots; each placed robot takes one.
   std::vector<Point> occupied;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
-    const RobotView& robot = view.robots[slot];
-    if (robot.active && league::is_finite(robot.pose) && on_field(slot) && (!judged[slot] || in_place[slot])) {
-      occupied.push_back({robot.pose.x_cm, robot.pose.y_cm});
-    }
+    if (in_place[slot]) occupied.push_back({view.robots[slot].pose.x_cm, view.robots[slot].pose.y_cm});
   }
   int placed = 0;
   for (int slot = 0; slot < kRobotSlots; ++slot) {
