@@ -77,6 +77,21 @@ actuation::ActuatorOutput step(Player& player, const WorldModel& model) {
   return actuator.end_frame();
 }
 
+// A model whose ball is also the percept (the grab approach and the charge read the view).
+WorldModel seen(std::uint64_t frame, int number, league::Pose self, league::Point ball) {
+  WorldModel model = model_at(frame, number, self, ball);
+  model.ball.last_visual.seen = true;
+  model.ball.last_visual.local = model.ball.local;
+  model.ball.last_visual.distance_cm = model.ball.distance_cm;
+  model.ball.last_visual.heading_deg = model.ball.heading_deg;
+  model.ball.last_visual_local = model.ball.local;
+  model.ball.weighted_valid = true;
+  model.ball.weighted_local = model.ball.local;
+  model.ball.weighted_distance_cm = model.ball.distance_cm;
+  model.ball.weighted_heading_deg = model.ball.heading_deg;
+  return model;
+}
+
 const league::Pose kNearBall{180, 250, 90};
 const league::Point kBall{180, 300};
 const league::Pose kFarFromBall{60, 60, 90};
@@ -355,23 +370,9 @@ TEST(PlayerFreezeGuards, TheGrabApproachDodgesARobotBetweenItAndTheBall) {
   Player blocked(league::Team::Blue, 3, BehaviourKind::Thesis);
   actuation::ActuatorOutput straight;
   actuation::ActuatorOutput dodging;
-  // The visual ball where the world-model ball is (the grab approach reads the percept).
-  const auto seen = [&](std::uint64_t frame) {
-    WorldModel model = model_at(frame, 3, self, ball);
-    model.ball.last_visual.seen = true;
-    model.ball.last_visual.local = model.ball.local;
-    model.ball.last_visual.distance_cm = model.ball.distance_cm;
-    model.ball.last_visual.heading_deg = model.ball.heading_deg;
-    model.ball.last_visual_local = model.ball.local;
-    model.ball.weighted_valid = true;
-    model.ball.weighted_local = model.ball.local;
-    model.ball.weighted_distance_cm = model.ball.distance_cm;
-    model.ball.weighted_heading_deg = model.ball.heading_deg;
-    return model;
-  };
   for (std::uint64_t frame = 1; frame <= 5; ++frame) {
-    straight = step(clear, seen(frame));
-    WorldModel model = seen(frame);
+    straight = step(clear, seen(frame, 3, self, ball));
+    WorldModel model = seen(frame, 3, self, ball);
     for (double x : {-6.0, -2.0, 2.0, 6.0}) model.visual_obstacles.push_back({{x, 50.0}, false, true});
     dodging = step(blocked, model);
   }
@@ -413,21 +414,6 @@ TEST(PlayerFreezeGuards, TheFieldGuardTrustsANearBallInSightOverThePose) {
 
 // The strong opponent (strong.cpp): one action from the thesis's skills, a charge at an
 // opponent's ball, a defender that clears.
-// A model whose ball is also the percept (the grab approach and the charge read the view).
-WorldModel seen(std::uint64_t frame, int number, league::Pose self, league::Point ball) {
-  WorldModel model = model_at(frame, number, self, ball);
-  model.ball.last_visual.seen = true;
-  model.ball.last_visual.local = model.ball.local;
-  model.ball.last_visual.distance_cm = model.ball.distance_cm;
-  model.ball.last_visual.heading_deg = model.ball.heading_deg;
-  model.ball.last_visual_local = model.ball.local;
-  model.ball.weighted_valid = true;
-  model.ball.weighted_local = model.ball.local;
-  model.ball.weighted_distance_cm = model.ball.distance_cm;
-  model.ball.weighted_heading_deg = model.ball.heading_deg;
-  return model;
-}
-
 // Obstacle points in a red or blue uniform just beyond the ball: a robot at it.
 void robot_at_ball(WorldModel& model, bool opponent) {
   const league::Point ball = model.ball.local;
