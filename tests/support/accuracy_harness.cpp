@@ -20,7 +20,9 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace fourlegs::testing {
 
@@ -132,6 +134,40 @@ int band_of(double distance_cm) {
   return kBallBands - 1;
 }
 
+// What vision made of each landmark it saw against the truth, one field: "B<beacon index>" or
+// "G<own|target>" (the goal's mouth), then the distance error (cm, seen minus true) and the
+// bearing error (deg), separated by '/'; landmarks by ';'. A goal seen by one post only is
+// marked with a trailing 'p'.
+std::string landmark_errors(const Pose& truth, Team team, const perception::Percepts& percepts) {
+  std::ostringstream out;
+  out.precision(3);
+  const auto add = [&](const std::string& name, Point where, double distance_cm, double heading_deg) {
+    const Point local = league::global_to_local(truth, where);
+    const double true_distance_cm = std::hypot(local.x_cm, local.y_cm);
+    const double true_heading_deg = league::rad_to_deg(std::atan2(-local.x_cm, local.y_cm));
+    if (out.tellp() > 0) out << ';';
+    out << name << ':' << distance_cm - true_distance_cm << '/'
+        << league::normaliseAngle_180(heading_deg - true_heading_deg);
+  };
+  const auto beacons = league::beacons_in_team_frame(team);
+  for (const perception::BeaconPercept& beacon : percepts.beacons) {
+    if (beacon.beacon_index < 0 || beacon.beacon_index >= static_cast<int>(beacons.size())) continue;
+    add("B" + std::to_string(beacon.beacon_index), beacons[static_cast<std::size_t>(beacon.beacon_index)].position,
+        beacon.distance_cm, beacon.heading_deg);
+  }
+  const bool blue_is_own = league::own_goal_colour(team) == league::Colour::Blue;
+  for (const perception::GoalPercept* goal : {&percepts.blue_goal, &percepts.yellow_goal}) {
+    if (!goal->seen) continue;
+    const bool own = (goal->colour == perception::GoalColour::Blue) == blue_is_own;
+    const Point mouth =
+        own ? Point{league::OWN_GOAL_X, league::OWN_GOAL_Y} : Point{league::TARGET_GOAL_X, league::TARGET_GOAL_Y};
+    const bool both_posts = goal->left_post_visible && goal->right_post_visible;
+    add(std::string(own ? "Gown" : "Gtarget") + (both_posts ? "" : "p"), mouth, goal->distance_cm,
+        goal->centre_heading_deg);
+  }
+  return out.str();
+}
+
 // The trace file's rows (AccuracyOptions::trace_csv).
 struct BallRow {
   Point local_truth;
@@ -148,9 +184,9 @@ class Trace {
     out_ << "frame,slot,true_x,true_y,true_heading,x,y,heading,error_cm,heading_error_deg,hypotheses,"
             "position_sigma_cm,disagreement,reseeds,beacons,goals,line_points,line_points_accepted,ball_seen,"
             "odometry_turn_deg,true_turn_deg,paws,rear_leg_effort,chest_ir_cm,ball_true_x,ball_true_y,ball_x,ball_y,"
-            "ball_radius_px,ball_edge_points,ball_close,orange_pixels,false_ball\n";
+            "ball_radius_px,ball_edge_points,ball_close,orange_pixels,false_ball,landmark_errors\n";
   }
-  void row(int frame, int slot, const Pose& truth, const world_sim::RobotState& state,
+  void row(int frame, int slot, Team team, const Pose& truth, const world_sim::RobotState& state,
            const localisation::WorldModel& model, const perception::Percepts& percepts, double error_cm,
            double heading_error_deg, const BallRow& ball) {
     if (!out_.is_open()) return;
@@ -166,7 +202,8 @@ class Trace {
          << ',' << state.rear_leg_effort << ',' << state.chest_ir_cm << ',' << ball.local_truth.x_cm << ','
          << ball.local_truth.y_cm << ',' << percepts.ball.local.x_cm << ',' << percepts.ball.local.y_cm << ','
          << percepts.ball.radius_px << ',' << percepts.ball.edge_points << ',' << (percepts.ball.close_ball ? 1 : 0)
-         << ',' << ball.orange_pixels << ',' << (ball.false_ball ? 1 : 0) << '\n';
+         << ',' << ball.orange_pixels << ',' << (ball.false_ball ? 1 : 0) << ','
+         << landmark_errors(truth, team, percepts) << '\n';
   }
 
  private:
@@ -208,7 +245,7 @@ void evaluate_frame_for(const world_sim::Simulation& sim, int slot, Team team, c
       report.model_ball_error_cm[band].push_back(league::distance_cm(model.ball.global, ball_team));
     }
   }
-  trace.row(frame, slot, truth, sim.robot(slot), model, percepts, error_cm, heading_error_deg,
+  trace.row(frame, slot, team, truth, sim.robot(slot), model, percepts, error_cm, heading_error_deg,
             {ball_local_truth, seen_truth.orange_pixels, false_ball});
 }
 
