@@ -134,20 +134,19 @@ int band_of(double distance_cm) {
   return kBallBands - 1;
 }
 
-// What vision made of each landmark it saw against the truth, one field: "B<beacon index>" or
-// "G<own|target>" (the goal's mouth), then the distance error (cm, seen minus true) and the
-// bearing error (deg), separated by '/'; landmarks by ';'. A goal seen by one post only is
-// marked with a trailing 'p'.
+// What vision made of each landmark it saw against the truth, one field: the landmark, then
+// the distance error (cm, seen minus true) and the bearing error (deg), separated by '/';
+// landmarks by ';'. The landmark is the one the localisation measures: "B<beacon index>";
+// "Gown" or "Gtarget" for a goal with both posts in view (its mouth); with a trailing 'L' or
+// 'R' for a goal with one post in view (that post, its foot and edge); with a trailing '?' for
+// a goal with neither (the mouth, against the back wall vision measured).
 std::string landmark_errors(const Pose& truth, Team team, const perception::Percepts& percepts) {
   std::ostringstream out;
   out.precision(3);
   const auto add = [&](const std::string& name, Point where, double distance_cm, double heading_deg) {
-    const Point local = league::global_to_local(truth, where);
-    const double true_distance_cm = std::hypot(local.x_cm, local.y_cm);
-    const double true_heading_deg = league::rad_to_deg(std::atan2(-local.x_cm, local.y_cm));
     if (out.tellp() > 0) out << ';';
-    out << name << ':' << distance_cm - true_distance_cm << '/'
-        << league::normaliseAngle_180(heading_deg - true_heading_deg);
+    out << name << ':' << distance_cm - league::distance_cm({truth.x_cm, truth.y_cm}, where) << '/'
+        << league::normaliseAngle_180(heading_deg - league::relative_heading_deg(truth, where));
   };
   const auto beacons = league::beacons_in_team_frame(team);
   for (const perception::BeaconPercept& beacon : percepts.beacons) {
@@ -159,11 +158,22 @@ std::string landmark_errors(const Pose& truth, Team team, const perception::Perc
   for (const perception::GoalPercept* goal : {&percepts.blue_goal, &percepts.yellow_goal}) {
     if (!goal->seen) continue;
     const bool own = (goal->colour == perception::GoalColour::Blue) == blue_is_own;
-    const Point mouth =
-        own ? Point{league::OWN_GOAL_X, league::OWN_GOAL_Y} : Point{league::TARGET_GOAL_X, league::TARGET_GOAL_Y};
-    const bool both_posts = goal->left_post_visible && goal->right_post_visible;
-    add(std::string(own ? "Gown" : "Gtarget") + (both_posts ? "" : "p"), mouth, goal->distance_cm,
-        goal->centre_heading_deg);
+    const std::string name = own ? "Gown" : "Gtarget";
+    const double goal_y = own ? league::OWN_GOAL_Y : league::TARGET_GOAL_Y;
+    // Seen from the field, the target goal's left post has the smaller x and the own goal's the
+    // larger (self_localisation.cpp measures them so).
+    const Point left_post{own ? league::kRightPostXCm : league::kLeftPostXCm, goal_y};
+    const Point right_post{own ? league::kLeftPostXCm : league::kRightPostXCm, goal_y};
+    const Point mouth{own ? league::OWN_GOAL_X : league::TARGET_GOAL_X, goal_y};
+    if (goal->left_post_visible && goal->right_post_visible) {
+      add(name, mouth, goal->distance_cm, goal->centre_heading_deg);
+    } else if (goal->left_post_visible) {
+      add(name + "L", left_post, goal->distance_cm, goal->left_edge_heading_deg);
+    } else if (goal->right_post_visible) {
+      add(name + "R", right_post, goal->distance_cm, goal->right_edge_heading_deg);
+    } else {
+      add(name + "?", mouth, goal->distance_cm, goal->centre_heading_deg);
+    }
   }
   return out.str();
 }
