@@ -5,9 +5,18 @@
 // (SimReferee: throw-ins, penalties), and measure stalls as the controller does (StallWatch:
 // the ball within 20 cm of one spot). A goal ends a run.
 //
+// Two measures: the longest still ball of a run, and the still ball with a robot at it (an
+// unpenalised robot within kAtTheBallCm), which is a frozen game. The first stays under 20 s in
+// every run: a robot that never comes to the ball is a freeze too. The second passes 10 s in at
+// most two runs of ten. The scenarios' few robots make some throw-ins far from everyone (a lone
+// attacker walking 250 cm from the goal line to the halfway point takes 10 s; in a match a
+// teammate is nearer): that wait is a still ball, and no freeze.
+//
 // STALL_TRACE=N in the environment prints every N frames of each run (15: every half second):
 // the ball, and each robot's true pose, role, ball percept and lost frames, head joints, paws,
-// rear-leg effort, walk and activity.
+// rear-leg effort, walk and activity. STALL_SEEDS=A-B (or one seed, A) plays seeds A..B instead
+// of 1..kRuns, to look at one run or to count over more seeds; the thresholds stay those of
+// kRuns runs.
 
 #include <fourlegs/experiments/sim_referee.hpp>
 #include <fourlegs/experiments/sim_team.hpp>
@@ -15,6 +24,7 @@
 #include <fourlegs/game_controller/stall_watch.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/robot_id.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
 #include <gtest/gtest.h>
@@ -44,15 +54,16 @@ constexpr int kRed3 = 6;   // slot of red player 3: the baseline's attackers are
 constexpr int kRed4 = 7;   // slot of red player 4: the baseline's defender
 constexpr int kFrames = 30 * 40;
 constexpr std::uint64_t kFrameMs = 33;
-// Issue 14's target for whole matches: no stall over 20 s, in every run here too. Past 10 s
-// twice in ten runs at most: a run plays on through throw-ins for up to 40 s, and the scenarios'
-// few robots make some throw-ins far from everyone (a lone attacker walking 250 cm to the
-// halfway point takes 10 s; in a match a teammate is nearer).
+// Issue 14's target for whole matches: no stall over 20 s, in every run here too. A still ball
+// with a robot at it past 10 s in two runs of ten at most.
 constexpr std::uint64_t kLongestStallMs = 20000;
 constexpr int kMaxStalledRuns = 2;
+// A robot this near the ball (body centre to ball centre) is at it: a dribble, a grab, a duel.
+constexpr double kAtTheBallCm = 50.0;
 
 struct StallRun {
   std::uint64_t longest_ms = 0;
+  std::uint64_t longest_at_the_ball_ms = 0;  // with a robot at the ball
   std::uint32_t max_holding_ms = 0;
   int balls_out = 0;
   int penalties = 0;
@@ -97,11 +108,26 @@ void print_trace(const SimTeam& team, int frame) {
   }
 }
 
+// Whether an unpenalised robot of the scenario is within kAtTheBallCm of the ball.
+bool robot_at_the_ball(const SimTeam& team, const game_controller::GameStatus& status) {
+  for (int slot = 0; slot < world_sim::kRobotSlots; ++slot) {
+    if (!team.has_stack(slot)) continue;
+    const auto side = static_cast<std::size_t>(slot / league::kPlayersPerTeam);
+    const auto player = static_cast<std::size_t>(league::player_of_slot(slot) - 1);
+    if (status.players[side][player].penalty != league::Penalty::None) continue;
+    const league::Pose pose = team.pose_world(slot);
+    if (league::distance_cm({pose.x_cm, pose.y_cm}, team.ball_world()) <= kAtTheBallCm) return true;
+  }
+  return false;
+}
+
 // Plays up to kFrames under the referee, measuring stalls as the controller does; a ball out
 // is placed for its throw-in and play goes on; a goal ends the run.
 StallRun play_watching_stalls(SimTeam& team, SimReferee& referee) {
   StallRun run;
   game_controller::StallWatch watch;
+  // The same stalls, counting only the frames with a robot at the ball.
+  game_controller::StallWatch at_the_ball;
   const char* trace_env = std::getenv("STALL_TRACE");
   const int trace_every = trace_env ? std::max(1, std::atoi(trace_env)) : 0;
   for (int i = 0; i < kFrames; ++i) {
@@ -112,6 +138,8 @@ StallRun play_watching_stalls(SimTeam& team, SimReferee& referee) {
     const auto& status = referee.referee().status();
     watch.add(status.phase, status.half, team.ball_world(), kFrameMs, status.game_time_ms,
               team.sim().physics().sim_time_ms());
+    at_the_ball.add(status.phase, status.half, team.ball_world(), robot_at_the_ball(team, status) ? kFrameMs : 0,
+                    status.game_time_ms, team.sim().physics().sim_time_ms());
     if (status.score[0] + status.score[1] > 0) {
       run.goal = true;
       break;
@@ -132,15 +160,37 @@ StallRun play_watching_stalls(SimTeam& team, SimReferee& referee) {
     }
   }
   run.longest_ms = watch.longest_ms();
+  run.longest_at_the_ball_ms = at_the_ball.longest_ms();
   return run;
 }
 
 struct Tally {
-  int stalled = 0;
+  int stalled = 0;  // runs with a still ball and a robot at it for kStallReportMs
   std::uint64_t longest_ms = 0;
+  std::uint64_t longest_at_the_ball_ms = 0;
   std::uint32_t max_holding_ms = 0;
   int refused_requests = 0;
 };
+
+struct SeedRange {
+  std::uint32_t first = 1;
+  std::uint32_t last = kRuns;
+};
+
+// 1..kRuns, or STALL_SEEDS: "A-B" or "A" with 1 <= A <= B. A malformed value is named and the
+// default kept.
+SeedRange seed_range() {
+  const char* env = std::getenv("STALL_SEEDS");
+  if (env == nullptr) return {};
+  unsigned first = 0;
+  unsigned last = 0;
+  char tail = 0;
+  const int fields = std::sscanf(env, "%u-%u%c", &first, &last, &tail);
+  if (fields == 1) last = first;
+  if ((fields == 1 || fields == 2) && first >= 1 && last >= first) return {first, last};
+  std::fprintf(stderr, "STALL_SEEDS=\"%s\" is not A-B or A with 1 <= A <= B; playing seeds 1-%d\n", env, kRuns);
+  return {};
+}
 
 using SetUp = std::function<void(SimTeam&, SimReferee&, std::mt19937&, std::uint32_t)>;
 
@@ -148,23 +198,31 @@ using SetUp = std::function<void(SimTeam&, SimReferee&, std::mt19937&, std::uint
 // places the robots and the ball. Prints each run and the tally.
 Tally run_seeds(const char* name, const std::vector<int>& slots, const SetUp& set_up) {
   Tally tally;
-  for (std::uint32_t seed = 1; seed <= kRuns; ++seed) {
+  const SeedRange seeds = seed_range();
+  for (std::uint32_t seed = seeds.first; seed <= seeds.last; ++seed) {
     SimTeam team(seed, slots);
     SimReferee referee(team);
     std::mt19937 rng(seed);
     set_up(team, referee, rng, seed);
     const StallRun run = play_watching_stalls(team, referee);
-    std::printf("[stall] %s seed %u: longest still ball %.1f s; %d balls out, %d penalties%s; longest hold %u ms\n",
-                name, seed, static_cast<double>(run.longest_ms) / 1000.0, run.balls_out, run.penalties,
-                run.goal ? ", then a goal" : (run.team_emptied ? ", then a side without field players" : ""),
-                run.max_holding_ms);
-    if (run.longest_ms >= game_controller::kStallReportMs) ++tally.stalled;
+    std::printf(
+        "[stall] %s seed %u: longest still ball %.1f s, with a robot at it %.1f s; %d balls out, %d penalties%s; "
+        "longest hold %u ms\n",
+        name, seed, static_cast<double>(run.longest_ms) / 1000.0,
+        static_cast<double>(run.longest_at_the_ball_ms) / 1000.0, run.balls_out, run.penalties,
+        run.goal ? ", then a goal" : (run.team_emptied ? ", then a side without field players" : ""),
+        run.max_holding_ms);
+    if (run.longest_at_the_ball_ms >= game_controller::kStallReportMs) ++tally.stalled;
     tally.longest_ms = std::max(tally.longest_ms, run.longest_ms);
+    tally.longest_at_the_ball_ms = std::max(tally.longest_at_the_ball_ms, run.longest_at_the_ball_ms);
     tally.max_holding_ms = std::max(tally.max_holding_ms, run.max_holding_ms);
     tally.refused_requests += referee.refused_requests();
   }
-  std::printf("[scenario] %-40s stalled in %d / %d, the longest %.1f s\n", name, tally.stalled, kRuns,
-              static_cast<double>(tally.longest_ms) / 1000.0);
+  std::printf(
+      "[scenario] %-40s stalled with a robot at the ball in %d / %u, the longest %.1f s; the longest still ball "
+      "%.1f s\n",
+      name, tally.stalled, seeds.last - seeds.first + 1, static_cast<double>(tally.longest_at_the_ball_ms) / 1000.0,
+      static_cast<double>(tally.longest_ms) / 1000.0);
   return tally;
 }
 
