@@ -433,6 +433,37 @@ TEST(ActionHint, SpinHintSpinsAtOnceAndOnlyWithinFifteenFrames) {
   EXPECT_EQ(find(late, world_with_ball(1, 116)), FindAction::LastVisual);
 }
 
+// A freeze guard: a spin looks 100 cm out on its first turn, at its feet on the second, out
+// again on the third (a ball 23 cm away was never in the image of a 36 s spin).
+TEST(NormalFindingRoutine, SpinLooksFarAndNearOnAlternateTurns) {
+  BallTracker tracker;
+  auto spin_frame = [&](int i, ers7::HeadJoints* head) {
+    TrackResult result;
+    *head = head_after(tracker, world_with_ball(200 + i, 5000 + static_cast<std::uint64_t>(i)), &result);
+    EXPECT_EQ(result.action, FindAction::Spin);
+    return std::hypot(result.look_at_local->x_cm, result.look_at_local->y_cm);
+  };
+  ers7::HeadJoints far_head;
+  ers7::HeadJoints near_head;
+  for (int i = 0; i < 3 * kSpinTurnFrames; ++i) {
+    ers7::HeadJoints head;
+    const double distance = spin_frame(i, &head);
+    const int turn = i / kSpinTurnFrames;
+    // The near point's heading from the neck base is clipped to 80 degrees (2.2.6), which moves
+    // it a little.
+    EXPECT_NEAR(distance, turn == 1 ? kSpinNearLookDistanceCm : kSpinLookDistanceCm, 2.0) << "frame " << i;
+    if (i == 0) far_head = head;
+    if (i == kSpinTurnFrames) near_head = head;
+  }
+  EXPECT_LT(near_head.tilt_deg + near_head.crane_deg, far_head.tilt_deg + far_head.crane_deg - 10.0);
+  // Seeing the ball ends the spin; the next spin starts far again.
+  head_after(tracker, world_with_ball(0, 9000));
+  TrackResult result;
+  head_after(tracker, world_with_ball(200, 9001), &result);
+  EXPECT_EQ(result.action, FindAction::Spin);
+  EXPECT_NEAR(std::hypot(result.look_at_local->x_cm, result.look_at_local->y_cm), kSpinLookDistanceCm, 2.0);
+}
+
 TEST(ActionHint, SpinHintEndsAfterOneTurnAndLine22KeepsSpinning) {
   BallTracker tracker;
   tracker.set_action_hint(ActionHint::Spin, 100);

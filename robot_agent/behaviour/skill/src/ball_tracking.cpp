@@ -395,9 +395,14 @@ TrackResult BallTracker::find_by_spin(const WorldModel& world, actuation::Actuat
     const double heading_deg =
         world.ball.gps_valid ? world.ball.heading_deg : league::local_heading_deg(world.ball.last_visual_local);
     spin_direction_ = heading_deg < 0.0 ? -1.0 : 1.0;
+    spin_frames_ = 0;
   }
+  // Far on the first turn, near on the second, and so on.
+  const bool near_turn = (spin_frames_ / kSpinTurnFrames) % 2 == 1;
+  ++spin_frames_;
+  const double distance_cm = near_turn ? kSpinNearLookDistanceCm : kSpinLookDistanceCm;
   const double look_rad = league::deg_to_rad(spin_direction_ * kSpinLookHeadingDeg);
-  const league::Point look{-kSpinLookDistanceCm * std::sin(look_rad), kSpinLookDistanceCm * std::cos(look_rad)};
+  const league::Point look{-distance_cm * std::sin(look_rad), distance_cm * std::cos(look_rad)};
   TrackResult result = look_at_point(actuator, look, options, true, FindAction::Spin);
   actuator.walk(actuation::WalkCommand::walk(0.0, 0.0, spin_direction_ * kSpinTurnDegS, actuation::kAllSpeeds));
   result.body_controlled = true;

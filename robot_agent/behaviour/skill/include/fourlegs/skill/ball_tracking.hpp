@@ -67,13 +67,19 @@ inline constexpr double kBackOffSpeedCmS = 20.0;
 inline constexpr double kSpinTurnDegS = 180.0;
 inline constexpr double kSpinLookHeadingDeg = 60.0;
 inline constexpr double kSpinLookDistanceCm = 100.0;
+// A freeze guard (docs/traceability_chapters2_4.md): looking 100 cm out, the image's lower edge
+// meets the ground 35 to 45 cm away, so a spin never sees a ball at its feet (an attacker span
+// 36 s beside a ball 23 cm away on the goal line). Every other turn looks this near instead,
+// which shows the ground 15 to 36 cm out to the side.
+inline constexpr double kSpinNearLookDistanceCm = 30.0;
+inline constexpr int kSpinTurnFrames = static_cast<int>(360.0 / kSpinTurnDegS * 30.0);
 
 // The follow action hint (2.2.8): walk straight forward, looking at the world-model ball for
 // the first frames, then scanning.
 inline constexpr double kFollowForwardCmS = ers7::kSkellipticalFastLimits.forward_cm_s;  // 40.6, full speed
 inline constexpr int kFollowLookFrames = 10;
 // The spin hint (2.2.8) spins once around: 360 degrees at kSpinTurnDegS.
-inline constexpr int kSpinHintFrames = static_cast<int>(360.0 / kSpinTurnDegS * 30.0);
+inline constexpr int kSpinHintFrames = kSpinTurnFrames;
 
 // 2.2.9: a ball-out signal counts as received while the game controller's dropInTime is at
 // most this many seconds.
@@ -223,6 +229,7 @@ class BallTracker {
   double scan_direction_ = 1.0;
   bool scan_low_row_ = false;
   double spin_direction_ = 1.0;  // +1 CCW
+  int spin_frames_ = 0;          // frames into the running spin
 };
 
 }  // namespace fourlegs::skill
