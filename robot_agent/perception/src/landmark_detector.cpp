@@ -47,18 +47,97 @@ std::optional<league::Colour> league_colour_of(ColourClass c) {
   }
 }
 
-bool bands_stack(const Blob& upper, const Blob& lower) {
-  const int overlap = std::min(upper.x_max, lower.x_max) - std::max(upper.x_min, lower.x_min) + 1;
-  const int narrower = std::min(upper.width_px(), lower.width_px());
+// The image's own up and right (Algorithm 2.1's horizon): with the neck tilted down and the
+// head panned the image is rolled, and a beacon's bands stack along the direction in which the
+// rays rise, not along the image's columns. `v` grows upwards, `u` to the right; both are in
+// pixels (the ERS-7's pixels are square), and an upright camera has v = -y and u = x.
+struct UprightFrame {
+  Eigen::Vector2d up{0.0, -1.0};
+  Eigen::Vector2d right{1.0, 0.0};
+
+  explicit UprightFrame(const FrameGeometry& geometry) {
+    const Eigen::Vector2d rise(geometry.ray_rise_step(1.0, 0.0), geometry.ray_rise_step(0.0, 1.0));
+    if (rise.norm() > 1e-9) up = rise.normalized();
+    right = {-up.y(), up.x()};
+  }
+  double u(double x_px, double y_px) const { return right.x() * x_px + right.y() * y_px; }
+  double v(double x_px, double y_px) const { return up.x() * x_px + up.y() * y_px; }
+  Eigen::Vector2d pixel(double u_px, double v_px) const { return u_px * right + v_px * up; }
+};
+
+// A band blob measured in the upright frame: its extent between pixel corners, its centroid,
+// and whether its top and bottom are its own or the image border's.
+struct UprightBand {
+  double u_min = 0.0;
+  double u_max = 0.0;
+  double v_min = 0.0;
+  double v_max = 0.0;
+  double v_max_inside = -1e9;  // the highest corner not on the image border
+  double v_min_inside = 1e9;
+  double u_centroid = 0.0;
+  double v_centroid = 0.0;
+  bool seen = false;
+  double width_px() const { return u_max - u_min; }
+  double height_px() const { return v_max - v_min; }
+  // A half-pixel step is the corner next to the extreme one: the edge is the band's own.
+  bool top_is_own() const { return v_max_inside >= v_max - 0.5; }
+  bool bottom_is_own() const { return v_min_inside <= v_min + 0.5; }
+};
+
+// The upright extents of every band-coloured blob, from the corners of its runs (a linear
+// coordinate is extreme at a run's end).
+std::vector<UprightBand> upright_bands(Segmentation& segmentation, const UprightFrame& frame, int width, int height) {
+  std::vector<UprightBand> bands(segmentation.blobs.size());
+  for (std::size_t i = 0; i < segmentation.runs.size(); ++i) {
+    const Run& run = segmentation.runs[i];
+    if (run.colour != ColourClass::Pink && run.colour != ColourClass::SkyBlue && run.colour != ColourClass::Yellow) {
+      continue;
+    }
+    UprightBand& band = bands[static_cast<std::size_t>(segmentation.blob_of_run(static_cast<int>(i)))];
+    for (const int side : {0, 1}) {
+      const double x = side == 0 ? run.x0 - 0.5 : run.x1 + 0.5;
+      const bool side_on_border = side == 0 ? run.x0 == 0 : run.x1 == width - 1;
+      for (const int edge : {0, 1}) {
+        const double y = edge == 0 ? run.y - 0.5 : run.y + 0.5;
+        const bool on_border = side_on_border || (edge == 0 ? run.y == 0 : run.y == height - 1);
+        const double u = frame.u(x, y);
+        const double v = frame.v(x, y);
+        if (!band.seen) {
+          band.u_min = band.u_max = u;
+          band.v_min = band.v_max = v;
+          band.seen = true;
+        }
+        band.u_min = std::min(band.u_min, u);
+        band.u_max = std::max(band.u_max, u);
+        band.v_min = std::min(band.v_min, v);
+        band.v_max = std::max(band.v_max, v);
+        if (!on_border) {
+          band.v_max_inside = std::max(band.v_max_inside, v);
+          band.v_min_inside = std::min(band.v_min_inside, v);
+        }
+      }
+    }
+  }
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    const Blob& blob = segmentation.blobs[b];
+    bands[b].u_centroid = frame.u(blob.centroid_x(), blob.centroid_y());
+    bands[b].v_centroid = frame.v(blob.centroid_x(), blob.centroid_y());
+  }
+  return bands;
+}
+
+bool bands_stack(const UprightBand& upper, const UprightBand& lower) {
+  const double overlap = std::min(upper.u_max, lower.u_max) - std::max(upper.u_min, lower.u_min);
+  const double narrower = std::min(upper.width_px(), lower.width_px());
   if (overlap < kMinBandOverlapFraction * narrower) return false;
-  const double ratio = static_cast<double>(std::max(upper.width_px(), lower.width_px())) / narrower;
+  const double ratio = std::max(upper.width_px(), lower.width_px()) / narrower;
   if (ratio > kMaxBandWidthRatio) return false;
-  const int gap = lower.y_min - upper.y_max - 1;
+  const double gap = upper.v_min - lower.v_max;
   const double allowed =
       std::max<double>(kMaxBandGapPx, kMaxBandGapFraction * std::max(upper.height_px(), lower.height_px()));
   // The boundary between the bands is an arc in the image (the rim of a cylinder seen from
   // off its height), so the bands' boxes may overlap by as much as they may be apart.
-  return upper.centroid_y() < lower.centroid_y() && gap >= -allowed && gap <= allowed;
+  return upper.v_centroid > lower.v_centroid && gap >= -allowed && gap <= allowed;
 }
 
 // The elevation (tangent of the angle above the camera's horizontal plane) of a ray.
@@ -66,30 +145,35 @@ double elevation_tan(const Eigen::Vector3d& ray) { return ray.z() / std::hypot(r
 
 // Beacon distance from the elevations of two band edges of known height: (h2 - h1) / D =
 // tan(e2) - tan(e1) for the horizontal distance D from the camera to the near side of the
-// beacon, whatever the camera's height and tilt.
-std::optional<BeaconPercept> measure_beacon(const Blob& upper, const Blob& lower, int beacon_index,
-                                            const FrameGeometry& geometry) {
+// beacon, whatever the camera's height, tilt and roll. The edges are taken on the beacon's
+// axis in the image: through the bands' centroid along the image's up.
+std::optional<BeaconPercept> measure_beacon(const Blob& upper_blob, const Blob& lower_blob, const UprightBand& upper,
+                                            const UprightBand& lower, int beacon_index, const FrameGeometry& geometry,
+                                            const UprightFrame& frame) {
   const int width = geometry.width;
   const int height = geometry.height;
-  const double x_px =
-      (upper.centroid_x() * upper.area_px + lower.centroid_x() * lower.area_px) / (upper.area_px + lower.area_px);
+  const double u_axis = (upper.u_centroid * upper_blob.area_px + lower.u_centroid * lower_blob.area_px) /
+                        (upper_blob.area_px + lower_blob.area_px);
   struct Edge {
-    double y_px;
+    double v_px;
     double height_cm;
   };
   std::vector<Edge> edges;
-  if (upper.y_min > 0) edges.push_back({upper.y_min - 0.5, kUpperBandTopCm});
-  edges.push_back({(upper.y_max + lower.y_min) / 2.0, kBandBoundaryCm});
-  if (lower.y_max < height - 1) edges.push_back({lower.y_max + 0.5, kLowerBandBottomCm});
+  if (upper.top_is_own()) edges.push_back({upper.v_max, kUpperBandTopCm});
+  const double boundary_v = (upper.v_min + lower.v_max) / 2.0;
+  edges.push_back({boundary_v, kBandBoundaryCm});
+  if (lower.bottom_is_own()) edges.push_back({lower.v_min, kLowerBandBottomCm});
   if (edges.size() < 2) return std::nullopt;
+  const auto ray_at = [&](double v_px) {
+    const Eigen::Vector2d p = frame.pixel(u_axis, v_px);
+    return geometry.ray(p.x(), p.y());
+  };
   const Edge& high = edges.front();
   const Edge& low = edges.back();
-  const Eigen::Vector3d ray_high = geometry.ray(x_px, high.y_px);
-  const Eigen::Vector3d ray_low = geometry.ray(x_px, low.y_px);
-  const double spread = elevation_tan(ray_high) - elevation_tan(ray_low);
+  const double spread = elevation_tan(ray_at(high.v_px)) - elevation_tan(ray_at(low.v_px));
   if (!(spread > 0.0)) return std::nullopt;
   const double near_side_cm = (high.height_cm - low.height_cm) / spread;
-  const Eigen::Vector3d centre_ray = geometry.ray(x_px, (upper.y_max + lower.y_min) / 2.0);
+  const Eigen::Vector3d centre_ray = ray_at(boundary_v);
   const double horizontal = std::hypot(centre_ray.x(), centre_ray.y());
   const double axis_cm = near_side_cm + league::kBeaconRadiusCm;
   BeaconPercept beacon;
@@ -98,27 +182,34 @@ std::optional<BeaconPercept> measure_beacon(const Blob& upper, const Blob& lower
                   geometry.camera.position_cm.y() + axis_cm * centre_ray.y() / horizontal};
   beacon.distance_cm = std::hypot(beacon.local.x_cm, beacon.local.y_cm);
   beacon.heading_deg = league::local_heading_deg(beacon.local);
-  beacon.image_centre = {x_px, (upper.y_min + lower.y_max) / 2.0};
-  beacon.height_px = lower.y_max - upper.y_min + 1;
-  beacon.touches_image_edge = upper.touches_border(width, height) || lower.touches_border(width, height);
+  const Eigen::Vector2d centre = frame.pixel(u_axis, (upper.v_max + lower.v_min) / 2.0);
+  beacon.image_centre = {centre.x(), centre.y()};
+  beacon.height_px = upper.v_max - lower.v_min;
+  beacon.touches_image_edge = upper_blob.touches_border(width, height) || lower_blob.touches_border(width, height);
   return beacon;
 }
 
 // A lone band whose partner is outside the image still stands on the beacon's white base,
-// where a goal stands on green: most of the columns under its bottom row are white.
-bool on_white_base(const cv::Mat& classes, const Blob& blob) {
-  if (blob.y_max + kBaseLookPx >= classes.rows) return false;
+// where a goal stands on green: most of the columns under its bottom (along the image's up)
+// are white. A band with nothing of the image under it cannot tell.
+bool on_white_base(const cv::Mat& classes, const UprightBand& band, const UprightFrame& frame) {
   const auto white = static_cast<std::uint8_t>(ColourClass::White);
+  const int columns = std::max(1, static_cast<int>(std::lround(band.width_px())));
   int white_columns = 0;
-  for (int x = blob.x_min; x <= blob.x_max; ++x) {
-    for (int dy = 1; dy <= kBaseLookPx; ++dy) {
-      if (classes.at<std::uint8_t>(blob.y_max + dy, x) == white) {
+  for (int c = 0; c < columns; ++c) {
+    const double u = band.u_min + 0.5 + c * band.width_px() / columns;
+    for (int dv = 1; dv <= kBaseLookPx; ++dv) {
+      const Eigen::Vector2d p = frame.pixel(u, band.v_min + 0.5 - dv);
+      const int x = static_cast<int>(std::lround(p.x()));
+      const int y = static_cast<int>(std::lround(p.y()));
+      if (x < 0 || y < 0 || x >= classes.cols || y >= classes.rows) return false;
+      if (classes.at<std::uint8_t>(y, x) == white) {
         ++white_columns;
         break;
       }
     }
   }
-  return white_columns >= kMinBaseFraction * blob.width_px();
+  return white_columns >= kMinBaseFraction * band.width_px();
 }
 
 GoalPercept measure_goal(const cv::Mat& classes, ColourClass colour, const std::vector<const Blob*>& parts,
@@ -233,6 +324,8 @@ GoalPercept measure_goal(const cv::Mat& classes, ColourClass colour, const std::
 void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const FrameGeometry& geometry,
                       Percepts& percepts) {
   const std::vector<Blob>& blobs = segmentation.blobs;
+  const UprightFrame frame(geometry);
+  const std::vector<UprightBand> bands = upright_bands(segmentation, frame, geometry.width, geometry.height);
   std::vector<char> is_band(blobs.size(), 0);
   std::vector<char> beacon_seen(league::kBeaconsWorld.size(), 0);
   for (std::size_t p = 0; p < blobs.size(); ++p) {
@@ -247,8 +340,8 @@ void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const 
           other.area_px < kMinBandPixels) {
         continue;
       }
-      const bool above = bands_stack(pink, other);
-      const bool below = bands_stack(other, pink);
+      const bool above = bands_stack(bands[p], bands[q]);
+      const bool below = bands_stack(bands[q], bands[p]);
       if ((above || below) && (partner == blobs.size() || other.area_px > blobs[partner].area_px)) {
         partner = q;
         pink_on_top = above;
@@ -263,9 +356,9 @@ void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const 
       if (league::kBeaconsWorld[b].top == top && league::kBeaconsWorld[b].bottom == bottom) index = static_cast<int>(b);
     }
     if (index < 0 || beacon_seen[static_cast<std::size_t>(index)]) continue;
-    const Blob& upper = pink_on_top ? pink : other;
-    const Blob& lower = pink_on_top ? other : pink;
-    if (auto beacon = measure_beacon(upper, lower, index, geometry)) {
+    const std::size_t upper = pink_on_top ? p : partner;
+    const std::size_t lower = pink_on_top ? partner : p;
+    if (auto beacon = measure_beacon(blobs[upper], blobs[lower], bands[upper], bands[lower], index, geometry, frame)) {
       beacon_seen[static_cast<std::size_t>(index)] = 1;
       is_band[p] = 1;
       is_band[partner] = 1;
@@ -277,7 +370,7 @@ void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const 
     std::vector<const Blob*> parts;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
       if (blobs[i].colour == colour && !is_band[i] && blobs[i].area_px >= kMinBandPixels &&
-          !on_white_base(classes, blobs[i])) {
+          !on_white_base(classes, bands[i], frame)) {
         parts.push_back(&blobs[i]);
       }
     }

@@ -610,6 +610,53 @@ TEST(Beacon, LoneBandWithItsPartnerCutOffIsNoGoal) {
   EXPECT_FALSE(p.blue_goal.seen);
 }
 
+TEST(Beacon, IdentifiedInARolledImageAndNeverTakenForAGoal) {
+  // Beacon 0 (pink over sky blue) 100 cm to the robot's left, the neck tilted down and the head
+  // panned to it: the image is rolled, so the bands lie side by side in the image's rows. They
+  // stack along the image's up (the horizon's normal), and the sky-blue band is no blue goal.
+  Camera camera(26);
+  const league::Beacon& beacon = league::kBeaconsWorld[0];
+  const league::Pose body{beacon.position.x_cm + 100.0, beacon.position.y_cm + 20.0, 90.0};
+  const league::Point local = league::global_to_local(body, beacon.position);
+  const ers7::CameraIntrinsics k = ers7::ers7_intrinsics();
+  const auto in_image = [](const std::optional<Eigen::Vector2d>& p) {
+    return p && p->x() > 3.0 && p->y() > 3.0 && p->x() < ers7::kImageWidth - 4.0 && p->y() < ers7::kImageHeight - 4.0;
+  };
+  ers7::HeadJoints best;
+  double best_roll_deg = 0.0;
+  for (double tilt = -70.0; tilt <= -20.0; tilt += 5.0) {
+    for (double pan = 50.0; pan <= 93.0; pan += 3.0) {
+      for (double crane = -20.0; crane <= 40.0; crane += 5.0) {
+        const ers7::HeadJoints head{tilt, pan, crane, 0.0};
+        const ers7::CameraPose pose = ers7::camera_pose_from_head(body, head);
+        const auto base = ers7::project(k, pose, {beacon.position.x_cm, beacon.position.y_cm, 0.0});
+        const auto band_bottom =
+            ers7::project(k, pose, {beacon.position.x_cm, beacon.position.y_cm, league::kBeaconHeightCm / 3.0});
+        const auto top = ers7::project(k, pose, {beacon.position.x_cm, beacon.position.y_cm, league::kBeaconHeightCm});
+        if (!in_image(base) || !in_image(band_bottom) || !in_image(top)) continue;
+        const Eigen::Vector2d axis = *top - *band_bottom;
+        const double roll_deg = league::rad_to_deg(std::atan2(std::abs(axis.x()), -axis.y()));
+        if (roll_deg > best_roll_deg && roll_deg < 80.0) {
+          best_roll_deg = roll_deg;
+          best = head;
+        }
+      }
+    }
+  }
+  ASSERT_GT(best_roll_deg, 40.0);
+  const Percepts p = camera.take({body, best});
+  SCOPED_TRACE(testing::Message() << "head " << best.tilt_deg << ", " << best.pan_deg << ", " << best.crane_deg
+                                  << ": the beacon's axis " << best_roll_deg << " deg from the image's vertical");
+  ASSERT_EQ(p.beacons.size(), 1u);
+  const BeaconPercept& seen = p.beacons.front();
+  EXPECT_EQ(seen.beacon_index, 0);
+  const double true_distance = std::hypot(local.x_cm, local.y_cm);
+  EXPECT_LT(std::abs(seen.distance_cm - true_distance), 0.1 * true_distance) << seen.distance_cm;
+  EXPECT_LT(heading_error_deg(seen.heading_deg, league::local_heading_deg(local)), 2.0) << seen.heading_deg;
+  EXPECT_FALSE(p.blue_goal.seen);
+  EXPECT_FALSE(p.yellow_goal.seen);
+}
+
 TEST(Horizon, PointsLieOnTheTrueHorizon) {
   const ers7::CameraIntrinsics k = ers7::ers7_intrinsics();
   VisionPipeline pipeline(table(), league::Team::Blue);
