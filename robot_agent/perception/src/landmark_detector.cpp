@@ -6,6 +6,7 @@
 
 #include "detectors.hpp"
 
+#include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 
 #include <algorithm>
@@ -67,13 +68,15 @@ struct UprightFrame {
 
 // A band blob measured in the upright frame: its extent between pixel corners, its centroid,
 // and whether its top and bottom are its own or the image border's.
-struct UprightBand {
+struct UprightBlob {
   double u_min = 0.0;
   double u_max = 0.0;
   double v_min = 0.0;
   double v_max = 0.0;
   double v_max_inside = -1e9;  // the highest corner not on the image border
   double v_min_inside = 1e9;
+  double u_min_inside = 1e9;
+  double u_max_inside = -1e9;
   double u_centroid = 0.0;
   double v_centroid = 0.0;
   bool seen = false;
@@ -82,18 +85,35 @@ struct UprightBand {
   // A half-pixel step is the corner next to the extreme one: the edge is the band's own.
   bool top_is_own() const { return v_max_inside >= v_max - 0.5; }
   bool bottom_is_own() const { return v_min_inside <= v_min + 0.5; }
+  bool left_is_own() const { return u_min_inside <= u_min + 0.5; }
+  bool right_is_own() const { return u_max_inside >= u_max - 0.5; }
+  void add(const UprightBlob& other) {
+    if (!other.seen) return;
+    if (!seen) {
+      *this = other;
+      return;
+    }
+    u_min = std::min(u_min, other.u_min);
+    u_max = std::max(u_max, other.u_max);
+    v_min = std::min(v_min, other.v_min);
+    v_max = std::max(v_max, other.v_max);
+    v_max_inside = std::max(v_max_inside, other.v_max_inside);
+    v_min_inside = std::min(v_min_inside, other.v_min_inside);
+    u_min_inside = std::min(u_min_inside, other.u_min_inside);
+    u_max_inside = std::max(u_max_inside, other.u_max_inside);
+  }
 };
 
 // The upright extents of every band-coloured blob, from the corners of its runs (a linear
 // coordinate is extreme at a run's end).
-std::vector<UprightBand> upright_bands(Segmentation& segmentation, const UprightFrame& frame, int width, int height) {
-  std::vector<UprightBand> bands(segmentation.blobs.size());
+std::vector<UprightBlob> upright_blobs(Segmentation& segmentation, const UprightFrame& frame, int width, int height) {
+  std::vector<UprightBlob> bands(segmentation.blobs.size());
   for (std::size_t i = 0; i < segmentation.runs.size(); ++i) {
     const Run& run = segmentation.runs[i];
     if (run.colour != ColourClass::Pink && run.colour != ColourClass::SkyBlue && run.colour != ColourClass::Yellow) {
       continue;
     }
-    UprightBand& band = bands[static_cast<std::size_t>(segmentation.blob_of_run(static_cast<int>(i)))];
+    UprightBlob& band = bands[static_cast<std::size_t>(segmentation.blob_of_run(static_cast<int>(i)))];
     for (const int side : {0, 1}) {
       const double x = side == 0 ? run.x0 - 0.5 : run.x1 + 0.5;
       const bool side_on_border = side == 0 ? run.x0 == 0 : run.x1 == width - 1;
@@ -114,6 +134,8 @@ std::vector<UprightBand> upright_bands(Segmentation& segmentation, const Upright
         if (!on_border) {
           band.v_max_inside = std::max(band.v_max_inside, v);
           band.v_min_inside = std::min(band.v_min_inside, v);
+          band.u_min_inside = std::min(band.u_min_inside, u);
+          band.u_max_inside = std::max(band.u_max_inside, u);
         }
       }
     }
@@ -126,7 +148,7 @@ std::vector<UprightBand> upright_bands(Segmentation& segmentation, const Upright
   return bands;
 }
 
-bool bands_stack(const UprightBand& upper, const UprightBand& lower) {
+bool bands_stack(const UprightBlob& upper, const UprightBlob& lower) {
   const double overlap = std::min(upper.u_max, lower.u_max) - std::max(upper.u_min, lower.u_min);
   const double narrower = std::min(upper.width_px(), lower.width_px());
   if (overlap < kMinBandOverlapFraction * narrower) return false;
@@ -147,8 +169,8 @@ double elevation_tan(const Eigen::Vector3d& ray) { return ray.z() / std::hypot(r
 // tan(e2) - tan(e1) for the horizontal distance D from the camera to the near side of the
 // beacon, whatever the camera's height, tilt and roll. The edges are taken on the beacon's
 // axis in the image: through the bands' centroid along the image's up.
-std::optional<BeaconPercept> measure_beacon(const Blob& upper_blob, const Blob& lower_blob, const UprightBand& upper,
-                                            const UprightBand& lower, int beacon_index, const FrameGeometry& geometry,
+std::optional<BeaconPercept> measure_beacon(const Blob& upper_blob, const Blob& lower_blob, const UprightBlob& upper,
+                                            const UprightBlob& lower, int beacon_index, const FrameGeometry& geometry,
                                             const UprightFrame& frame) {
   const int width = geometry.width;
   const int height = geometry.height;
@@ -192,7 +214,7 @@ std::optional<BeaconPercept> measure_beacon(const Blob& upper_blob, const Blob& 
 // A lone band whose partner is outside the image still stands on the beacon's white base,
 // where a goal stands on green: most of the columns under its bottom (along the image's up)
 // are white. A band with nothing of the image under it cannot tell.
-bool on_white_base(const cv::Mat& classes, const UprightBand& band, const UprightFrame& frame) {
+bool on_white_base(const cv::Mat& classes, const UprightBlob& band, const UprightFrame& frame) {
   const auto white = static_cast<std::uint8_t>(ColourClass::White);
   const int columns = std::max(1, static_cast<int>(std::lround(band.width_px())));
   int white_columns = 0;
@@ -212,108 +234,215 @@ bool on_white_base(const cv::Mat& classes, const UprightBand& band, const Uprigh
   return white_columns >= kMinBaseFraction * band.width_px();
 }
 
-GoalPercept measure_goal(const cv::Mat& classes, ColourClass colour, const std::vector<const Blob*>& parts,
-                         const FrameGeometry& geometry) {
+// A goal's left and right edges and the feet of its posts. Every vertical plane through the
+// camera images as a line through the vertical's vanishing point, and the heading names that
+// line: so the goal's edges are the largest and smallest headings of its pixels (taken at
+// the ends of its runs), whatever the image's roll and perspective, and a post's foot is the
+// lowest of its pixels within a few pixels' heading of its edge. An edge whose extreme lies
+// on the image border is the border's, not a post.
+struct GoalEdges {
+  double left_deg = -1e9;
+  double right_deg = 1e9;
+  bool left_is_post = false;
+  bool right_is_post = false;
+  std::optional<Eigen::Vector2d> left_foot_px;
+  std::optional<Eigen::Vector2d> right_foot_px;
+  bool reaches_below_horizon = false;  // a goal stands on the carpet; a band above a robot does not
+};
+
+GoalEdges goal_edges(Segmentation& segmentation, const std::vector<char>& in_goal, const FrameGeometry& geometry) {
+  GoalEdges edges;
+  const int width = geometry.width;
+  const int height = geometry.height;
+  double left_inside = -1e9;
+  double right_inside = 1e9;
+  std::vector<int> goal_runs;
+  for (std::size_t i = 0; i < segmentation.runs.size(); ++i) {
+    const Run& run = segmentation.runs[i];
+    if (!is_blob_colour(run.colour) ||
+        !in_goal[static_cast<std::size_t>(segmentation.blob_of_run(static_cast<int>(i)))]) {
+      continue;
+    }
+    goal_runs.push_back(static_cast<int>(i));
+    if (geometry.below_horizon(run.x0, run.y + 0.5) || geometry.below_horizon(run.x1, run.y + 0.5)) {
+      edges.reaches_below_horizon = true;
+    }
+    const bool row_on_border = run.y == 0 || run.y == height - 1;
+    for (const int side : {0, 1}) {
+      const double x = side == 0 ? run.x0 - 0.5 : run.x1 + 0.5;
+      const bool on_border = row_on_border || (side == 0 ? run.x0 == 0 : run.x1 == width - 1);
+      const double heading = geometry.heading_deg(x, run.y);
+      edges.left_deg = std::max(edges.left_deg, heading);
+      edges.right_deg = std::min(edges.right_deg, heading);
+      if (!on_border) {
+        left_inside = std::max(left_inside, heading);
+        right_inside = std::min(right_inside, heading);
+      }
+    }
+  }
+  const double pixel_deg = league::rad_to_deg(1.0 / geometry.intrinsics.fx_px);
+  edges.left_is_post = left_inside >= edges.left_deg - 0.5 * pixel_deg;
+  edges.right_is_post = right_inside <= edges.right_deg + 0.5 * pixel_deg;
+  const double foot_band_deg = kPostFootColumns * pixel_deg;
+  double left_rise = 1e9;
+  double right_rise = 1e9;
+  for (const int i : goal_runs) {
+    const Run& run = segmentation.runs[static_cast<std::size_t>(i)];
+    const double h0 = geometry.heading_deg(run.x0, run.y);
+    const double h1 = geometry.heading_deg(run.x1, run.y);
+    const bool near_left = std::max(h0, h1) >= edges.left_deg - foot_band_deg;
+    const bool near_right = std::min(h0, h1) <= edges.right_deg + foot_band_deg;
+    if (!near_left && !near_right) continue;
+    for (int x = run.x0; x <= run.x1; ++x) {
+      const double heading = geometry.heading_deg(x, run.y);
+      const double rise = geometry.ray_rise(x, run.y + 0.5);
+      if (heading >= edges.left_deg - foot_band_deg && rise < left_rise) {
+        left_rise = rise;
+        edges.left_foot_px = Eigen::Vector2d(x, run.y + 0.5);
+      }
+      if (heading <= edges.right_deg + foot_band_deg && rise < right_rise) {
+        right_rise = rise;
+        edges.right_foot_px = Eigen::Vector2d(x, run.y + 0.5);
+      }
+    }
+  }
+  return edges;
+}
+
+// A goal is measured in the upright frame too: its "columns" run along the image's up, so its
+// posts are its outermost columns and their feet its lowest pixels however the image is rolled.
+GoalPercept measure_goal(const cv::Mat& classes, ColourClass colour, const std::vector<std::size_t>& parts,
+                         Segmentation& segmentation, const std::vector<UprightBlob>& upright,
+                         const FrameGeometry& geometry, const UprightFrame& frame) {
+  const std::vector<Blob>& blobs = segmentation.blobs;
   GoalPercept goal;
   goal.colour = colour == ColourClass::SkyBlue ? GoalColour::Blue : GoalColour::Yellow;
   int area = 0;
-  int x_min = geometry.width;
-  int x_max = -1;
-  int y_min = geometry.height;
-  int y_max = -1;
-  for (const Blob* blob : parts) {
-    area += blob->area_px;
-    x_min = std::min(x_min, blob->x_min);
-    x_max = std::max(x_max, blob->x_max);
-    y_min = std::min(y_min, blob->y_min);
-    y_max = std::max(y_max, blob->y_max);
+  UprightBlob extent;
+  for (const std::size_t part : parts) {
+    area += blobs[part].area_px;
+    extent.add(upright[part]);
   }
-  if (area < kMinGoalPixels) return goal;
+  if (area < kMinGoalPixels || !extent.seen) return goal;
   goal.seen = true;
   goal.pixel_count = area;
   const auto code = static_cast<std::uint8_t>(colour);
-  const int width = geometry.width;
+  const auto class_at = [&](double u, double v) -> std::optional<ColourClass> {
+    const Eigen::Vector2d p = frame.pixel(u, v);
+    const int x = static_cast<int>(std::lround(p.x()));
+    const int y = static_cast<int>(std::lround(p.y()));
+    if (x < 0 || y < 0 || x >= classes.cols || y >= classes.rows) return std::nullopt;
+    return static_cast<ColourClass>(classes.at<std::uint8_t>(y, x));
+  };
 
-  // Per column of the goal: its lowest goal pixel, and whether a robot stands in front of it
-  // (robot colours between the goal's top and its bottom).
-  std::vector<int> bottom(static_cast<std::size_t>(x_max - x_min + 1), -1);
+  // Per column of the goal (one pixel wide, from its left): the v of its lowest goal pixel's
+  // centre, and whether a robot stands in front of it (robot colours between the goal's top and
+  // its bottom).
+  const int columns = std::max(1, static_cast<int>(std::lround(extent.width_px())));
+  const int rows = std::max(1, static_cast<int>(std::lround(extent.height_px())));
+  const auto column_u = [&](int c) { return extent.u_min + 0.5 + c; };
+  std::vector<std::optional<double>> bottom(static_cast<std::size_t>(columns));
   std::vector<char> free(bottom.size(), 0);
-  for (int x = x_min; x <= x_max; ++x) {
+  for (int c = 0; c < columns; ++c) {
     bool goal_pixel = false;
     bool robot_pixel = false;
-    int lowest = -1;
-    for (int y = y_min; y <= y_max; ++y) {
-      const std::uint8_t c = classes.at<std::uint8_t>(y, x);
-      if (c == code) {
+    for (int r = 0; r < rows; ++r) {
+      const double v = extent.v_max - 0.5 - r;  // top to bottom
+      const std::optional<ColourClass> seen = class_at(column_u(c), v);
+      if (!seen) continue;
+      if (static_cast<std::uint8_t>(*seen) == code) {
         goal_pixel = true;
-        lowest = y;
-      } else if (is_robot_colour(static_cast<ColourClass>(c))) {
+        bottom[static_cast<std::size_t>(c)] = v;
+      } else if (is_robot_colour(*seen)) {
         robot_pixel = true;
       }
     }
-    bottom[static_cast<std::size_t>(x - x_min)] = lowest;
-    free[static_cast<std::size_t>(x - x_min)] = goal_pixel && !robot_pixel;
+    free[static_cast<std::size_t>(c)] = goal_pixel && !robot_pixel;
   }
 
-  const double heading_row = y_max + 0.5;
-  goal.left_edge_heading_deg = geometry.heading_deg(x_min - 0.5, heading_row);
-  goal.right_edge_heading_deg = geometry.heading_deg(x_max + 0.5, heading_row);
-  goal.centre_heading_deg = (goal.left_edge_heading_deg + goal.right_edge_heading_deg) / 2.0;
-  goal.left_post_visible = x_min > 0;
-  goal.right_post_visible = x_max < width - 1;
-
-  // Distance from the bottom edge: the feet of the posts (the goal's outermost columns) on the
-  // ground; the mouth's middle lies between them.
-  const auto foot = [&](int from_x, int step) -> std::optional<league::Point> {
-    int lowest = -1;
-    int lowest_x = from_x;
-    for (int i = 0; i < kPostFootColumns; ++i) {
-      const int x = from_x + i * step;
-      if (x < x_min || x > x_max) break;
-      const int b = bottom[static_cast<std::size_t>(x - x_min)];
-      if (b > lowest) {
-        lowest = b;
-        lowest_x = x;
-      }
-    }
-    if (lowest < 0) return std::nullopt;
-    return geometry.on_plane(lowest_x, lowest + 0.5, 0.0);
+  // The gap's headings are taken at the goal's bottom.
+  const auto heading_at_u = [&](double u) {
+    const Eigen::Vector2d p = frame.pixel(u, extent.v_min);
+    return geometry.heading_deg(p.x(), p.y());
   };
-  const auto left_foot = goal.left_post_visible ? foot(x_min, 1) : std::nullopt;
-  const auto right_foot = goal.right_post_visible ? foot(x_max, -1) : std::nullopt;
+  std::vector<char> in_goal(blobs.size(), 0);
+  for (const std::size_t part : parts) in_goal[part] = 1;
+  const GoalEdges edges = goal_edges(segmentation, in_goal, geometry);
+  // Every goal's feet are on the carpet, below the horizon. Sky blue or yellow wholly above it
+  // is a beacon's band over a robot that hides the rest (or nothing a goal could be).
+  if (!edges.reaches_below_horizon) {
+    goal = GoalPercept{};
+    goal.colour = colour == ColourClass::SkyBlue ? GoalColour::Blue : GoalColour::Yellow;
+    return goal;
+  }
+  goal.left_edge_heading_deg = edges.left_deg;
+  goal.right_edge_heading_deg = edges.right_deg;
+  goal.left_post_visible = edges.left_is_post;
+  goal.right_post_visible = edges.right_is_post;
+
+  // Distance from the bottom edge: the feet of the posts on the ground; the mouth's middle
+  // lies between them.
+  const auto on_ground = [&](const std::optional<Eigen::Vector2d>& px) -> std::optional<league::Point> {
+    if (!px) return std::nullopt;
+    return geometry.on_plane(px->x(), px->y(), 0.0);
+  };
+  const auto left_foot = goal.left_post_visible ? on_ground(edges.left_foot_px) : std::nullopt;
+  const auto right_foot = goal.right_post_visible ? on_ground(edges.right_foot_px) : std::nullopt;
+  const auto middle_bottom = [&]() -> std::optional<league::Point> {
+    const std::optional<double> b = bottom[static_cast<std::size_t>(columns / 2)];
+    if (!b) return std::nullopt;
+    return on_ground(frame.pixel(column_u(columns / 2), *b - 0.5));
+  };
+  // The headings are the camera's; the robot's, which the localisation needs, differ by the
+  // camera's offset from the body (about 6 degrees for a post 1.5 m away to the side with the
+  // head panned to it). A post's foot is a point of the robot's own frame: its heading is the
+  // post's bearing from the body.
+  if (left_foot) goal.left_edge_heading_deg = league::local_heading_deg(*left_foot);
+  if (right_foot) goal.right_edge_heading_deg = league::local_heading_deg(*right_foot);
   if (left_foot && right_foot) {
     goal.local = {(left_foot->x_cm + right_foot->x_cm) / 2.0, (left_foot->y_cm + right_foot->y_cm) / 2.0};
+    goal.centre_heading_deg = league::local_heading_deg(goal.local);
   } else if (left_foot || right_foot) {
     goal.local = left_foot ? *left_foot : *right_foot;
-  } else {
+  } else if (const auto p = middle_bottom()) {
     // Neither post is in view: the bottom of the goal's middle column (its back wall, up to a
     // goal depth behind the mouth).
-    const int middle = (x_min + x_max) / 2;
-    const int b = bottom[static_cast<std::size_t>(middle - x_min)];
-    if (const auto p = b >= 0 ? geometry.on_plane(middle, b + 0.5, 0.0) : std::nullopt) goal.local = *p;
+    goal.local = *p;
   }
   goal.distance_cm = std::hypot(goal.local.x_cm, goal.local.y_cm);
+  // A camera heading of a point of the mouth, about the goal's distance away, from the body.
+  const auto body_heading = [&](double camera_heading_deg) {
+    if (!(goal.distance_cm > 0.0)) return camera_heading_deg;
+    const double h = league::deg_to_rad(camera_heading_deg);
+    return league::local_heading_deg({geometry.camera.position_cm.x() - goal.distance_cm * std::sin(h),
+                                      geometry.camera.position_cm.y() + goal.distance_cm * std::cos(h)});
+  };
+  if (!left_foot) goal.left_edge_heading_deg = body_heading(goal.left_edge_heading_deg);
+  if (!right_foot) goal.right_edge_heading_deg = body_heading(goal.right_edge_heading_deg);
+  if (!(left_foot && right_foot)) {
+    goal.centre_heading_deg = (goal.left_edge_heading_deg + goal.right_edge_heading_deg) / 2.0;
+  }
 
   // The best gap: the widest run of free columns (4.2.3).
   int best_begin = -1;
   int best_length = 0;
-  for (int x = x_min; x <= x_max;) {
-    if (!free[static_cast<std::size_t>(x - x_min)]) {
-      ++x;
+  for (int c = 0; c < columns;) {
+    if (!free[static_cast<std::size_t>(c)]) {
+      ++c;
       continue;
     }
-    int end = x;
-    while (end <= x_max && free[static_cast<std::size_t>(end - x_min)]) ++end;
-    if (end - x > best_length) {
-      best_length = end - x;
-      best_begin = x;
+    int end = c;
+    while (end < columns && free[static_cast<std::size_t>(end)]) ++end;
+    if (end - c > best_length) {
+      best_length = end - c;
+      best_begin = c;
     }
-    x = end;
+    c = end;
   }
   if (best_begin >= 0) {
     GoalGap gap;
-    gap.left_heading_deg = geometry.heading_deg(best_begin - 0.5, heading_row);
-    gap.right_heading_deg = geometry.heading_deg(best_begin + best_length - 0.5, heading_row);
+    gap.left_heading_deg = body_heading(heading_at_u(extent.u_min + best_begin));
+    gap.right_heading_deg = body_heading(heading_at_u(extent.u_min + best_begin + best_length));
     goal.best_gap = gap;
   }
   return goal;
@@ -325,7 +454,7 @@ void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const 
                       Percepts& percepts) {
   const std::vector<Blob>& blobs = segmentation.blobs;
   const UprightFrame frame(geometry);
-  const std::vector<UprightBand> bands = upright_bands(segmentation, frame, geometry.width, geometry.height);
+  const std::vector<UprightBlob> bands = upright_blobs(segmentation, frame, geometry.width, geometry.height);
   std::vector<char> is_band(blobs.size(), 0);
   std::vector<char> beacon_seen(league::kBeaconsWorld.size(), 0);
   for (std::size_t p = 0; p < blobs.size(); ++p) {
@@ -367,15 +496,15 @@ void detect_landmarks(const cv::Mat& classes, Segmentation& segmentation, const 
   }
 
   for (const ColourClass colour : {ColourClass::SkyBlue, ColourClass::Yellow}) {
-    std::vector<const Blob*> parts;
+    std::vector<std::size_t> parts;
     for (std::size_t i = 0; i < blobs.size(); ++i) {
       if (blobs[i].colour == colour && !is_band[i] && blobs[i].area_px >= kMinBandPixels &&
           !on_white_base(classes, bands[i], frame)) {
-        parts.push_back(&blobs[i]);
+        parts.push_back(i);
       }
     }
     if (parts.empty()) continue;
-    GoalPercept goal = measure_goal(classes, colour, parts, geometry);
+    GoalPercept goal = measure_goal(classes, colour, parts, segmentation, bands, geometry, frame);
     (colour == ColourClass::SkyBlue ? percepts.blue_goal : percepts.yellow_goal) = goal;
   }
 }

@@ -187,7 +187,11 @@ TEST_F(MalformedTable, BadYamlIsNamed) {
 }
 
 TEST_F(MalformedTable, MissingKeyIsNamed) {
-  const std::string message = load_error(std::string("classes:\n") + kGoodOrange);
+  // Appended, not std::string + const char*: GCC 12's -Warray-bounds misreads that inlined
+  // concatenation in this file.
+  std::string yaml = "classes:\n";
+  yaml += kGoodOrange;
+  const std::string message = load_error(yaml);
   EXPECT_NE(message.find("key 'max_mahalanobis'"), std::string::npos) << message;
 }
 
@@ -486,6 +490,58 @@ TEST(Goal, HeadingsDistanceAndPosts) {
   // Nothing in the mouth: the gap is the whole goal.
   EXPECT_NEAR(p.yellow_goal.best_gap->width_deg(),
               p.yellow_goal.left_edge_heading_deg - p.yellow_goal.right_edge_heading_deg, 1.0);
+}
+
+TEST(Goal, PostsAndDistanceInARolledImage) {
+  // The yellow goal to the robot's side, the neck tilted down and the head panned to it: the
+  // posts lean in the image, and their headings and feet are found along the image's up.
+  Camera camera(14);
+  const league::Pose body{league::kFieldWidthCm / 2.0 + 10.0, league::kFieldLengthCm - 150.0, 180.0};
+  const ers7::CameraIntrinsics k = ers7::ers7_intrinsics();
+  const auto in_image = [](const std::optional<Eigen::Vector2d>& p) {
+    return p && p->x() > 3.0 && p->y() > 3.0 && p->x() < ers7::kImageWidth - 4.0 && p->y() < ers7::kImageHeight - 4.0;
+  };
+  ers7::HeadJoints best;
+  double best_roll_deg = 0.0;
+  for (double tilt = -70.0; tilt <= -20.0; tilt += 5.0) {
+    for (double pan = -93.0; pan <= 93.0; pan += 3.0) {
+      for (double crane = -20.0; crane <= 40.0; crane += 5.0) {
+        const ers7::HeadJoints head{tilt, pan, crane, 0.0};
+        const ers7::CameraPose pose = ers7::camera_pose_from_head(body, head);
+        bool all_in = true;
+        for (const double x : {league::kLeftPostXCm, league::kRightPostXCm}) {
+          for (const double z : {0.0, league::kGoalHeightCm}) {
+            all_in = all_in && in_image(ers7::project(k, pose, {x, league::kFieldLengthCm, z}));
+          }
+        }
+        if (!all_in) continue;
+        const auto foot = ers7::project(k, pose, {league::kLeftPostXCm, league::kFieldLengthCm, 0.0});
+        const auto top = ers7::project(k, pose, {league::kLeftPostXCm, league::kFieldLengthCm, league::kGoalHeightCm});
+        const Eigen::Vector2d axis = *top - *foot;
+        const double roll_deg = league::rad_to_deg(std::atan2(std::abs(axis.x()), -axis.y()));
+        if (roll_deg > best_roll_deg && roll_deg < 50.0) {
+          best_roll_deg = roll_deg;
+          best = head;
+        }
+      }
+    }
+  }
+  ASSERT_GT(best_roll_deg, 30.0);
+  const Percepts p = camera.take({body, best});
+  SCOPED_TRACE(testing::Message() << "head " << best.tilt_deg << ", " << best.pan_deg << ", " << best.crane_deg
+                                  << ": the posts " << best_roll_deg << " deg from the image's vertical");
+  ASSERT_TRUE(p.yellow_goal.seen);
+  EXPECT_TRUE(p.yellow_goal.left_post_visible);
+  EXPECT_TRUE(p.yellow_goal.right_post_visible);
+  const double left_true = league::relative_heading_deg(body, {league::kLeftPostXCm, league::kFieldLengthCm});
+  const double right_true = league::relative_heading_deg(body, {league::kRightPostXCm, league::kFieldLengthCm});
+  EXPECT_LT(heading_error_deg(p.yellow_goal.left_edge_heading_deg, left_true), 3.0)
+      << p.yellow_goal.left_edge_heading_deg << " vs " << left_true;
+  EXPECT_LT(heading_error_deg(p.yellow_goal.right_edge_heading_deg, right_true), 3.0)
+      << p.yellow_goal.right_edge_heading_deg << " vs " << right_true;
+  const league::Point mouth{league::kFieldWidthCm / 2.0, league::kFieldLengthCm};
+  const double true_distance = league::distance_cm({body.x_cm, body.y_cm}, mouth);
+  EXPECT_LT(std::abs(p.yellow_goal.distance_cm - true_distance), 0.1 * true_distance) << p.yellow_goal.distance_cm;
 }
 
 TEST(Goal, BestGapOnTheOpenSideOfAGoalie) {
