@@ -43,6 +43,7 @@ localisation::BodySensors body_of(const world_sim::RobotState& state) {
   body.paw_right = state.paw_right;
   body.chest_ir_cm = state.chest_ir_cm;
   body.rear_leg_effort = state.rear_leg_effort;
+  body.turn_effort = state.turn_effort;
   body.odometry_forward_cm = state.odometry_since_last_frame.forward_cm;
   body.odometry_left_cm = state.odometry_since_last_frame.left_cm;
   body.odometry_turn_ccw_deg = state.odometry_since_last_frame.turn_ccw_deg;

@@ -157,6 +157,7 @@ Invalid validate(const SensorFrame& msg) {
       .finite("head.mouth_deg", msg.head().mouth_deg())
       .finite("chest_ir_cm", msg.chest_ir_cm())
       .finite("rear_leg_effort", msg.rear_leg_effort())
+      .finite("turn_effort", msg.turn_effort())
       .finite("odometry.forward_cm", msg.odometry().forward_cm())
       .finite("odometry.left_cm", msg.odometry().left_cm())
       .finite("odometry.turn_ccw_deg", msg.odometry().turn_ccw_deg());

@@ -166,6 +166,51 @@ TEST(Physics, PushingAStandingRobotSlowsThePusherAndMovesThePushed) {
   EXPECT_LT(pusher.chest_ir_cm, 1);
 }
 
+TEST(Physics, AFreeTurnLeavesTheLegsUnloaded) {
+  Physics physics(22);
+  clear_field_except(physics, {0});
+  physics.place_robot(0, {150, 200, 90});
+  double max_effort = 0;
+  for (int frame = 0; frame < 90; ++frame) {
+    physics.set_walk(0, walk_speed(0, 0, 60));
+    physics.step_frame();
+    if (frame >= 30) max_effort = std::max(max_effort, physics.robot(0).turn_effort);
+  }
+  EXPECT_GT(physics.robot(0).turn_deg_s, 50);
+  EXPECT_LT(max_effort, 0.1);
+}
+
+TEST(Physics, ATurnAnotherRobotHoldsShowsInTheTurnEffort) {
+  // Robot 1 turns on the spot while robot 5 walks into its flank: the body does not turn as
+  // the walk engine reports, and the turn effort says so (the localisation trusts the reported
+  // turn less, localisation/self_localisation.hpp). The rear legs, told no forward walk, do not.
+  Physics physics(23);
+  clear_field_except(physics, {1, 5});
+  physics.place_robot(1, {150, 200, 90});
+  physics.place_robot(5, {175, 210, 180});
+  double effort_sum = 0;
+  double rear_max = 0;
+  double reported_deg = 0;
+  double true_deg = 0;
+  int frames = 0;
+  for (int frame = 0; frame < 90; ++frame) {
+    physics.set_walk(1, walk_speed(0, 0, -60));
+    physics.set_walk(5, walk_speed(40.6));
+    physics.step_frame();
+    if (frame >= 30) {
+      effort_sum += physics.robot(1).turn_effort;
+      rear_max = std::max(rear_max, physics.robot(1).rear_leg_effort);
+      reported_deg += physics.robot(1).odometry_since_last_frame.turn_ccw_deg;
+      true_deg += physics.robot(1).turn_deg_s / 30.0;
+      ++frames;
+    }
+  }
+  std::printf("turn reported %.0f deg, made %.0f deg, effort %.2f\n", reported_deg, true_deg, effort_sum / frames);
+  EXPECT_GT(std::abs(reported_deg - true_deg), 20);
+  EXPECT_GT(effort_sum / frames, 0.5);
+  EXPECT_LT(rear_max, 0.1);
+}
+
 TEST(Physics, TwoRobotsWalkingIntoEachOtherLockUp) {
   Physics physics(5);
   clear_field_except(physics, {1, 5});

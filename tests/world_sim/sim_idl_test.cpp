@@ -166,6 +166,7 @@ TEST(SimIdl, SensorFrameOfEachRobot) {
   EXPECT_NE(sensor.head().pan_deg(), 0.0f) << "the head has turned";
   EXPECT_EQ(sensor.chest_ir_cm(), static_cast<float>(state.chest_ir_cm));
   EXPECT_EQ(sensor.rear_leg_effort(), static_cast<float>(state.rear_leg_effort));
+  EXPECT_EQ(sensor.turn_effort(), static_cast<float>(state.turn_effort));
   EXPECT_EQ(sensor.paw_left(), state.paw_left);
   EXPECT_EQ(sensor.odometry().forward_cm(), static_cast<float>(state.odometry_since_last_frame.forward_cm));
   EXPECT_GT(sensor.odometry().forward_cm(), 0.0f) << "walking forward";

@@ -25,6 +25,7 @@ localisation::BodySensors body_sensors_from(const ::fourlegs::SensorFrame& frame
   body.paw_right = frame.paw_right();
   body.chest_ir_cm = frame.chest_ir_cm();
   body.rear_leg_effort = frame.rear_leg_effort();
+  body.turn_effort = frame.turn_effort();
   body.odometry_forward_cm = frame.odometry().forward_cm();
   body.odometry_left_cm = frame.odometry().left_cm();
   body.odometry_turn_ccw_deg = frame.odometry().turn_ccw_deg();

@@ -32,6 +32,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   frame.paw_left(true);
   frame.chest_ir_cm(18.25f);
   frame.rear_leg_effort(0.75f);
+  frame.turn_effort(0.5f);
   frame.odometry().forward_cm(1.5f);
   frame.odometry().left_cm(-0.25f);
   frame.odometry().turn_ccw_deg(3.0f);
@@ -55,6 +56,7 @@ TEST(RobotIdl, SensorFrameIsTheStacksInput) {
   EXPECT_FALSE(input.body.paw_right);
   EXPECT_EQ(input.body.chest_ir_cm, 18.25);
   EXPECT_EQ(input.body.rear_leg_effort, 0.75);
+  EXPECT_EQ(input.body.turn_effort, 0.5);
   EXPECT_EQ(input.body.odometry_forward_cm, 1.5);
   EXPECT_EQ(input.body.odometry_left_cm, -0.25);
   EXPECT_EQ(input.body.odometry_turn_ccw_deg, 3.0);

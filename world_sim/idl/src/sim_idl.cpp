@@ -65,6 +65,7 @@ void fill_sensor_frame(const ::fourlegs::Header& header, std::uint64_t sim_time_
   sensor.paw_right(state.paw_right);
   sensor.chest_ir_cm(static_cast<float>(state.chest_ir_cm));
   sensor.rear_leg_effort(static_cast<float>(state.rear_leg_effort));
+  sensor.turn_effort(static_cast<float>(state.turn_effort));
   sensor.odometry().forward_cm(static_cast<float>(state.odometry_since_last_frame.forward_cm));
   sensor.odometry().left_cm(static_cast<float>(state.odometry_since_last_frame.left_cm));
   sensor.odometry().turn_ccw_deg(static_cast<float>(state.odometry_since_last_frame.turn_ccw_deg));

@@ -45,6 +45,13 @@ constexpr double kHoldTorqueNm = 0.3;
 // so it rises within a few frames of being blocked (it also rises briefly while accelerating).
 constexpr double kEffortMinCommandCmS = 5.0;
 constexpr double kEffortTimeConstantS = 0.15;
+// Turn effort: the legs that walk also turn the body, so a turn the body does not make
+// (another robot holds it, or turns it the other way) loads them as a blocked walk loads the
+// rear legs: the turn rate's error over the commanded rate, or over this for a slow or no
+// turn, low-passed as the rear legs' effort. (Held against the rate an unloaded body would
+// have, which lags each changed command, it flagged fewer frames and in full matches left
+// robots lost for longer: evaluation_bench 5 600, the longest run over 1 m 91 s against 39 s.)
+constexpr double kEffortMinTurnDegS = 30.0;
 
 // Paw contact: a contact ahead of the chest, or within this distance behind it, presses a front paw;
 // within kPawCentreHalfWidthCm of the centre line it presses both.
@@ -142,6 +149,7 @@ struct Physics::Impl {
     bool on_field = true;
     league::Pose return_pose;
     double rear_leg_effort = 0;
+    double turn_effort = 0;
     Odometry odometry_true;  // this frame, noise-free
     Odometry odometry_reported;
     bool paw_left = false;
@@ -351,6 +359,10 @@ struct Physics::Impl {
       shortfall = std::clamp(1.0 - forward_m_s * kCmPerMetre / target.forward_cm_s, 0.0, 1.0);
     }
     robot.rear_leg_effort += (shortfall - robot.rear_leg_effort) * std::min(1.0, dt_s / kEffortTimeConstantS);
+    const double turn_error_deg_s = std::abs(league::rad_to_deg(turn_rad_s) - target.turn_ccw_deg_s);
+    const double turn_shortfall =
+        std::clamp(turn_error_deg_s / std::max(std::abs(target.turn_ccw_deg_s), kEffortMinTurnDegS), 0.0, 1.0);
+    robot.turn_effort += (turn_shortfall - robot.turn_effort) * std::min(1.0, dt_s / kEffortTimeConstantS);
 
     robot.odometry_true.forward_cm += target.forward_cm_s * dt_s;
     robot.odometry_true.left_cm += target.left_cm_s * dt_s;
@@ -644,6 +656,7 @@ struct Physics::Impl {
     set_body_pose(robot, pose);
     robot.walk.reset();
     robot.rear_leg_effort = 0;
+    robot.turn_effort = 0;
     robot.odometry_true = {};
     robot.odometry_reported = {};
   }
@@ -729,6 +742,7 @@ RobotState Physics::robot(int slot) const {
   state.paw_right = robot.paw_right;
   state.chest_ir_cm = robot.chest_ir_cm;
   state.rear_leg_effort = robot.rear_leg_effort;
+  state.turn_effort = robot.turn_effort;
   state.odometry_since_last_frame = robot.odometry_reported;
   return state;
 }
@@ -798,6 +812,7 @@ void Physics::remove_robot(int slot) {
   dGeomDisable(robot.geom);
   robot.walk.reset();
   robot.rear_leg_effort = 0;
+  robot.turn_effort = 0;
   robot.odometry_true = {};
   robot.odometry_reported = {};
   robot.paw_left = robot.paw_right = false;

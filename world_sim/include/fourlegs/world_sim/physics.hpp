@@ -71,6 +71,7 @@ struct RobotState {
   bool paw_right = false;
   double chest_ir_cm = kChestIrRangeCm;
   double rear_leg_effort = 0;  // 0..1, high while commanding forward but blocked
+  double turn_effort = 0;      // 0..1, high while the body does not turn as commanded
   Odometry odometry_since_last_frame;
   bool on_field = true;
 };

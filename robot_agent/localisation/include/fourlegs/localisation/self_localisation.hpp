@@ -31,8 +31,11 @@ struct OdometryStep {
   double blocked_sigma_deg = 0.0;  // the same for the turn: a robot pressed against another turns less
 };
 
-// A robot whose rear legs push this hard (the effort sensor, 0..1) or whose paws press against
-// something is blocked: its odometry reports the walk it was told to do, not what it did. The
+// A robot whose rear legs push this hard (the effort sensor, 0..1; or whose legs are loaded by a
+// turn its body does not make, the turn effort: the caller passes the larger) or whose paws
+// press against something is blocked: its odometry reports the walk it was told to do, not
+// what it did. (Turned the other way by another robot, with no forward effort and no paw, a
+// body made 15 degrees of a reported -120 in 2 s, world_sim's physics_test.) The
 // reported translation and turn are scaled by (1 - effort) and what was removed is added as
 // uncertainty. (In simulated play a robot with both paws pressed and effort 0.7 turned at 15 %
 // of its commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.)

@@ -29,6 +29,7 @@ struct BodySensors {
   bool paw_right = false;
   double chest_ir_cm = 0.0;
   double rear_leg_effort = 0.0;
+  double turn_effort = 0.0;          // the legs' load of a turn the body does not make (0..1)
   double odometry_forward_cm = 0.0;  // since the previous frame, robot frame
   double odometry_left_cm = 0.0;
   double odometry_turn_ccw_deg = 0.0;
