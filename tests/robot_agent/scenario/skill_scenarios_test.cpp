@@ -56,7 +56,12 @@ Outcome play(SimTeam& team, int frames, const std::function<bool()>& done) {
   Outcome outcome;
   for (int i = 0; i < frames; ++i) {
     team.step();
-    outcome.max_holding_ms = std::max(outcome.max_holding_ms, team.sim().physics().holding_ms());
+    // Holding is a foul while the ball is in play: without a referee here, a ball out of the
+    // field stays where it went (a robot that had dribbled past the goal pinned it against the
+    // goal's back for 7 s).
+    if (!league::is_ball_out_of_field(team.ball_world())) {
+      outcome.max_holding_ms = std::max(outcome.max_holding_ms, team.sim().physics().holding_ms());
+    }
     if (done()) {
       outcome.success = true;
       return outcome;
