@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -160,3 +161,60 @@ TEST(DodgyDog, CorridorCountsOnlyPointsInsideItsWidthAndRange) {
 }
 
 }  // namespace
+
+namespace fourlegs::player {
+namespace {
+
+// Walks from `from` toward way_round_own_goal_box(., target) in 5 cm steps; whether it arrives
+// within `max_steps` without its centre entering the own goal box.
+bool walks_round_the_box(league::Point from, league::Point target, int max_steps = 200) {
+  league::Point p = from;
+  for (int step = 0; step < max_steps; ++step) {
+    if (league::distance_cm(p, target) < 5.0) return true;
+    const league::Point way = way_round_own_goal_box(p, target);
+    const double d = league::distance_cm(p, way);
+    const double s = std::min(5.0, d) / d;
+    p = {p.x_cm + (way.x_cm - p.x_cm) * s, p.y_cm + (way.y_cm - p.y_cm) * s};
+    if (league::is_in_own_goal_box(p)) return false;
+  }
+  return false;
+}
+
+TEST(WayRoundTheOwnGoalBox, AClearWayIsTheTargetItself) {
+  EXPECT_EQ(way_round_own_goal_box({80.0, 200.0}, {280.0, 150.0}), (league::Point{280.0, 150.0}));
+  EXPECT_EQ(way_round_own_goal_box({80.0, 30.0}, {60.0, 150.0}), (league::Point{60.0, 150.0}));
+}
+
+TEST(WayRoundTheOwnGoalBox, AWayAcrossTheBoxGoesByAFrontCorner) {
+  // FieldGuardScenario seed 3: from beside the box's front to behind a ball beside its far side.
+  const league::Point way = way_round_own_goal_box({80.0, 86.0}, {257.0, 0.0});
+  EXPECT_GT(way.y_cm, league::GOALBOX_DEPTH + kGuardBoxMarginCm);
+  EXPECT_GT(way.x_cm, league::MAX_GOALBOX_EDGE_X + kGuardBoxMarginCm);  // the shorter way: the far corner
+  // Down beside the box, the near corner first (the far one is behind the box).
+  const league::Point near = way_round_own_goal_box({105.0, 5.0}, {257.0, 0.0});
+  EXPECT_LT(near.x_cm, league::MIN_GOALBOX_EDGE_X - kGuardBoxMarginCm);
+  EXPECT_GT(near.y_cm, league::GOALBOX_DEPTH + kGuardBoxMarginCm);
+}
+
+TEST(WayRoundTheOwnGoalBox, ATargetInTheGuardedBoxMovesOutOfItsNearestSide) {
+  const double right = league::MAX_GOALBOX_EDGE_X + kGuardBoxMarginCm;
+  EXPECT_EQ(out_of_own_goal_box({246.0, 5.0}), (league::Point{right + 1.0, 5.0}));
+  EXPECT_EQ(out_of_own_goal_box({181.5, 70.0}),
+            (league::Point{181.5, league::GOALBOX_DEPTH + kGuardBoxMarginCm + 1.0}));
+  EXPECT_EQ(out_of_own_goal_box({120.0, 10.0}).x_cm, league::MIN_GOALBOX_EDGE_X - kGuardBoxMarginCm - 1.0);
+  EXPECT_EQ(out_of_own_goal_box({300.0, 5.0}), (league::Point{300.0, 5.0}));
+  // From there the way round is found: FieldGuardScenario seed 7 stood at the near corner.
+  const league::Point way = way_round_own_goal_box({89.0, 97.0}, out_of_own_goal_box({246.0, 5.0}));
+  EXPECT_GT(way.x_cm, right);
+}
+
+TEST(WayRoundTheOwnGoalBox, FollowedItArrivesWithoutEnteringTheBox) {
+  EXPECT_TRUE(walks_round_the_box({80.0, 86.0}, {257.0, 0.0}));
+  EXPECT_TRUE(walks_round_the_box({105.0, 5.0}, {257.0, 0.0}));
+  EXPECT_TRUE(walks_round_the_box({283.0, 95.0}, {100.0, 0.0}));
+  EXPECT_TRUE(walks_round_the_box({260.0, 3.0}, {100.0, 3.0}));
+  EXPECT_TRUE(walks_round_the_box({181.5, 150.0}, {100.0, 2.0}));
+}
+
+}  // namespace
+}  // namespace fourlegs::player

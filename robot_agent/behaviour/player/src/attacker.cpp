@@ -263,7 +263,7 @@ void Player::State::perform_action(const WorldModel& model, actuation::Actuator&
       // Behind the ball as seen from the own goal, off the line between them, toward the
       // middle of the field.
       const double side = ball.x_cm < league::kFieldWidthCm / 2.0 ? kAvoidOwnGoalSideCm : -kAvoidOwnGoalSideCm;
-      const Point target{ball.x_cm + side, std::max(0.0, ball.y_cm - kAvoidOwnGoalBehindCm)};
+      const Point target = out_of_own_goal_box({ball.x_cm + side, std::max(0.0, ball.y_cm - kAvoidOwnGoalBehindCm)});
       position_at(model, actuator, target);
       if (arrived(model.self.pose, {target, std::nullopt})) action.reset();
       return;

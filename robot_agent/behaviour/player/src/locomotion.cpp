@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace fourlegs::player {
 
@@ -52,7 +53,70 @@ GuardLine own_goal_box_line(double px, double py) {
   return beyond_left >= beyond_right ? left : right;
 }
 
+// Whether the segment a-b passes through the open rectangle (Liang-Barsky clipping).
+bool segment_crosses(league::Point a, league::Point b, const league::Rect& box) {
+  const double dx = b.x_cm - a.x_cm;
+  const double dy = b.y_cm - a.y_cm;
+  double t_in = 0.0;
+  double t_out = 1.0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x_cm - box.min_x_cm, box.max_x_cm - a.x_cm, a.y_cm - box.min_y_cm, box.max_y_cm - a.y_cm};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] <= 0.0) return false;  // parallel to this side and outside it (or on it)
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) {
+      t_in = std::max(t_in, t);
+    } else {
+      t_out = std::min(t_out, t);
+    }
+  }
+  return t_in < t_out;
+}
+
+// The own goal box as the guard keeps a field player out of it.
+constexpr league::Rect kGuardedOwnGoalBox{league::MIN_GOALBOX_EDGE_X - kGuardBoxMarginCm, -kGuardOutsideCm,
+                                          league::MAX_GOALBOX_EDGE_X + kGuardBoxMarginCm,
+                                          league::GOALBOX_DEPTH + kGuardBoxMarginCm};
+
 }  // namespace
+
+league::Point out_of_own_goal_box(league::Point target) {
+  const league::Rect& box = kGuardedOwnGoalBox;
+  if (!box.contains(target)) return target;
+  const double to_left = target.x_cm - box.min_x_cm;
+  const double to_right = box.max_x_cm - target.x_cm;
+  const double to_front = box.max_y_cm - target.y_cm;
+  if (to_front <= to_left && to_front <= to_right) return {target.x_cm, box.max_y_cm + 1.0};
+  return to_left <= to_right ? league::Point{box.min_x_cm - 1.0, target.y_cm}
+                             : league::Point{box.max_x_cm + 1.0, target.y_cm};
+}
+
+league::Point way_round_own_goal_box(league::Point self, league::Point target) {
+  const league::Rect& box = kGuardedOwnGoalBox;
+  if (!segment_crosses(self, target, box)) return target;
+  const league::Point corners[2] = {{box.min_x_cm - kRoundBoxCornerCm, box.max_y_cm + kRoundBoxCornerCm},
+                                    {box.max_x_cm + kRoundBoxCornerCm, box.max_y_cm + kRoundBoxCornerCm}};
+  std::optional<league::Point> best;
+  double best_way_cm = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    const league::Point corner = corners[i];
+    if (segment_crosses(self, corner, box)) continue;
+    const league::Point other = corners[1 - i];
+    // From the corner, straight on, or along the box's front to the other corner first.
+    const double on_cm = segment_crosses(corner, target, box)
+                             ? league::distance_cm(corner, other) + league::distance_cm(other, target)
+                             : league::distance_cm(corner, target);
+    const double way_cm = league::distance_cm(self, corner) + on_cm;
+    if (!best || way_cm < best_way_cm) {
+      best = corner;
+      best_way_cm = way_cm;
+    }
+  }
+  return best.value_or(target);
+}
 
 actuation::WalkCommand guard_walk(const league::Pose& self, const actuation::WalkCommand& walk, bool field_player) {
   const double forward = walk.forward_cm_s();

@@ -62,7 +62,14 @@ void Player::State::position_at(const WorldModel& model, actuation::Actuator& ac
   track_head(model, actuator, false);
   if (non_attacker_back_off(model, actuator)) return;
   const Point ball = best_ball(model);
+  target = out_of_own_goal_box(target);  // the guard keeps a field player out of it
   const double face_ball_deg = league::getHeadingBetween(target.x_cm, target.y_cm, ball.x_cm, ball.y_cm);
+  const Point way = way_round_own_goal_box(self_point(model), target);
+  if (!(way == target)) {
+    // Round the own goal box first, facing the way.
+    actuator.walk(walk_to_target(model.self.pose, {way, std::nullopt}));
+    return;
+  }
   actuator.walk(walk_to_target(model.self.pose, {target, face_ball_deg}));
 }
 

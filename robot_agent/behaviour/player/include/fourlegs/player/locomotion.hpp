@@ -51,6 +51,18 @@ inline constexpr double kGuardReturnCmS = 10.0;
 // changed walk has speeds ('s') for forward and left.
 actuation::WalkCommand guard_walk(const league::Pose& self, const actuation::WalkCommand& walk, bool field_player);
 
+// The way round the own goal box (ours, with the field guard): the guard slides a field player
+// along the box, so a target beyond it (behind the ball beside the box, across the box) was
+// never reached: the robot slid down the box's side to the goal line and stood there. When the
+// straight way from `self` to `target` (team frame) runs through the box as the guard sees it,
+// the result is the front corner, kRoundBoxCornerCm outside the box, with the shorter way on;
+// otherwise `target`.
+inline constexpr double kRoundBoxCornerCm = 25.0;
+league::Point way_round_own_goal_box(league::Point self, league::Point target);
+// A field player's target where the guard lets it stand: a point in the own goal box (with the
+// guard's margin) moved 1 cm past the nearest of the box's sides and front; others unchanged.
+league::Point out_of_own_goal_box(league::Point target);
+
 // Dodgy dog (reference-facts, "Grab, approach and dribble constants"): obstacle points in a
 // corridor of this width toward the destination, within this range, bend the path by at most
 // this much toward the nearest clear direction.
