@@ -310,6 +310,19 @@ TEST(GoalieAction, ClearsASlowBallInTheBox) {
   EXPECT_EQ(decide_goalie_action(goalie_seeing({200.0, 65.0 + 14.0}, {18.5, 44.0}, {0.0, 0.0})), GoalieAction::Clear);
 }
 
+TEST(GoalieAction, ClearsABallSeenInItsGoalWhilePlayGoesOn) {
+  // Believed 21 cm inside the goal: a goal would have stopped play, so it lies on the line.
+  EXPECT_EQ(decide_goalie_action(goalie_seeing({160.0, -21.0}, {-21.5, 30.0}, {0.0, 0.0})), GoalieAction::Clear);
+  EXPECT_EQ(ball_in_play({160.0, -21.0}).y_cm, 0.0);
+  EXPECT_EQ(ball_in_play({160.0, -21.0}).x_cm, 160.0);
+  // Behind the line beside the goal, or in the field, the ball is where it is seen.
+  EXPECT_EQ(ball_in_play({100.0, -10.0}).y_cm, -10.0);
+  EXPECT_EQ(ball_in_play({160.0, 30.0}).y_cm, 30.0);
+  // The clear plays it from the line: the goalie never stands in its own goal.
+  const GoalieClear clear = goalie_clear({160.0, -21.0});
+  EXPECT_GE(clear.stand.y_cm, kGoalieSwipeMinStandYCm - kTol);
+}
+
 TEST(GoalieAction, BlocksAShotAtIt) {
   EXPECT_EQ(decide_goalie_action(goalie_seeing({181.5, 160.0}, {0.0, 125.0}, {1.0, -8.0})), GoalieAction::Block);
 }

@@ -63,12 +63,19 @@ bool should_goalie_clear(const GoalieInput& input) {
   // margin the field guard keeps round it). A goalie that left it there froze a match for 61 s.
   const league::Rect clear_area{MIN_GOALBOX_EDGE_X - kGoalieClearMarginCm, OWN_GOAL_Y - kGoalieClearMarginCm,
                                 MAX_GOALBOX_EDGE_X + kGoalieClearMarginCm, GOALBOX_DEPTH + kGoalieClearMarginCm};
-  return input.ball_visible && clear_area.contains(input.ball_global);
+  return input.ball_visible && clear_area.contains(ball_in_play(input.ball_global));
+}
+
+league::Point ball_in_play(league::Point ball) {
+  const league::Rect& goal = league::kOwnGoalInterior;
+  if (ball.x_cm >= goal.min_x_cm && ball.x_cm <= goal.max_x_cm && ball.y_cm < goal.max_y_cm) ball.y_cm = goal.max_y_cm;
+  return ball;
 }
 
 GoalieClear goalie_clear(league::Point ball) {
   GoalieClear clear;
   if (!std::isfinite(ball.x_cm) || !std::isfinite(ball.y_cm)) ball = {OWN_GOAL_X, GOALBOX_DEPTH};
+  ball = ball_in_play(ball);
   clear.clear_heading_deg =
       league::getHeadingBetween(OWN_GOAL_X, OWN_GOAL_Y - kGoalieClearPivotBehindCm, ball.x_cm, ball.y_cm);
   const auto stand_for = [&](double facing_deg) {

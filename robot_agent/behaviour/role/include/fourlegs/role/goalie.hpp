@@ -74,6 +74,13 @@ struct GoalieClear {
 
 GoalieClear goalie_clear(league::Point ball);
 
+// The ball as the goalie plays it (ours, a freeze guard): a ball believed inside the own goal
+// (between the posts, behind the line) while play goes on is on the goal line, since a ball
+// wholly over it would have ended play with a goal; a goalie 20 cm off near its goal line saw a
+// ball 5 cm over the line 21 cm deep in its goal and left it there for 36 s. Anywhere else the
+// ball is as given.
+league::Point ball_in_play(league::Point ball);
+
 bool should_goalie_block(const GoalieInput& input);
 bool should_goalie_clear(const GoalieInput& input);
 
