@@ -582,6 +582,36 @@ TEST(SlippedBall, SeenAwayFromTheChinEndsTheGrab) {
   for (int i = 0; i < 5; ++i) EXPECT_EQ(rig.to_goal(near), DribbleStatus::Dribbling);
 }
 
+// A ball-out signal while grabbed: the referee has taken the ball away, so the grab ends. A
+// signal already running when the grab began does not end it.
+TEST(BallOut, ANewSignalEndsTheGrab) {
+  Rig rig;
+  rig.grab();
+  WorldModel world = dribble_world(0);
+  world.game.heard = true;
+  EXPECT_EQ(rig.to_goal(world), DribbleStatus::Dribbling);
+  WorldModel out = world;
+  out.game.drop_in_by_own_team = true;
+  out.game.drop_in_time_s = 0;
+  EXPECT_EQ(rig.to_goal(out), DribbleStatus::BallOut);
+  EXPECT_FALSE(rig.grabber.is_grabbed());
+  EXPECT_EQ(skill::dribble_status_name(DribbleStatus::BallOut), "ball out");
+
+  // The ball out 4 s ago, then grabbed at its throw-in point: dribbled as any other.
+  Rig later;
+  WorldModel placed = dribble_world(0);
+  placed.game.heard = true;
+  placed.game.drop_in_by_own_team = false;
+  placed.game.drop_in_time_s = 4;
+  later.dribbler.observe(placed);
+  later.grab();
+  placed.game.drop_in_time_s = 5;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(later.to_goal(placed), DribbleStatus::Dribbling);
+  // Another ball out while it holds the ball (the drop-in time starts again): the grab ends.
+  placed.game.drop_in_time_s = 0;
+  EXPECT_EQ(later.to_goal(placed), DribbleStatus::BallOut);
+}
+
 // The 3 s rule under the worst cases: a dodge re-triggered by the paws every frame, an edge
 // step started at the last moment, AVOID_OWN_GOAL chosen late, a shot lined up late.
 struct HoldResult {

@@ -90,6 +90,7 @@ std::string_view dribble_status_name(DribbleStatus status) {
     case DribbleStatus::ActionRunning: return "time elapsed action running";
     case DribbleStatus::BallReleased: return "ball released";
     case DribbleStatus::BallSlipped: return "ball slipped out";
+    case DribbleStatus::BallOut: return "ball out";
   }
   return "?";
 }
@@ -226,6 +227,9 @@ void GrabDribbler::set_grab_context(std::optional<std::uint64_t> closure_frame, 
 
 void GrabDribbler::observe(const WorldModel& world) {
   if (world.target_goal.visible) last_target_goal_seen_frame_ = world.frame;
+  const bool signal = world.game.heard && world.game.drop_in_by_own_team.has_value();
+  new_ball_out_ = signal && (!last_drop_in_time_s_ || world.game.drop_in_time_s < *last_drop_in_time_s_);
+  last_drop_in_time_s_ = signal ? std::optional<int>(world.game.drop_in_time_s) : std::nullopt;
 }
 
 void GrabDribbler::start_new_grab(std::uint64_t frame) {
@@ -509,6 +513,15 @@ DribbleStatus GrabDribbler::run(const WorldModel& world, Grabber& grabber, BallT
     current_grab_start_frame_.reset();
     dribble_start_frame_.reset();
     return DribbleStatus::BallReleased;
+  }
+
+  if (new_ball_out_) {
+    // The ball went out: the referee takes it to the throw-in point, and the tracker finds it
+    // there by the signal (2.2.9).
+    grabber.release();
+    current_grab_start_frame_.reset();
+    dribble_start_frame_.reset();
+    return DribbleStatus::BallOut;
   }
 
   // A ball in view away from the chin has slipped out; after a grab turn it is behind or beside

@@ -159,6 +159,7 @@ enum class DribbleStatus : std::uint8_t {
   ActionRunning,  // a time elapsed action is running and the ball is still held
   BallReleased,   // this frame the action let the ball go: the grab status is "not grabbed"
   BallSlipped,    // the ball is seen away from the chin: the grab status is "not grabbed"
+  BallOut,        // a new ball-out signal (2.2.9): the referee has the ball; "not grabbed"
 };
 std::string_view dribble_status_name(DribbleStatus status);
 
@@ -171,8 +172,14 @@ class GrabDribbler {
                                        actuation::Actuator& actuator, const DribbleInput& input = {});
   DribbleStatus dribble_to_dad(const localisation::WorldModel& world, Grabber& grabber, BallTracker& tracker,
                                actuation::Actuator& actuator, double dad_deg, const DribbleInput& input = {});
-  // To be called in frames the dribbler is not run, so "seen in the last 15 frames" holds.
+  // To be called in frames the dribbler is not run, so "seen in the last 15 frames" holds and a
+  // ball-out signal is told from the one before it.
   void observe(const localisation::WorldModel& world);
+  // Whether the last frame observed brought a new ball-out signal (2.2.9): one where there was
+  // none, or a drop-in time that started again. A grabbed ball that the referee takes away to
+  // its throw-in point leaves nothing under the chin: a robot that dribbled on walked 15 cm over
+  // the goal line after the ball and was called for leaving the field.
+  bool new_ball_out() const { return new_ball_out_; }
 
   // Algorithms 4.1 and 4.2 PerformToTargetGoal.
   bool perform_to_target_goal(const localisation::WorldModel& world, actuation::Actuator& actuator);
@@ -247,6 +254,8 @@ class GrabDribbler {
   std::uint64_t holding_guard_releases_ = 0;
   std::optional<bool> step_completed_input_;  // DribbleInput::step_completed of this frame
   int slipped_ball_frames_ = 0;
+  std::optional<int> last_drop_in_time_s_;  // the ball-out signal's drop-in time last observed
+  bool new_ball_out_ = false;
   // Hints for the tracker once the ball is kicked (2.2.8): set by send_kick, handed over by run.
   std::optional<league::Point> kick_hint_global_;
 };
