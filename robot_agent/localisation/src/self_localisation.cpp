@@ -1,6 +1,8 @@
 #include "fourlegs/localisation/self_localisation.hpp"
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/angles.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 
 #include <Eigen/Dense>
 
@@ -185,15 +187,30 @@ void SelfLocalisation::seed_at(const std::vector<league::Pose>& poses, double po
   ++reseeds_;
 }
 
-OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, bool paw_pressed) {
-  double blocked = std::isfinite(rear_leg_effort) ? std::clamp(rear_leg_effort, 0.0, 1.0) : 0.0;
+namespace {
+
+// An effort sensor's reading as the share of the motion blocked: 0 below kBlockedEffortFloor.
+double blocked_share(double effort, bool paw_pressed) {
+  double blocked = std::isfinite(effort) ? std::clamp(effort, 0.0, 1.0) : 0.0;
   if (paw_pressed) blocked = std::max(blocked, kPawsPressedEffort);
-  if (blocked < kBlockedEffortFloor) return step;
-  step.blocked_sigma_cm = blocked * std::hypot(step.forward_cm, step.left_cm);
-  step.blocked_sigma_deg = blocked * std::abs(step.turn_ccw_deg);
-  step.forward_cm *= 1.0 - blocked;
-  step.left_cm *= 1.0 - blocked;
-  step.turn_ccw_deg *= 1.0 - blocked;
+  return blocked < kBlockedEffortFloor ? 0.0 : blocked;
+}
+
+}  // namespace
+
+OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, double turn_effort, bool paw_pressed) {
+  const double walk_blocked = blocked_share(rear_leg_effort, paw_pressed);
+  if (walk_blocked > 0.0) {
+    step.blocked_sigma_cm = walk_blocked * std::hypot(step.forward_cm, step.left_cm);
+    step.forward_cm *= 1.0 - walk_blocked;
+    step.left_cm *= 1.0 - walk_blocked;
+  }
+  const double turn_blocked = blocked_share(turn_effort, paw_pressed);
+  if (turn_blocked > 0.0) {
+    const double reference_deg = ers7::kTurnEffortReferenceDegS * league::kFrameMs / 1000.0;
+    step.blocked_sigma_deg = turn_blocked * std::max(std::abs(step.turn_ccw_deg), reference_deg);
+    step.turn_ccw_deg *= 1.0 - turn_blocked;
+  }
   return step;
 }
 

@@ -129,8 +129,7 @@ const WorldModel& WorldModelBuilder::update(const perception::Percepts& input, c
   perception::Percepts percepts = input;
   if (percepts.image_valid) percepts_finite(percepts);
 
-  self_.predict(
-      discount_blocked_motion(step, std::max(body.rear_leg_effort, body.turn_effort), body.paw_left || body.paw_right));
+  self_.predict(discount_blocked_motion(step, body.rear_leg_effort, body.turn_effort, body.paw_left || body.paw_right));
   if (percepts.image_valid) self_.update(percepts, percepts.frame);
   SelfEstimate& self = model_.self;
   self.pose = self_.best_pose();

@@ -2,8 +2,10 @@
 // pose it produces the beacon, goal and ball percepts a camera with the ERS-7's field of view
 // would, with seeded noise.
 
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
+#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/localisation/world_model_builder.hpp>
 
 #include <gtest/gtest.h>
@@ -411,21 +413,37 @@ TEST(SelfLocalisation, RecoversAtOnceWithThePenaltyHint) {
   }
 }
 
-TEST(SelfLocalisation, BlockedMotionDiscountsTheTurnAsWellAsTheTranslation) {
+TEST(SelfLocalisation, EachEffortDiscountsItsOwnPartOfTheMotion) {
   const OdometryStep commanded{2.0, 1.0, 3.0};
   // Unblocked: reported as commanded.
-  const OdometryStep free = discount_blocked_motion(commanded, 0.1, false);
+  const OdometryStep free = discount_blocked_motion(commanded, 0.1, 0.1, false);
+  EXPECT_EQ(free.forward_cm, 2.0);
   EXPECT_EQ(free.turn_ccw_deg, 3.0);
+  EXPECT_EQ(free.blocked_sigma_cm, 0.0);
   EXPECT_EQ(free.blocked_sigma_deg, 0.0);
-  // Effort 0.7: 30 % of the walk and the turn is believed, the rest becomes uncertainty.
-  const OdometryStep blocked = discount_blocked_motion(commanded, 0.7, false);
-  EXPECT_NEAR(blocked.forward_cm, 0.6, 1e-12);
-  EXPECT_NEAR(blocked.left_cm, 0.3, 1e-12);
+  // The rear legs' effort 0.7: 30 % of the walk is believed, the rest becomes uncertainty; the
+  // turn, which the body makes, is kept.
+  const OdometryStep pushing = discount_blocked_motion(commanded, 0.7, 0.0, false);
+  EXPECT_NEAR(pushing.forward_cm, 0.6, 1e-12);
+  EXPECT_NEAR(pushing.left_cm, 0.3, 1e-12);
+  EXPECT_NEAR(pushing.blocked_sigma_cm, 0.7 * std::hypot(2.0, 1.0), 1e-12);
+  EXPECT_EQ(pushing.turn_ccw_deg, 3.0);
+  EXPECT_EQ(pushing.blocked_sigma_deg, 0.0);
+  // The turn effort 0.7: the walk is kept, 30 % of the turn is believed.
+  const OdometryStep blocked = discount_blocked_motion(commanded, 0.0, 0.7, false);
+  EXPECT_EQ(blocked.forward_cm, 2.0);
+  EXPECT_EQ(blocked.blocked_sigma_cm, 0.0);
   EXPECT_NEAR(blocked.turn_ccw_deg, 0.9, 1e-12);
-  EXPECT_NEAR(blocked.blocked_sigma_cm, 0.7 * std::hypot(2.0, 1.0), 1e-12);
   EXPECT_NEAR(blocked.blocked_sigma_deg, 2.1, 1e-12);
-  // Paws pressed count as effort 0.5 at least.
-  EXPECT_NEAR(discount_blocked_motion(commanded, 0.0, true).turn_ccw_deg, 1.5, 1e-12);
+  // Paws pressed count as effort 0.5 at least, for both.
+  const OdometryStep pressed = discount_blocked_motion(commanded, 0.0, 0.0, true);
+  EXPECT_NEAR(pressed.turn_ccw_deg, 1.5, 1e-12);
+  EXPECT_NEAR(pressed.forward_cm, 1.0, 1e-12);
+  // Walking straight, turned by a contact: the turn effort's reading is a turn error of about
+  // effort * kTurnEffortReferenceDegS a second, so the heading becomes uncertain.
+  const OdometryStep turned = discount_blocked_motion(OdometryStep{2.0, 0.0, 0.0}, 0.0, 0.8, false);
+  EXPECT_EQ(turned.turn_ccw_deg, 0.0);
+  EXPECT_NEAR(turned.blocked_sigma_deg, 0.8 * ers7::kTurnEffortReferenceDegS * league::kFrameMs / 1000.0, 1e-12);
   // The uncertainty reaches the filter's heading variance.
   SelfLocalisation free_filter(league::Team::Blue);
   SelfLocalisation blocked_filter(league::Team::Blue);

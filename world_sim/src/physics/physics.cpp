@@ -1,3 +1,4 @@
+#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/kickoff.hpp>
@@ -47,11 +48,11 @@ constexpr double kEffortMinCommandCmS = 5.0;
 constexpr double kEffortTimeConstantS = 0.15;
 // Turn effort: the legs that walk also turn the body, so a turn the body does not make
 // (another robot holds it, or turns it the other way) loads them as a blocked walk loads the
-// rear legs: the turn rate's error over the commanded rate, or over this for a slow or no
-// turn, low-passed as the rear legs' effort. (Held against the rate an unloaded body would
+// rear legs: the turn rate's error over the commanded rate, or over this (ers7/body.hpp) for a
+// slow or no turn, low-passed as the rear legs' effort. (Held against the rate an unloaded body would
 // have, which lags each changed command, it flagged fewer frames and in full matches left
 // robots lost for longer: evaluation_bench 5 600, the longest run over 1 m 91 s against 39 s.)
-constexpr double kEffortMinTurnDegS = 30.0;
+constexpr double kEffortMinTurnDegS = ers7::kTurnEffortReferenceDegS;
 
 // Paw contact: a contact ahead of the chest, or within this distance behind it, presses a front paw;
 // within kPawCentreHalfWidthCm of the centre line it presses both.

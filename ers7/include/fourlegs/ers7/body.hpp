@@ -43,4 +43,11 @@ inline constexpr double kGrabReachMaxForwardCm = GRAB_DIST;
 inline constexpr double kGrabReachMaxSideCm = 5.0;
 inline constexpr double kGrabReachMaxHeightCm = league::kBallRadiusCm + 3.0;
 
+// The legs' load, as robot_agent reads it from world_sim (0..1 each): the rear legs' effort is
+// the forward speed's shortfall against the commanded one; the turn effort is the body's turn
+// rate error over the commanded rate, or over kTurnEffortReferenceDegS for a slow or no turn (a
+// body turned by another robot while it walks straight loads the legs too). The robot reads
+// back from a turn effort e a turn rate error of about e * max(|commanded|, reference).
+inline constexpr double kTurnEffortReferenceDegS = 30.0;
+
 }  // namespace fourlegs::ers7

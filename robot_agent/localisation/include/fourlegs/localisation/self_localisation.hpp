@@ -31,17 +31,22 @@ struct OdometryStep {
   double blocked_sigma_deg = 0.0;  // the same for the turn: a robot pressed against another turns less
 };
 
-// A robot whose rear legs push this hard (the effort sensor, 0..1; or whose legs are loaded by a
-// turn its body does not make, the turn effort: the caller passes the larger) or whose paws
+// A robot whose legs are loaded this hard (the effort sensors, 0..1, ers7/body.hpp) or whose paws
 // press against something is blocked: its odometry reports the walk it was told to do, not
-// what it did. (Turned the other way by another robot, with no forward effort and no paw, a
-// body made 15 degrees of a reported -120 in 2 s, world_sim's physics_test.) The
-// reported translation and turn are scaled by (1 - effort) and what was removed is added as
-// uncertainty. (In simulated play a robot with both paws pressed and effort 0.7 turned at 15 %
-// of its commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.)
+// what it did. The rear legs' effort discounts the translation, the turn effort the turn (a robot
+// dribbling straight on while another turns it walks as told, and turns as not told); pressed
+// paws count as kPawsPressedEffort for both. Each blocked part is scaled by (1 - effort) and what
+// was removed is added as uncertainty. (Turned the other way by another robot, with no forward
+// effort and no paw, a body made 15 degrees of a reported -120 in 2 s, world_sim's physics_test.
+// In simulated play a robot with both paws pressed and effort 0.7 turned at 15 % of its
+// commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.) A turn
+// effort also means a turn error of about effort * kTurnEffortReferenceDegS a second when the
+// command was a slow turn or none: a grab dribbling robot walking straight, turned 60 degrees in
+// 2 s by a contact, had believed its heading to within 2 degrees and refused the beacon that
+// showed it.
 inline constexpr double kBlockedEffortFloor = 0.3;
 inline constexpr double kPawsPressedEffort = 0.5;
-OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, bool paw_pressed);
+OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, double turn_effort, bool paw_pressed);
 
 // Moves a pose by one odometry step, turning half before and half after the translation (the
 // midpoint rule, so a walk on an arc lands where it should).
