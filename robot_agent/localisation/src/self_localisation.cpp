@@ -1,8 +1,6 @@
 #include "fourlegs/localisation/self_localisation.hpp"
 
-#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/angles.hpp>
-#include <fourlegs/league/frame_clock.hpp>
 
 #include <Eigen/Dense>
 
@@ -207,8 +205,7 @@ OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, 
   }
   const double turn_blocked = blocked_share(turn_effort, paw_pressed);
   if (turn_blocked > 0.0) {
-    const double reference_deg = ers7::kTurnEffortReferenceDegS * league::kFrameMs / 1000.0;
-    step.blocked_sigma_deg = turn_blocked * std::max(std::abs(step.turn_ccw_deg), reference_deg);
+    step.blocked_sigma_deg = turn_blocked * std::abs(step.turn_ccw_deg);
     step.turn_ccw_deg *= 1.0 - turn_blocked;
   }
   return step;

@@ -2,10 +2,8 @@
 // pose it produces the beacon, goal and ball percepts a camera with the ERS-7's field of view
 // would, with seeded noise.
 
-#include <fourlegs/ers7/body.hpp>
 #include <fourlegs/league/angles.hpp>
 #include <fourlegs/league/field.hpp>
-#include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/localisation/world_model_builder.hpp>
 
 #include <gtest/gtest.h>
@@ -439,11 +437,6 @@ TEST(SelfLocalisation, EachEffortDiscountsItsOwnPartOfTheMotion) {
   const OdometryStep pressed = discount_blocked_motion(commanded, 0.0, 0.0, true);
   EXPECT_NEAR(pressed.turn_ccw_deg, 1.5, 1e-12);
   EXPECT_NEAR(pressed.forward_cm, 1.0, 1e-12);
-  // Walking straight, turned by a contact: the turn effort's reading is a turn error of about
-  // effort * kTurnEffortReferenceDegS a second, so the heading becomes uncertain.
-  const OdometryStep turned = discount_blocked_motion(OdometryStep{2.0, 0.0, 0.0}, 0.0, 0.8, false);
-  EXPECT_EQ(turned.turn_ccw_deg, 0.0);
-  EXPECT_NEAR(turned.blocked_sigma_deg, 0.8 * ers7::kTurnEffortReferenceDegS * league::kFrameMs / 1000.0, 1e-12);
   // The uncertainty reaches the filter's heading variance.
   SelfLocalisation free_filter(league::Team::Blue);
   SelfLocalisation blocked_filter(league::Team::Blue);

@@ -39,11 +39,11 @@ struct OdometryStep {
 // was removed is added as uncertainty. (Turned the other way by another robot, with no forward
 // effort and no paw, a body made 15 degrees of a reported -120 in 2 s, world_sim's physics_test.
 // In simulated play a robot with both paws pressed and effort 0.7 turned at 15 % of its
-// commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.) A turn
-// effort also means a turn error of about effort * kTurnEffortReferenceDegS a second when the
-// command was a slow turn or none: a grab dribbling robot walking straight, turned 60 degrees in
-// 2 s by a contact, had believed its heading to within 2 degrees and refused the beacon that
-// showed it.
+// commanded rate; the full commanded turn made its heading 100 degrees wrong in 3 s.) The
+// discount by the larger of both efforts, for translation and turn alike, took a dribbling
+// robot's forward walk away while another held its turn. Heading sigma for a turn effort with no
+// turn commanded (effort * ers7::kTurnEffortReferenceDegS a second) was tried: over play_bench's
+// 16 seeds it left more runs over 1 m (21 against 17) and a worse worst seed (p95 56 cm against 40).
 inline constexpr double kBlockedEffortFloor = 0.3;
 inline constexpr double kPawsPressedEffort = 0.5;
 OdometryStep discount_blocked_motion(OdometryStep step, double rear_leg_effort, double turn_effort, bool paw_pressed);
