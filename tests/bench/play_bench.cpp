@@ -13,6 +13,8 @@
 // every frame on time, so its figures are a guide between evaluation_bench runs, not a
 // replacement for them.
 
+#include "support/accuracy_harness.hpp"
+
 #include <fourlegs/experiments/sim_referee.hpp>
 #include <fourlegs/experiments/sim_team.hpp>
 #include <fourlegs/league/penalties.hpp>
@@ -33,6 +35,7 @@
 namespace {
 
 using namespace fourlegs;
+using fourlegs::testing::percentile;
 
 constexpr double kLostCm = 100.0;
 constexpr double kLongLostS = 3.0;
@@ -46,12 +49,6 @@ struct SeedFigures {
   std::array<int, 2> score{};
   std::map<std::string, int> blue_penalties;
 };
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1))];
-}
 
 SeedFigures play(std::uint32_t seed, int frames, player::BehaviourKind red) {
   experiments::SimTeam team(seed, {0, 1, 2, 3, 4, 5, 6, 7}, player::BehaviourKind::Thesis, red);
