@@ -70,9 +70,6 @@ std::optional<std::string> make_key(const fs::path& key, const fs::path& log) {
   return error;
 }
 
-// The subject as OpenSSL's -subj writes it: "/O=fourlegs/CN=robot_agent_blue_2".
-std::string subj(const std::string& identity) { return "/O=fourlegs/CN=" + comms::identity_file_stem(identity); }
-
 std::optional<std::string> sign(const fs::path& document, const fs::path& signed_document, const UserCa& ca,
                                 const fs::path& log) {
   return openssl({"smime", "-sign", "-text", "-in", document.string(), "-out", signed_document.string(), "-signer",
@@ -226,9 +223,9 @@ std::optional<std::string> issue_identity(const fs::path& folder, const std::str
   const fs::path log = folder / "openssl.log";
   const fs::path request = folder / (comms::identity_file_stem(identity) + ".csr");
   if (auto error = make_key(files.private_key, log)) return error;
-  if (auto error = openssl(
-          {"req", "-new", "-key", files.private_key.string(), "-subj", subj(identity), "-out", request.string()},
-          log)) {
+  if (auto error = openssl({"req", "-new", "-key", files.private_key.string(), "-subj",
+                            comms::identity_openssl_subject(identity), "-out", request.string()},
+                           log)) {
     return error;
   }
   auto error = openssl({"x509", "-req", "-in", request.string(), "-CA", ca.certificate.string(), "-CAkey",

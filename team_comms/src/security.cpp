@@ -1,5 +1,7 @@
 #include <fourlegs/comms/security.hpp>
 
+#include <fourlegs/comms/identity.hpp>
+
 #include <openssl/evp.h>
 #include <openssl/pem.h>
 #include <openssl/x509.h>
@@ -7,6 +9,8 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace fourlegs::comms {
 
@@ -20,8 +24,31 @@ std::string identity_file_stem(const std::string& identity) {
   return stem;
 }
 
+namespace {
+
+// The subject's attributes, most significant first (O, then OU when there is one, then CN).
+std::vector<std::pair<std::string, std::string>> subject_attributes(const std::string& identity) {
+  std::vector<std::pair<std::string, std::string>> attributes{{"O", "fourlegs"}};
+  if (identity == kToolReaderName) attributes.emplace_back("OU", kToolReaderUnit);
+  attributes.emplace_back("CN", identity_file_stem(identity));
+  return attributes;
+}
+
+}  // namespace
+
 std::string identity_subject(const std::string& identity) {
-  return "CN=" + identity_file_stem(identity) + ",O=fourlegs";
+  const auto attributes = subject_attributes(identity);
+  std::string subject;
+  for (const auto& [key, value] : attributes) {
+    subject = key + "=" + value + (subject.empty() ? "" : "," + subject);  // least significant first
+  }
+  return subject;
+}
+
+std::string identity_openssl_subject(const std::string& identity) {
+  std::string subject;
+  for (const auto& [key, value] : subject_attributes(identity)) subject += "/" + key + "=" + value;
+  return subject;
 }
 
 SecurityFiles security_files_in(const fs::path& folder, const std::string& identity) {

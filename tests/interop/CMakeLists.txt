@@ -29,6 +29,14 @@ set_target_properties(fourlegs_interop_reader PROPERTIES
   C_EXTENSIONS OFF)
 target_include_directories(fourlegs_interop_reader PRIVATE ${interop_gen_dir})
 target_link_libraries(fourlegs_interop_reader PRIVATE CycloneDDS::ddsc)
+# Cyclone's builtin security plugins, for --security-dir: Debian keeps them in a folder of
+# their own beside libddsc (libddsc0debian), where dlopen does not look by name.
+get_target_property(interop_ddsc_location CycloneDDS::ddsc LOCATION)
+get_filename_component(interop_ddsc_dir ${interop_ddsc_location} DIRECTORY)
+find_path(CYCLONE_SECURITY_PLUGIN_DIR libdds_security_auth.so
+          PATHS ${interop_ddsc_dir}/libddsc0debian ${interop_ddsc_dir} NO_DEFAULT_PATH REQUIRED)
+target_compile_definitions(fourlegs_interop_reader PRIVATE
+                           SECURITY_PLUGIN_DIR="${CYCLONE_SECURITY_PLUGIN_DIR}")
 # Warnings apply to our own code only; generated IDL code is compiled without them.
 set_source_files_properties(reader.c PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wpedantic")
 
@@ -38,5 +46,11 @@ add_test(NAME interop.cyclone_reads_match
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh
                  $<TARGET_FILE_DIR:world_sim> $<TARGET_FILE:fourlegs_interop_reader>)
 set_tests_properties(interop.cyclone_reads_match PROPERTIES LABELS multiprocess TIMEOUT 120)
+# The same in a secure match (match.security on): Cyclone's own security plugins, the match's
+# tool/reader certificate, governance and permissions.
+add_test(NAME interop.cyclone_reads_secure_match
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_interop.sh
+                 $<TARGET_FILE_DIR:world_sim> $<TARGET_FILE:fourlegs_interop_reader> --secure)
+set_tests_properties(interop.cyclone_reads_secure_match PROPERTIES LABELS multiprocess TIMEOUT 120)
 add_dependencies(fourlegs_interop_reader fourlegs_processes)
 add_dependencies(fourlegs_tests_multiprocess fourlegs_interop_reader)

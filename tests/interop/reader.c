@@ -76,6 +76,38 @@ static const char CONFIG_TRACE_HEAD[] =
 static const char CONFIG_TRACE_TAIL[] = "</OutputFile></Tracing>";
 static const char CONFIG_TAIL[] = "</Domain></CycloneDDS>";
 
+/* A secure match (docs/security.md): the reader joins with the match's own `tool/reader`
+ * identity (RUN/security/tool_reader.pem, signed by the match's CA) and the match's signed
+ * governance and permissions, through Cyclone's builtin plugins (PKI-DH, access control,
+ * AES-GCM-GMAC). Debian keeps the plugins beside libddsc, in a folder the loader does not
+ * search, so CMake finds it (SECURITY_PLUGIN_DIR). The reader's subject makes it begin every
+ * authentication handshake (comms/security.hpp, kToolReaderUnit): Cyclone 0.10 cannot reply
+ * to the one Fast DDS 2.9.1 begins. */
+#ifndef SECURITY_PLUGIN_DIR
+#define SECURITY_PLUGIN_DIR ""
+#endif
+static const char SECURITY_FORMAT[] =
+    "<Security>"
+    "<Authentication>"
+    "<Library path=\"%s/libdds_security_auth.so\" initFunction=\"init_authentication\""
+    " finalizeFunction=\"finalize_authentication\"/>"
+    "<IdentityCertificate>file:%s/tool_reader.pem</IdentityCertificate>"
+    "<IdentityCA>file:%s/ca.pem</IdentityCA>"
+    "<PrivateKey>file:%s/tool_reader.key</PrivateKey>"
+    "</Authentication>"
+    "<AccessControl>"
+    "<Library path=\"%s/libdds_security_ac.so\" initFunction=\"init_access_control\""
+    " finalizeFunction=\"finalize_access_control\"/>"
+    "<Governance>file:%s/governance.p7s</Governance>"
+    "<PermissionsCA>file:%s/ca.pem</PermissionsCA>"
+    "<Permissions>file:%s/permissions.p7s</Permissions>"
+    "</AccessControl>"
+    "<Cryptographic>"
+    "<Library path=\"%s/libdds_security_crypto.so\" initFunction=\"init_crypto\""
+    " finalizeFunction=\"finalize_crypto\"/>"
+    "</Cryptographic>"
+    "</Security>";
+
 struct options {
   long domain;
   long expect_players;
@@ -83,6 +115,7 @@ struct options {
   long half_secs;
   bool expect_roles;
   const char *trace_file;
+  const char *security_dir;
 };
 
 struct progress {
@@ -121,7 +154,9 @@ static void usage(FILE *out) {
           "  --timeout-s S         give up after S seconds (1-3600, default 30)\n"
           "  --expect-roles        the agents run the onboard stack: require role codes\n"
           "                        0..5 (goalie only for player 1), poses on the carpet\n"
-          "  --trace FILE          write a Cyclone DDS trace (finest) to FILE\n");
+          "  --trace FILE          write a Cyclone DDS trace (finest) to FILE\n"
+          "  --security-dir DIR    join a secure match (match.security on) with the\n"
+          "                        tool/reader identity of its folder DIR (RUN/security)\n");
 }
 
 static bool parse_long(const char *text, long low, long high, long *value) {
@@ -164,6 +199,15 @@ static int parse_arguments(int argc, char **argv, struct options *options) {
       options->trace_file = argv[++i];
       continue;
     }
+    if (strcmp(arg, "--security-dir") == 0) {
+      if (i + 1 >= argc || argv[i + 1][0] == '\0' || strpbrk(argv[i + 1], "<>&\"'%") != NULL) {
+        fprintf(stderr,
+                PROGRAM ": --security-dir needs a folder name without <>&\"'%% characters\n");
+        return EXIT_BAD_ARGUMENTS;
+      }
+      options->security_dir = argv[++i];
+      continue;
+    }
     bool known = false;
     for (size_t n = 0; n < sizeof numbers / sizeof numbers[0]; ++n) {
       if (strcmp(arg, numbers[n].name) != 0) continue;
@@ -181,6 +225,23 @@ static int parse_arguments(int argc, char **argv, struct options *options) {
       fprintf(stderr, PROGRAM ": unknown argument '%s'\n", arg);
       usage(stderr);
       return EXIT_BAD_ARGUMENTS;
+    }
+  }
+  if (options->security_dir) {
+    static const char *const needed[] = {"ca.pem", "tool_reader.pem", "tool_reader.key",
+                                         "governance.p7s", "permissions.p7s"};
+    for (size_t n = 0; n < sizeof needed / sizeof needed[0]; ++n) {
+      char path[4096];
+      snprintf(path, sizeof path, "%s/%s", options->security_dir, needed[n]);
+      FILE *file = fopen(path, "r");
+      if (!file) {
+        fprintf(stderr,
+                PROGRAM ": --security-dir: cannot read %s (%s); give the security folder of a "
+                        "match with match.security on (RUN/security)\n",
+                path, strerror(errno));
+        return EXIT_BAD_ARGUMENTS;
+      }
+      fclose(file);
     }
   }
   if (options->domain < 0 || options->half_secs < 0) {
@@ -440,6 +501,9 @@ static char *build_config(const struct options *options) {
   if (options->trace_file) {
     size += sizeof CONFIG_TRACE_HEAD + strlen(options->trace_file) + sizeof CONFIG_TRACE_TAIL;
   }
+  const char *dir = options->security_dir;
+  const char *plugins = SECURITY_PLUGIN_DIR;
+  if (dir) size += sizeof SECURITY_FORMAT + 3 * strlen(plugins) + 6 * strlen(dir);
   char *config = malloc(size);
   if (!config) return NULL;
   strcpy(config, CONFIG_HEAD);
@@ -447,6 +511,11 @@ static char *build_config(const struct options *options) {
     strcat(config, CONFIG_TRACE_HEAD);
     strcat(config, options->trace_file);
     strcat(config, CONFIG_TRACE_TAIL);
+  }
+  if (dir) {
+    char *end = config + strlen(config);
+    snprintf(end, size - (size_t)(end - config), SECURITY_FORMAT, plugins, dir, dir, dir, plugins,
+             dir, dir, dir, plugins);
   }
   strcat(config, CONFIG_TAIL);
   return config;

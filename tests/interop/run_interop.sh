@@ -2,18 +2,22 @@
 # interop.cyclone_reads_match: the launcher runs a short match (Fast DDS) while the Cyclone DDS
 # reader listens in on gc/state and team/message and checks what it reads. Passes when both
 # the reader and the launcher exit 0.
+# interop.cyclone_reads_secure_match (--secure): the same with match.security on; the reader
+# joins with Cyclone's own security plugins and the match's tool/reader certificate.
 #
-# usage: run_interop.sh BIN_DIR INTEROP_READER
+# usage: run_interop.sh BIN_DIR INTEROP_READER [--secure]
 #   BIN_DIR         folder of the built executables (the launcher `fourlegs` and its processes)
 #   INTEROP_READER  the fourlegs_interop_reader executable
 set -euo pipefail
 
-if [[ $# -ne 2 ]]; then
-  echo "usage: $0 BIN_DIR INTEROP_READER" >&2
+if [[ $# -lt 2 || $# -gt 3 || ( $# -eq 3 && $3 != --secure ) ]]; then
+  echo "usage: $0 BIN_DIR INTEROP_READER [--secure]" >&2
   exit 2
 fi
 bin_dir=$1
 reader=$2
+secure=false
+[[ $# -eq 3 ]] && secure=true
 launcher=$bin_dir/fourlegs
 
 readonly half_secs=8
@@ -73,7 +77,7 @@ show_logs() {
 # this match would be over in well under a second of wall-clock time, and on a loaded CI
 # machine before the reader has discovered every writer. In real time it lasts ~11 s.
 cat >"$work_dir/match.yaml" <<EOF
-match: {clock: realtime}
+match: {clock: realtime, security: $([[ $secure == true ]] && echo on || echo off)}
 teams:
   blue: {robots: 2}
   red: {robots: 2}
@@ -95,8 +99,10 @@ for _ in $(seq 300); do
   kill -0 "$launcher_pid" 2>/dev/null || break
   sleep 0.05
 done
-"$reader" --domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s" \
-  --half-secs "$half_secs" --expect-roles &
+reader_args=(--domain "$domain" --expect-players "$players" --timeout-s "$reader_timeout_s"
+  --half-secs "$half_secs" --expect-roles)
+[[ $secure == true ]] && reader_args+=(--security-dir "$work_dir/run/security")
+"$reader" "${reader_args[@]}" &
 reader_pid=$!
 
 # A launcher that ends (say, on a failed start) leaves nothing to read: the reader then gets
@@ -134,4 +140,4 @@ if [[ $reader_status -ne 0 || $launcher_status -ne 0 ]]; then
   show_logs
   exit 1
 fi
-echo "interop: passed: the Cyclone DDS reader read the match, the launcher finished it"
+echo "interop: passed: the Cyclone DDS reader read the $([[ $secure == true ]] && echo "secure ")match, the launcher finished it"

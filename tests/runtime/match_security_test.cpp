@@ -3,6 +3,7 @@
 // the match's credentials hears nothing.
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/comms/identity.hpp>
 #include <fourlegs/runtime/match_security.hpp>
 
 #include <gtest/gtest.h>
@@ -233,6 +234,34 @@ TEST(CertifiedPrefix, IsTheSubjectsHashBehindALeadingBit) {
   EXPECT_EQ((*sim)[0] & 0x80, 0x80);
   EXPECT_FALSE(comms::certified_prefix(folder / "governance.xml")) << "not a certificate";
   EXPECT_FALSE(comms::certified_prefix(folder / "missing.pem"));
+}
+
+// A participant begins the handshake only with higher GUIDs, and Cyclone DDS 0.10 can only
+// begin (comms/security.hpp): the reader's certified prefix must be below every other one of a
+// full 4 v 4 match, and its certificate must carry the subject its grant names.
+TEST(CertifiedPrefix, TheToolReadersIsTheLowestSoItBeginsEveryHandshake) {
+  TempFolder temp;
+  const fs::path folder = temp.path() / "security";
+  std::vector<std::string> processes{"world_sim", "game_controller"};
+  for (unsigned team = 0; team < 2; ++team) {
+    for (unsigned player = 1; player <= 4; ++player) processes.push_back(comms::robot_agent_name(team, player));
+  }
+  const auto identities = security_identities(processes);
+  ASSERT_FALSE(make_match_security(folder, identities, 5, std::nullopt));
+  const auto reader = comms::certified_prefix(comms::security_files_in(folder, kReaderIdentity).certificate);
+  ASSERT_TRUE(reader);
+  for (const auto& identity : identities) {
+    if (identity == kReaderIdentity) continue;
+    const auto other = comms::certified_prefix(comms::security_files_in(folder, identity).certificate);
+    ASSERT_TRUE(other) << identity;
+    EXPECT_LT(*reader, *other) << identity;
+  }
+  EXPECT_NE(read(folder / "permissions.xml").find("<subject_name>CN=tool_reader,OU=reader 36286,O=fourlegs<"),
+            std::string::npos);
+  const std::string subject = "openssl x509 -noout -subject -nameopt compat -in " +
+                              comms::security_files_in(folder, kReaderIdentity).certificate.string() +
+                              " | grep -qx 'subject=/O=fourlegs/OU=reader 36286/CN=tool_reader'";
+  EXPECT_EQ(std::system(subject.c_str()), 0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // The security folder of a match (docs/security.md): one CA, one identity per process, the
 // governance and the permissions, signed by the CA, made by the launcher with Debian's OpenSSL.
 
+#include <fourlegs/comms/identity.hpp>
 #include <fourlegs/comms/security.hpp>
 
 #include <filesystem>
@@ -25,7 +26,7 @@ Protection topic_protection(std::string_view topic);
 
 // The identities of a match: every process, the controller's instrument, the launcher, and
 // kReaderIdentity for tools that only read (the interop reader, a monitor on another host).
-inline constexpr const char* kReaderIdentity = "tool/reader";
+inline constexpr const char* kReaderIdentity = comms::kToolReaderName.data();
 std::vector<std::string> security_identities(const std::vector<std::string>& processes);
 
 // The documents, before signing. `domain`: the match's DDS domain.

@@ -33,6 +33,9 @@ inline constexpr std::string_view kGameControllerName = "game_controller";
 inline constexpr std::string_view kGameControllerMonitorName = "game_controller/monitor";
 inline constexpr std::string_view kLauncherName = "fourlegs";
 inline constexpr std::string_view kRobotAgentPrefix = "robot_agent/";
+// The identity of tools that only read a secure match (the Cyclone interop reader, a monitor on
+// another host): it has a certificate and read grants, but no process of the match uses it.
+inline constexpr std::string_view kToolReaderName = "tool/reader";
 // "robot_agent/blue/2"; team 0 blue, 1 red.
 std::string robot_agent_name(unsigned team, unsigned player);
 

@@ -25,8 +25,20 @@ struct SecurityFiles {
 // layout: ca.pem, governance.p7s, permissions.p7s, and <file stem>.pem / .key per identity).
 SecurityFiles security_files_in(const std::filesystem::path& folder, const std::string& identity);
 // The subject of an identity's certificate: CN is the file stem ("robot_agent_blue_2", a '/' is
-// a separator in OpenSSL's -subj), O is "fourlegs". As OpenSSL prints it, "CN=...,O=fourlegs".
+// a separator in OpenSSL's -subj), O is "fourlegs". As the permissions name it,
+// "CN=...,O=fourlegs"; as OpenSSL's -subj takes it, "/O=fourlegs/CN=...".
+//
+// kToolReaderName's subject also has OU=kToolReaderUnit, chosen so that its certified prefix
+// (below) is lower than every other identity's: a DDS Security participant begins the
+// authentication handshake only with participants of a higher GUID, and Cyclone DDS 0.10 can
+// take part only in handshakes it begins. Fast DDS 2.9.1 begins every handshake with
+// DH+MODP-2048-256, encoding the DH key in a way Cyclone 0.10 cannot parse ("Failed to
+// convert octet sequence to ASN1 integer"); as the replier it follows the beginner's
+// ECDH+prime256v1-CEUM, which both parse. The unit was found by trying "reader 0", "reader 1",
+// ... until the SHA-256 of the subject began with two zero bytes (prefix 80 00 ...).
+inline constexpr std::string_view kToolReaderUnit = "reader 36286";
 std::string identity_subject(const std::string& identity);
+std::string identity_openssl_subject(const std::string& identity);
 // "robot_agent/blue/2" -> "robot_agent_blue_2".
 std::string identity_file_stem(const std::string& identity);
 
