@@ -97,7 +97,7 @@ Attacked play_under_attack(const TempDir& temp, bool secure) {
                                     std::string("match: {security: ") + (secure ? "on" : "off") + "}\n" +
                                         "teams: {blue: {robots: 4}, red: {robots: 4}}\n"
                                         "game: {half_duration_s: 40, halves: 1, initial_s: 1, ready_s: 1, set_s: 1}\n"
-                                        "sim: {frame_timeout_ms: 2000}\n");
+                                        "sim: {frame_timeout_ms: 250}\n");
   const fs::path run = temp.path() / "run";
   auto launcher =
       fourlegs::testing::spawn(fourlegs::testing::match_command(kBin, config, run, {}), temp.path() / "launcher.txt");
