@@ -17,6 +17,7 @@ packages=(
   libcpp-httplib-dev                                               # the live monitor's web server
   openssl libssl-dev                                               # match.security: certificates (docs/security.md)
   chromium                                                         # the monitor's browser test (headless)
+  linux-perf                                                       # deploy/tools/profile_match.sh (docs/performance.md)
   # `fourlegs sweep --engine slurm` and its test's single-node cluster (deploy/tools/slurm_local.sh):
   # the daemons, clients and munge of slurm-wlm, without the metapackage's 30 other packages
   # (-dev headers, MPI and database plugins) that a sweep never uses.
