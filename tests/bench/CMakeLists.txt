@@ -12,6 +12,6 @@ fourlegs_add_bench(perception_accuracy_bench SOURCES perception_accuracy_bench.c
 # The team in lock-step play under the referee: blue's localisation over many seeds, fast.
 fourlegs_add_bench(play_bench SOURCES play_bench.cpp LINK fourlegs_sim_support CLI11::CLI11)
 # Whole matches through the launcher: the match speed and the seeded evaluation (docs/evaluation.md).
-fourlegs_add_bench(comms_latency_bench SOURCES comms_latency_bench.cpp LINK fourlegs_comms)
-fourlegs_add_bench(match_bench PROCESSES SOURCES match_bench.cpp LINK nlohmann_json::nlohmann_json)
+fourlegs_add_bench(comms_latency_bench SOURCES comms_latency_bench.cpp LINK fourlegs_comms fourlegs_sim_support)
+fourlegs_add_bench(match_bench PROCESSES SOURCES match_bench.cpp LINK fourlegs_sim_support nlohmann_json::nlohmann_json)
 fourlegs_add_bench(evaluation_bench PROCESSES SOURCES evaluation_bench.cpp LINK nlohmann_json::nlohmann_json)

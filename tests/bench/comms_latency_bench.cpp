@@ -17,6 +17,8 @@
 // p50 and a p99 per second; the figures are the medians of those over the run, the first second
 // left out.
 
+#include "support/accuracy_harness.hpp"
+
 #include <fourlegs/comms/endpoint.hpp>
 #include <fourlegs/comms/participant.hpp>
 #include <fourlegs/comms/topics.hpp>
@@ -41,6 +43,7 @@
 
 namespace {
 
+using fourlegs::testing::percentile;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using fourlegs::TeamMessage;
@@ -55,13 +58,6 @@ constexpr int kCycloneSeconds = 6;
 
 std::atomic<bool> stop_requested{false};
 void on_signal(int /*signal*/) { stop_requested = true; }
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
-  return values[index];
-}
 
 struct Latency {
   double p50_us = 0;

@@ -10,33 +10,67 @@
 // --security plays each seed twice, plain and with match.security on (DDS Security, in turns),
 // and prints discovery and frame rate of both, what security costs, and the time the launcher
 // takes to make the match's certificates (docs/security.md).
+//
+// Every run also measures the compute limit (issue 19, docs/performance.md): the same work in one
+// process and one thread (experiments::SimTeam: a simulator frame with its eight camera images
+// and the eight robots' full stacks, under the real referee, no DDS), the ideal rate of that work
+// spread over every core of the machine, and the ratio of the multi-process rate to it.
+
+#include "support/accuracy_harness.hpp"
+
+#include <fourlegs/experiments/sim_referee.hpp>
+#include <fourlegs/experiments/sim_team.hpp>
+#include <fourlegs/world_sim/physics.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
 
+using fourlegs::testing::percentile;
 namespace fs = std::filesystem;
-
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
-  return values[index];
-}
 
 void print_row(const std::string& name, const std::vector<double>& values, const std::string& unit) {
   std::printf("%-34s median %9.3f  p90 %9.3f  max %9.3f %s  (n=%zu)\n", name.c_str(), percentile(values, 0.5),
               percentile(values, 0.9), percentile(values, 1.0), unit.c_str(), values.size());
+}
+
+// Frames per second of one match's whole work in this process and thread: seed 1, the default
+// teams (the thesis's blue against the baseline red), from kick-off, `frames` frames timed after
+// a warm-up (the first frames build every robot's colour table and world model).
+double in_process_fps(int frames) {
+  using namespace fourlegs;
+  constexpr int kWarmUpFrames = 60;
+  constexpr int kBlueSlots = 4;
+  experiments::SimTeam team(1, {0, 1, 2, 3, 4, 5, 6, 7});
+  game_controller::RulesConfig rules = experiments::scenario_rules();
+  rules.auto_advance = true;
+  experiments::SimReferee referee(team, rules);
+  for (int slot = 0; slot < world_sim::kRobotSlots; ++slot) {
+    const league::Team side = slot < kBlueSlots ? league::Team::Blue : league::Team::Red;
+    team.place_robot(slot, world_sim::kickoff_pose(side, slot % kBlueSlots + 1, side == league::Team::Blue));
+  }
+  team.place_ball(league::kFieldCentre);
+  auto step = [&] {
+    team.step();
+    referee.judge();
+  };
+  for (int frame = 0; frame < kWarmUpFrames; ++frame) step();
+  const auto start = std::chrono::steady_clock::now();
+  for (int frame = 0; frame < frames; ++frame) step();
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  return frames / elapsed.count();
 }
 
 }  // namespace
@@ -51,6 +85,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool paired = compare_recording || compare_security;
+  constexpr int kComputeLimitFrames = 900;  // 30 s of game
+  const double one_thread_fps = in_process_fps(kComputeLimitFrames);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const fs::path bin = fs::read_symlink("/proc/self/exe").parent_path();
   const fs::path work = fs::temp_directory_path() / ("fourlegs-bench-" + std::to_string(getpid()));
   fs::create_directories(work);
@@ -116,6 +153,16 @@ int main(int argc, char** argv) {
   print_row("discovery, 10 processes", discovery_s, "s");
   print_row("match wall time", wall_s, "s");
   print_row("lock-step frames per wall second", fps, "fps");
+  // The simulator runs 30 frames per game second.
+  const double ideal_fps = one_thread_fps * cores;
+  const double multi_process_fps = percentile(fps, 0.5);
+  std::printf("%-34s %9.1f fps  (%.1f x real time; one thread, no DDS)\n", "compute limit, in one process",
+              one_thread_fps, one_thread_fps / 30.0);
+  std::printf("%-34s %9.1f fps  (%.1f x real time; %u cores, perfectly parallel)\n", "compute limit, ideal", ideal_fps,
+              ideal_fps / 30.0, cores);
+  std::printf("%-34s %9.1f fps  (%.1f x real time)\n", "multi-process (median)", multi_process_fps,
+              multi_process_fps / 30.0);
+  std::printf("%-34s %9.2f      (target at least 0.7)\n", "multi-process / ideal", multi_process_fps / ideal_fps);
   print_row("agent resident memory at exit", agent_rss_mb, "MiB");
   print_row("agent peak resident memory", agent_peak_mb, "MiB");
   print_row("world_sim peak resident memory", sim_peak_mb, "MiB");
