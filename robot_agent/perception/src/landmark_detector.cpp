@@ -29,6 +29,10 @@ constexpr double kMaxBandGapFraction = 0.3;
 // A band on a white base: white within this many rows under most of its columns.
 constexpr int kBaseLookPx = 2;
 constexpr double kMinBaseFraction = 0.5;
+// A beacon's white base is as tall as one of its bands (10 cm); the white goal line a goal
+// stands on up close is 2.5 cm wide against the goal's 30 cm. White under a band counts as a
+// base only when it runs down for this share of the band's height (or out of the image).
+constexpr double kMinBaseHeightFraction = 0.3;
 // Goal blobs smaller than this are noise or a sliver at the image border.
 constexpr int kMinGoalPixels = 20;
 // Columns scanned at the goal's sides for the feet of its posts.
@@ -212,23 +216,36 @@ std::optional<BeaconPercept> measure_beacon(const Blob& upper_blob, const Blob& 
 }
 
 // A lone band whose partner is outside the image still stands on the beacon's white base,
-// where a goal stands on green: most of the columns under its bottom (along the image's up)
-// are white. A band with nothing of the image under it cannot tell.
+// where a goal stands on green, or up close on its white goal line: most of the columns under
+// its bottom (along the image's up) are white, and the white runs down as a base does, not as a
+// line. A band with nothing of the image under it cannot tell.
 bool on_white_base(const cv::Mat& classes, const UprightBlob& band, const UprightFrame& frame) {
   const auto white = static_cast<std::uint8_t>(ColourClass::White);
   const int columns = std::max(1, static_cast<int>(std::lround(band.width_px())));
+  const int base_px = std::max(kBaseLookPx, static_cast<int>(std::lround(kMinBaseHeightFraction * band.height_px())));
+  const auto class_at = [&](double u, double v) -> std::optional<std::uint8_t> {
+    const Eigen::Vector2d p = frame.pixel(u, v);
+    const int x = static_cast<int>(std::lround(p.x()));
+    const int y = static_cast<int>(std::lround(p.y()));
+    if (x < 0 || y < 0 || x >= classes.cols || y >= classes.rows) return std::nullopt;
+    return classes.at<std::uint8_t>(y, x);
+  };
   int white_columns = 0;
   for (int c = 0; c < columns; ++c) {
     const double u = band.u_min + 0.5 + c * band.width_px() / columns;
     for (int dv = 1; dv <= kBaseLookPx; ++dv) {
-      const Eigen::Vector2d p = frame.pixel(u, band.v_min + 0.5 - dv);
-      const int x = static_cast<int>(std::lround(p.x()));
-      const int y = static_cast<int>(std::lround(p.y()));
-      if (x < 0 || y < 0 || x >= classes.cols || y >= classes.rows) return false;
-      if (classes.at<std::uint8_t>(y, x) == white) {
-        ++white_columns;
-        break;
+      const auto seen = class_at(u, band.v_min + 0.5 - dv);
+      if (!seen) return false;
+      if (*seen != white) continue;
+      int run = 1;
+      while (run < base_px) {
+        const auto below = class_at(u, band.v_min + 0.5 - dv - run);
+        if (below && *below != white) break;
+        ++run;
+        if (!below) run = base_px;  // the image ends on white: a base as far as it can tell
       }
+      if (run >= base_px) ++white_columns;
+      break;
     }
   }
   return white_columns >= kMinBaseFraction * band.width_px();

@@ -492,6 +492,27 @@ TEST(Goal, HeadingsDistanceAndPosts) {
               p.yellow_goal.left_edge_heading_deg - p.yellow_goal.right_edge_heading_deg, 1.0);
 }
 
+TEST(Goal, SeenUpCloseStandingOnItsGoalLine) {
+  // An attacker holding the ball 60 cm before the target goal (the line-up of 4.4.1), its head
+  // in the grab's hold: the yellow stands right on the white goal line, thick at this distance.
+  // It is the goal, not a beacon's band on its white base.
+  Camera camera(15);
+  for (const double side_cm : {-20.0, 0.0, 20.0}) {
+    const league::Pose body{league::kFieldWidthCm / 2.0 + side_cm, league::kFieldLengthCm - 60.0, 90.0};
+    Shot shot{body, {-45.0, 0.0, 50.0, 0.0}};
+    const Percepts p = camera.take(shot);
+    SCOPED_TRACE(testing::Message() << "side " << side_cm);
+    ASSERT_TRUE(p.yellow_goal.seen);
+    EXPECT_FALSE(p.blue_goal.seen);
+    // The goal fills the view: its edges are the image's, and the mouth's middle lies between them.
+    const league::Point mouth{league::kFieldWidthCm / 2.0, league::kFieldLengthCm};
+    const double mouth_deg = league::relative_heading_deg(body, mouth);
+    EXPECT_GT(p.yellow_goal.left_edge_heading_deg, mouth_deg - 3.0) << p.yellow_goal.left_edge_heading_deg;
+    EXPECT_LT(p.yellow_goal.right_edge_heading_deg, mouth_deg + 3.0) << p.yellow_goal.right_edge_heading_deg;
+    EXPECT_TRUE(p.yellow_goal.best_gap.has_value());
+  }
+}
+
 TEST(Goal, PostsAndDistanceInARolledImage) {
   // The yellow goal to the robot's side, the neck tilted down and the head panned to it: the
   // posts lean in the image, and their headings and feet are found along the image's up.
