@@ -249,7 +249,9 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                         {"camera_exposure_ms", number(gap.camera.exposure_ms)},
                         {"head_latency_ms", number(gap.head.command_latency_ms)},
                         {"head_accel_deg_s2", number(gap.head.max_accel_deg_s2)},
-                        {"head_gain_per_s", number(gap.head.position_gain_per_s)}});
+                        {"head_gain_per_s", number(gap.head.position_gain_per_s)},
+                        {"kick_direction_sd_deg", number(gap.kick.direction_sd_deg)},
+                        {"kick_speed_sd_fraction", number(gap.kick.speed_sd_fraction)}});
         }},
        {"sim", [&](const YAML::Node& section, const std::string& prefix) {
           read_section(section, source, prefix,
@@ -357,6 +359,8 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "head_latency_ms" << YAML::Value << gap.head.command_latency_ms;
   out << YAML::Key << "head_accel_deg_s2" << YAML::Value << gap.head.max_accel_deg_s2;
   out << YAML::Key << "head_gain_per_s" << YAML::Value << gap.head.position_gain_per_s;
+  out << YAML::Key << "kick_direction_sd_deg" << YAML::Value << gap.kick.direction_sd_deg;
+  out << YAML::Key << "kick_speed_sd_fraction" << YAML::Value << gap.kick.speed_sd_fraction;
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -157,6 +157,15 @@ TEST(MatchConfig, RealityGapIsReadCheckedAndWrittenBack) {
   EXPECT_NE(error_of("reality_gap: {head_latency: 3}\n").find("head_latency_ms"), std::string::npos);
   EXPECT_NE(error_of("reality_gap: {head_accel_deg_s2: fast}\n").find("reality_gap.head_accel_deg_s2"),
             std::string::npos);
+  // The kick variability: calibrated with the rest, a key of its own, written back, checked.
+  EXPECT_EQ(calibrated.reality_gap.kick.direction_sd_deg, 8.0);
+  EXPECT_EQ(again.reality_gap.kick.speed_sd_fraction, 0.15);
+  const auto kick = parse_match_config("reality_gap: {kick_direction_sd_deg: 12}\n", "g.yaml");
+  EXPECT_EQ(kick.reality_gap.kick.direction_sd_deg, 12.0);
+  EXPECT_EQ(kick.reality_gap.kick.speed_sd_fraction, 0.0);
+  EXPECT_EQ(parse_match_config(to_yaml(kick), "again.yaml").reality_gap.kick.direction_sd_deg, 12.0);
+  const auto wide = error_of("reality_gap: {kick_speed_sd_fraction: 0.9}\n");
+  EXPECT_NE(wide.find("reality_gap.kick_speed_sd_fraction must be between 0 and 0.5"), std::string::npos) << wide;
 }
 
 TEST(MatchProcesses, NamesEveryProcessOfTheMatch) {

@@ -615,6 +615,41 @@ TEST(BallHandling, EachKickStrikesAFreeBallInItsRegionAtItsStrikeFrame) {
   }
 }
 
+TEST(BallHandling, TheRealityGapsKickVariabilitySpreadsTheShotsAndLeavesTheIdealStreamAlone) {
+  // The head tap's own spread is 0 +- 5 degrees; the reality gap's 8-degree normal spread on top
+  // sends about a third of the shots beyond it (the misses of Tables 4.1 and 4.2). Off, the
+  // same seeds give exactly the catalogue's kicks.
+  const KickSpec& spec = kick_spec(Kick::HeadTap);
+  const Eigen::Vector2d c = region_centre(spec);
+  KickGap spread;
+  spread.direction_sd_deg = 8.0;
+  spread.speed_sd_fraction = 0.15;
+  int beyond_catalogue = 0;
+  double sum_sq_deg = 0.0;
+  constexpr int kShots = 400;
+  for (int seed = 0; seed < kShots; ++seed) {
+    BallHandler ideal(static_cast<uint32_t>(seed));
+    BallHandler off(static_cast<uint32_t>(seed), KickGap{});
+    const auto a = run_kick(ideal, input_for(kPose, c.x(), c.y()), Kick::HeadTap);
+    const auto b = run_kick(off, input_for(kPose, c.x(), c.y()), Kick::HeadTap);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(a[0].out.ball_velocity_cm_s, b[0].out.ball_velocity_cm_s);
+    BallHandler spread_handler(static_cast<uint32_t>(seed), spread);
+    const auto s = run_kick(spread_handler, input_for(kPose, c.x(), c.y()), Kick::HeadTap);
+    ASSERT_EQ(s.size(), 1u);
+    const double error = league::normaliseAngle_180(relative_heading_of(kPose, s[0].out.ball_velocity_cm_s));
+    sum_sq_deg += error * error;
+    if (std::abs(error) > spec.direction_noise_deg) ++beyond_catalogue;
+    EXPECT_GT(s[0].out.ball_velocity_cm_s.head<2>().norm(), 0.0);
+  }
+  // Uniform 5 (sd 2.9) and normal 8 together: sd about 8.5 degrees.
+  const double sd_deg = std::sqrt(sum_sq_deg / kShots);
+  EXPECT_GT(sd_deg, 7.0);
+  EXPECT_LT(sd_deg, 10.5);
+  EXPECT_GT(beyond_catalogue, kShots / 4);
+}
+
 TEST(BallHandling, KicksMissABallOutsideTheirRegion) {
   for (Kick kick : kAllKicks) {
     const KickSpec& spec = kick_spec(kick);

@@ -141,11 +141,17 @@ double grab_success_probability(const Eigen::Vector2d& relative_velocity_local_c
          std::exp(-std::max(0.0, effective_cm_s - kGrabEasySpeedCmS) / kGrabSpeedScaleCmS);
 }
 
-BallHandler::BallHandler(uint32_t seed) : rng_(seed) {}
+BallHandler::BallHandler(uint32_t seed, const KickGap& kick) : kick_gap_(kick), rng_(seed) {}
 
 // 32 random bits scaled to [0, 1): unlike std::uniform_real_distribution, the same on every
 // standard library, so a seed reproduces a game everywhere.
 double BallHandler::uniform01() { return static_cast<double>(rng_()) / 4294967296.0; }
+
+double BallHandler::normal01() {
+  const double u1 = 1.0 - uniform01();  // (0, 1]: the logarithm is finite
+  const double u2 = uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * league::kPi * u2);
+}
 
 void BallHandler::ball_taken_away() {
   holding_ = false;
@@ -267,8 +273,12 @@ bool BallHandler::strike(const BallHandlingInput& in, const Local& local, BallHa
     }
     return false;
   }
-  const double speed = spec.speed_cm_s * uniform(1.0 - spec.speed_noise_fraction, 1.0 + spec.speed_noise_fraction);
-  const double direction_deg = spec.direction_deg + uniform(-spec.direction_noise_deg, spec.direction_noise_deg);
+  double speed = spec.speed_cm_s * uniform(1.0 - spec.speed_noise_fraction, 1.0 + spec.speed_noise_fraction);
+  double direction_deg = spec.direction_deg + uniform(-spec.direction_noise_deg, spec.direction_noise_deg);
+  // The reality gap's kick variability; drawn only when it is on, so an idealised game's random
+  // stream is the one it always was.
+  if (kick_gap_.direction_sd_deg > 0.0) direction_deg += kick_gap_.direction_sd_deg * normal01();
+  if (kick_gap_.speed_sd_fraction > 0.0) speed *= std::max(0.2, 1.0 + kick_gap_.speed_sd_fraction * normal01());
   const double d = league::deg_to_rad(direction_deg);
   // A relative heading: 0 ahead (+y), +90 to the left (-x).
   const Eigen::Vector2d local_velocity(-speed * std::sin(d), speed * std::cos(d));

@@ -33,7 +33,7 @@ Simulation::Simulation(uint32_t seed, std::vector<int> slots, const RealityGap& 
       physics_.remove_robot(slot);
       continue;
     }
-    ball_handlers_[static_cast<size_t>(slot)] = std::make_unique<BallHandler>(stream_seed(seed, slot, 1));
+    ball_handlers_[static_cast<size_t>(slot)] = std::make_unique<BallHandler>(stream_seed(seed, slot, 1), gap.kick);
     cameras_[static_cast<size_t>(slot)] =
         std::make_unique<CameraRenderer>(stream_seed(seed, slot, 2), true, gap.camera);
   }

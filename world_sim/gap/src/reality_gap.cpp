@@ -1,6 +1,7 @@
 #include <fourlegs/world_sim/reality_gap.hpp>
 
 #include <cmath>
+#include <sstream>
 
 namespace fourlegs::world_sim {
 
@@ -10,6 +11,8 @@ RealityGap ideal_world() {
   gap.head.command_latency_ms = 0.0;
   gap.head.max_accel_deg_s2 = 0.0;
   gap.head.position_gain_per_s = 0.0;
+  gap.kick.direction_sd_deg = 0.0;
+  gap.kick.speed_sd_fraction = 0.0;
   return gap;
 }
 
@@ -19,6 +22,8 @@ RealityGap calibrated_gap() {
   gap.head.command_latency_ms = 32.0;
   gap.head.max_accel_deg_s2 = 4000.0;
   gap.head.position_gain_per_s = 25.0;
+  gap.kick.direction_sd_deg = 8.0;
+  gap.kick.speed_sd_fraction = 0.15;
   return gap;
 }
 
@@ -26,8 +31,10 @@ namespace {
 
 std::optional<std::string> check_range(double value, double high, const char* key, const char* unit) {
   if (std::isfinite(value) && value >= 0.0 && value <= high) return std::nullopt;
-  return std::string("reality_gap.") + key + " must be between 0 and " + std::to_string(static_cast<int>(high)) + " " +
-         unit + " (0 turns the model off)";
+  std::ostringstream why;
+  why << "reality_gap." << key << " must be between 0 and " << high << (*unit != 0 ? " " : "") << unit
+      << " (0 turns the model off)";
+  return why.str();
 }
 
 }  // namespace
@@ -37,6 +44,8 @@ std::optional<std::string> check_reality_gap(const RealityGap& gap) {
   if (auto why = check_range(gap.head.command_latency_ms, 1000.0, "head_latency_ms", "ms")) return why;
   if (auto why = check_range(gap.head.max_accel_deg_s2, 1.0e6, "head_accel_deg_s2", "deg/s^2")) return why;
   if (auto why = check_range(gap.head.position_gain_per_s, 1000.0, "head_gain_per_s", "per second")) return why;
+  if (auto why = check_range(gap.kick.direction_sd_deg, 45.0, "kick_direction_sd_deg", "deg")) return why;
+  if (auto why = check_range(gap.kick.speed_sd_fraction, 0.5, "kick_speed_sd_fraction", "")) return why;
   return std::nullopt;
 }
 

@@ -24,6 +24,7 @@
 #include <fourlegs/league/field.hpp>
 #include <fourlegs/league/frame_clock.hpp>
 #include <fourlegs/league/frames.hpp>
+#include <fourlegs/world_sim/reality_gap.hpp>
 #include <fourlegs/world_sim/types.hpp>
 
 #include <Eigen/Core>
@@ -191,7 +192,8 @@ struct BallHandlingOutput {
 // One per robot. Deterministic for a given seed and input sequence.
 class BallHandler {
  public:
-  explicit BallHandler(uint32_t seed);
+  // `kick`: the reality gap's kick variability, added to the catalogue's spread of every kick.
+  explicit BallHandler(uint32_t seed, const KickGap& kick = {});
 
   BallHandlingOutput update(const BallHandlingInput& input);
 
@@ -221,6 +223,8 @@ class BallHandler {
   struct Local;  // the ball seen from the robot, computed once per update
 
   double uniform01();
+  // A standard normal draw from two uniform ones (Box-Muller), the same on every library.
+  double normal01();
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
   bool chance(double probability) { return uniform01() < probability; }
 
@@ -232,6 +236,7 @@ class BallHandler {
                std::string reason);
   void hold(const BallHandlingInput& in, BallHandlingOutput& out, BallHandlingOutput::Event event, std::string reason);
 
+  KickGap kick_gap_;
   std::mt19937 rng_;
   bool holding_ = false;
   uint32_t held_frames_ = 0;

@@ -41,16 +41,29 @@ struct HeadServoGap {
   double position_gain_per_s = 0.0;  // 0: no position loop (straight to the target); calibrated 25
 };
 
+// Kick variability (thesis 4.4.1: the robots "missed shooting" in 25 of the 39 shots of Table
+// 4.1 and 16 of the 45 of Table 4.2, to the left, into the robot in the centre and to the right).
+// The kick catalogue's own spread (ball_handling.cpp: a head tap 0 +- 5 degrees) is that of a
+// motion that always meets the ball the same way; a real kick meets it a little off its centre,
+// with the ball not quite at the chin and the body still moving, so the ball leaves up to twice
+// as far off. That spread is not published for the ERS-7: a normal spread of 8 degrees and 15 %
+// of the speed on every kick was calibrated against Tables 4.1 and 4.2 (docs/experiments.md).
+struct KickGap {
+  double direction_sd_deg = 0.0;   // 0: the catalogue's spread only; calibrated 8
+  double speed_sd_fraction = 0.0;  // 0: the catalogue's spread only; calibrated 0.15
+};
+
 struct RealityGap {
   CameraGap camera;
   HeadServoGap head;
+  KickGap kick;
 };
 
 // Every model off: the idealised simulator (joint speed limits and pixel noise only), the same
 // as RealityGap{} today.
 RealityGap ideal_world();
 // Every model on with its calibrated value: exposure 7 ms, head latency 32 ms, 4000 deg/s^2,
-// gain 25 per second.
+// gain 25 per second, kicks spread by 8 degrees and 15 % of their speed.
 RealityGap calibrated_gap();
 
 // Why the parameters are unusable (a negative or non-finite value, a latency beyond a second),
