@@ -62,18 +62,28 @@ void print_result(const ExperimentResult& result, std::ostream& out) {
   std::vector<std::string> header{"variant", "condition"};
   for (const auto& outcome : result.outcomes) header.push_back(outcome);
   header.emplace_back("ours");
+  for (const auto& figure : result.figures) header.push_back(figure);
   for (const auto& outcome : result.thesis_outcomes) header.push_back("thesis " + outcome);
   header.emplace_back("thesis");
+  for (const auto& figure : result.figures) header.push_back("thesis " + figure);
+  const auto figure_text = [](const std::vector<double>& figures, std::size_t i) {
+    if (i >= figures.size()) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", figures[i]);
+    return std::string(text);
+  };
   std::vector<std::vector<std::string>> lines{header};
   for (const ConditionRow& row : result.rows) {
     std::vector<std::string> line{row.variant, row.condition};
     for (int count : row.counts) line.push_back(std::to_string(count));
     line.push_back(percent(row.success_rate()));
+    for (std::size_t i = 0; i < result.figures.size(); ++i) line.push_back(figure_text(row.figures, i));
     for (std::size_t i = 0; i < result.thesis_outcomes.size(); ++i) {
       line.push_back(i < row.thesis_counts.size() ? std::to_string(row.thesis_counts[i]) : "-");
     }
     const auto thesis = row.thesis_success_rate();
     line.push_back(thesis ? percent(*thesis) : "-");
+    for (std::size_t i = 0; i < result.figures.size(); ++i) line.push_back(figure_text(row.thesis_figures, i));
     lines.push_back(std::move(line));
   }
   std::vector<std::size_t> widths(header.size(), 0);
@@ -105,6 +115,19 @@ std::filesystem::path write_csv(const ExperimentResult& result, const std::files
     };
     for (std::size_t i = 0; i < row.counts.size() && i < result.outcomes.size(); ++i) {
       line("ours", result.outcomes[i], row.counts[i], row.runs(), row.success_rate());
+    }
+    // A figure's line carries its value in the count column (and our runs it is taken over).
+    const auto figure_line = [&](const char* source, const std::string& figure, double value, const std::string& runs) {
+      char value_text[32];
+      std::snprintf(value_text, sizeof value_text, "%.4f", value);
+      file << result.name << ',' << row.variant << ',' << row.condition << ',' << row.x << ',' << source << ','
+           << figure << ',' << value_text << ',' << runs << ",\n";
+    };
+    for (std::size_t i = 0; i < row.figures.size() && i < result.figures.size(); ++i) {
+      figure_line("ours", result.figures[i], row.figures[i], std::to_string(result.runs_per_condition));
+    }
+    for (std::size_t i = 0; i < row.thesis_figures.size() && i < result.figures.size(); ++i) {
+      figure_line("thesis", result.figures[i], row.thesis_figures[i], "");
     }
     const int thesis_runs = std::accumulate(row.thesis_counts.begin(), row.thesis_counts.end(), 0);
     for (std::size_t i = 0; i < row.thesis_counts.size() && i < result.thesis_outcomes.size(); ++i) {

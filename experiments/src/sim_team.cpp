@@ -72,7 +72,8 @@ std::vector<int> all_slots(std::vector<int> slots, const std::vector<int>& stati
 }  // namespace
 
 SimTeam::SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::BehaviourKind blue,
-                 player::BehaviourKind red, const std::vector<int>& stationary, const world_sim::RealityGap& gap)
+                 player::BehaviourKind red, const std::vector<int>& stationary, const world_sim::RealityGap& gap,
+                 const player::BehaviourOptions& blue_options)
     : sim_(seed, all_slots(slots, stationary), gap) {
   const perception::ColourTable table = perception::ColourTable::load(perception::default_colour_table_path());
   for (int slot : slots) {
@@ -80,8 +81,9 @@ SimTeam::SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::Beha
     robot.slot = slot;
     robot.team = world_sim::team_of_slot(slot) == 0 ? league::Team::Blue : league::Team::Red;
     robot.player = world_sim::player_of_slot(slot);
-    robot.stack = std::make_unique<stack::RobotStack>(robot.team, robot.player,
-                                                      robot.team == league::Team::Blue ? blue : red, table);
+    const bool is_blue = robot.team == league::Team::Blue;
+    robot.stack = std::make_unique<stack::RobotStack>(robot.team, robot.player, is_blue ? blue : red, table,
+                                                      is_blue ? blue_options : player::BehaviourOptions{});
     robot.stack->reset_pose(league::world_to_team(sim_.robot(slot).pose, robot.team));
     robots_.push_back(std::move(robot));
   }

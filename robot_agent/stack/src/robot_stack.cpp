@@ -5,8 +5,8 @@
 namespace fourlegs::stack {
 
 RobotStack::RobotStack(league::Team team, int player, player::BehaviourKind behaviour,
-                       perception::ColourTable colour_table)
-    : vision_(std::move(colour_table), team), world_model_(team, player), player_(team, player, behaviour) {}
+                       perception::ColourTable colour_table, const player::BehaviourOptions& options)
+    : vision_(std::move(colour_table), team), world_model_(team, player), player_(team, player, behaviour, options) {}
 
 bool sends_team_message(std::uint64_t frame, std::uint64_t frames_run, const player::TeamShare& share) {
   if (frame % kTeamMessageEveryFrames != 0 || share.penalised) return false;

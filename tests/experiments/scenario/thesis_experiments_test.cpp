@@ -6,12 +6,17 @@
 #include "support/launch.hpp"
 #include "support/temp_dir.hpp"
 
+#include <fourlegs/experiments/attacker.hpp>
 #include <fourlegs/experiments/dodge.hpp>
 #include <fourlegs/experiments/experiment.hpp>
+#include <fourlegs/experiments/line_up.hpp>
+#include <fourlegs/experiments/sim_team.hpp>
 #include <fourlegs/experiments/spin_tracking.hpp>
+#include <fourlegs/league/field.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +89,91 @@ TEST(Dodge, EveryRunIsCountedAndTheAttackerDodges) {
                        row.counts[static_cast<std::size_t>(DodgeOutcome::DodgeFailed)];
     EXPECT_GE(dodged, kRuns / 2) << row.condition;
   }
+}
+
+TEST(LineUp, DribblingScoresMoreOftenThanTurningOnlyAsInTables41And42) {
+  constexpr int kRuns = 30;
+  const ExperimentResult result = run_calibrated(run_line_up, kRuns);
+  ASSERT_EQ(result.rows.size(), 2u);  // turn only, dribble
+  for (const ConditionRow& row : result.rows) {
+    EXPECT_EQ(row.runs(), kRuns) << row.condition;
+    ASSERT_EQ(row.thesis_counts.size(), 6u);
+    // Nearly every run grabs the ball and ends in a shot or a release: the counts are the thesis's.
+    EXPECT_LE(row.counts[static_cast<std::size_t>(LineUpOutcome::NoGrab)] +
+                  row.counts[static_cast<std::size_t>(LineUpOutcome::Lost)],
+              kRuns / 10)
+        << row.condition;
+  }
+  const ConditionRow& turn_only = result.rows[0];
+  const ConditionRow& dribble = result.rows[1];
+  EXPECT_GT(dribble.success_rate(), turn_only.success_rate() + 0.1) << "Table 4.1: 25.9 %, Table 4.2: 53.7 %";
+  // The turn-only grab turn misses to the sides as well as into the robot in the centre (Table 4.1: 9, 10 and 6).
+  const auto missed = [&](LineUpOutcome outcome) { return turn_only.counts[static_cast<std::size_t>(outcome)]; };
+  EXPECT_GT(missed(LineUpOutcome::MissedLeft) + missed(LineUpOutcome::MissedRight), 0);
+  EXPECT_GT(missed(LineUpOutcome::MissedCentre), 0);
+  EXPECT_TRUE(result.directions_hold());
+}
+
+// The greatest forward speed the attacker's stack commands while it has grabbed the ball, before
+// its first kick: the line-up variant reaches the walk through the whole stack.
+double forward_with_ball(skill::LineUp line_up) {
+  player::BehaviourOptions options;
+  options.dribble.line_up = line_up;
+  SimTeam team(7, {1}, player::BehaviourKind::Thesis, player::BehaviourKind::Baseline, {4}, world_sim::calibrated_gap(),
+               options);
+  team.place_robot(4, {league::TARGET_GOAL_X, league::kFieldLengthCm - 25.0, 270.0});
+  team.place_ball({league::TARGET_GOAL_X + 30.0, league::kFieldLengthCm - 75.0});
+  team.place_robot(1, {league::TARGET_GOAL_X + 60.0, league::kFieldLengthCm - 115.0, 127.0});
+  double forward = -1.0;
+  bool kicked = false;
+  for (int frame = 0; frame < 300 && !kicked; ++frame) {
+    team.step([&](const SimRobot& robot) {
+      // The grab dribble after the grab, not the grab motion's own step in.
+      const bool dribbling = robot.stack->player().activity().rfind("attacker: grab dribble", 0) == 0;
+      if (robot.slot != 1 || !robot.stack->player().holds_ball() || !dribbling) return;
+      kicked = kicked || robot.last_output.command.kick != ers7::Kick::None;
+      if (!kicked && robot.last_output.command.walk.walk_type == actuation::WalkType::GrabDribble) {
+        forward = std::max(forward, robot.last_output.command.walk.forward);
+      }
+    });
+  }
+  return forward;
+}
+
+TEST(LineUp, TheVariantIsTheDribblersOptionInTheWholeStack) {
+  const double turn_only = forward_with_ball(skill::LineUp::TurnOnly);
+  const double dribble = forward_with_ball(skill::LineUp::Dribble);
+  EXPECT_EQ(turn_only, 0.0) << "turning only: no forward step with the ball";
+  EXPECT_GT(dribble, 0.0) << "the dribble walks towards the gap";
+}
+
+TEST(Attacker3Min, FewerGoalsWithAGoalieAndEveryGrabCounted) {
+  constexpr int kRuns = 3;
+  const ExperimentResult result = run_calibrated(run_attacker, kRuns);
+  ASSERT_EQ(result.rows.size(), 2u);  // with and without the goalie
+  ASSERT_EQ(result.figures.size(), 1u);
+  for (const ConditionRow& row : result.rows) {
+    ASSERT_EQ(row.figures.size(), 1u);
+    ASSERT_EQ(row.thesis_figures.size(), 1u);
+    // 3 minutes of an attacker: many grab attempts (the thesis counted 14 to 24 a run).
+    EXPECT_GE(row.runs(), 8 * kRuns) << row.condition;
+    EXPECT_GT(row.success_rate(), 0.6) << row.condition;
+  }
+  const double with_goalie = result.rows[0].figures[0];
+  const double without_goalie = result.rows[1].figures[0];
+  EXPECT_GT(without_goalie, 3.0) << "Table 6.2: 6 to 10 goals in 3 minutes";
+  EXPECT_LT(with_goalie, without_goalie) << "Table 6.1 against 6.2";
+  EXPECT_TRUE(result.directions_hold());
+}
+
+TEST(Attacker3Min, TheGoalieIsTheThesisGoalieAndTheBallComesBack) {
+  const AttackerRunCounts with_goalie = attacker_run(2, true, world_sim::calibrated_gap());
+  const AttackerRunCounts alone = attacker_run(2, false, world_sim::calibrated_gap());
+  // The ball went out and came back at a throw-in point, or the attacker could not have gone on
+  // scoring for 3 minutes.
+  EXPECT_GT(alone.goals + alone.balls_out, 2);
+  EXPECT_GE(with_goalie.grab_success, 5);
+  EXPECT_LE(with_goalie.goals, alone.goals);
 }
 
 std::string read_file(const std::filesystem::path& path) {

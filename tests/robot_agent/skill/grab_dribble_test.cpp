@@ -374,6 +374,47 @@ TEST(PerformToTargetGoal, ShootsAfterMinGapAimLinedUpFrames) {
   EXPECT_TRUE(rig.dribbler.force_time_elapsed_action());
 }
 
+// 4.4.1, Table 4.1: the turn-only line-up (an option of the same dribbler) grab turns on the spot
+// at the full turn step towards the gap, however near it is, and shoots the same way once lined up.
+TEST(PerformToTargetGoal, TheTurnOnlyLineUpGrabTurnsOnTheSpotAtFullTurn) {
+  DribbleOptions options;
+  options.line_up = LineUp::TurnOnly;
+  Rig rig;
+  rig.dribbler = GrabDribbler(options);
+  EXPECT_EQ(rig.dribbler.options().line_up, LineUp::TurnOnly);
+  rig.grab();
+  DribbleInput completed;
+  completed.step_completed = true;
+  WorldModel near_left = dribble_world(0);
+  see_target_goal(near_left, 12.0, 4.0);  // the gap's centre 8 degrees to the left
+  EXPECT_EQ(rig.to_goal(near_left, completed), DribbleStatus::Dribbling);
+  EXPECT_EQ(rig.out.walk.forward, 0.0);
+  EXPECT_EQ(rig.out.walk.left, 0.0);
+  EXPECT_EQ(rig.out.walk.walk_type, actuation::WalkType::GrabDribble);
+  const double full_turn = rig.out.walk.turn_ccw;
+  EXPECT_GT(full_turn, 0.0);
+  WorldModel far_right = dribble_world(0);
+  see_target_goal(far_right, -30.0, -40.0);
+  rig.to_goal(far_right, completed);
+  EXPECT_EQ(rig.out.walk.forward, 0.0);
+  EXPECT_DOUBLE_EQ(rig.out.walk.turn_ccw, -full_turn);  // the same speed, the other way
+  // The dribble line-up of the same situation walks forward and turns less for a near gap.
+  Rig dribble;
+  dribble.grab();
+  dribble.to_goal(near_left, completed);
+  EXPECT_GT(dribble.out.walk.forward, 0.0);
+  EXPECT_LT(dribble.out.walk.turn_ccw, full_turn);
+  // Lined up: the head tap, as with the dribble.
+  Rig lined;
+  lined.dribbler = GrabDribbler(options);
+  lined.grab();
+  WorldModel ahead = dribble_world(0);
+  see_target_goal(ahead, 10.0, -10.0);
+  for (int i = 0; i < MIN_GAP_AIM - 1; ++i) EXPECT_EQ(lined.to_goal(ahead, completed), DribbleStatus::Dribbling);
+  EXPECT_EQ(lined.to_goal(ahead, completed), DribbleStatus::ActionRunning);
+  EXPECT_EQ(lined.out.kick, Kick::HeadTap);
+}
+
 TEST(PerformToTargetGoal, MinTimeToDribbleUnlessTurnedRecently) {
   // The goal out of sight and not seen: turn towards the GPS target goal (straight ahead here,
   // so no turn), and at MIN_TIME_TO_DRIBBLE the OFFENSIVE action, a release without the goal.

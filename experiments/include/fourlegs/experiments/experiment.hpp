@@ -32,6 +32,9 @@ struct ConditionRow {
   std::string condition;           // "130 cm"
   std::vector<int> counts;         // ours, per ExperimentResult::outcomes
   std::vector<int> thesis_counts;  // the thesis's, per ExperimentResult::thesis_outcomes; empty: not measured
+  // Figures beside the counts (goals per run), per ExperimentResult::figures: ours and the thesis's.
+  std::vector<double> figures;
+  std::vector<double> thesis_figures;
 
   int runs() const;
   double success_rate() const;  // counts[0] / runs; 0 without runs
@@ -53,6 +56,7 @@ struct ExperimentResult {
   std::string x_label;                       // "ball distance (cm)"
   std::vector<std::string> outcomes;         // ours; the first is the success
   std::vector<std::string> thesis_outcomes;  // the thesis's columns
+  std::vector<std::string> figures;          // "goals per run": a figure of each row, not a count
   std::vector<ConditionRow> rows;
   std::vector<Check> checks;
   int runs_per_condition = 0;

@@ -36,9 +36,10 @@ class SimTeam {
   // `slots` take part; each runs the behaviour of its team. `stationary` robots are on the
   // field too, without a stack: they stand where they are put (the thesis's obstacles, 4.4.2).
   // `gap`: the simulator's reality gap (world_sim/reality_gap.hpp), the defaults of every match.
+  // `blue_options`: the blue team's behaviour options (an experiment's variant).
   SimTeam(std::uint32_t seed, const std::vector<int>& slots, player::BehaviourKind blue = player::BehaviourKind::Thesis,
           player::BehaviourKind red = player::BehaviourKind::Baseline, const std::vector<int>& stationary = {},
-          const world_sim::RealityGap& gap = {});
+          const world_sim::RealityGap& gap = {}, const player::BehaviourOptions& blue_options = {});
 
   // Every robot of both teams hears this game state (a PLAYING game by default) ...
   localisation::GameInfo& game() { return game_; }

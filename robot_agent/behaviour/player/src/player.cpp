@@ -253,8 +253,8 @@ void Player::State::step(const WorldModel& model, actuation::Actuator& actuator)
   }
 }
 
-Player::Player(league::Team team, int player, BehaviourKind behaviour)
-    : behaviour_(behaviour), state_(std::make_unique<State>(team, player, behaviour)) {}
+Player::Player(league::Team team, int player, BehaviourKind behaviour, const BehaviourOptions& options)
+    : behaviour_(behaviour), state_(std::make_unique<State>(team, player, behaviour, options)) {}
 Player::~Player() = default;
 Player::Player(Player&&) noexcept = default;
 Player& Player::operator=(Player&&) noexcept = default;

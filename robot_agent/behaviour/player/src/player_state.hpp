@@ -100,8 +100,8 @@ struct Player::State {
   // its teammates are this frame's (fill_teammate_reports in step), ball finding reads them too.
   formation::RoleDecisionInput role_input;
 
-  State(league::Team team_, int player_, BehaviourKind behaviour_)
-      : team(team_), player(player_), behaviour(behaviour_) {}
+  State(league::Team team_, int player_, BehaviourKind behaviour_, const BehaviourOptions& options)
+      : team(team_), player(player_), behaviour(behaviour_), dribbler(options.dribble) {}
 
   void step(const localisation::WorldModel& model, actuation::Actuator& actuator);
 

@@ -46,6 +46,23 @@ std::optional<Kick> kick_of(TimeElapsedAction action) {
 
 }  // namespace
 
+std::string_view line_up_name(LineUp line_up) {
+  switch (line_up) {
+    case LineUp::Dribble: return "dribble";
+    case LineUp::TurnOnly: return "turn only";
+  }
+  return "dribble";
+}
+
+WalkCommand GrabDribbler::line_up_walk(double heading_deg) const {
+  if (options_.line_up == LineUp::TurnOnly) {
+    // The grab turn (2.2.8: "by the time it detects it had lost the ball from its chin, it has
+    // turned past the ball already"): on the spot at the full turn step, towards the gap.
+    return WalkCommand::grab_dribble(0.0, 0.0, std::copysign(kDribbleMaxTurnStepDeg, heading_deg));
+  }
+  return dribble_towards(heading_deg);
+}
+
 int kick_ball_free_frame(Kick kick) { return ers7::kick_motion(kick).strike_frame; }
 
 std::string_view time_elapsed_action_name(TimeElapsedAction action) {
@@ -442,11 +459,15 @@ bool GrabDribbler::perform_to_target_goal_continue(const WorldModel& world, actu
       force_time_elapsed_action_ = true;
       return perform_time_elapsed_action(world, actuator, TimeElapsedArgument::Offensive);
     }
-    if (perform_dodge(world, actuator, std::abs(gap_heading_deg) <= kDodgeLinedUpMaxAbsHeadingDeg)) return true;
-    dribble_walk(actuator, dribble_towards(gap_heading_deg), world.frame);
+    // A robot that lines up by turning on the spot has no forward move to dodge with.
+    if (options_.line_up == LineUp::Dribble &&
+        perform_dodge(world, actuator, std::abs(gap_heading_deg) <= kDodgeLinedUpMaxAbsHeadingDeg)) {
+      return true;
+    }
+    dribble_walk(actuator, line_up_walk(gap_heading_deg), world.frame);
     return true;
   }
-  if (target_goal_seen_recently(world.frame)) {
+  if (options_.line_up == LineUp::Dribble && target_goal_seen_recently(world.frame)) {
     if (perform_dodge(world, actuator, true)) return true;
     dribble_walk(actuator, WalkCommand::grab_dribble(kDribbleForwardCmS, 0.0, 0.0), world.frame);
     return true;

@@ -52,7 +52,8 @@ bool sends_team_message(std::uint64_t frame, std::uint64_t frames_run, const pla
 
 class RobotStack {
  public:
-  RobotStack(league::Team team, int player, player::BehaviourKind behaviour, perception::ColourTable colour_table);
+  RobotStack(league::Team team, int player, player::BehaviourKind behaviour, perception::ColourTable colour_table,
+             const player::BehaviourOptions& options = {});
 
   StackOutput step(const StackInput& input);
 

@@ -10,6 +10,7 @@
 #include <fourlegs/league/frames.hpp>
 #include <fourlegs/league/roles.hpp>
 #include <fourlegs/localisation/world_model.hpp>
+#include <fourlegs/skill/grab_dribble.hpp>
 
 #include <array>
 #include <cstdint>
@@ -52,9 +53,15 @@ struct TeamShare {
 
 inline constexpr double kStillRadiusCm = 20.0;
 
+// The behaviour's options: the variants the thesis's experiments compare (4.4.1: lining up by
+// turning only). Matches play the defaults.
+struct BehaviourOptions {
+  skill::DribbleOptions dribble;
+};
+
 class Player {
  public:
-  Player(league::Team team, int player, BehaviourKind behaviour);
+  Player(league::Team team, int player, BehaviourKind behaviour, const BehaviourOptions& options = {});
   ~Player();
   Player(Player&&) noexcept;
   Player& operator=(Player&&) noexcept;

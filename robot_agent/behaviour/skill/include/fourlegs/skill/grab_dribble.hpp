@@ -153,6 +153,17 @@ struct DribbleInput {
   std::optional<bool> step_completed;
 };
 
+// How the robot lines up with the best gap while it holds the ball (4.2.3, 4.4.1): by dribbling
+// towards it, forward and turn together (the thesis's choice, Table 4.2), or by turning on the
+// spot (the "grab turn kick with gap lock" of Table 4.1, the approach 4.2.3 argues against). An
+// option of the behaviour, so the experiment of 4.4.1 compares the one dribbler with itself.
+enum class LineUp : std::uint8_t { Dribble, TurnOnly };
+std::string_view line_up_name(LineUp line_up);
+
+struct DribbleOptions {
+  LineUp line_up = LineUp::Dribble;
+};
+
 enum class DribbleStatus : std::uint8_t {
   NotGrabbed,     // nothing to dribble: the grabber's status is "not grabbed"
   Dribbling,      // the ball is under the chin
@@ -165,6 +176,9 @@ std::string_view dribble_status_name(DribbleStatus status);
 
 class GrabDribbler {
  public:
+  explicit GrabDribbler(const DribbleOptions& options = {}) : options_(options) {}
+  const DribbleOptions& options() const { return options_; }
+
   // The entry points: one frame of grab dribbling to the target goal or along the desired
   // attack direction (global heading, degrees). They guard the 3 s rule, run the thesis's
   // algorithm, and reset the grab status once the chosen action has let the ball go.
@@ -231,6 +245,10 @@ class GrabDribbler {
   void walk_edge(actuation::Actuator& actuator, EdgeStep step, std::uint64_t frame);
   void hold_ball_head(actuation::Actuator& actuator);
 
+  // The walk that lines up with the gap at `heading_deg` (robot-local), as options_.line_up says.
+  actuation::WalkCommand line_up_walk(double heading_deg) const;
+
+  DribbleOptions options_;
   bool force_time_elapsed_action_ = false;
   bool force_to_target_goal_ = false;
   int edge_counter_ = 0;
