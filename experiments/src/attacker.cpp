@@ -139,7 +139,7 @@ ExperimentResult run_attacker(const ExperimentOptions& options) {
   int done = 0;
   for (const AttackerThesisTable& thesis : kAttackerThesis) {
     ConditionRow row;
-    row.variant = "attacker";
+    row.variant = "grab success";  // the plot's line: goals per run are a figure of the table
     row.x = thesis.with_goalie ? 1.0 : 2.0;
     row.condition = thesis.with_goalie ? "with goalie (6.1)" : "without goalie (6.2)";
     row.counts.assign(result.outcomes.size(), 0);
