@@ -481,3 +481,26 @@ TEST(PlayerStrong, TheDefenderClearsABallInItsOwnHalfAndNotBeyond) {
 }
 
 }  // namespace
+
+namespace {
+
+// The freeze of a match with the reality gap on (docs/experiments.md, "Not yet the default"):
+// the goalie stood 5 cm and 5 degrees from the stand it had computed to clear a ball on its goal
+// line by the post, which walk_to_target counts as arrived, while the ball in view lay 9.6 cm to
+// its side, beyond the 8 cm of "lined up": it stood for 89.6 s. At its stand it faces the ball.
+TEST(GoalieClear, AtItsStandButNotLinedUpItTurnsToTheBallInsteadOfStanding) {
+  Player goalie(league::Team::Blue, 1, BehaviourKind::Thesis);
+  const league::Pose self{158.4, 14.1, 204.9};
+  const league::Point ball{142.6, -3.8};
+  actuation::ActuatorOutput out;
+  for (std::uint64_t frame = 1; frame <= 10; ++frame) out = step(goalie, seen(frame, 1, self, ball));
+  EXPECT_EQ(goalie.activity(), "goalie: clear: line up");
+  EXPECT_GT(out.walk.turn_ccw, 0.0) << "the ball is 24 degrees to the left";
+  // Facing the ball from there, it is lined up and clears it.
+  const double facing = self.heading_deg + league::local_heading_deg(league::global_to_local(self, ball));
+  const league::Pose turned{self.x_cm, self.y_cm, facing};
+  for (std::uint64_t frame = 11; frame <= 12; ++frame) step(goalie, seen(frame, 1, turned, ball));
+  EXPECT_EQ(goalie.activity(), "goalie: clear: side swipe");
+}
+
+}  // namespace

@@ -89,7 +89,14 @@ void Player::State::goalie_clear(const WorldModel& model, actuation::Actuator& a
   if (!lined_up && !actuator.kick_busy()) {
     activity = "goalie: clear: line up";
     track_head(model, actuator, false);
-    actuator.walk(walk_to_target(self, {{clear.stand.x_cm, clear.stand.y_cm}, clear.stand.heading_deg}));
+    WalkTarget target{{clear.stand.x_cm, clear.stand.y_cm}, clear.stand.heading_deg};
+    // At the stand (within walk_to_target's few cm, where it stops) the ball in view can still
+    // lie beyond the lateral limit; then face the ball itself. A goalie that stood
+    // there, 5 cm and 5 degrees off with the ball 9.6 cm to its side, froze a match for 90 s.
+    if (model.ball.visible && league::distance_cm({self.x_cm, self.y_cm}, target.position) <= kArrivedCm) {
+      target.final_heading_deg = league::normaliseAngle_0_360(self.heading_deg + league::local_heading_deg(local));
+    }
+    actuator.walk(walk_to_target(self, target));
     return;
   }
   switch (clear.kick) {
