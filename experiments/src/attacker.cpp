@@ -135,8 +135,7 @@ ExperimentResult run_attacker(const ExperimentOptions& options) {
   result.figures = {"goals per run"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = static_cast<int>(std::size(kAttackerThesis)) * runs;
-  int done = 0;
+  RunCounter counter(options, static_cast<int>(std::size(kAttackerThesis)) * runs);
   for (const AttackerThesisTable& thesis : kAttackerThesis) {
     ConditionRow row;
     row.variant = "grab success";  // the plot's line: goals per run are a figure of the table
@@ -146,15 +145,13 @@ ExperimentResult run_attacker(const ExperimentOptions& options) {
     row.thesis_counts = {thesis.success, thesis.failed, thesis.hesitated};
     row.thesis_figures = {static_cast<double>(thesis.goals) / thesis.samples};
     int goals = 0;
-    for (int i = 0; i < runs; ++i) {
-      const AttackerRunCounts run =
-          attacker_run(options.seed + static_cast<std::uint32_t>(i), thesis.with_goalie, options.gap);
+    counter.each(runs, [&](std::uint32_t seed) {
+      const AttackerRunCounts run = attacker_run(seed, thesis.with_goalie, options.gap);
       goals += run.goals;
       row.counts[0] += run.grab_success;
       row.counts[1] += run.grab_failed;
       row.counts[2] += run.grab_hesitated;
-      if (options.progress) options.progress(++done, total);
-    }
+    });
     row.figures = {static_cast<double>(goals) / runs};
     result.rows.push_back(std::move(row));
   }

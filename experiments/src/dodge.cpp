@@ -61,8 +61,7 @@ ExperimentResult run_dodge(const ExperimentOptions& options) {
   result.thesis_outcomes = {"success", "dodge failed", "trigger failed"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = static_cast<int>(std::size(kDodgeThesis)) * runs;
-  int done = 0;
+  RunCounter counter(options, static_cast<int>(std::size(kDodgeThesis)) * runs);
   for (const DodgeThesisRow& thesis : kDodgeThesis) {
     ConditionRow row;
     row.variant = "dodge";
@@ -70,11 +69,9 @@ ExperimentResult run_dodge(const ExperimentOptions& options) {
     row.condition = std::to_string(static_cast<int>(thesis.distance_cm)) + " cm";
     row.counts.assign(result.outcomes.size(), 0);
     row.thesis_counts = {thesis.success, thesis.dodge_failed, thesis.trigger_failed};
-    for (int i = 0; i < runs; ++i) {
-      const auto outcome = dodge_run(options.seed + static_cast<std::uint32_t>(i), thesis.distance_cm, options.gap);
-      ++row.counts[static_cast<std::size_t>(outcome)];
-      if (options.progress) options.progress(++done, total);
-    }
+    counter.count(row, runs, [&](std::uint32_t seed) {
+      return static_cast<std::size_t>(dodge_run(seed, thesis.distance_cm, options.gap));
+    });
     result.rows.push_back(std::move(row));
   }
   const double near = result.rows[0].success_rate();

@@ -26,6 +26,21 @@ std::optional<double> ConditionRow::thesis_success_rate() const {
   return static_cast<double>(thesis_counts.front()) / total;
 }
 
+void RunCounter::each(int runs, const std::function<void(std::uint32_t seed)>& run) {
+  for (int i = 0; i < runs; ++i) {
+    run(options_.seed + static_cast<std::uint32_t>(i));
+    if (options_.progress) options_.progress(++done_, total_);
+  }
+}
+
+void RunCounter::count(ConditionRow& row, int runs, const std::function<std::size_t(std::uint32_t seed)>& run) {
+  each(runs, [&](std::uint32_t seed) {
+    const std::size_t outcome = run(seed);
+    if (outcome >= row.counts.size()) row.counts.resize(outcome + 1, 0);
+    ++row.counts[outcome];
+  });
+}
+
 bool ExperimentResult::all_checks_hold() const {
   return std::all_of(checks.begin(), checks.end(), [](const Check& check) { return check.holds; });
 }

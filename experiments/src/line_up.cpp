@@ -116,8 +116,7 @@ ExperimentResult run_line_up(const ExperimentOptions& options) {
   result.thesis_outcomes = {"success", "missed left", "missed centre", "missed right", "turned less", "turned far"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = static_cast<int>(std::size(kLineUpThesis)) * runs;
-  int done = 0;
+  RunCounter counter(options, static_cast<int>(std::size(kLineUpThesis)) * runs);
   for (const LineUpThesisRow& thesis : kLineUpThesis) {
     ConditionRow row;
     row.variant = "line-up";
@@ -127,11 +126,9 @@ ExperimentResult run_line_up(const ExperimentOptions& options) {
     row.counts.assign(result.outcomes.size(), 0);
     row.thesis_counts = {thesis.success,      thesis.missed_left, thesis.missed_centre,
                          thesis.missed_right, thesis.turned_less, thesis.turned_far};
-    for (int i = 0; i < runs; ++i) {
-      const auto outcome = line_up_run(options.seed + static_cast<std::uint32_t>(i), thesis.line_up, options.gap);
-      ++row.counts[static_cast<std::size_t>(outcome)];
-      if (options.progress) options.progress(++done, total);
-    }
+    counter.count(row, runs, [&](std::uint32_t seed) {
+      return static_cast<std::size_t>(line_up_run(seed, thesis.line_up, options.gap));
+    });
     result.rows.push_back(std::move(row));
   }
   const double turn_only = result.rows[0].success_rate();

@@ -110,8 +110,7 @@ ExperimentResult run_spin_tracking(const ExperimentOptions& options) {
   result.thesis_outcomes = {"success", "failed"};
   result.runs_per_condition = runs;
   result.seed = options.seed;
-  const int total = 2 * static_cast<int>(std::size(kSpinThesis)) * runs;
-  int done = 0;
+  RunCounter counter(options, 2 * static_cast<int>(std::size(kSpinThesis)) * runs);
   for (const bool clip : {false, true}) {
     for (const SpinThesisRow& thesis : kSpinThesis) {
       ConditionRow row;
@@ -122,12 +121,9 @@ ExperimentResult run_spin_tracking(const ExperimentOptions& options) {
       const int success = clip ? thesis.with_success : thesis.without_success;
       const int failed = clip ? thesis.with_failed : thesis.without_failed;
       if (success >= 0) row.thesis_counts = {success, failed};
-      for (int i = 0; i < runs; ++i) {
-        const auto outcome =
-            spin_and_track(options.seed + static_cast<std::uint32_t>(i), thesis.distance_cm, clip, table, options.gap);
-        ++row.counts[static_cast<std::size_t>(outcome)];
-        if (options.progress) options.progress(++done, total);
-      }
+      counter.count(row, runs, [&](std::uint32_t seed) {
+        return static_cast<std::size_t>(spin_and_track(seed, thesis.distance_cm, clip, table, options.gap));
+      });
       result.rows.push_back(std::move(row));
     }
   }

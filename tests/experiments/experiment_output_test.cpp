@@ -126,6 +126,45 @@ TEST(ProgressBar, RedrawsInPlaceAndEndsTheLine) {
   EXPECT_NE(text.find("\rx [==============================] 4/4 runs\n"), std::string::npos);
 }
 
+TEST(WriteCsv, FiguresComeBesideTheCountsWithTheirRuns) {
+  fourlegs::testing::TempDir dir("fourlegs-experiment");
+  ExperimentResult result = two_variant_result();
+  result.figures = {"goals per run"};
+  result.rows[0].figures = {2.5};
+  result.rows[0].thesis_figures = {4.2};
+  std::ostringstream table;
+  print_result(result, table);
+  EXPECT_NE(table.str().find("thesis goals per run"), std::string::npos) << table.str();
+  EXPECT_NE(table.str().find("2.50"), std::string::npos);
+  EXPECT_NE(table.str().find("4.20"), std::string::npos);
+  std::ifstream file(write_csv(result, dir.path()));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(file, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1u + 8u + 6u + 2u);
+  EXPECT_EQ(lines[3], "made-up,plain,50 cm,50,ours,goals per run,2.5000,10,");
+  EXPECT_EQ(lines[4], "made-up,plain,50 cm,50,thesis,goals per run,4.2000,,");
+}
+
+TEST(RunCounter, SeedsFollowOnAndEveryRunIsCountedAndReported) {
+  ExperimentOptions options;
+  options.seed = 7;
+  std::vector<std::pair<int, int>> reports;
+  options.progress = [&](int done, int total) { reports.emplace_back(done, total); };
+  RunCounter counter(options, 5);
+  ConditionRow row{"v", 1, "c", {0, 0}, {}};
+  std::vector<std::uint32_t> seeds;
+  counter.count(row, 3, [&](std::uint32_t seed) {
+    seeds.push_back(seed);
+    return static_cast<std::size_t>(seed % 2);  // 7, 9: outcome 1; 8: outcome 0
+  });
+  EXPECT_EQ(seeds, (std::vector<std::uint32_t>{7, 8, 9}));
+  EXPECT_EQ(row.counts, (std::vector<int>{1, 2}));
+  counter.each(2, [&](std::uint32_t seed) { seeds.push_back(seed); });
+  EXPECT_EQ(seeds.back(), 8u) << "each condition starts again at the first seed";
+  ASSERT_EQ(reports.size(), 5u);
+  EXPECT_EQ(reports.back(), std::make_pair(5, 5));
+}
+
 TEST(Registry, EveryExperimentIsFoundByName) {
   ASSERT_FALSE(all_experiments().empty());
   for (const Experiment& experiment : all_experiments()) {

@@ -66,6 +66,22 @@ struct ExperimentResult {
   bool directions_hold() const;
 };
 
+// The runs of an experiment: run i of a condition uses seed options.seed + i, and
+// options.progress hears of every run done out of `total_runs`.
+class RunCounter {
+ public:
+  RunCounter(const ExperimentOptions& options, int total_runs) : options_(options), total_(total_runs) {}
+  // `runs` runs of one condition; `run` plays the run of a seed.
+  void each(int runs, const std::function<void(std::uint32_t seed)>& run);
+  // The same, counting each run's outcome (the index `run` returns) into row.counts.
+  void count(ConditionRow& row, int runs, const std::function<std::size_t(std::uint32_t seed)>& run);
+
+ private:
+  const ExperimentOptions& options_;
+  int total_;
+  int done_ = 0;
+};
+
 struct Experiment {
   std::string name;
   std::string summary;
