@@ -14,8 +14,8 @@ namespace fourlegs::experiments {
 
 namespace {
 
-constexpr int kAttacker = 1;  // blue 2
-constexpr int kGoalie = 4;    // red 1
+constexpr int kLoneAttacker = 1;  // blue 2
+constexpr int kLabGoalie = 4;     // red 1
 // Out of reach again: this much beyond GRAB_DIST, so a ball at the edge of the reach does not
 // count as many hesitations.
 constexpr double kReachHysteresisCm = 10.0;
@@ -77,13 +77,13 @@ double reach_distance_cm(const league::Pose& robot, league::Point ball) {
 }  // namespace
 
 AttackerRunCounts attacker_run(std::uint32_t seed, bool with_goalie, const world_sim::RealityGap& gap) {
-  std::vector<int> slots{kAttacker};
-  if (with_goalie) slots.push_back(kGoalie);
+  std::vector<int> slots{kLoneAttacker};
+  if (with_goalie) slots.push_back(kLabGoalie);
   SimTeam team(seed, slots, player::BehaviourKind::Thesis, player::BehaviourKind::Thesis, {}, gap);
-  team.place_robot(kAttacker, {kStartPoint.x_cm, league::kFieldLengthCm / 2.0 - 20.0, 90.0});
-  if (with_goalie) team.place_robot(kGoalie, {league::TARGET_GOAL_X, league::kFieldLengthCm - 30.0, 270.0});
+  team.place_robot(kLoneAttacker, {kStartPoint.x_cm, league::kFieldLengthCm / 2.0 - 20.0, 90.0});
+  if (with_goalie) team.place_robot(kLabGoalie, {league::TARGET_GOAL_X, league::kFieldLengthCm - 30.0, 270.0});
   team.place_ball(kStartPoint);
-  const player::Player& attacker = team.robot(kAttacker).stack->player();
+  const player::Player& attacker = team.robot(kLoneAttacker).stack->player();
 
   AttackerRunCounts counts;
   std::uint64_t attempts_before = 0;
@@ -104,7 +104,7 @@ AttackerRunCounts attacker_run(std::uint32_t seed, bool with_goalie, const world
     const bool going_for_grab = attacker.activity().rfind("attacker: GRAB_DRIBBLE", 0) == 0;
     const bool grab_started = attacker.grab_attempts() > attempts_before;
     attempts_before = attacker.grab_attempts();
-    const double reach_cm = reach_distance_cm(team.pose_world(kAttacker), team.ball_world());
+    const double reach_cm = reach_distance_cm(team.pose_world(kLoneAttacker), team.ball_world());
     if (grab_started || team.sim().physics().ball_holder().has_value()) {
       in_reach = false;
       in_reach_frames = 0;

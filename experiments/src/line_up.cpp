@@ -13,8 +13,8 @@ namespace fourlegs::experiments {
 
 namespace {
 
-constexpr int kAttacker = 1;  // blue 2
-constexpr int kKeeper = 4;    // red 1
+constexpr int kLineUpAttacker = 1;  // blue 2
+constexpr int kMouthRobot = 4;      // red 1
 // A shot's ball at rest: slower than this.
 constexpr double kBallAtRestCmS = 3.0;
 
@@ -47,20 +47,20 @@ double heading_to_goal_deg(const league::Pose& pose) {
 LineUpOutcome line_up_run(std::uint32_t seed, skill::LineUp line_up, const world_sim::RealityGap& gap) {
   player::BehaviourOptions options;
   options.dribble.line_up = line_up;
-  SimTeam team(seed, {kAttacker}, player::BehaviourKind::Thesis, player::BehaviourKind::Baseline, {kKeeper}, gap,
-               options);
+  SimTeam team(seed, {kLineUpAttacker}, player::BehaviourKind::Thesis, player::BehaviourKind::Baseline, {kMouthRobot},
+               gap, options);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> side(-kBallSideSpreadCm, kBallSideSpreadCm);
   std::uniform_real_distribution<double> spread(-kAttackerSpreadDeg, kAttackerSpreadDeg);
-  team.place_robot(kKeeper, {league::TARGET_GOAL_X, league::kFieldLengthCm - kKeeperInFrontOfLineCm, 270.0});
+  team.place_robot(kMouthRobot, {league::TARGET_GOAL_X, league::kFieldLengthCm - kKeeperInFrontOfLineCm, 270.0});
   const league::Point ball{league::kFieldCentre.x_cm + side(rng),
                            league::kFieldLengthCm - league::kGoalBoxDepthCm - kBallOutsideBoxCm};
   team.place_ball(ball);
   const double from_ball_deg = 270.0 + spread(rng);
   const double from_ball_rad = league::deg_to_rad(from_ball_deg);
-  team.place_robot(kAttacker, {ball.x_cm + kAttackerFromBallCm * std::cos(from_ball_rad),
-                               ball.y_cm + kAttackerFromBallCm * std::sin(from_ball_rad),
-                               league::normaliseAngle_0_360(from_ball_deg + 180.0)});
+  team.place_robot(kLineUpAttacker, {ball.x_cm + kAttackerFromBallCm * std::cos(from_ball_rad),
+                                     ball.y_cm + kAttackerFromBallCm * std::sin(from_ball_rad),
+                                     league::normaliseAngle_0_360(from_ball_deg + 180.0)});
 
   std::optional<int> grab_frame;
   double turn_needed_deg = 0.0;  // the goal's heading from the attacker when it grabbed
@@ -71,12 +71,12 @@ LineUpOutcome line_up_run(std::uint32_t seed, skill::LineUp line_up, const world
   for (int frame = 0; frame < kNoGrabFrames || grab_frame; ++frame) {
     ers7::Kick kick = ers7::Kick::None;
     team.step([&](const SimRobot& robot) {
-      if (robot.slot == kAttacker) kick = robot.last_output.command.kick;
+      if (robot.slot == kLineUpAttacker) kick = robot.last_output.command.kick;
     });
     const auto holder = team.sim().physics().ball_holder();
-    const league::Pose pose = team.pose_world(kAttacker);
+    const league::Pose pose = team.pose_world(kLineUpAttacker);
     if (!grab_frame) {
-      if (holder == kAttacker) {
+      if (holder == kLineUpAttacker) {
         grab_frame = frame;
         turn_needed_deg = heading_to_goal_deg(pose);
       }
@@ -94,10 +94,10 @@ LineUpOutcome line_up_run(std::uint32_t seed, skill::LineUp line_up, const world
     if (released) {
       return release_heading_deg * turn_needed_deg > 0.0 ? LineUpOutcome::TurnedLess : LineUpOutcome::TurnedFar;
     }
-    if (!kicked && holder != kAttacker) return LineUpOutcome::Lost;
+    if (!kicked && holder != kLineUpAttacker) return LineUpOutcome::Lost;
     if (!shot_frame) continue;
     const league::Point now = team.ball_world();
-    const bool free = holder != kAttacker;
+    const bool free = holder != kLineUpAttacker;
     const bool at_rest = free && team.sim().physics().ball_velocity_cm_s().head<2>().norm() < kBallAtRestCmS;
     const bool over_line = now.y_cm >= league::kFieldLengthCm + league::kBallWhollyOverLineCm;
     if (over_line || at_rest || frame - *shot_frame > kShotFollowFrames) return shot_outcome(now);
