@@ -6,6 +6,7 @@
 #include "replay.hpp"
 
 #include <fourlegs/comms/endpoint.hpp>
+#include <fourlegs/comms/shared_memory.hpp>
 #include <fourlegs/game_controller/controller_idl.hpp>
 #include <fourlegs/game_controller/script.hpp>
 #include <fourlegs/league/game_phase.hpp>
@@ -180,6 +181,9 @@ class MatchRunner {
     sim_control_ = &sim_control;
     if (options_.video) open_video();
 
+    // What crashed processes of earlier runs left in /dev/shm (never a living process's files).
+    shared_memory_["on"] = comms::uses_shared_memory(runtime::participant_options(config, runtime::kLauncherName));
+    clean_shared_memory("at_start");
     start_ = Clock::now();
     if (!start_all(config_path)) return finish(MatchOutcome::Failed);
     if (options_.console) start_console();
@@ -924,6 +928,7 @@ class MatchRunner {
     }
     for (auto& process : processes_) process.child->signal(SIGTERM);
     for (auto& process : processes_) stop_process(process);
+    clean_shared_memory("at_end");
     finish_monitor();
     finish_recording();
     finish_pictures();
@@ -976,6 +981,20 @@ class MatchRunner {
     return runtime::rejected_status(readers);
   }
 
+  // Fast DDS's shared-memory files of processes that died without removing them (a scripted
+  // kill, a crash): removed, and counted in results.json.
+  void clean_shared_memory(const std::string& when) {
+    const auto counts = comms::clean_shared_memory();
+    shared_memory_[when] = {{"zombie_segments_removed", counts.segments},
+                            {"zombie_ports_removed", counts.ports},
+                            {"in_use", counts.in_use},
+                            {"failed_removals", counts.failed_removals}};
+    if (counts.segments + counts.ports > 0) {
+      out() << "shared memory: removed " << counts.segments << " segments and " << counts.ports
+            << " ports of processes that died (" << when << ")" << std::endl;
+    }
+  }
+
   // Returns false, with results_error_ set, when results.json could not be written.
   bool write_results(MatchOutcome outcome) {
     nlohmann::json processes = nlohmann::json::object();
@@ -1011,6 +1030,7 @@ class MatchRunner {
         {"seed", options_.config.seed},
         {"discovery_s", discovery_s_},
         {"security", {{"on", runtime::security_on(options_.config)}, {"setup_s", security_s_}}},
+        {"shared_memory", shared_memory_},
         {"wall_s", seconds_since(start_)},
         {"failures", failures_},
         {"script", script_},
@@ -1077,7 +1097,8 @@ class MatchRunner {
   nlohmann::json monitor_json_;
   nlohmann::json recording_ = nlohmann::json::object();
   nlohmann::json pictures_ = nlohmann::json::object();
-  nlohmann::json localisation_;  // from the match log (write_summary); null without one
+  nlohmann::json localisation_;                              // from the match log (write_summary); null without one
+  nlohmann::json shared_memory_ = nlohmann::json::object();  // clean_shared_memory's counts
   Clock::time_point start_ = Clock::now();
   double discovery_s_ = -1;
   double security_s_ = 0;  // making the security folder
@@ -1087,6 +1108,12 @@ class MatchRunner {
 
 }  // namespace
 
-MatchOutcome run_match(MatchOptions options) { return MatchRunner(std::move(options)).run(); }
+MatchOutcome run_match(MatchOptions options) {
+  const MatchOutcome outcome = MatchRunner(std::move(options)).run();
+  // The launcher's own participant is gone now too: what Fast DDS left of it in /dev/shm (its
+  // port, which the match's processes had open) goes as well.
+  comms::clean_shared_memory();
+  return outcome;
+}
 
 }  // namespace fourlegs::launcher

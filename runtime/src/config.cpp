@@ -178,6 +178,10 @@ MatchConfig parse_match_config(const std::string& yaml_text, const std::string& 
                 [&](const YAML::Node& n, const std::string& k) {
                   config.fault_injection = read_scalar<bool>(n, source, k, "true or false");
                 }},
+               {"shared_memory",
+                [&](const YAML::Node& n, const std::string& k) {
+                  config.shared_memory = read_scalar<bool>(n, source, k, "true or false");
+                }},
                {"radio_delay_frames", integer(config.radio_delay_frames, 1, 30)},
                {"hosts",
                 [&](const YAML::Node& n, const std::string& k) {
@@ -321,6 +325,7 @@ std::string to_yaml(const MatchConfig& config) {
   out << YAML::Key << "log_level" << YAML::Value << config.log_level;
   out << YAML::Key << "loopback_only" << YAML::Value << config.loopback_only;
   out << YAML::Key << "fault_injection" << YAML::Value << config.fault_injection;
+  out << YAML::Key << "shared_memory" << YAML::Value << config.shared_memory;
   out << YAML::Key << "radio_delay_frames" << YAML::Value << config.radio_delay_frames;
   out << YAML::Key << "hosts" << YAML::Value << std::string(hosts_mode_name(config.hosts));
   if (config.security) out << YAML::Key << "security" << YAML::Value << *config.security;

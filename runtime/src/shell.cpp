@@ -69,7 +69,8 @@ comms::ParticipantOptions participant_options(const MatchConfig& config, const s
           .match_id = config.match_id,
           .process_table = process_table_path(),
           .security =
-              security_on(config) ? std::optional(comms::security_files_in(config.security_dir, name)) : std::nullopt};
+              security_on(config) ? std::optional(comms::security_files_in(config.security_dir, name)) : std::nullopt,
+          .shared_memory = config.shared_memory && config.hosts != HostsMode::Netns};
 }
 
 std::string process_table_path() {

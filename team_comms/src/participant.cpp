@@ -3,6 +3,9 @@
 #include <fourlegs/comms/qos.hpp>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPFinder.h>
+#include <fastrtps/utils/md5.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <spdlog/spdlog.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -73,6 +76,48 @@ std::string announced_match(const std::vector<eprosima::fastrtps::rtps::octet>& 
   return text.starts_with(kMatchUserDataPrefix) ? text.substr(kMatchUserDataPrefix.size()) : std::string();
 }
 
+// Fast DDS 2.9's shared-memory locator of this host (its SHMLocator, which is not public): kind
+// SHM, 'U' for unicast, then the host id, the low 16 bits of an MD5 over the host's IPv4
+// addresses folded as Fast DDS folds them (127.0.0.1 when it has none). A locator of another
+// host id would be taken for a remote host's and never used.
+rtps::Locator_t host_shared_memory_locator() {
+  eprosima::fastdds::rtps::LocatorList addresses;
+  rtps::IPFinder::getIP4Address(&addresses);
+  uint16_t host_id = 0;
+  if (addresses.size() > 0) {
+    MD5 md5;
+    for (const auto& address : addresses) md5.update(address.address, sizeof(address.address));
+    md5.finalize();
+    for (size_t i = 0; i < sizeof(md5.digest); i += 2) {
+      host_id ^= static_cast<uint16_t>((static_cast<uint16_t>(md5.digest[i]) << 8) | md5.digest[i + 1]);
+    }
+  } else {
+    reinterpret_cast<uint8_t*>(&host_id)[0] = 127;
+    reinterpret_cast<uint8_t*>(&host_id)[1] = 1;
+  }
+  rtps::Locator_t locator(LOCATOR_KIND_SHM, 0);
+  locator.address[0] = 'U';
+  locator.address[1] = static_cast<rtps::octet>(host_id);
+  locator.address[2] = static_cast<rtps::octet>(host_id >> 8);
+  return locator;
+}
+
+const rtps::Locator_t& shared_memory_locator() {
+  static const rtps::Locator_t locator = host_shared_memory_locator();
+  return locator;
+}
+
+// Camera images are 66 kB and the simulator writes eight a frame; a buffer is free again once
+// every reader has taken it. A segment of 4 MB holds about seven frames of them. (Fast DDS
+// writes the whole segment at start, so it is resident in every participant.)
+constexpr uint32_t kSharedMemorySegmentBytes = 4u * 1024u * 1024u;
+
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> shared_memory_transport() {
+  auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();
+  shm->segment_size(kSharedMemorySegmentBytes);
+  return shm;
+}
+
 dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
                                           const std::shared_ptr<FaultInjector>& fault_injector) {
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
@@ -89,8 +134,10 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
   if (fault_injector) transport = make_fault_transport(transport, fault_injector);
   if (options.transport_decorator) transport = options.transport_decorator(transport);
   if (options.security) add_security(qos, *options.security);
-  // Builtin transports include shared memory; only UDP is used (see qos.cpp).
+  // Our own transports, not the builtin ones: UDP (through the fault layer when it is on), and
+  // shared memory when asked for and the fault layer is off (every sample must cross the layer).
   qos.transport().use_builtin_transports = false;
+  if (uses_shared_memory(options)) qos.transport().user_transports.push_back(shared_memory_transport());
   qos.transport().user_transports.push_back(transport);
 
   auto& builtin = qos.wire_protocol().builtin;
@@ -107,6 +154,11 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
     builtin.metatrafficUnicastLocatorList.push_back(udp_locator(kLoopback));
     builtin.initialPeersList.push_back(udp_locator(kLoopback));
     qos.wire_protocol().default_unicast_locator_list.push_back(udp_locator(kLoopback));
+    // With shared memory every reader listens on both; a writer on this host then sends by
+    // shared memory only (Fast DDS prefers it for a reader of this host), one of another by UDP.
+    if (uses_shared_memory(options)) {
+      qos.wire_protocol().default_unicast_locator_list.push_back(shared_memory_locator());
+    }
   } else {
     // Across hosts: listen on every interface (0.0.0.0 expands to each address), still with
     // no multicast, and discover by unicast the listed hosts and this one.

@@ -14,6 +14,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -851,6 +852,60 @@ TEST(ScriptedMatch, AKilledRobotIsRestartedByTheLauncher) {
   EXPECT_EQ(robot["exit_code"], 0) << "the restarted robot stopped cleanly at the end";
   EXPECT_EQ(robot["status"]["last_game_state"], 4) << "the restarted robot followed the game to its end";
   EXPECT_EQ(results["processes"]["robot_agent/blue/1"]["restarts"], 0);
+  EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
+}
+
+// Fast DDS's lock files in /dev/shm that no living process holds: what a process that died
+// left (the match test's own leftovers; another test's living participants hold theirs).
+std::vector<std::string> unheld_shared_memory_locks(const std::set<std::string>& before) {
+  std::vector<std::string> unheld;
+  for (const auto& name : shm_files()) {
+    if (before.contains(name) || !name.starts_with("fastrtps_")) continue;
+    if (!name.ends_with("_el") && !name.ends_with("_sl")) continue;
+    const int fd = ::open(("/dev/shm/" + name).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) unheld.push_back(name);
+    ::close(fd);
+  }
+  return unheld;
+}
+
+// Fast DDS's port files that no listener's lock file guards, new since `before`.
+std::vector<std::string> orphaned_ports(const std::set<std::string>& before) {
+  const auto files = shm_files();
+  std::vector<std::string> orphans;
+  for (const auto& name : files) {
+    if (before.contains(name) || !name.starts_with("fastrtps_port") || name.find('_', 9) != std::string::npos) continue;
+    if (!files.contains(name + "_el") && !files.contains(name + "_sl")) orphans.push_back(name);
+  }
+  return orphans;
+}
+
+// match.shared_memory: the processes talk by Fast DDS's shared memory as well, and a robot killed
+// with SIGKILL leaves its segment and port in /dev/shm (Fast DDS cannot remove them); the
+// launcher removes such leftovers when the match ends and counts them in results.json.
+TEST(ScriptedMatch, WithSharedMemoryAKilledRobotLeavesNothingBehind) {
+  TempDir temp;
+  const auto before = shm_files();
+  const auto config = write_config(temp.path(),
+                                   "match: {shared_memory: true}\n"
+                                   "teams: {blue: {robots: 2}}\n"
+                                   "game: {half_duration_s: 12, halves: 1, initial_s: 0, ready_s: 1, set_s: 0}\n");
+  const auto script = write_script(temp.path(), "at 0:02 kill blue 2\n");
+  const fs::path run = temp.path() / "run";
+  const PlayedMatch match = play_match(kBin, config, run, {"--script", script.string(), "--no-video"}, 120s);
+  ASSERT_EQ(match.exit_code, 0) << match.output;
+  const json& results = match.results;
+  EXPECT_EQ(results["final_state"]["state"], "FINISHED");
+  const json& shared_memory = results["shared_memory"];
+  EXPECT_EQ(shared_memory["on"], true) << shared_memory.dump();
+  EXPECT_GE(shared_memory["at_end"]["zombie_segments_removed"].get<int>(), 1) << shared_memory.dump();
+  EXPECT_EQ(shared_memory["at_end"]["failed_removals"], 0) << shared_memory.dump();
+  EXPECT_EQ(results["processes"]["robot_agent/blue/2"]["scripted_kills"], 1);
+  EXPECT_GT(results["processes"]["robot_agent/blue/1"]["status"]["frames"].get<int>(), 100)
+      << "the match played by shared memory";
+  EXPECT_TRUE(unheld_shared_memory_locks(before).empty()) << "a dead process's files are left in /dev/shm";
+  EXPECT_TRUE(orphaned_ports(before).empty()) << "ports without a listener are left in /dev/shm";
   EXPECT_TRUE(processes_mentioning(temp.path().string()).empty());
 }
 

@@ -191,6 +191,24 @@ TEST(MatchConfig, FaultInjectionIsOffUnlessAsked) {
   EXPECT_NE(error_of("match: {fault_injection: maybe}").find("match.fault_injection"), std::string::npos);
 }
 
+// Shared memory is off unless asked, and never reaches a participant with the fault layer or in
+// separate network namespaces (participant_options).
+TEST(MatchConfig, SharedMemoryIsOffUnlessAskedAndNeverWithFaultsOrNamespaces) {
+  EXPECT_FALSE(MatchConfig{}.shared_memory);
+  EXPECT_FALSE(comms::uses_shared_memory(participant_options(MatchConfig{}, "world_sim")));
+  const auto config = parse_match_config("match: {shared_memory: true}", "m.yaml");
+  EXPECT_TRUE(config.shared_memory);
+  EXPECT_TRUE(parse_match_config(to_yaml(config), "again.yaml").shared_memory);
+  EXPECT_TRUE(comms::uses_shared_memory(participant_options(config, "world_sim")));
+  const auto realtime_faults =
+      parse_match_config("match: {shared_memory: true, clock: realtime, fault_injection: true}", "m.yaml");
+  EXPECT_FALSE(comms::uses_shared_memory(participant_options(realtime_faults, "world_sim")));
+  auto namespaces = config;
+  namespaces.hosts = HostsMode::Netns;
+  EXPECT_FALSE(comms::uses_shared_memory(participant_options(namespaces, "world_sim")));
+  EXPECT_NE(error_of("match: {shared_memory: often}").find("match.shared_memory"), std::string::npos);
+}
+
 TEST(MatchConfig, PeerHostsNeedLoopbackOffAndValidAddresses) {
   const auto config = parse_match_config("match: {loopback_only: false, peer_hosts: [192.0.2.7, 127.0.0.1]}", "m.yaml");
   EXPECT_FALSE(config.loopback_only);

@@ -55,6 +55,11 @@ struct MatchConfig {
   // The fault layer beneath DDS (docs/faults.md): every participant follows net/faults. Off by
   // default, so the normal transport path is untouched.
   bool fault_injection = false;
+  // Fast DDS's shared-memory transport between the processes of this host, beside UDP. Off by
+  // default: on this 2-core machine it makes a match no faster (docs/performance.md). Never with
+  // the fault layer beneath DDS (real time with fault_injection: every sample must cross UDP,
+  // where it acts) nor with match.hosts: netns (each namespace is a host of its own).
+  bool shared_memory = false;
   // Lock-step: a step for frame N reads the team messages and game state of frame N - d
   // (DESIGN.md "Clock modes"). 1, a 2005 robot's next vision frame: the 802.11b radio and the
   // game controller's UDP broadcast took a few milliseconds, well inside the 33 ms of a frame, so

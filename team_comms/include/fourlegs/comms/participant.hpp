@@ -58,7 +58,17 @@ struct ParticipantOptions {
   std::string process_table;
   // DDS Security (security.hpp, docs/security.md): this participant's files, or none (plain DDS).
   std::optional<SecurityFiles> security;
+  // Fast DDS's shared-memory transport beside UDP (docs/performance.md): every reader listens on
+  // both, and a writer of this host sends by shared memory (no system call, no kernel copy), one
+  // of another host (or one without it) by UDP. Discovery stays on UDP. Never with the fault
+  // layer, which sits in UDP and must see every sample: fault_injection turns it off.
+  bool shared_memory = false;
 };
+
+// Whether a participant of these options uses shared memory: asked for, and no fault layer.
+inline bool uses_shared_memory(const ParticipantOptions& options) {
+  return options.shared_memory && !options.fault_injection;
+}
 
 // What a participant of a match heard from participants of other matches on its domain.
 struct OtherMatchCounters {
