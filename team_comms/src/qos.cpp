@@ -51,8 +51,8 @@ void apply(const Profile& profile, Qos& qos) {
   qos.history().depth = profile.history_depth;
   qos.liveliness().kind = dds::AUTOMATIC_LIVELINESS_QOS;
   qos.liveliness().lease_duration = to_dds_duration(kLivelinessLease);
-  // Shared memory and data sharing stay off: every sample crosses the (loopback) UDP
-  // transport, where the fault layer can act on it, and no /dev/shm files are left behind.
+  // Data sharing stays off: every sample crosses a transport, UDP (where the fault layer can act
+  // on it) or, with match.shared_memory and no fault layer, Fast DDS's shared memory.
   qos.data_sharing().off();
 }
 
